@@ -1,0 +1,20 @@
+# kb: terms, dictionary, triple store and indexes, queries, RDF I/O, SQLite persistence.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(SERD REQUIRED IMPORTED_TARGET serd-0)
+find_package(SQLite3 REQUIRED)
+
+add_library(ontoplan_kb
+  src/term.cpp
+  src/prefix_map.cpp
+  src/dictionary.cpp
+  src/triple_index.cpp
+  src/store.cpp
+  src/diagnostic.cpp
+  src/ntriples_parse.cpp
+  src/turtle_parse.cpp
+  src/rdf_loader.cpp
+  src/rdf_write.cpp
+)
+target_include_directories(ontoplan_kb PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(ontoplan_kb PRIVATE PkgConfig::SERD SQLite::SQLite3)
+add_library(ontoplan::kb ALIAS ontoplan_kb)

@@ -1,0 +1,39 @@
+#pragma once
+// Errors in user input, with the position where they were found.
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace ontoplan::kb {
+
+/// One problem in an input file. Lines and columns count from 1; columns count characters.
+/// Formats as "file:line:column: message", as compilers do.
+struct Diagnostic {
+  std::string file;
+  unsigned line = 0;
+  unsigned column = 0;
+  std::string message;
+  std::string format() const;
+};
+
+/// Thrown when input is rejected; carries every diagnostic that was found.
+class InputError : public std::runtime_error {
+ public:
+  explicit InputError(std::vector<Diagnostic> diagnostics);
+  const std::vector<Diagnostic>& diagnostics() const { return diagnostics_; }
+
+ private:
+  std::vector<Diagnostic> diagnostics_;
+};
+
+/// Reads a whole file; throws InputError (with the file name) when it cannot be read.
+std::string readFile(const std::string& path);
+
+/// The 1-based column of byte `offset` within `line`, counting UTF-8 characters.
+unsigned columnOf(std::string_view line, std::size_t offset);
+
+/// A diagnostic placed at byte `offset` of `text` (line and column computed).
+Diagnostic diagnosticAt(std::string_view file, std::string_view text, std::size_t offset,
+                        std::string message);
+
+}  // namespace ontoplan::kb

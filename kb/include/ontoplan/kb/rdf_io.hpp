@@ -1,0 +1,58 @@
+#pragma once
+// Loading RDF files into a store (all or nothing) and writing the store out, sorted.
+#include <iosfwd>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "ontoplan/kb/rdf_parse.hpp"
+#include "ontoplan/kb/store.hpp"
+
+namespace ontoplan::kb {
+
+/// The syntax a file name implies: .nt -> N-Triples, .ttl/.turtle -> Turtle.
+std::optional<RdfSyntax> syntaxForPath(std::string_view path);
+
+/// Collects documents and commits them to a store as one transaction. If any document has an
+/// error, commit() throws InputError with every diagnostic and nothing enters the store (terms
+/// interned while parsing are rolled back too).
+/// Example: RdfLoader l(store); l.addFile("a.ttl"); l.addFile("b.nt"); l.commit();
+class RdfLoader {
+ public:
+  explicit RdfLoader(Store& store);
+  ~RdfLoader();
+  void addFile(const std::string& path, std::optional<RdfSyntax> syntax = std::nullopt);
+  void addText(std::string_view text, RdfSyntax syntax, std::string_view name = "<input>");
+  /// Triples parsed so far (before de-duplication).
+  std::size_t parsed() const { return triples_.size(); }
+  const std::vector<Diagnostic>& diagnostics() const { return errors_; }
+  /// Commits; returns the change (triples really added).
+  ChangeEvent commit();
+
+ private:
+  std::string nextBlankPrefix();
+  void rollback();
+
+  Store& store_;
+  std::size_t mark_;
+  std::vector<Triple> triples_;
+  PrefixMap prefixes_;
+  std::vector<Diagnostic> errors_;
+  std::size_t documents_ = 0;
+  bool done_ = false;
+};
+
+/// Convenience: loads one file as one transaction.
+ChangeEvent loadFile(Store& store, const std::string& path,
+                     std::optional<RdfSyntax> syntax = std::nullopt);
+
+/// All triples in a deterministic order: by subject, predicate, object, each term compared by
+/// its N-Triples text.
+std::vector<Triple> sortedForExport(const Store& store);
+
+void writeNTriples(const Store& store, std::ostream& out);
+/// Turtle with the store's prefixes, grouped with ';' and ',' (serd writer).
+void writeTurtle(const Store& store, std::ostream& out);
+
+}  // namespace ontoplan::kb

@@ -1,0 +1,35 @@
+#pragma once
+// Parsers from RDF text to id triples: N-Triples (own fast path) and Turtle (serd).
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "ontoplan/kb/diagnostic.hpp"
+#include "ontoplan/kb/dictionary.hpp"
+#include "ontoplan/kb/prefix_map.hpp"
+#include "ontoplan/kb/triple.hpp"
+
+namespace ontoplan::kb {
+
+enum class RdfSyntax { NTriples, Turtle };
+
+/// Where parsed triples go and how blank nodes are scoped: each blank label of the document is
+/// prefixed by `blankPrefix`, so that two documents' `_:b0` stay distinct nodes.
+struct ParseTarget {
+  Dictionary& dictionary;
+  std::vector<Triple>& triples;
+  PrefixMap* prefixes = nullptr;  // Turtle's @prefix declarations are recorded here
+  std::string blankPrefix;
+};
+
+/// Parses N-Triples `text`. Interns terms and appends triples to the target; returns the
+/// diagnostics (empty on success). Reports up to `maxErrors` errors, one per bad line.
+std::vector<Diagnostic> parseNTriples(std::string_view text, std::string_view fileName,
+                                      ParseTarget target, std::size_t maxErrors = 20);
+
+/// Parses Turtle 1.1 `text` with serd (prefixes, base, `a`, `;`, `,`, collections, blank nodes,
+/// typed and language literals). Same contract as parseNTriples.
+std::vector<Diagnostic> parseTurtle(std::string_view text, std::string_view fileName,
+                                    ParseTarget target, std::size_t maxErrors = 20);
+
+}  // namespace ontoplan::kb

@@ -1,0 +1,330 @@
+// The N-Triples fast path: a hand-written line parser, since serd alone parses about 780k
+// triples/s here and a bulk load must beat 1M/s. It interns straight from the input buffer and
+// caches the previous subject and predicate, which repeat on consecutive lines.
+#include <cstring>
+
+#include "ontoplan/kb/rdf_parse.hpp"
+
+namespace ontoplan::kb {
+
+namespace {
+
+struct SyntaxError {
+  std::size_t offset;  // byte offset within the line
+  std::string message;
+};
+
+void appendUtf8(std::string& out, std::uint32_t cp) {
+  if (cp < 0x80) {
+    out += static_cast<char>(cp);
+  } else if (cp < 0x800) {
+    out += static_cast<char>(0xC0 | (cp >> 6));
+    out += static_cast<char>(0x80 | (cp & 0x3F));
+  } else if (cp < 0x10000) {
+    out += static_cast<char>(0xE0 | (cp >> 12));
+    out += static_cast<char>(0x80 | ((cp >> 6) & 0x3F));
+    out += static_cast<char>(0x80 | (cp & 0x3F));
+  } else {
+    out += static_cast<char>(0xF0 | (cp >> 18));
+    out += static_cast<char>(0x80 | ((cp >> 12) & 0x3F));
+    out += static_cast<char>(0x80 | ((cp >> 6) & 0x3F));
+    out += static_cast<char>(0x80 | (cp & 0x3F));
+  }
+}
+
+int hexValue(char c) {
+  if (c >= '0' && c <= '9') return c - '0';
+  if (c >= 'a' && c <= 'f') return c - 'a' + 10;
+  if (c >= 'A' && c <= 'F') return c - 'A' + 10;
+  return -1;
+}
+
+bool isAlpha(char c) { return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z'); }
+bool isDigit(char c) { return c >= '0' && c <= '9'; }
+
+/// Parses one line. Terms are views into the line when they have no escapes, else into the
+/// parser's scratch strings.
+class LineParser {
+ public:
+  LineParser(std::string_view line) : line_(line) {}
+
+  void skipSpace() {
+    while (pos_ < line_.size() && (line_[pos_] == ' ' || line_[pos_] == '\t')) ++pos_;
+  }
+  bool atEndOrComment() {
+    skipSpace();
+    return pos_ >= line_.size() || line_[pos_] == '#';
+  }
+  char peek() const { return pos_ < line_.size() ? line_[pos_] : '\0'; }
+  std::size_t pos() const { return pos_; }
+  [[noreturn]] void fail(std::string msg) const { throw SyntaxError{pos_, std::move(msg)}; }
+  [[noreturn]] void failAt(std::size_t at, std::string msg) const {
+    throw SyntaxError{at, std::move(msg)};
+  }
+
+  // '<' IRI '>' ; returns the IRI text (unescaped).
+  std::string_view iri(std::string& scratch) {
+    std::size_t start = pos_;
+    ++pos_;  // '<'
+    std::size_t begin = pos_;
+    bool escaped = false;
+    while (true) {
+      if (pos_ >= line_.size()) failAt(start, "unterminated IRI (missing '>')");
+      char c = line_[pos_];
+      if (c == '>') break;
+      if (c == '\\') {
+        escaped = true;
+        pos_ += 1;
+        continue;
+      }
+      if (static_cast<unsigned char>(c) <= 0x20 || c == '<' || c == '"' || c == '{' || c == '}' ||
+          c == '|' || c == '^' || c == '`')
+        fail(std::string("invalid character ") +
+             (static_cast<unsigned char>(c) <= 0x20 ? "(space or control)" : std::string("'") + c + "'") +
+             " in IRI");
+      ++pos_;
+    }
+    std::string_view raw = line_.substr(begin, pos_ - begin);
+    ++pos_;  // '>'
+    std::string_view value = raw;
+    if (escaped) {
+      scratch.clear();
+      for (std::size_t i = 0; i < raw.size(); ++i) {
+        if (raw[i] != '\\') {
+          scratch += raw[i];
+          continue;
+        }
+        std::size_t at = begin + i;
+        if (i + 1 >= raw.size() || (raw[i + 1] != 'u' && raw[i + 1] != 'U'))
+          failAt(at, "only \\u and \\U escapes are allowed in IRIs");
+        std::size_t n = raw[i + 1] == 'u' ? 4 : 8;
+        std::uint32_t cp = 0;
+        if (i + 2 + n > raw.size()) failAt(at, "truncated \\u escape in IRI");
+        for (std::size_t k = 0; k < n; ++k) {
+          int h = hexValue(raw[i + 2 + k]);
+          if (h < 0) failAt(at, "bad hex digit in \\u escape");
+          cp = cp * 16 + static_cast<std::uint32_t>(h);
+        }
+        if (cp > 0x10FFFF) failAt(at, "code point out of range");
+        appendUtf8(scratch, cp);
+        i += 1 + n;
+      }
+      value = scratch;
+    }
+    // N-Triples IRIs are absolute: scheme ':' ...
+    std::size_t k = 0;
+    if (value.empty() || !isAlpha(value[0])) failAt(start, "relative IRI <" + std::string(value) + "> (N-Triples needs absolute IRIs)");
+    while (k < value.size() && (isAlpha(value[k]) || isDigit(value[k]) || value[k] == '+' ||
+                                value[k] == '-' || value[k] == '.'))
+      ++k;
+    if (k >= value.size() || value[k] != ':')
+      failAt(start, "relative IRI <" + std::string(value) + "> (N-Triples needs absolute IRIs)");
+    return value;
+  }
+
+  // '_:' label
+  std::string_view blank() {
+    std::size_t start = pos_;
+    if (pos_ + 1 >= line_.size() || line_[pos_ + 1] != ':') fail("expected '_:' of a blank node");
+    pos_ += 2;
+    std::size_t begin = pos_;
+    while (pos_ < line_.size()) {
+      char c = line_[pos_];
+      bool ok = isAlpha(c) || isDigit(c) || c == '_' || c == '-' || c == '.' ||
+                (static_cast<unsigned char>(c) >= 0x80);
+      if (!ok) break;
+      ++pos_;
+    }
+    while (pos_ > begin && line_[pos_ - 1] == '.') --pos_;  // a label cannot end with '.'
+    if (pos_ == begin) failAt(start, "empty blank node label");
+    if (line_[begin] == '-' || line_[begin] == '.') failAt(begin, "blank node label cannot start with '-' or '.'");
+    return line_.substr(begin, pos_ - begin);
+  }
+
+  // '"' ... '"' ; returns the unescaped lexical form
+  std::string_view quoted(std::string& scratch) {
+    std::size_t start = pos_;
+    ++pos_;
+    std::size_t begin = pos_;
+    bool escaped = false;
+    while (true) {
+      if (pos_ >= line_.size()) failAt(start, "unterminated string literal");
+      char c = line_[pos_];
+      if (c == '"') break;
+      if (c == '\\') {
+        escaped = true;
+        pos_ += 2;
+        continue;
+      }
+      if (c == '\n' || c == '\r') fail("line break inside a string literal");
+      ++pos_;
+    }
+    if (pos_ > line_.size()) failAt(start, "unterminated string literal");
+    std::string_view raw = line_.substr(begin, pos_ - begin);
+    ++pos_;
+    if (!escaped) return raw;
+    scratch.clear();
+    for (std::size_t i = 0; i < raw.size(); ++i) {
+      char c = raw[i];
+      if (c != '\\') {
+        scratch += c;
+        continue;
+      }
+      std::size_t at = begin + i;
+      if (i + 1 >= raw.size()) failAt(at, "dangling backslash");
+      char e = raw[++i];
+      switch (e) {
+        case 't': scratch += '\t'; break;
+        case 'b': scratch += '\b'; break;
+        case 'n': scratch += '\n'; break;
+        case 'r': scratch += '\r'; break;
+        case 'f': scratch += '\f'; break;
+        case '"': scratch += '"'; break;
+        case '\'': scratch += '\''; break;
+        case '\\': scratch += '\\'; break;
+        case 'u':
+        case 'U': {
+          std::size_t n = e == 'u' ? 4 : 8;
+          if (i + n >= raw.size()) failAt(at, "truncated \\u escape");
+          std::uint32_t cp = 0;
+          for (std::size_t k = 1; k <= n; ++k) {
+            int h = hexValue(raw[i + k]);
+            if (h < 0) failAt(at, "bad hex digit in \\u escape");
+            cp = cp * 16 + static_cast<std::uint32_t>(h);
+          }
+          if (cp > 0x10FFFF) failAt(at, "code point out of range");
+          appendUtf8(scratch, cp);
+          i += n;
+          break;
+        }
+        default:
+          failAt(at, std::string("unknown escape \\") + e);
+      }
+    }
+    return scratch;
+  }
+
+  void expectDoubleCaret() {
+    if (pos_ + 1 >= line_.size() || line_[pos_ + 1] != '^') fail("expected '^^' before a datatype");
+    pos_ += 2;
+  }
+
+  std::string_view langTag() {
+    ++pos_;  // '@'
+    std::size_t begin = pos_;
+    while (pos_ < line_.size() && isAlpha(line_[pos_])) ++pos_;
+    if (pos_ == begin) fail("empty language tag");
+    while (pos_ < line_.size() && line_[pos_] == '-') {
+      std::size_t seg = ++pos_;
+      while (pos_ < line_.size() && (isAlpha(line_[pos_]) || isDigit(line_[pos_]))) ++pos_;
+      if (pos_ == seg) fail("empty language subtag");
+    }
+    return line_.substr(begin, pos_ - begin);
+  }
+
+ private:
+  std::string_view line_;
+  std::size_t pos_ = 0;
+};
+
+}  // namespace
+
+std::vector<Diagnostic> parseNTriples(std::string_view text, std::string_view fileName,
+                                      ParseTarget target, std::size_t maxErrors) {
+  std::vector<Diagnostic> errors;
+  Dictionary& dict = target.dictionary;
+  std::string sScratch, pScratch, oScratch, dtScratch, blankKey;
+  std::string lastSubjectText;
+  TermId lastSubject = kNoTerm;
+  std::string lastPredicateText;
+  TermId lastPredicate = kNoTerm;
+  target.triples.reserve(target.triples.size() + text.size() / 80);
+
+  unsigned lineNo = 0;
+  std::size_t cursor = 0;
+  while (cursor < text.size()) {
+    ++lineNo;
+    const char* nl = static_cast<const char*>(std::memchr(text.data() + cursor, '\n', text.size() - cursor));
+    std::size_t end = nl ? static_cast<std::size_t>(nl - text.data()) : text.size();
+    std::string_view line = text.substr(cursor, end - cursor);
+    cursor = end + 1;
+    if (!line.empty() && line.back() == '\r') line.remove_suffix(1);
+    LineParser lp(line);
+    if (lp.atEndOrComment()) continue;
+    try {
+      // Subject.
+      TermId s;
+      if (lp.peek() == '<') {
+        auto v = lp.iri(sScratch);
+        if (v == lastSubjectText && lastSubject != kNoTerm) {
+          s = lastSubject;
+        } else {
+          s = dict.internIri(v);
+          lastSubjectText.assign(v);
+          lastSubject = s;
+        }
+      } else if (lp.peek() == '_') {
+        auto v = lp.blank();
+        blankKey = target.blankPrefix;
+        blankKey += v;
+        s = dict.internBlank(blankKey);
+        lastSubject = kNoTerm;
+      } else {
+        lp.fail("expected a subject (IRI or blank node)");
+      }
+      lp.skipSpace();
+      // Predicate.
+      if (lp.peek() != '<') lp.fail("expected a predicate IRI");
+      TermId p;
+      auto pv = lp.iri(pScratch);
+      if (pv == lastPredicateText && lastPredicate != kNoTerm) {
+        p = lastPredicate;
+      } else {
+        p = dict.internIri(pv);
+        lastPredicateText.assign(pv);
+        lastPredicate = p;
+      }
+      lp.skipSpace();
+      // Object.
+      TermId o;
+      char c = lp.peek();
+      if (c == '<') {
+        o = dict.internIri(lp.iri(oScratch));
+      } else if (c == '_') {
+        auto v = lp.blank();
+        blankKey = target.blankPrefix;
+        blankKey += v;
+        o = dict.internBlank(blankKey);
+      } else if (c == '"') {
+        auto lex = lp.quoted(oScratch);
+        if (lp.peek() == '^') {
+          lp.expectDoubleCaret();
+          if (lp.peek() != '<') lp.fail("expected a datatype IRI after '^^'");
+          o = dict.internLiteral(lex, lp.iri(dtScratch));
+        } else if (lp.peek() == '@') {
+          auto lang = lp.langTag();
+          o = dict.internLiteral(lex, {}, lang);
+        } else {
+          o = dict.internLiteral(lex, {});
+        }
+      } else {
+        lp.fail("expected an object (IRI, blank node or literal)");
+      }
+      lp.skipSpace();
+      if (lp.peek() != '.') lp.fail("expected '.' at the end of the triple");
+      LineParser last(line.substr(lp.pos() + 1));
+      if (!last.atEndOrComment())
+        throw SyntaxError{lp.pos() + 1 + last.pos(), "unexpected text after '.'"};
+      target.triples.push_back({s, p, o});
+    } catch (SyntaxError& e) {
+      errors.push_back({std::string(fileName), lineNo, columnOf(line, e.offset), e.message});
+      if (errors.size() >= maxErrors) {
+        errors.push_back({std::string(fileName), lineNo, 0, "too many errors, giving up"});
+        break;
+      }
+    }
+  }
+  return errors;
+}
+
+}  // namespace ontoplan::kb

@@ -1,0 +1,86 @@
+#include <algorithm>
+
+#include "ontoplan/kb/rdf_io.hpp"
+
+namespace ontoplan::kb {
+
+std::optional<RdfSyntax> syntaxForPath(std::string_view path) {
+  auto dot = path.rfind('.');
+  if (dot == std::string_view::npos) return std::nullopt;
+  std::string ext(path.substr(dot + 1));
+  for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  if (ext == "nt" || ext == "ntriples") return RdfSyntax::NTriples;
+  if (ext == "ttl" || ext == "turtle") return RdfSyntax::Turtle;
+  return std::nullopt;
+}
+
+RdfLoader::RdfLoader(Store& store) : store_(store), mark_(store.dictionary().size()) {}
+
+RdfLoader::~RdfLoader() {
+  if (!done_) rollback();
+}
+
+void RdfLoader::rollback() {
+  store_.dictionary().truncate(mark_);
+  triples_.clear();
+  done_ = true;
+}
+
+std::string RdfLoader::nextBlankPrefix() {
+  // Unique across commits and documents: revision of the coming commit, document number.
+  return "r" + std::to_string(store_.revision() + 1) + "d" + std::to_string(++documents_) + "_";
+}
+
+void RdfLoader::addFile(const std::string& path, std::optional<RdfSyntax> syntax) {
+  if (!syntax) syntax = syntaxForPath(path);
+  if (!syntax) {
+    errors_.push_back({path, 0, 0, "unknown RDF syntax (expected a .nt or .ttl file name)"});
+    return;
+  }
+  std::string text;
+  try {
+    text = readFile(path);
+  } catch (const InputError& e) {
+    errors_.insert(errors_.end(), e.diagnostics().begin(), e.diagnostics().end());
+    return;
+  }
+  addText(text, *syntax, path);
+}
+
+void RdfLoader::addText(std::string_view text, RdfSyntax syntax, std::string_view name) {
+  ParseTarget target{store_.dictionary(), triples_, &prefixes_, nextBlankPrefix()};
+  auto errs = syntax == RdfSyntax::NTriples ? parseNTriples(text, name, target)
+                                            : parseTurtle(text, name, target);
+  errors_.insert(errors_.end(), errs.begin(), errs.end());
+}
+
+ChangeEvent RdfLoader::commit() {
+  if (!errors_.empty()) {
+    auto errs = errors_;
+    rollback();
+    throw InputError(std::move(errs));
+  }
+  auto tx = store_.begin();
+  for (const auto& t : triples_) tx.add(t);
+  triples_.clear();
+  triples_.shrink_to_fit();
+  PrefixMap before = store_.prefixes();
+  for (const auto& [p, iri] : prefixes_.entries()) store_.prefixes().set(p, iri);
+  try {
+    ChangeEvent ev = tx.commit();
+    done_ = true;
+    return ev;
+  } catch (...) {
+    store_.prefixes() = before;
+    rollback();
+    throw;
+  }
+}
+
+ChangeEvent loadFile(Store& store, const std::string& path, std::optional<RdfSyntax> syntax) {
+  RdfLoader loader(store);
+  loader.addFile(path, syntax);
+  return loader.commit();
+}
+
+}  // namespace ontoplan::kb

@@ -1,0 +1,96 @@
+#include "ontoplan/kb/store.hpp"
+
+#include <algorithm>
+
+namespace ontoplan::kb {
+
+void Transaction::add(const Term& s, const Term& p, const Term& o) {
+  auto& d = store_->dictionary();
+  add(d.intern(s), d.intern(p), d.intern(o));
+}
+
+void Transaction::remove(const Term& s, const Term& p, const Term& o) {
+  TermId ids[3] = {store_->lookup(s), store_->lookup(p), store_->lookup(o)};
+  if (ids[0] == kNoTerm || ids[1] == kNoTerm || ids[2] == kNoTerm) return;  // never present
+  remove(Triple{ids[0], ids[1], ids[2]});
+}
+
+const ChangeEvent& Transaction::commit() {
+  std::vector<Triple> adds, removes;
+  bool anyRemove = std::any_of(ops_.begin(), ops_.end(), [](const Op& op) { return !op.add; });
+  if (!anyRemove) {
+    adds.reserve(ops_.size());
+    for (const auto& op : ops_) adds.push_back(op.t);
+  } else {
+    // Mixed batch: the last operation on each triple wins.
+    std::vector<std::pair<Triple, std::size_t>> order;
+    order.reserve(ops_.size());
+    for (std::size_t i = 0; i < ops_.size(); ++i) order.emplace_back(ops_[i].t, i);
+    std::stable_sort(order.begin(), order.end(),
+                     [](const auto& a, const auto& b) { return a.first < b.first; });
+    for (std::size_t i = 0; i < order.size(); ++i) {
+      if (i + 1 < order.size() && order[i + 1].first == order[i].first) continue;
+      const auto& op = ops_[order[i].second];
+      (op.add ? adds : removes).push_back(op.t);
+    }
+  }
+  ops_.clear();
+  last_ = store_->apply(std::move(adds), std::move(removes));
+  return last_;
+}
+
+Store::Store() : prefixes_(PrefixMap::withStandardPrefixes()) {}
+
+Store::SubscriptionId Store::subscribe(Subscriber fn) {
+  auto id = nextSubscription_++;
+  subscribers_.emplace_back(id, std::move(fn));
+  return id;
+}
+
+void Store::unsubscribe(SubscriptionId id) {
+  std::erase_if(subscribers_, [id](const auto& e) { return e.first == id; });
+}
+
+ChangeEvent Store::apply(std::vector<Triple> adds, std::vector<Triple> removes) {
+  std::sort(adds.begin(), adds.end());
+  adds.erase(std::unique(adds.begin(), adds.end()), adds.end());
+  std::erase_if(adds, [&](const Triple& t) { return index_.contains(t); });
+  std::sort(removes.begin(), removes.end());
+  removes.erase(std::unique(removes.begin(), removes.end()), removes.end());
+  std::erase_if(removes, [&](const Triple& t) { return !index_.contains(t); });
+
+  ChangeEvent ev;
+  ev.firstNewTerm = persistedTerms_;
+  if (adds.empty() && removes.empty()) {
+    ev.revision = revision_;
+    return ev;
+  }
+  ev.revision = revision_ + 1;
+  ev.added = std::move(adds);
+  ev.removed = std::move(removes);
+  if (journal_) journal_->persist(*this, ev);  // throws: nothing changed
+  index_.erase(ev.removed);
+  index_.insert(ev.added);
+  revision_ = ev.revision;
+  persistedTerms_ = dict_.size();
+  for (const auto& [id, fn] : subscribers_) fn(ev);
+  return ev;
+}
+
+void Store::restore(std::vector<Triple> triples, Revision revision) {
+  index_.assign(std::move(triples));
+  revision_ = revision;
+  persistedTerms_ = dict_.size();
+}
+
+std::vector<Triple> Store::triples() const {
+  std::vector<Triple> out;
+  out.reserve(size());
+  auto c = index_.match({});
+  Triple t;
+  while (c.next(t)) out.push_back(t);
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+}  // namespace ontoplan::kb
