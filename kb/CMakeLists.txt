@@ -14,6 +14,9 @@ add_library(ontoplan_kb
   src/turtle_parse.cpp
   src/rdf_loader.cpp
   src/rdf_write.cpp
+  src/query.cpp
+  src/pattern_parser.cpp
+  src/sqlite_store.cpp
 )
 target_include_directories(ontoplan_kb PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(ontoplan_kb PRIVATE PkgConfig::SERD SQLite::SQLite3)

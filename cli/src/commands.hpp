@@ -1,0 +1,17 @@
+#pragma once
+// Registration of the ontoplan subcommands; each lives in its own cmd_*.cpp.
+#include <CLI/CLI.hpp>
+
+namespace ontoplan::cli {
+
+void addLoadCommand(CLI::App& app);
+void addExportCommand(CLI::App& app);
+void addQueryCommand(CLI::App& app);
+
+/// Thrown by a subcommand to exit with `code` after printing `message` (one line).
+struct CommandError {
+  std::string message;
+  int code = 1;
+};
+
+}  // namespace ontoplan::cli

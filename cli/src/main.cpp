@@ -1,0 +1,29 @@
+// ontoplan: the command-line front end of the knowledge engine.
+#include <iostream>
+
+#include "commands.hpp"
+#include "ontoplan/kb/diagnostic.hpp"
+
+int main(int argc, char** argv) {
+  CLI::App app{"ontoplan: a knowledge engine that couples an ontology with a temporal planner"};
+  app.require_subcommand(1);
+  app.set_version_flag("--version", "ontoplan 0.1.0");
+  ontoplan::cli::addLoadCommand(app);
+  ontoplan::cli::addExportCommand(app);
+  ontoplan::cli::addQueryCommand(app);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e);
+  } catch (const ontoplan::kb::InputError& e) {
+    for (const auto& d : e.diagnostics()) std::cerr << d.format() << '\n';
+    return 1;
+  } catch (const ontoplan::cli::CommandError& e) {
+    std::cerr << "ontoplan: " << e.message << '\n';
+    return e.code;
+  } catch (const std::exception& e) {
+    std::cerr << "ontoplan: error: " << e.what() << '\n';
+    return 1;
+  }
+  return 0;
+}

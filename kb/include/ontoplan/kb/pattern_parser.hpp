@@ -1,0 +1,18 @@
+#pragma once
+// The textual form of a basic graph pattern, as in a Jena rule body.
+#include <string_view>
+
+#include "ontoplan/kb/query.hpp"
+
+namespace ontoplan::kb {
+
+/// Parses triple patterns and comparison builtins, separated by spaces or commas:
+///   (?x rdf:type ex:Pillar) (?x ex:radius ?r) lessThan(?r, 2)
+/// Terms: ?var, <iri>, prefix:local, _:label, "text", 'text', "v"^^xsd:double, "t"@en, numbers
+/// (3 is xsd:integer, 2.5 xsd:decimal, 1e3 xsd:double), true, false. Builtins: equal,
+/// notEqual, lessThan, greaterThan, le, ge. Constants are looked up in `dict` (not interned).
+/// Throws InputError listing every problem as source:1:column.
+Query parsePattern(std::string_view text, const PrefixMap& prefixes, const Dictionary& dict,
+                   std::string_view source = "<query>");
+
+}  // namespace ontoplan::kb

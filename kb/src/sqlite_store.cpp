@@ -1,0 +1,239 @@
+#include "ontoplan/kb/sqlite_store.hpp"
+
+#include <sqlite3.h>
+
+#include <stdexcept>
+
+#include "ontoplan/kb/vocabulary.hpp"
+
+namespace ontoplan::kb {
+
+namespace {
+
+constexpr int kSchemaVersion = 1;
+
+constexpr const char* kSchema = R"sql(
+CREATE TABLE IF NOT EXISTS meta(key TEXT PRIMARY KEY, value TEXT NOT NULL);
+CREATE TABLE IF NOT EXISTS terms(
+  id INTEGER PRIMARY KEY,
+  kind INTEGER NOT NULL,          -- 0 IRI, 1 blank node, 2 literal
+  value TEXT NOT NULL,            -- IRI, blank label or lexical form
+  datatype TEXT,                  -- literals
+  lang TEXT                       -- language-tagged literals
+);
+CREATE TABLE IF NOT EXISTS triples(
+  s INTEGER NOT NULL, p INTEGER NOT NULL, o INTEGER NOT NULL,
+  PRIMARY KEY(s, p, o)
+) WITHOUT ROWID;
+CREATE TABLE IF NOT EXISTS prefixes(prefix TEXT PRIMARY KEY, iri TEXT NOT NULL);
+CREATE VIEW IF NOT EXISTS terms_text(id, text) AS
+  SELECT id, CASE kind
+    WHEN 0 THEN '<' || value || '>'
+    WHEN 1 THEN '_:' || value
+    ELSE '"' || value || '"' || CASE
+      WHEN lang IS NOT NULL AND lang <> '' THEN '@' || lang
+      WHEN datatype = 'http://www.w3.org/2001/XMLSchema#string' THEN ''
+      ELSE '^^<' || datatype || '>' END
+  END FROM terms;
+CREATE VIEW IF NOT EXISTS triples_text(subject, predicate, object) AS
+  SELECT ts.text, tp.text, tobj.text FROM triples
+  JOIN terms_text ts ON ts.id = triples.s
+  JOIN terms_text tp ON tp.id = triples.p
+  JOIN terms_text tobj ON tobj.id = triples.o;
+)sql";
+
+/// A prepared statement that finalises itself.
+class Statement {
+ public:
+  Statement(sqlite3* db, const char* sql) : db_(db) {
+    if (sqlite3_prepare_v2(db, sql, -1, &stmt_, nullptr) != SQLITE_OK)
+      throw std::runtime_error(std::string("sqlite: ") + sqlite3_errmsg(db));
+  }
+  ~Statement() { sqlite3_finalize(stmt_); }
+  Statement(const Statement&) = delete;
+  Statement& operator=(const Statement&) = delete;
+  void bind(int i, std::int64_t v) { sqlite3_bind_int64(stmt_, i, v); }
+  void bind(int i, std::string_view v) {
+    sqlite3_bind_text(stmt_, i, v.data(), static_cast<int>(v.size()), SQLITE_TRANSIENT);
+  }
+  void bindNull(int i) { sqlite3_bind_null(stmt_, i); }
+  bool step() {
+    int rc = sqlite3_step(stmt_);
+    if (rc == SQLITE_ROW) return true;
+    if (rc == SQLITE_DONE) return false;
+    throw std::runtime_error(std::string("sqlite: ") + sqlite3_errmsg(db_));
+  }
+  void run() {
+    step();
+    sqlite3_reset(stmt_);
+  }
+  std::int64_t integer(int col) { return sqlite3_column_int64(stmt_, col); }
+  std::string text(int col) {
+    auto* p = reinterpret_cast<const char*>(sqlite3_column_text(stmt_, col));
+    return p ? std::string(p, static_cast<std::size_t>(sqlite3_column_bytes(stmt_, col))) : std::string();
+  }
+
+ private:
+  sqlite3* db_;
+  sqlite3_stmt* stmt_ = nullptr;
+};
+
+}  // namespace
+
+SqliteStore::SqliteStore(const std::string& path, Store& store, Durability durability)
+    : path_(path), store_(store) {
+  if (store.size() != 0 || store.revision() != 0)
+    throw std::logic_error("SqliteStore must be opened on an empty store");
+  if (sqlite3_open_v2(path.c_str(), &db_, SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE, nullptr) !=
+      SQLITE_OK) {
+    std::string msg = db_ ? sqlite3_errmsg(db_) : "out of memory";
+    sqlite3_close(db_);
+    throw std::runtime_error(path + ": cannot open database: " + msg);
+  }
+  sqlite3_busy_timeout(db_, 5000);
+  try {
+    exec("PRAGMA journal_mode=WAL");
+    exec(durability == Durability::Full ? "PRAGMA synchronous=FULL" : "PRAGMA synchronous=NORMAL");
+    exec("BEGIN");
+    exec(kSchema);
+    {
+      Statement version(db_, "SELECT value FROM meta WHERE key = 'schema_version'");
+      if (version.step()) {
+        if (std::stoi(version.text(0)) != kSchemaVersion)
+          throw std::runtime_error(path + ": unsupported schema version " + version.text(0));
+      } else {
+        Statement put(db_, "INSERT INTO meta(key, value) VALUES ('schema_version', ?1), ('revision', '0')");
+        put.bind(1, std::to_string(kSchemaVersion));
+        put.run();
+      }
+    }
+    exec("COMMIT");
+    load();
+  } catch (const std::exception& e) {
+    sqlite3_close(db_);
+    db_ = nullptr;
+    std::string what = e.what();
+    if (what.rfind(path, 0) != 0) what = path + ": " + what;
+    throw std::runtime_error(what);
+  }
+  store_.setJournal(this);
+}
+
+SqliteStore::~SqliteStore() {
+  store_.setJournal(nullptr);
+  if (db_) sqlite3_close(db_);
+}
+
+void SqliteStore::exec(const char* sql) {
+  char* err = nullptr;
+  if (sqlite3_exec(db_, sql, nullptr, nullptr, &err) != SQLITE_OK) {
+    std::string msg = err ? err : "error";
+    sqlite3_free(err);
+    throw std::runtime_error("sqlite: " + msg);
+  }
+}
+
+void SqliteStore::load() {
+  Dictionary& dict = store_.dictionary();
+  Statement terms(db_, "SELECT id, kind, value, datatype, lang FROM terms ORDER BY id");
+  while (terms.step()) {
+    auto id = terms.integer(0);
+    auto kind = terms.integer(1);
+    std::string value = terms.text(2);
+    TermId got = kNoTerm;
+    if (kind == 0) {
+      got = dict.internIri(value);
+    } else if (kind == 1) {
+      got = dict.internBlank(value);
+    } else {
+      got = dict.internLiteral(value, terms.text(3), terms.text(4));
+    }
+    if (static_cast<std::int64_t>(got) != id)
+      throw std::runtime_error("corrupt terms table (id " + std::to_string(id) + ")");
+  }
+  std::vector<Triple> triples;
+  {
+    Statement count(db_, "SELECT count(*) FROM triples");
+    count.step();
+    triples.reserve(static_cast<std::size_t>(count.integer(0)));
+  }
+  Statement rows(db_, "SELECT s, p, o FROM triples");
+  auto limit = static_cast<std::int64_t>(dict.size());
+  while (rows.step()) {
+    auto s = rows.integer(0), p = rows.integer(1), o = rows.integer(2);
+    if (s < 0 || p < 0 || o < 0 || s >= limit || p >= limit || o >= limit)
+      throw std::runtime_error("corrupt triples table (unknown term id)");
+    triples.push_back({static_cast<TermId>(s), static_cast<TermId>(p), static_cast<TermId>(o)});
+  }
+  Statement prefixes(db_, "SELECT prefix, iri FROM prefixes");
+  while (prefixes.step()) store_.prefixes().set(prefixes.text(0), prefixes.text(1));
+  persistedPrefixes_ = store_.prefixes();
+  Statement rev(db_, "SELECT value FROM meta WHERE key = 'revision'");
+  Revision revision = rev.step() ? std::stoull(rev.text(0)) : 0;
+  store_.restore(std::move(triples), revision);
+}
+
+void SqliteStore::persist(const Store& store, const ChangeEvent& change) {
+  exec("BEGIN IMMEDIATE");
+  try {
+    const Dictionary& dict = store.dictionary();
+    if (change.firstNewTerm < dict.size()) {
+      Statement put(db_, "INSERT OR REPLACE INTO terms(id, kind, value, datatype, lang) VALUES (?1, ?2, ?3, ?4, ?5)");
+      std::string value;
+      for (std::size_t id = change.firstNewTerm; id < dict.size(); ++id) {
+        auto tid = static_cast<TermId>(id);
+        auto kind = dict.kind(tid);
+        value.clear();
+        dict.appendValue(tid, value);
+        put.bind(1, static_cast<std::int64_t>(id));
+        put.bind(2, static_cast<std::int64_t>(kind));
+        put.bind(3, value);
+        if (kind == TermKind::Literal) {
+          put.bind(4, dict.datatype(tid));
+          if (dict.lang(tid).empty()) put.bindNull(5); else put.bind(5, dict.lang(tid));
+        } else {
+          put.bindNull(4);
+          put.bindNull(5);
+        }
+        put.run();
+      }
+    }
+    if (!change.removed.empty()) {
+      Statement del(db_, "DELETE FROM triples WHERE s = ?1 AND p = ?2 AND o = ?3");
+      for (const auto& t : change.removed) {
+        del.bind(1, t.s);
+        del.bind(2, t.p);
+        del.bind(3, t.o);
+        del.run();
+      }
+    }
+    if (!change.added.empty()) {
+      Statement ins(db_, "INSERT OR IGNORE INTO triples(s, p, o) VALUES (?1, ?2, ?3)");
+      for (const auto& t : change.added) {
+        ins.bind(1, t.s);
+        ins.bind(2, t.p);
+        ins.bind(3, t.o);
+        ins.run();
+      }
+    }
+    if (!(store.prefixes() == persistedPrefixes_)) {
+      exec("DELETE FROM prefixes");
+      Statement put(db_, "INSERT INTO prefixes(prefix, iri) VALUES (?1, ?2)");
+      for (const auto& [p, iri] : store.prefixes().entries()) {
+        put.bind(1, p);
+        put.bind(2, iri);
+        put.run();
+      }
+    }
+    Statement rev(db_, "UPDATE meta SET value = ?1 WHERE key = 'revision'");
+    rev.bind(1, std::to_string(change.revision));
+    rev.run();
+    exec("COMMIT");
+    persistedPrefixes_ = store.prefixes();
+  } catch (...) {
+    sqlite3_exec(db_, "ROLLBACK", nullptr, nullptr, nullptr);
+    throw;
+  }
+}
+
+}  // namespace ontoplan::kb
