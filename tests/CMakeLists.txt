@@ -1,1 +1,28 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
 
+add_executable(kb_tests
+  kb/term_test.cpp
+  kb/dictionary_test.cpp
+  kb/triple_index_test.cpp
+  kb/store_test.cpp
+  kb/query_test.cpp
+  kb/rdf_io_test.cpp
+  kb/sqlite_store_test.cpp
+)
+target_link_libraries(kb_tests PRIVATE ontoplan::kb GTest::gtest_main)
+target_compile_definitions(kb_tests PRIVATE
+  ONTOPLAN_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
+  ONTOPLAN_EXAMPLES="${ONTOPLAN_SOURCE_DIR}/data/examples"
+  ONTOPLAN_CRASH_WRITER="$<TARGET_FILE:kb_crash_writer>")
+add_dependencies(kb_tests kb_crash_writer)
+gtest_discover_tests(kb_tests DISCOVERY_TIMEOUT 30)
+
+# A process that commits transactions until it is killed (for the crash test).
+add_executable(kb_crash_writer kb/crash_writer.cpp)
+target_link_libraries(kb_crash_writer PRIVATE ontoplan::kb)
+
+add_test(NAME cli_kb COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/kb_cli_test.sh
+         $<TARGET_FILE:ontoplan> ${CMAKE_CURRENT_SOURCE_DIR}/cli ${ONTOPLAN_SOURCE_DIR}/data/examples)
+
+add_test(NAME format_check COMMAND bash ${ONTOPLAN_SOURCE_DIR}/scripts/check-format.sh)

@@ -10,7 +10,8 @@
 namespace ontoplan::cli {
 
 void addExportCommand(CLI::App& app) {
-  auto* cmd = app.add_subcommand("export", "Write a database's triples, sorted, as N-Triples or Turtle");
+  auto* cmd =
+      app.add_subcommand("export", "Write a database's triples, sorted, as N-Triples or Turtle");
   auto db = std::make_shared<std::string>();
   auto format = std::make_shared<std::string>("nt");
   auto output = std::make_shared<std::string>();

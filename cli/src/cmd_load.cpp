@@ -8,8 +8,10 @@
 namespace ontoplan::cli {
 
 void addLoadCommand(CLI::App& app) {
-  auto* cmd = app.add_subcommand("load", "Load N-Triples (.nt) or Turtle (.ttl) files into a database, "
-                                         "all in one transaction: if any file has an error, nothing is loaded");
+  auto* cmd =
+      app.add_subcommand("load",
+                         "Load N-Triples (.nt) or Turtle (.ttl) files into a database, "
+                         "all in one transaction: if any file has an error, nothing is loaded");
   auto files = std::make_shared<std::vector<std::string>>();
   auto db = std::make_shared<std::string>();
   cmd->add_option("files", *files, "RDF files (.nt, .ttl)")->required()->check(CLI::ExistingFile);
@@ -22,9 +24,8 @@ void addLoadCommand(CLI::App& app) {
     std::size_t parsed = loader.parsed();
     auto change = loader.commit();
     std::cout << "loaded " << parsed << " triples from " << files->size() << " file"
-              << (files->size() == 1 ? "" : "s") << " (" << change.added.size() << " new); "
-              << *db << " holds " << store.size() << " triples at revision " << store.revision()
-              << '\n';
+              << (files->size() == 1 ? "" : "s") << " (" << change.added.size() << " new); " << *db
+              << " holds " << store.size() << " triples at revision " << store.revision() << '\n';
   });
 }
 

@@ -11,7 +11,8 @@ namespace ontoplan::cli {
 
 void addQueryCommand(CLI::App& app) {
   auto* cmd = app.add_subcommand(
-      "query", "Match a pattern such as '(?x rdf:type ex:Pillar) (?x ex:radius ?r) lessThan(?r, 2)'");
+      "query",
+      "Match a pattern such as '(?x rdf:type ex:Pillar) (?x ex:radius ?r) lessThan(?r, 2)'");
   auto db = std::make_shared<std::string>();
   auto pattern = std::make_shared<std::string>();
   auto limit = std::make_shared<std::size_t>(0);

@@ -1,9 +1,9 @@
 #include "ontoplan/kb/diagnostic.hpp"
 
+#include <sys/stat.h>
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
-#include <sys/stat.h>
 
 namespace ontoplan::kb {
 

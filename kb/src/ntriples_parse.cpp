@@ -39,8 +39,12 @@ int hexValue(char c) {
   return -1;
 }
 
-bool isAlpha(char c) { return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z'); }
-bool isDigit(char c) { return c >= '0' && c <= '9'; }
+bool isAlpha(char c) {
+  return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z');
+}
+bool isDigit(char c) {
+  return c >= '0' && c <= '9';
+}
 
 /// Parses one line. Terms are views into the line when they have no escapes, else into the
 /// parser's scratch strings.
@@ -80,7 +84,8 @@ class LineParser {
       if (static_cast<unsigned char>(c) <= 0x20 || c == '<' || c == '"' || c == '{' || c == '}' ||
           c == '|' || c == '^' || c == '`')
         fail(std::string("invalid character ") +
-             (static_cast<unsigned char>(c) <= 0x20 ? "(space or control)" : std::string("'") + c + "'") +
+             (static_cast<unsigned char>(c) <= 0x20 ? "(space or control)"
+                                                    : std::string("'") + c + "'") +
              " in IRI");
       ++pos_;
     }
@@ -113,7 +118,8 @@ class LineParser {
     }
     // N-Triples IRIs are absolute: scheme ':' ...
     std::size_t k = 0;
-    if (value.empty() || !isAlpha(value[0])) failAt(start, "relative IRI <" + std::string(value) + "> (N-Triples needs absolute IRIs)");
+    if (value.empty() || !isAlpha(value[0]))
+      failAt(start, "relative IRI <" + std::string(value) + "> (N-Triples needs absolute IRIs)");
     while (k < value.size() && (isAlpha(value[k]) || isDigit(value[k]) || value[k] == '+' ||
                                 value[k] == '-' || value[k] == '.'))
       ++k;
@@ -137,7 +143,8 @@ class LineParser {
     }
     while (pos_ > begin && line_[pos_ - 1] == '.') --pos_;  // a label cannot end with '.'
     if (pos_ == begin) failAt(start, "empty blank node label");
-    if (line_[begin] == '-' || line_[begin] == '.') failAt(begin, "blank node label cannot start with '-' or '.'");
+    if (line_[begin] == '-' || line_[begin] == '.')
+      failAt(begin, "blank node label cannot start with '-' or '.'");
     return line_.substr(begin, pos_ - begin);
   }
 
@@ -174,14 +181,30 @@ class LineParser {
       if (i + 1 >= raw.size()) failAt(at, "dangling backslash");
       char e = raw[++i];
       switch (e) {
-        case 't': scratch += '\t'; break;
-        case 'b': scratch += '\b'; break;
-        case 'n': scratch += '\n'; break;
-        case 'r': scratch += '\r'; break;
-        case 'f': scratch += '\f'; break;
-        case '"': scratch += '"'; break;
-        case '\'': scratch += '\''; break;
-        case '\\': scratch += '\\'; break;
+        case 't':
+          scratch += '\t';
+          break;
+        case 'b':
+          scratch += '\b';
+          break;
+        case 'n':
+          scratch += '\n';
+          break;
+        case 'r':
+          scratch += '\r';
+          break;
+        case 'f':
+          scratch += '\f';
+          break;
+        case '"':
+          scratch += '"';
+          break;
+        case '\'':
+          scratch += '\'';
+          break;
+        case '\\':
+          scratch += '\\';
+          break;
         case 'u':
         case 'U': {
           std::size_t n = e == 'u' ? 4 : 8;
@@ -244,7 +267,8 @@ std::vector<Diagnostic> parseNTriples(std::string_view text, std::string_view fi
   std::size_t cursor = 0;
   while (cursor < text.size()) {
     ++lineNo;
-    const char* nl = static_cast<const char*>(std::memchr(text.data() + cursor, '\n', text.size() - cursor));
+    const char* nl =
+        static_cast<const char*>(std::memchr(text.data() + cursor, '\n', text.size() - cursor));
     std::size_t end = nl ? static_cast<std::size_t>(nl - text.data()) : text.size();
     std::string_view line = text.substr(cursor, end - cursor);
     cursor = end + 1;

@@ -125,7 +125,8 @@ class PatternParser {
       ++pos_;
       while (pos_ < text_.size() && isNameChar(text_[pos_])) ++pos_;
       if (pos_ == start + 1) fail(start, "empty variable name after '?'");
-      return QueryTerm::variable(query_.variable(std::string(text_.substr(start + 1, pos_ - start - 1))));
+      return QueryTerm::variable(
+          query_.variable(std::string(text_.substr(start + 1, pos_ - start - 1))));
     }
     if (c == '<') {
       auto close = text_.find('>', pos_);
@@ -172,7 +173,9 @@ class PatternParser {
       return constant(Term::blank(std::string(text_.substr(ls, pos_ - ls))));
     }
     if ((c >= '0' && c <= '9') || c == '-' || c == '+' || c == '.') {
-      while (pos_ < text_.size() && (isNameChar(text_[pos_]) || text_[pos_] == '+' || text_[pos_] == '-')) ++pos_;
+      while (pos_ < text_.size() &&
+             (isNameChar(text_[pos_]) || text_[pos_] == '+' || text_[pos_] == '-'))
+        ++pos_;
       std::string lex(text_.substr(start, pos_ - start));
       bool exp = lex.find_first_of("eE") != std::string::npos;
       bool dot = lex.find('.') != std::string::npos;
@@ -193,7 +196,8 @@ class PatternParser {
     if (word == "a") return constant(Term::iri(std::string(vocab::kRdfType)));
     auto colon = word.find(':');
     if (colon == std::string_view::npos)
-      fail(start, "'" + std::string(word) + "' is not a term (use ?var, <iri>, prefix:name or a literal)");
+      fail(start,
+           "'" + std::string(word) + "' is not a term (use ?var, <iri>, prefix:name or a literal)");
     auto iri = prefixes_.expand(word);
     if (!iri) fail(start, "unknown prefix '" + std::string(word.substr(0, colon + 1)) + "'");
     return constant(Term::iri(*iri));

@@ -95,12 +95,18 @@ bool evaluateFilter(const Dictionary& dict, const QueryFilter& f, std::span<cons
     order = lexicalOf(dict, a) <=> lexicalOf(dict, b);
   }
   switch (f.op) {
-    case CompareOp::Equal: return order == 0;
-    case CompareOp::NotEqual: return order != 0;
-    case CompareOp::Less: return order < 0;
-    case CompareOp::Greater: return order > 0;
-    case CompareOp::LessEqual: return order <= 0;
-    case CompareOp::GreaterEqual: return order >= 0;
+    case CompareOp::Equal:
+      return order == 0;
+    case CompareOp::NotEqual:
+      return order != 0;
+    case CompareOp::Less:
+      return order < 0;
+    case CompareOp::Greater:
+      return order > 0;
+    case CompareOp::LessEqual:
+      return order <= 0;
+    case CompareOp::GreaterEqual:
+      return order >= 0;
   }
   return false;
 }
@@ -165,7 +171,10 @@ class Evaluator {
  public:
   Evaluator(const Store& store, const Query& query,
             const std::function<bool(std::span<const TermId>)>& onRow)
-      : store_(store), query_(query), onRow_(onRow), plan_(planJoin(store, query)),
+      : store_(store),
+        query_(query),
+        onRow_(onRow),
+        plan_(planJoin(store, query)),
         row_(query.variables().size(), kAny) {}
 
   std::size_t run() {
@@ -206,7 +215,8 @@ class Evaluator {
         row_[a.p.var] = t.p;
       }
       if (bindO) {
-        if ((bindS && a.o.var == a.s.var && t.o != t.s) || (bindP && a.o.var == a.p.var && t.o != t.p))
+        if ((bindS && a.o.var == a.s.var && t.o != t.s) ||
+            (bindP && a.o.var == a.p.var && t.o != t.p))
           continue;
         row_[a.o.var] = t.o;
       }

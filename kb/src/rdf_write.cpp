@@ -26,7 +26,8 @@ std::vector<Triple> sortedForExport(const Store& store) {
   for (TermId id : used) texts.emplace_back(dict.toNTriples(id), id);
   std::sort(texts.begin(), texts.end());
   std::vector<std::uint32_t> rank(dict.size(), 0);
-  for (std::size_t i = 0; i < texts.size(); ++i) rank[texts[i].second] = static_cast<std::uint32_t>(i);
+  for (std::size_t i = 0; i < texts.size(); ++i)
+    rank[texts[i].second] = static_cast<std::uint32_t>(i);
   std::sort(triples.begin(), triples.end(), [&](const Triple& a, const Triple& b) {
     if (a.s != b.s) return rank[a.s] < rank[b.s];
     if (a.p != b.p) return rank[a.p] < rank[b.p];
@@ -54,7 +55,7 @@ namespace {
 
 std::size_t ostreamSink(const void* buf, std::size_t len, void* stream) {
   static_cast<std::ostream*>(stream)->write(static_cast<const char*>(buf),
-                                             static_cast<std::streamsize>(len));
+                                            static_cast<std::streamsize>(len));
   return len;
 }
 
@@ -68,8 +69,8 @@ void writeTurtle(const Store& store, std::ostream& out) {
   const Dictionary& dict = store.dictionary();
   SerdEnv* env = serd_env_new(nullptr);
   SerdWriter* writer = serd_writer_new(
-      SERD_TURTLE, static_cast<SerdStyle>(SERD_STYLE_ABBREVIATED | SERD_STYLE_CURIED), env,
-      nullptr, ostreamSink, &out);
+      SERD_TURTLE, static_cast<SerdStyle>(SERD_STYLE_ABBREVIATED | SERD_STYLE_CURIED), env, nullptr,
+      ostreamSink, &out);
   for (const auto& [prefix, iri] : store.prefixes().entries()) {
     SerdNode name = serd_node_from_string(SERD_LITERAL, u8(prefix));
     SerdNode uri = serd_node_from_string(SERD_URI, u8(iri));
@@ -80,9 +81,12 @@ void writeTurtle(const Store& store, std::ostream& out) {
     buf.clear();
     dict.appendValue(id, buf);
     switch (dict.kind(id)) {
-      case TermKind::Iri: return serd_node_from_string(SERD_URI, u8(buf));
-      case TermKind::Blank: return serd_node_from_string(SERD_BLANK, u8(buf));
-      case TermKind::Literal: return serd_node_from_string(SERD_LITERAL, u8(buf));
+      case TermKind::Iri:
+        return serd_node_from_string(SERD_URI, u8(buf));
+      case TermKind::Blank:
+        return serd_node_from_string(SERD_BLANK, u8(buf));
+      case TermKind::Literal:
+        return serd_node_from_string(SERD_LITERAL, u8(buf));
     }
     return SERD_NODE_NULL;
   };

@@ -70,7 +70,8 @@ class Statement {
   std::int64_t integer(int col) { return sqlite3_column_int64(stmt_, col); }
   std::string text(int col) {
     auto* p = reinterpret_cast<const char*>(sqlite3_column_text(stmt_, col));
-    return p ? std::string(p, static_cast<std::size_t>(sqlite3_column_bytes(stmt_, col))) : std::string();
+    return p ? std::string(p, static_cast<std::size_t>(sqlite3_column_bytes(stmt_, col)))
+             : std::string();
   }
 
  private:
@@ -102,7 +103,8 @@ SqliteStore::SqliteStore(const std::string& path, Store& store, Durability durab
         if (std::stoi(version.text(0)) != kSchemaVersion)
           throw std::runtime_error(path + ": unsupported schema version " + version.text(0));
       } else {
-        Statement put(db_, "INSERT INTO meta(key, value) VALUES ('schema_version', ?1), ('revision', '0')");
+        Statement put(
+            db_, "INSERT INTO meta(key, value) VALUES ('schema_version', ?1), ('revision', '0')");
         put.bind(1, std::to_string(kSchemaVersion));
         put.run();
       }
@@ -178,7 +180,9 @@ void SqliteStore::persist(const Store& store, const ChangeEvent& change) {
   try {
     const Dictionary& dict = store.dictionary();
     if (change.firstNewTerm < dict.size()) {
-      Statement put(db_, "INSERT OR REPLACE INTO terms(id, kind, value, datatype, lang) VALUES (?1, ?2, ?3, ?4, ?5)");
+      Statement put(db_,
+                    "INSERT OR REPLACE INTO terms(id, kind, value, datatype, lang) VALUES (?1, ?2, "
+                    "?3, ?4, ?5)");
       std::string value;
       for (std::size_t id = change.firstNewTerm; id < dict.size(); ++id) {
         auto tid = static_cast<TermId>(id);
@@ -190,7 +194,10 @@ void SqliteStore::persist(const Store& store, const ChangeEvent& change) {
         put.bind(3, value);
         if (kind == TermKind::Literal) {
           put.bind(4, dict.datatype(tid));
-          if (dict.lang(tid).empty()) put.bindNull(5); else put.bind(5, dict.lang(tid));
+          if (dict.lang(tid).empty())
+            put.bindNull(5);
+          else
+            put.bind(5, dict.lang(tid));
         } else {
           put.bindNull(4);
           put.bindNull(5);

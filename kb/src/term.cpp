@@ -11,13 +11,23 @@ namespace ontoplan::kb {
 
 namespace {
 
-constexpr std::array<std::string_view, 13> kIntegerTypes = {
-    "integer",      "int",           "long",          "short",       "byte",
-    "nonNegativeInteger", "positiveInteger", "negativeInteger", "nonPositiveInteger",
-    "unsignedInt",  "unsignedLong",  "unsignedShort", "unsignedByte"};
+constexpr std::array<std::string_view, 13> kIntegerTypes = {"integer",
+                                                            "int",
+                                                            "long",
+                                                            "short",
+                                                            "byte",
+                                                            "nonNegativeInteger",
+                                                            "positiveInteger",
+                                                            "negativeInteger",
+                                                            "nonPositiveInteger",
+                                                            "unsignedInt",
+                                                            "unsignedLong",
+                                                            "unsignedShort",
+                                                            "unsignedByte"};
 
 std::string_view xsdLocal(std::string_view datatype) {
-  if (datatype.size() <= vocab::kXsd.size() || datatype.substr(0, vocab::kXsd.size()) != vocab::kXsd)
+  if (datatype.size() <= vocab::kXsd.size() ||
+      datatype.substr(0, vocab::kXsd.size()) != vocab::kXsd)
     return {};
   return datatype.substr(vocab::kXsd.size());
 }
@@ -29,8 +39,10 @@ bool isIntegerType(std::string_view local) {
 }
 
 std::string_view trimSpace(std::string_view s) {
-  while (!s.empty() && (s.front() == ' ' || s.front() == '\t' || s.front() == '\n')) s.remove_prefix(1);
-  while (!s.empty() && (s.back() == ' ' || s.back() == '\t' || s.back() == '\n')) s.remove_suffix(1);
+  while (!s.empty() && (s.front() == ' ' || s.front() == '\t' || s.front() == '\n'))
+    s.remove_prefix(1);
+  while (!s.empty() && (s.back() == ' ' || s.back() == '\t' || s.back() == '\n'))
+    s.remove_suffix(1);
   return s;
 }
 
@@ -64,12 +76,17 @@ std::optional<double> parseReal(std::string_view s, bool allowExponent) {
 }  // namespace
 
 std::partial_ordering compare(const Number& a, const Number& b) {
-  if (a.kind == Number::Kind::Integer && b.kind == Number::Kind::Integer) return a.integer <=> b.integer;
+  if (a.kind == Number::Kind::Integer && b.kind == Number::Kind::Integer)
+    return a.integer <=> b.integer;
   return a.asDouble() <=> b.asDouble();
 }
 
-Term Term::iri(std::string iri) { return Term{TermKind::Iri, std::move(iri), {}, {}}; }
-Term Term::blank(std::string label) { return Term{TermKind::Blank, std::move(label), {}, {}}; }
+Term Term::iri(std::string iri) {
+  return Term{TermKind::Iri, std::move(iri), {}, {}};
+}
+Term Term::blank(std::string label) {
+  return Term{TermKind::Blank, std::move(label), {}, {}};
+}
 Term Term::literal(std::string lexical, std::string datatype) {
   if (datatype.empty()) datatype = std::string(vocab::kXsdString);
   return Term{TermKind::Literal, std::move(lexical), std::move(datatype), {}};
@@ -136,8 +153,8 @@ std::string formatNumber(const Number& n) {
     case Number::Kind::Decimal: {
       if (!std::isfinite(n.real)) return std::isnan(n.real) ? "NaN" : (n.real > 0 ? "INF" : "-INF");
       std::array<char, 64> buf{};
-      auto [ptr, ec] = std::to_chars(buf.data(), buf.data() + buf.size(), n.real,
-                                     std::chars_format::fixed);
+      auto [ptr, ec] =
+          std::to_chars(buf.data(), buf.data() + buf.size(), n.real, std::chars_format::fixed);
       std::string s(buf.data(), ec == std::errc() ? ptr : buf.data());
       if (s.find('.') == std::string::npos) s += ".0";
       return s;
@@ -146,8 +163,8 @@ std::string formatNumber(const Number& n) {
       if (std::isnan(n.real)) return "NaN";
       if (std::isinf(n.real)) return n.real > 0 ? "INF" : "-INF";
       std::array<char, 64> buf{};
-      auto [ptr, ec] = std::to_chars(buf.data(), buf.data() + buf.size(), n.real,
-                                     std::chars_format::scientific);
+      auto [ptr, ec] =
+          std::to_chars(buf.data(), buf.data() + buf.size(), n.real, std::chars_format::scientific);
       std::string s(buf.data(), ec == std::errc() ? ptr : buf.data());
       // to_chars writes 1.5e+00; XML Schema's canonical form is 1.5E0.
       auto e = s.find('e');
@@ -164,11 +181,21 @@ std::string formatNumber(const Number& n) {
 void appendEscaped(std::string& out, std::string_view text) {
   for (char c : text) {
     switch (c) {
-      case '"': out += "\\\""; break;
-      case '\\': out += "\\\\"; break;
-      case '\n': out += "\\n"; break;
-      case '\r': out += "\\r"; break;
-      case '\t': out += "\\t"; break;
+      case '"':
+        out += "\\\"";
+        break;
+      case '\\':
+        out += "\\\\";
+        break;
+      case '\n':
+        out += "\\n";
+        break;
+      case '\r':
+        out += "\\r";
+        break;
+      case '\t':
+        out += "\\t";
+        break;
       default:
         if (static_cast<unsigned char>(c) < 0x20 || c == 0x7f) {
           char buf[8];

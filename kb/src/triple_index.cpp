@@ -42,9 +42,7 @@ std::pair<const Triple*, const Triple*> deltaRange(const std::vector<Triple>& sp
   };
   if (!s && !p && !o) return {spo.data(), spo.data() + spo.size()};
   if (s && (p || !o)) {  // s, sp, spo
-    auto key = [&](const Triple& t) {
-      return std::tuple{t.s, p ? t.p : 0u, o ? t.o : 0u};
-    };
+    auto key = [&](const Triple& t) { return std::tuple{t.s, p ? t.p : 0u, o ? t.o : 0u}; };
     auto qk = std::tuple{q.s, p ? q.p : 0u, o ? q.o : 0u};
     return span(
         spo, [&](const Triple& t, const Triple&) { return key(t) < qk; },

@@ -108,8 +108,8 @@ SerdStatus onPrefix(void* handle, const SerdNode* name, const SerdNode* uri) {
 }
 
 SerdStatus onStatement(void* handle, SerdStatementFlags, const SerdNode*, const SerdNode* subject,
-                       const SerdNode* predicate, const SerdNode* object,
-                       const SerdNode* datatype, const SerdNode* lang) {
+                       const SerdNode* predicate, const SerdNode* object, const SerdNode* datatype,
+                       const SerdNode* lang) {
   auto* sink = static_cast<TurtleSink*>(handle);
   if (sink->errors.size() >= sink->maxErrors) return SERD_FAILURE;
   TermId s, p, o;
@@ -166,7 +166,9 @@ std::vector<Diagnostic> parseTurtle(std::string_view text, std::string_view file
           reader, f, reinterpret_cast<const std::uint8_t*>(sink.fileName.c_str()));
       std::fclose(f);
       if (st != SERD_SUCCESS && st != SERD_FAILURE && sink.errors.empty())
-        sink.errors.push_back({sink.fileName, 0, 0, serd_strerror(st) ? reinterpret_cast<const char*>(serd_strerror(st)) : "parse error"});
+        sink.errors.push_back(
+            {sink.fileName, 0, 0,
+             serd_strerror(st) ? reinterpret_cast<const char*>(serd_strerror(st)) : "parse error"});
     } else if (!copy.empty()) {
       sink.errors.push_back({sink.fileName, 0, 0, "cannot read input"});
     }

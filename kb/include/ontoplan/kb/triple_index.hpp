@@ -90,7 +90,7 @@ class TripleIndex {
 
   std::vector<Triple> spo_;
   std::vector<std::uint32_t> pos_, osp_;
-  std::vector<std::uint32_t> subjectStart_, objectStart_;       // per id, plus one
+  std::vector<std::uint32_t> subjectStart_, objectStart_;         // per id, plus one
   std::vector<std::pair<TermId, std::uint32_t>> predicateStart_;  // sorted, plus sentinel
   std::vector<std::uint64_t> dead_;
   std::size_t deadCount_ = 0;

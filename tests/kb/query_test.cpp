@@ -1,0 +1,182 @@
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <random>
+#include <set>
+
+#include "ontoplan/kb/diagnostic.hpp"
+#include "ontoplan/kb/pattern_parser.hpp"
+#include "ontoplan/kb/query.hpp"
+
+using namespace ontoplan::kb;
+
+namespace {
+
+Term ex(const std::string& local) {
+  return Term::iri("http://ex.org/" + local);
+}
+
+Store siteStore() {
+  Store store;
+  store.prefixes().set("ex", "http://ex.org/");
+  auto tx = store.begin();
+  auto type = Term::iri("http://www.w3.org/1999/02/22-rdf-syntax-ns#type");
+  tx.add(ex("c1"), type, ex("Circle"));
+  tx.add(ex("c1"), ex("radius"), Term::decimal(0.5));
+  tx.add(ex("c2"), type, ex("Circle"));
+  tx.add(ex("c2"), ex("radius"), Term::integer(2));
+  tx.add(ex("c3"), type, ex("Circle"));
+  tx.add(ex("c3"), ex("radius"), Term::real(3.5));
+  tx.add(ex("p1"), type, ex("Pillar"));
+  tx.add(ex("p1"), ex("radius"), Term::literal("2.0", "http://www.w3.org/2001/XMLSchema#decimal"));
+  tx.add(ex("c1"), ex("label"), Term::literal("north"));
+  tx.add(ex("c2"), ex("label"), Term::literal("south"));
+  tx.commit();
+  return store;
+}
+
+std::set<std::vector<std::string>> rowsOf(const Store& store, const std::string& text) {
+  Query q = parsePattern(text, store.prefixes(), store.dictionary());
+  std::set<std::vector<std::string>> out;
+  evaluate(store, q, [&](std::span<const TermId> row) {
+    std::vector<std::string> r;
+    for (auto id : row) r.push_back(store.dictionary().value(id));
+    out.insert(r);
+    return true;
+  });
+  return out;
+}
+
+}  // namespace
+
+TEST(Query, JoinWithNumericFilter) {
+  auto store = siteStore();
+  auto rows = rowsOf(store, "(?c a ex:Circle) (?c ex:radius ?r) lessThan(?r, 2)");
+  EXPECT_EQ(rows, (std::set<std::vector<std::string>>{{"http://ex.org/c1", "0.5"}}));
+  rows = rowsOf(store, "(?c a ex:Circle), (?c ex:radius ?r), ge(?r, 2)");
+  EXPECT_EQ(rows.size(), 2u);
+}
+
+TEST(Query, NumbersCompareByValueAcrossDatatypes) {
+  auto store = siteStore();
+  // "2"^^xsd:integer (c2) equals "2.0"^^xsd:decimal (p1) by value.
+  auto rows = rowsOf(store, "(?x ex:radius ?r) equal(?r, 2.0)");
+  EXPECT_EQ(rows.size(), 2u);
+  rows = rowsOf(store, "(?x ex:radius ?r) (?y ex:radius ?s) equal(?r, ?s) notEqual(?x, ?y)");
+  EXPECT_EQ(rows.size(), 2u);  // (c2, p1) and (p1, c2)
+}
+
+TEST(Query, StringComparisons) {
+  auto store = siteStore();
+  EXPECT_EQ(rowsOf(store, "(?x ex:label ?l) lessThan(?l, 'p')").size(), 1u);
+  EXPECT_EQ(rowsOf(store, "(?x ex:label ?l) equal(?l, \"south\")").size(), 1u);
+  EXPECT_EQ(rowsOf(store, "(?x ex:label 'north')").size(), 1u);
+}
+
+TEST(Query, UnknownConstantGivesNoRows) {
+  auto store = siteStore();
+  EXPECT_TRUE(rowsOf(store, "(?x a ex:Nothing)").empty());
+}
+
+TEST(Query, RepeatedVariableInOneAtom) {
+  Store store;
+  auto tx = store.begin();
+  tx.add(ex("a"), ex("p"), ex("a"));
+  tx.add(ex("a"), ex("p"), ex("b"));
+  tx.commit();
+  EXPECT_EQ(rowsOf(store, "(?x <http://ex.org/p> ?x)").size(), 1u);
+}
+
+TEST(Query, ParseErrorsHavePositions) {
+  auto store = siteStore();
+  try {
+    parsePattern("(?x a ex:Circle) (?x zz:radius ?r) lessThen(?r, 2) lessThan(?r)",
+                 store.prefixes(), store.dictionary(), "q");
+    FAIL() << "expected an error";
+  } catch (const InputError& e) {
+    ASSERT_EQ(e.diagnostics().size(), 3u) << e.what();
+    EXPECT_EQ(e.diagnostics()[0].format(), "q:1:22: unknown prefix 'zz:'");
+    EXPECT_EQ(e.diagnostics()[1].column, 36u);
+    EXPECT_NE(e.diagnostics()[1].message.find("unknown builtin 'lessThen'"), std::string::npos);
+    EXPECT_EQ(e.diagnostics()[2].format(), "q:1:52: lessThan takes 2 arguments, got 1");
+  }
+  EXPECT_THROW(parsePattern("(?x a", store.prefixes(), store.dictionary()), InputError);
+  EXPECT_THROW(parsePattern("(?x \"lit\" ?y)", store.prefixes(), store.dictionary()), InputError);
+  EXPECT_THROW(parsePattern("(? a ?y)", store.prefixes(), store.dictionary()), InputError);
+  EXPECT_THROW(parsePattern("(?x a 1.2.3)", store.prefixes(), store.dictionary()), InputError);
+}
+
+// Random basic graph patterns against a naive evaluator that tries atoms in written order.
+TEST(Query, RandomPatternsMatchNaiveEvaluation) {
+  std::mt19937 rng(11);
+  Store store;
+  std::vector<TermId> ids;
+  for (int i = 0; i < 12; ++i) ids.push_back(store.intern(ex("n" + std::to_string(i))));
+  std::vector<TermId> preds = {store.intern(ex("p")), store.intern(ex("q")), store.intern(ex("r"))};
+  auto tx = store.begin();
+  for (int i = 0; i < 150; ++i)
+    tx.add(ids[rng() % ids.size()], preds[rng() % 3], ids[rng() % ids.size()]);
+  tx.commit();
+  auto all = store.triples();
+
+  for (int trial = 0; trial < 200; ++trial) {
+    Query q;
+    int natoms = 1 + static_cast<int>(rng() % 3);
+    for (int a = 0; a < natoms; ++a) {
+      auto pick = [&](bool predicate) {
+        if (rng() % 3 == 0) {
+          TermId id = predicate ? preds[rng() % 3] : ids[rng() % ids.size()];
+          return QueryTerm::constant(id, store.dictionary().term(id));
+        }
+        return QueryTerm::variable(q.variable("v" + std::to_string(rng() % 3)));
+      };
+      q.addAtom({pick(false), pick(true), pick(false)});
+    }
+    std::set<std::vector<TermId>> fast, naive;
+    evaluate(store, q, [&](std::span<const TermId> row) {
+      fast.insert(std::vector<TermId>(row.begin(), row.end()));
+      return true;
+    });
+    std::vector<TermId> row(q.variables().size(), kAny);
+    std::function<void(std::size_t)> rec = [&](std::size_t k) {
+      if (k == q.atoms().size()) {
+        naive.insert(row);
+        return;
+      }
+      const auto& atom = q.atoms()[k];
+      for (const auto& t : all) {
+        auto saved = row;
+        bool ok = true;
+        auto unify = [&](const QueryTerm& qt, TermId v) {
+          if (!qt.isVariable) return qt.id == v;
+          if (row[qt.var] == kAny) {
+            row[qt.var] = v;
+            return true;
+          }
+          return row[qt.var] == v;
+        };
+        ok = unify(atom.s, t.s) && unify(atom.p, t.p) && unify(atom.o, t.o);
+        if (ok) rec(k + 1);
+        row = saved;
+      }
+    };
+    rec(0);
+    ASSERT_EQ(fast, naive) << "trial " << trial;
+  }
+}
+
+TEST(Query, StopsWhenCallbackReturnsFalse) {
+  auto store = siteStore();
+  Query q = parsePattern("(?x ?p ?o)", store.prefixes(), store.dictionary());
+  int seen = 0;
+  evaluate(store, q, [&](std::span<const TermId>) { return ++seen < 3; });
+  EXPECT_EQ(seen, 3);
+}
+
+TEST(Query, JoinOrderStartsWithTheSelectiveAtom) {
+  auto store = siteStore();
+  Query q =
+      parsePattern("(?c ex:radius ?r) (?c ex:label 'north')", store.prefixes(), store.dictionary());
+  auto plan = planJoin(store, q);
+  EXPECT_EQ(plan.order.front(), 1u);
+}

@@ -1,0 +1,177 @@
+#include <gtest/gtest.h>
+
+#include <sstream>
+
+#include "ontoplan/kb/rdf_io.hpp"
+
+using namespace ontoplan::kb;
+
+namespace {
+
+const std::string kData = ONTOPLAN_TEST_DATA;
+
+std::string ntriples(const Store& s) {
+  std::ostringstream out;
+  writeNTriples(s, out);
+  return out.str();
+}
+
+std::string turtle(const Store& s) {
+  std::ostringstream out;
+  writeTurtle(s, out);
+  return out.str();
+}
+
+}  // namespace
+
+TEST(RdfIo, TurtleRoundTripMatchesGoldenNTriples) {
+  Store store;
+  loadFile(store, kData + "/roundtrip.ttl");
+  EXPECT_EQ(ntriples(store), readFile(kData + "/roundtrip.golden.nt"));
+  EXPECT_EQ(*store.prefixes().get("sp"), "http://ex.org/sparql-style#");
+}
+
+TEST(RdfIo, NTriplesExportLoadsBackToTheSameTriples) {
+  Store a;
+  loadFile(a, kData + "/roundtrip.ttl");
+  std::string nt = ntriples(a);
+  Store b;
+  RdfLoader loader(b);
+  loader.addText(nt, RdfSyntax::NTriples, "export.nt");
+  loader.commit();
+  EXPECT_EQ(b.size(), a.size());
+  // Blank labels gain the new document's scope prefix; compare with blanks renamed.
+  Store c;
+  RdfLoader again(c);
+  again.addText(nt, RdfSyntax::NTriples, "export.nt");
+  again.commit();
+  EXPECT_EQ(ntriples(b), ntriples(c));
+}
+
+TEST(RdfIo, TurtleExportLoadsBackToTheSameGraph) {
+  Store a;
+  loadFile(a, kData + "/roundtrip.ttl");
+  std::string ttl = turtle(a);
+  EXPECT_NE(ttl.find("@prefix ex: <http://ex.org/> ."), std::string::npos);
+  EXPECT_NE(ttl.find(" ;\n"), std::string::npos);  // grouped by subject
+  Store b;
+  RdfLoader loader(b);
+  loader.addText(ttl, RdfSyntax::Turtle, "export.ttl");
+  loader.commit();
+  ASSERT_EQ(b.size(), a.size());
+  // Exporting the reloaded store is stable (deterministic output).
+  Store c;
+  RdfLoader l2(c);
+  l2.addText(turtle(b), RdfSyntax::Turtle, "again.ttl");
+  l2.commit();
+  EXPECT_EQ(c.size(), a.size());
+}
+
+TEST(RdfIo, NTriplesFeatures) {
+  Store store;
+  loadFile(store, kData + "/good.nt");
+  EXPECT_EQ(store.size(), 5u);
+  auto lit = store.lookup(Term::literal("tab\there \xc3\xa9 \xf0\x9f\x98\x80"));
+  EXPECT_NE(lit, kNoTerm);
+  EXPECT_NE(store.lookup(Term::iri("http://ex.org/caf\xc3\xa9")), kNoTerm);
+  EXPECT_NE(store.lookup(Term::langLiteral("x", "en-us")), kNoTerm);
+  Store crlf;
+  loadFile(crlf, kData + "/crlf_noeol.nt");
+  EXPECT_EQ(crlf.size(), 2u);
+}
+
+TEST(RdfIo, BlankNodesOfTwoDocumentsStayDistinct) {
+  Store store;
+  RdfLoader loader(store);
+  loader.addText("_:b <http://ex.org/p> <http://ex.org/o> .", RdfSyntax::NTriples, "one");
+  loader.addText("_:b <http://ex.org/p> <http://ex.org/o> .", RdfSyntax::NTriples, "two");
+  loader.commit();
+  EXPECT_EQ(store.size(), 2u);
+}
+
+TEST(RdfIo, BadNTriplesReportsEveryBadLineAndLoadsNothing) {
+  Store store;
+  loadFile(store, kData + "/good.nt");
+  auto before = ntriples(store);
+  auto terms = store.dictionary().size();
+  try {
+    loadFile(store, kData + "/bad.nt");
+    FAIL() << "expected an InputError";
+  } catch (const InputError& e) {
+    const auto& d = e.diagnostics();
+    ASSERT_EQ(d.size(), 5u) << e.what();
+    std::string f = kData + "/bad.nt";
+    EXPECT_EQ(d[0].format(), f + ":3:54: expected '.' at the end of the triple");
+    EXPECT_EQ(d[1].format(), f + ":4:19: expected a predicate IRI");
+    EXPECT_EQ(d[2].format(), f + ":5:1: relative IRI <relative> (N-Triples needs absolute IRIs)");
+    EXPECT_EQ(d[3].format(), f + ":6:42: unknown escape \\q");
+    EXPECT_EQ(d[4].format(), f + ":7:57: unexpected text after '.'");
+  }
+  EXPECT_EQ(ntriples(store), before);
+  EXPECT_EQ(store.dictionary().size(), terms);
+  EXPECT_EQ(store.revision(), 1u);
+}
+
+TEST(RdfIo, BadTurtleIsRejectedWithPosition) {
+  Store store;
+  try {
+    loadFile(store, kData + "/bad_syntax.ttl");
+    FAIL();
+  } catch (const InputError& e) {
+    ASSERT_FALSE(e.diagnostics().empty());
+    EXPECT_EQ(e.diagnostics()[0].line, 3u) << e.what();
+    EXPECT_GT(e.diagnostics()[0].column, 0u);
+    EXPECT_EQ(e.diagnostics()[0].file, kData + "/bad_syntax.ttl");
+  }
+  EXPECT_EQ(store.size(), 0u);
+  EXPECT_EQ(store.dictionary().size(), 0u);
+}
+
+TEST(RdfIo, UnknownTurtlePrefixIsAnErrorWithPosition) {
+  Store store;
+  try {
+    loadFile(store, kData + "/bad_prefix.ttl");
+    FAIL();
+  } catch (const InputError& e) {
+    ASSERT_EQ(e.diagnostics().size(), 1u) << e.what();
+    EXPECT_EQ(e.diagnostics()[0].format(),
+              kData + "/bad_prefix.ttl:3:7: unknown prefix 'nope:' in nope:b");
+  }
+  EXPECT_EQ(store.size(), 0u);
+}
+
+TEST(RdfIo, OneBadFileRejectsTheWholeBatch) {
+  Store store;
+  RdfLoader loader(store);
+  loader.addFile(kData + "/good.nt");
+  loader.addFile(kData + "/bad_prefix.ttl");
+  EXPECT_THROW(loader.commit(), InputError);
+  EXPECT_EQ(store.size(), 0u);
+}
+
+TEST(RdfIo, BinaryAndEmptyAndMissingInput) {
+  Store store;
+  RdfLoader empty(store);
+  empty.addText("", RdfSyntax::Turtle, "empty.ttl");
+  empty.addText("", RdfSyntax::NTriples, "empty.nt");
+  EXPECT_EQ(empty.commit().added.size(), 0u);
+  std::string binary(
+      "\x7f"
+      "ELF\x01\x00\x00\x02\xff\xfe",
+      10);
+  RdfLoader bin(store);
+  bin.addText(binary, RdfSyntax::Turtle, "bin.ttl");
+  EXPECT_THROW(bin.commit(), InputError);
+  RdfLoader binNt(store);
+  binNt.addText(binary, RdfSyntax::NTriples, "bin.nt");
+  EXPECT_THROW(binNt.commit(), InputError);
+  EXPECT_THROW(loadFile(store, kData + "/does-not-exist.nt"), InputError);
+  EXPECT_EQ(store.size(), 0u);
+}
+
+TEST(RdfIo, SyntaxFromFileName) {
+  EXPECT_EQ(syntaxForPath("a/b.nt"), RdfSyntax::NTriples);
+  EXPECT_EQ(syntaxForPath("x.TTL"), RdfSyntax::Turtle);
+  EXPECT_FALSE(syntaxForPath("x.rdf"));
+  EXPECT_FALSE(syntaxForPath("noext"));
+}

@@ -1,0 +1,127 @@
+#include <gtest/gtest.h>
+
+#include "ontoplan/kb/store.hpp"
+
+using namespace ontoplan::kb;
+
+namespace {
+Term ex(const std::string& local) {
+  return Term::iri("http://ex.org/" + local);
+}
+
+struct FailingJournal : CommitJournal {
+  void persist(const Store&, const ChangeEvent&) override { throw std::runtime_error("disk full"); }
+};
+}  // namespace
+
+TEST(Store, CommitPublishesOneEventWithTheRealChange) {
+  Store store;
+  std::vector<ChangeEvent> events;
+  store.subscribe([&](const ChangeEvent& e) { events.push_back(e); });
+  {
+    auto tx = store.begin();
+    tx.add(ex("a"), ex("p"), ex("b"));
+    tx.add(ex("a"), ex("p"), ex("c"));
+    tx.add(ex("a"), ex("p"), ex("b"));  // duplicate within the batch
+    tx.commit();
+  }
+  ASSERT_EQ(events.size(), 1u);
+  EXPECT_EQ(events[0].revision, 1u);
+  EXPECT_EQ(events[0].added.size(), 2u);
+  EXPECT_TRUE(events[0].removed.empty());
+  EXPECT_EQ(store.revision(), 1u);
+  EXPECT_EQ(store.size(), 2u);
+
+  {
+    auto tx = store.begin();
+    tx.add(ex("a"), ex("p"), ex("b"));     // already present: no change
+    tx.remove(ex("a"), ex("p"), ex("c"));  // present: removed
+    tx.remove(ex("x"), ex("p"), ex("y"));  // never existed: no change
+    tx.add(ex("d"), ex("p"), ex("e"));
+    tx.commit();
+  }
+  ASSERT_EQ(events.size(), 2u);
+  EXPECT_EQ(events[1].revision, 2u);
+  ASSERT_EQ(events[1].added.size(), 1u);
+  ASSERT_EQ(events[1].removed.size(), 1u);
+  EXPECT_EQ(store.dictionary().term(events[1].removed[0].o), ex("c"));
+  EXPECT_EQ(store.size(), 2u);
+}
+
+TEST(Store, NoOpCommitKeepsRevisionAndPublishesNothing) {
+  Store store;
+  int events = 0;
+  store.subscribe([&](const ChangeEvent&) { ++events; });
+  auto tx = store.begin();
+  tx.add(ex("a"), ex("p"), ex("b"));
+  tx.commit();
+  tx.add(ex("a"), ex("p"), ex("b"));
+  tx.commit();
+  EXPECT_EQ(events, 1);
+  EXPECT_EQ(store.revision(), 1u);
+}
+
+TEST(Store, LastOperationOnATripleWins) {
+  Store store;
+  auto tx = store.begin();
+  tx.add(ex("a"), ex("p"), ex("b"));
+  tx.remove(ex("a"), ex("p"), ex("b"));
+  tx.commit();
+  EXPECT_EQ(store.size(), 0u);
+  tx.add(ex("a"), ex("p"), ex("b"));
+  tx.commit();
+  auto t = Triple{store.lookup(ex("a")), store.lookup(ex("p")), store.lookup(ex("b"))};
+  tx.remove(t);
+  tx.add(t);
+  auto ev = tx.commit();
+  EXPECT_TRUE(ev.added.empty());
+  EXPECT_TRUE(ev.removed.empty());
+  EXPECT_TRUE(store.contains(t));
+}
+
+TEST(Store, FailingJournalLeavesStoreUnchanged) {
+  Store store;
+  auto tx = store.begin();
+  tx.add(ex("a"), ex("p"), ex("b"));
+  tx.commit();
+  FailingJournal journal;
+  store.setJournal(&journal);
+  int events = 0;
+  store.subscribe([&](const ChangeEvent&) { ++events; });
+  tx.add(ex("c"), ex("p"), ex("d"));
+  tx.remove(ex("a"), ex("p"), ex("b"));
+  EXPECT_THROW(tx.commit(), std::runtime_error);
+  EXPECT_EQ(events, 0);
+  EXPECT_EQ(store.revision(), 1u);
+  EXPECT_EQ(store.size(), 1u);
+  EXPECT_TRUE(
+      store.contains({store.lookup(ex("a")), store.lookup(ex("p")), store.lookup(ex("b"))}));
+  store.setJournal(nullptr);
+}
+
+TEST(Store, UnsubscribeStopsEvents) {
+  Store store;
+  int events = 0;
+  auto id = store.subscribe([&](const ChangeEvent&) { ++events; });
+  auto tx = store.begin();
+  tx.add(ex("a"), ex("p"), ex("b"));
+  tx.commit();
+  store.unsubscribe(id);
+  tx.add(ex("a"), ex("p"), ex("c"));
+  tx.commit();
+  EXPECT_EQ(events, 1);
+}
+
+TEST(Store, LargeMixedBatch) {
+  Store store;
+  auto tx = store.begin();
+  for (int i = 0; i < 10000; ++i) tx.add(ex("s" + std::to_string(i)), ex("p"), Term::integer(i));
+  tx.commit();
+  for (int i = 0; i < 10000; i += 2)
+    tx.remove(ex("s" + std::to_string(i)), ex("p"), Term::integer(i));
+  for (int i = 0; i < 100; ++i) tx.add(ex("t" + std::to_string(i)), ex("p"), Term::integer(i));
+  auto ev = tx.commit();
+  EXPECT_EQ(ev.removed.size(), 5000u);
+  EXPECT_EQ(ev.added.size(), 100u);
+  EXPECT_EQ(store.size(), 5100u);
+}
