@@ -16,6 +16,10 @@ option(ONTOPLAN_BUILD_TESTS "Build the test suite" ON)
 option(ONTOPLAN_BUILD_BENCH "Build the benchmarks" ON)
 
 add_compile_options(-Wall -Wextra -Wpedantic)
+# GCC 12 reports impossible memcpy sizes inside std::string at -O2/-O3 (GCC bug 105329).
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  add_compile_options(-Wno-restrict)
+endif()
 if(ONTOPLAN_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)

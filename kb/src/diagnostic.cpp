@@ -1,9 +1,6 @@
 #include "ontoplan/kb/diagnostic.hpp"
 
-#include <sys/stat.h>
-#include <cerrno>
-#include <cstdio>
-#include <cstring>
+#include "ontoplan/kb/file_contents.hpp"
 
 namespace ontoplan::kb {
 
@@ -33,19 +30,7 @@ InputError::InputError(std::vector<Diagnostic> diagnostics)
     : std::runtime_error(joinDiagnostics(diagnostics)), diagnostics_(std::move(diagnostics)) {}
 
 std::string readFile(const std::string& path) {
-  struct stat st {};
-  if (::stat(path.c_str(), &st) == 0 && S_ISDIR(st.st_mode))
-    throw InputError({{path, 0, 0, "is a directory"}});
-  std::FILE* f = std::fopen(path.c_str(), "rb");
-  if (!f) throw InputError({{path, 0, 0, std::string("cannot open: ") + std::strerror(errno)}});
-  std::string data;
-  char buf[1 << 16];
-  std::size_t n;
-  while ((n = std::fread(buf, 1, sizeof buf, f)) > 0) data.append(buf, n);
-  bool failed = std::ferror(f);
-  std::fclose(f);
-  if (failed) throw InputError({{path, 0, 0, "read error"}});
-  return data;
+  return std::string(FileContents(path).view());
 }
 
 unsigned columnOf(std::string_view line, std::size_t offset) {

@@ -1,8 +1,11 @@
 #include "ontoplan/kb/dictionary.hpp"
 
+#include <algorithm>
+#include <cstring>
 #include <functional>
 #include <stdexcept>
 
+#include "huge_pages.hpp"
 #include "ontoplan/kb/vocabulary.hpp"
 
 namespace ontoplan::kb {
@@ -51,8 +54,10 @@ std::uint32_t Dictionary::SideTable::intern(std::string_view v) {
 }
 
 std::optional<std::uint32_t> Dictionary::SideTable::find(std::string_view v) const {
-  auto it = ids.find(std::string(v));
+  if (lastId < values.size() && values[lastId] == v) return lastId;
+  auto it = ids.find(v);
   if (it == ids.end()) return std::nullopt;
+  const_cast<SideTable*>(this)->lastId = it->second;  // a cache, not state
   return it->second;
 }
 
@@ -63,12 +68,16 @@ Dictionary::Dictionary() {
 }
 
 void Dictionary::reserve(std::size_t terms, std::size_t arenaBytes) {
-  arena_.reserve(arenaBytes);
-  offsets_.reserve(terms + 1);
-  hashes_.reserve(terms);
+  detail::reserveHuge(arena_, arenaBytes);
+  detail::reserveHuge(offsets_, terms + 1);
   std::size_t cap = slots_.size();
   while (cap * 7 < terms * 10) cap *= 2;
   if (cap != slots_.size()) rehash(cap);
+}
+
+void Dictionary::shrinkToFit() {
+  if (arena_.capacity() > arena_.size() + arena_.size() / 8) arena_.shrink_to_fit();
+  if (offsets_.capacity() > offsets_.size() + offsets_.size() / 8) offsets_.shrink_to_fit();
 }
 
 bool Dictionary::encodeIri(std::string_view iri, std::string& key, bool create) const {
@@ -106,12 +115,35 @@ bool Dictionary::encodeLiteral(std::string_view lexical, std::string_view dataty
   return true;
 }
 
+namespace {
+std::uint64_t slotOf(std::uint32_t hash, std::uint32_t entry) {
+  return (std::uint64_t{hash} << 32) | (std::uint64_t{entry} + 1);
+}
+std::uint32_t entryOf(std::uint64_t slot) {
+  return static_cast<std::uint32_t>((slot & 0xFFFFFFFFu) - 1);
+}
+std::uint32_t hashOf(std::uint64_t slot) {
+  return static_cast<std::uint32_t>(slot >> 32);
+}
+}  // namespace
+
+std::string_view Dictionary::keyAt(std::uint32_t entry) const {
+  std::string_view rest(arena_.data() + entry + 4, arena_.size() - entry - 4);
+  std::uint32_t len = getVarint(rest);
+  return rest.substr(0, len);
+}
+
+TermId Dictionary::idAt(std::uint32_t entry) const {
+  TermId id;
+  std::memcpy(&id, arena_.data() + entry, sizeof id);
+  return id;
+}
+
 std::optional<TermId> Dictionary::lookup(std::string_view k, std::uint32_t hash) const {
   for (std::size_t i = hash & mask_;; i = (i + 1) & mask_) {
     auto slot = slots_[i];
     if (slot == 0) return std::nullopt;
-    TermId id = slot - 1;
-    if (hashes_[id] == hash && key(id) == k) return id;
+    if (hashOf(slot) == hash && keyAt(entryOf(slot)) == k) return idAt(entryOf(slot));
   }
 }
 
@@ -121,22 +153,31 @@ TermId Dictionary::insert(std::string_view k) {
   if (arena_.size() + k.size() > 0xFFFFFFF0u) throw std::length_error("dictionary arena is full");
   if ((size() + 1) * 10 > slots_.size() * 7) rehash(slots_.size() * 2);
   auto id = static_cast<TermId>(size());
+  if (arena_.size() + k.size() + 9 > arena_.capacity())
+    detail::reserveHuge(arena_, std::max<std::size_t>(arena_.capacity() * 2, 1 << 16));
+  if (offsets_.size() == offsets_.capacity()) detail::reserveHuge(offsets_, offsets_.size() * 2);
+  auto entry = static_cast<std::uint32_t>(arena_.size());
+  arena_.append(reinterpret_cast<const char*>(&id), sizeof id);
+  putVarint(arena_, static_cast<std::uint32_t>(k.size()));
   arena_ += k;
+  offsets_.back() = entry;
   offsets_.push_back(static_cast<std::uint32_t>(arena_.size()));
-  hashes_.push_back(hash);
   std::size_t i = hash & mask_;
   while (slots_[i] != 0) i = (i + 1) & mask_;
-  slots_[i] = id + 1;
+  slots_[i] = slotOf(hash, entry);
   return id;
 }
 
 void Dictionary::rehash(std::size_t capacity) {
-  slots_.assign(capacity, 0);
+  std::vector<std::uint64_t> old;
+  detail::assignHuge(old, capacity, std::uint64_t{0});
+  old.swap(slots_);
   mask_ = capacity - 1;
-  for (TermId id = 0; id < size(); ++id) {
-    std::size_t i = hashes_[id] & mask_;
+  for (auto slot : old) {
+    if (slot == 0) continue;
+    std::size_t i = hashOf(slot) & mask_;
     while (slots_[i] != 0) i = (i + 1) & mask_;
-    slots_[i] = id + 1;
+    slots_[i] = slot;
   }
 }
 
@@ -249,12 +290,13 @@ std::optional<Number> Dictionary::number(TermId id) const {
 }
 
 void Dictionary::eraseFromTable(TermId id) {
-  std::size_t i = hashes_[id] & mask_;
-  while (slots_[i] != id + 1) i = (i + 1) & mask_;
+  auto hash = hashKey(key(id));
+  std::size_t i = hash & mask_;
+  while (slots_[i] != slotOf(hash, offsets_[id])) i = (i + 1) & mask_;
   // Backward-shift deletion keeps linear probing correct without tombstones.
   std::size_t hole = i;
   for (std::size_t j = (hole + 1) & mask_; slots_[j] != 0; j = (j + 1) & mask_) {
-    std::size_t home = hashes_[slots_[j] - 1] & mask_;
+    std::size_t home = hashOf(slots_[j]) & mask_;
     bool between = hole <= j ? (home <= hole || home > j) : (home <= hole && home > j);
     if (between) {
       slots_[hole] = slots_[j];
@@ -269,7 +311,6 @@ void Dictionary::truncate(std::size_t newSize) {
     TermId id = static_cast<TermId>(size() - 1);
     eraseFromTable(id);
     offsets_.pop_back();
-    hashes_.pop_back();
     arena_.resize(offsets_.back());
   }
 }
@@ -278,8 +319,7 @@ std::size_t Dictionary::memoryBytes() const {
   std::size_t side = 0;
   for (const auto& v : namespaces_.values) side += v.size() + 64;
   for (const auto& v : suffixes_.values) side += v.size() + 64;
-  return arena_.capacity() + offsets_.capacity() * 4 + hashes_.capacity() * 4 +
-         slots_.capacity() * 4 + side;
+  return arena_.capacity() + offsets_.capacity() * 4 + slots_.capacity() * 8 + side;
 }
 
 }  // namespace ontoplan::kb

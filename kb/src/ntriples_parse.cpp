@@ -1,6 +1,7 @@
 // The N-Triples fast path: a hand-written line parser, since serd alone parses about 780k
 // triples/s here and a bulk load must beat 1M/s. It interns straight from the input buffer and
 // caches the previous subject and predicate, which repeat on consecutive lines.
+#include <array>
 #include <cstring>
 
 #include "ontoplan/kb/rdf_parse.hpp"
@@ -39,6 +40,14 @@ int hexValue(char c) {
   return -1;
 }
 
+// Bytes that end the fast scan of an IRI: forbidden characters and the escape backslash.
+constexpr auto kIriSpecial = [] {
+  std::array<bool, 256> t{};
+  for (int c = 0; c <= 0x20; ++c) t[c] = true;
+  for (unsigned char c : std::string_view("<\"{}|^`\\")) t[c] = true;
+  return t;
+}();
+
 bool isAlpha(char c) {
   return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z');
 }
@@ -71,23 +80,19 @@ class LineParser {
     std::size_t start = pos_;
     ++pos_;  // '<'
     std::size_t begin = pos_;
+    auto close = line_.find('>', pos_);
+    if (close == std::string_view::npos) failAt(start, "unterminated IRI (missing '>')");
     bool escaped = false;
-    while (true) {
-      if (pos_ >= line_.size()) failAt(start, "unterminated IRI (missing '>')");
-      char c = line_[pos_];
-      if (c == '>') break;
+    for (; pos_ < close; ++pos_) {
+      auto c = static_cast<unsigned char>(line_[pos_]);
+      if (!kIriSpecial[c]) continue;
       if (c == '\\') {
         escaped = true;
-        pos_ += 1;
         continue;
       }
-      if (static_cast<unsigned char>(c) <= 0x20 || c == '<' || c == '"' || c == '{' || c == '}' ||
-          c == '|' || c == '^' || c == '`')
-        fail(std::string("invalid character ") +
-             (static_cast<unsigned char>(c) <= 0x20 ? "(space or control)"
-                                                    : std::string("'") + c + "'") +
-             " in IRI");
-      ++pos_;
+      fail(std::string("invalid character ") +
+           (c <= 0x20 ? std::string("(space or control)") : std::string("'") + char(c) + "'") +
+           " in IRI");
     }
     std::string_view raw = line_.substr(begin, pos_ - begin);
     ++pos_;  // '>'
@@ -250,6 +255,32 @@ class LineParser {
   std::size_t pos_ = 0;
 };
 
+/// Raw IRI text -> id for the few IRIs that repeat on most lines (predicates, datatypes,
+/// classes): a small direct-mapped cache in front of the dictionary.
+class RecentIris {
+ public:
+  explicit RecentIris(Dictionary& dict) : dict_(dict) {}
+  TermId intern(std::string_view iri) {
+    std::size_t h = (iri.size() * 31 + static_cast<unsigned char>(iri.back()) * 7 +
+                     static_cast<unsigned char>(iri[iri.size() / 2])) &
+                    (kSize - 1);
+    Entry& e = entries_[h];
+    if (e.id != kNoTerm && e.text == iri) return e.id;
+    e.text.assign(iri);
+    e.id = dict_.internIri(iri);
+    return e.id;
+  }
+
+ private:
+  static constexpr std::size_t kSize = 64;
+  struct Entry {
+    std::string text;
+    TermId id = kNoTerm;
+  };
+  Dictionary& dict_;
+  std::array<Entry, kSize> entries_;
+};
+
 }  // namespace
 
 std::vector<Diagnostic> parseNTriples(std::string_view text, std::string_view fileName,
@@ -259,8 +290,7 @@ std::vector<Diagnostic> parseNTriples(std::string_view text, std::string_view fi
   std::string sScratch, pScratch, oScratch, dtScratch, blankKey;
   std::string lastSubjectText;
   TermId lastSubject = kNoTerm;
-  std::string lastPredicateText;
-  TermId lastPredicate = kNoTerm;
+  RecentIris recent(dict);
   target.triples.reserve(target.triples.size() + text.size() / 80);
 
   unsigned lineNo = 0;
@@ -299,15 +329,7 @@ std::vector<Diagnostic> parseNTriples(std::string_view text, std::string_view fi
       lp.skipSpace();
       // Predicate.
       if (lp.peek() != '<') lp.fail("expected a predicate IRI");
-      TermId p;
-      auto pv = lp.iri(pScratch);
-      if (pv == lastPredicateText && lastPredicate != kNoTerm) {
-        p = lastPredicate;
-      } else {
-        p = dict.internIri(pv);
-        lastPredicateText.assign(pv);
-        lastPredicate = p;
-      }
+      TermId p = recent.intern(lp.iri(pScratch));
       lp.skipSpace();
       // Object.
       TermId o;
@@ -324,7 +346,9 @@ std::vector<Diagnostic> parseNTriples(std::string_view text, std::string_view fi
         if (lp.peek() == '^') {
           lp.expectDoubleCaret();
           if (lp.peek() != '<') lp.fail("expected a datatype IRI after '^^'");
-          o = dict.internLiteral(lex, lp.iri(dtScratch));
+          auto dt = lp.iri(dtScratch);
+          recent.intern(dt);  // keeps the datatype's namespace and suffix hot
+          o = dict.internLiteral(lex, dt);
         } else if (lp.peek() == '@') {
           auto lang = lp.langTag();
           o = dict.internLiteral(lex, {}, lang);

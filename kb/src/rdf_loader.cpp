@@ -1,5 +1,8 @@
 #include <algorithm>
 
+#include "huge_pages.hpp"
+#include "ontoplan/kb/file_contents.hpp"
+
 #include "ontoplan/kb/rdf_io.hpp"
 
 namespace ontoplan::kb {
@@ -37,17 +40,16 @@ void RdfLoader::addFile(const std::string& path, std::optional<RdfSyntax> syntax
     errors_.push_back({path, 0, 0, "unknown RDF syntax (expected a .nt or .ttl file name)"});
     return;
   }
-  std::string text;
   try {
-    text = readFile(path);
+    FileContents text(path);
+    addText(text.view(), *syntax, path);
   } catch (const InputError& e) {
     errors_.insert(errors_.end(), e.diagnostics().begin(), e.diagnostics().end());
-    return;
   }
-  addText(text, *syntax, path);
 }
 
 void RdfLoader::addText(std::string_view text, RdfSyntax syntax, std::string_view name) {
+  detail::reserveHuge(triples_, triples_.size() + text.size() / 90);  // ~100 bytes a line
   ParseTarget target{store_.dictionary(), triples_, &prefixes_, nextBlankPrefix()};
   auto errs = syntax == RdfSyntax::NTriples ? parseNTriples(text, name, target)
                                             : parseTurtle(text, name, target);
@@ -61,13 +63,13 @@ ChangeEvent RdfLoader::commit() {
     throw InputError(std::move(errs));
   }
   auto tx = store_.begin();
-  for (const auto& t : triples_) tx.add(t);
-  triples_.clear();
-  triples_.shrink_to_fit();
+  tx.addAll(std::move(triples_));
+  triples_ = {};
   PrefixMap before = store_.prefixes();
   for (const auto& [p, iri] : prefixes_.entries()) store_.prefixes().set(p, iri);
   try {
     ChangeEvent ev = tx.commit();
+    store_.dictionary().shrinkToFit();
     done_ = true;
     return ev;
   } catch (...) {

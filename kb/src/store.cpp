@@ -15,22 +15,40 @@ void Transaction::remove(const Term& s, const Term& p, const Term& o) {
   remove(Triple{ids[0], ids[1], ids[2]});
 }
 
+void Transaction::addAll(std::vector<Triple> triples) {
+  if (!ops_.empty()) {  // keep call order with the operations already queued
+    for (const auto& t : triples) add(t);
+    return;
+  }
+  if (bulk_.empty()) {
+    bulk_ = std::move(triples);
+  } else {
+    bulk_.insert(bulk_.end(), triples.begin(), triples.end());
+  }
+}
+
 const ChangeEvent& Transaction::commit() {
-  std::vector<Triple> adds, removes;
+  // Bulk additions precede every queued operation.
+  std::vector<Triple> adds = std::move(bulk_), removes;
+  bulk_.clear();
   bool anyRemove = std::any_of(ops_.begin(), ops_.end(), [](const Op& op) { return !op.add; });
   if (!anyRemove) {
-    adds.reserve(ops_.size());
+    adds.reserve(adds.size() + ops_.size());
     for (const auto& op : ops_) adds.push_back(op.t);
   } else {
     // Mixed batch: the last operation on each triple wins.
-    std::vector<std::pair<Triple, std::size_t>> order;
-    order.reserve(ops_.size());
-    for (std::size_t i = 0; i < ops_.size(); ++i) order.emplace_back(ops_[i].t, i);
+    std::vector<Op> all;
+    all.reserve(adds.size() + ops_.size());
+    for (const auto& t : adds) all.push_back({t, true});
+    all.insert(all.end(), ops_.begin(), ops_.end());
+    adds.clear();
+    std::vector<std::size_t> order(all.size());
+    for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
     std::stable_sort(order.begin(), order.end(),
-                     [](const auto& a, const auto& b) { return a.first < b.first; });
+                     [&](std::size_t a, std::size_t b) { return all[a].t < all[b].t; });
     for (std::size_t i = 0; i < order.size(); ++i) {
-      if (i + 1 < order.size() && order[i + 1].first == order[i].first) continue;
-      const auto& op = ops_[order[i].second];
+      if (i + 1 < order.size() && all[order[i + 1]].t == all[order[i]].t) continue;
+      const auto& op = all[order[i]];
       (op.add ? adds : removes).push_back(op.t);
     }
   }
@@ -52,10 +70,10 @@ void Store::unsubscribe(SubscriptionId id) {
 }
 
 ChangeEvent Store::apply(std::vector<Triple> adds, std::vector<Triple> removes) {
-  std::sort(adds.begin(), adds.end());
+  radixSortSpo(adds, dict_.size());
   adds.erase(std::unique(adds.begin(), adds.end()), adds.end());
-  std::erase_if(adds, [&](const Triple& t) { return index_.contains(t); });
-  std::sort(removes.begin(), removes.end());
+  if (index_.size() > 0) std::erase_if(adds, [&](const Triple& t) { return index_.contains(t); });
+  radixSortSpo(removes, dict_.size());
   removes.erase(std::unique(removes.begin(), removes.end()), removes.end());
   std::erase_if(removes, [&](const Triple& t) { return !index_.contains(t); });
 

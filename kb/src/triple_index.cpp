@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <iterator>
 
+#include "huge_pages.hpp"
+
 namespace ontoplan::kb {
 
 namespace {
@@ -67,11 +69,13 @@ std::pair<const Triple*, const Triple*> deltaRange(const std::vector<Triple>& sp
 template <typename Key>
 void countingSort(const std::vector<std::uint32_t>& in, std::vector<std::uint32_t>& out,
                   std::vector<std::uint32_t>& start, std::size_t limit, Key key) {
-  start.assign(limit + 1, 0);
+  detail::assignHuge(start, limit + 1, 0u);
   for (auto r : in) ++start[key(r) + 1];
   for (std::size_t i = 1; i <= limit; ++i) start[i] += start[i - 1];
-  std::vector<std::uint32_t> next(start.begin(), start.end() - 1);
-  out.resize(in.size());
+  std::vector<std::uint32_t> next;
+  detail::reserveHuge(next, limit);
+  next.assign(start.begin(), start.end() - 1);
+  detail::resizeHuge(out, in.size());
   for (auto r : in) out[next[key(r)]++] = r;
 }
 
@@ -82,8 +86,10 @@ void radixSortSpo(std::vector<Triple>& triples, std::size_t idLimit) {
     std::sort(triples.begin(), triples.end(), SpoLess{});
     return;
   }
-  std::vector<Triple> tmp(triples.size());
-  std::vector<std::uint32_t> count(idLimit + 1);
+  std::vector<Triple> tmp;
+  detail::resizeHuge(tmp, triples.size());
+  std::vector<std::uint32_t> count;
+  detail::assignHuge(count, idLimit + 1, 0u);
   auto pass = [&](auto field) {
     std::fill(count.begin(), count.end(), 0);
     for (const auto& t : triples) ++count[field(t) + 1];
@@ -117,12 +123,13 @@ void TripleIndex::rebuild(std::vector<Triple> spoSorted) {
   std::size_t limit = spo_.empty() ? 0 : std::size_t(maxId) + 1;
   auto n = static_cast<std::uint32_t>(spo_.size());
 
-  subjectStart_.assign(limit + 1, 0);
+  detail::assignHuge(subjectStart_, limit + 1, 0u);
   for (const auto& t : spo_) ++subjectStart_[t.s + 1];
   for (std::size_t i = 1; i <= limit; ++i) subjectStart_[i] += subjectStart_[i - 1];
 
   // SPO rows stably sorted by object give OSP; OSP stably sorted by predicate gives POS.
-  std::vector<std::uint32_t> rows(n);
+  std::vector<std::uint32_t> rows;
+  detail::resizeHuge(rows, n);
   for (std::uint32_t i = 0; i < n; ++i) rows[i] = i;
   countingSort(rows, osp_, objectStart_, limit, [&](std::uint32_t r) { return spo_[r].o; });
   std::vector<std::uint32_t> predicateCount;
@@ -134,17 +141,31 @@ void TripleIndex::rebuild(std::vector<Triple> spoSorted) {
   predicateStart_.emplace_back(kAny, n);
   pos_.shrink_to_fit();
   osp_.shrink_to_fit();
+  posFence_.clear();
+  ospFence_.clear();
+  for (std::uint32_t i = 0; i < n; i += kFence) {
+    posFence_.push_back(spo_[pos_[i]].o);
+    ospFence_.push_back(spo_[osp_[i]].s);
+  }
 
+  // Per-predicate statistics: distinct (s, p) pairs in SPO order give the subjects of p,
+  // distinct (p, o) pairs in POS order its objects.
+  std::vector<PredicateStats> perPredicate(predicateStart_.size());
+  std::vector<std::uint32_t> slotOfPredicate(limit, 0);
+  for (std::size_t k = 0; k + 1 < predicateStart_.size(); ++k) {
+    slotOfPredicate[predicateStart_[k].first] = static_cast<std::uint32_t>(k);
+    perPredicate[k].triples = predicateStart_[k + 1].second - predicateStart_[k].second;
+  }
+  for (std::size_t i = 0; i < spo_.size(); ++i)
+    if (i == 0 || spo_[i].s != spo_[i - 1].s || spo_[i].p != spo_[i - 1].p)
+      ++perPredicate[slotOfPredicate[spo_[i].p]].subjects;
+  for (std::size_t k = 0; k + 1 < predicateStart_.size(); ++k)
+    for (std::uint32_t i = predicateStart_[k].second; i < predicateStart_[k + 1].second; ++i)
+      if (i == predicateStart_[k].second || spo_[pos_[i]].o != spo_[pos_[i - 1]].o)
+        ++perPredicate[k].objects;
   stats_.clear();
-  for (std::size_t i = 0; i < spo_.size(); ++i) {
-    auto& st = stats_[spo_[i].p];
-    ++st.triples;
-    if (i == 0 || spo_[i].s != spo_[i - 1].s || spo_[i].p != spo_[i - 1].p) ++st.subjects;
-  }
-  for (std::size_t i = 0; i < pos_.size(); ++i) {
-    const auto& t = spo_[pos_[i]];
-    if (i == 0 || t.p != spo_[pos_[i - 1]].p || t.o != spo_[pos_[i - 1]].o) ++stats_[t.p].objects;
-  }
+  for (std::size_t k = 0; k + 1 < predicateStart_.size(); ++k)
+    stats_.emplace(predicateStart_[k].first, perPredicate[k]);
 }
 
 TripleIndex::Range TripleIndex::subjectRows(TermId s) const {
@@ -178,6 +199,26 @@ bool TripleIndex::contains(const Triple& t) const {
   return std::binary_search(dSpo_.begin(), dSpo_.end(), t, SpoLess{});
 }
 
+template <typename Key>
+std::uint32_t TripleIndex::searchPermutation(const std::vector<std::uint32_t>& perm,
+                                             const std::vector<TermId>& fence, Range r, TermId v,
+                                             bool upper, Key key) const {
+  auto before = [&](TermId k) { return upper ? k <= v : k < v; };
+  std::uint32_t lo = r.begin, hi = r.end;
+  // Narrow with the fence: fence[f] is the key at position f * kFence.
+  std::uint32_t f0 = (r.begin + kFence - 1) / kFence, f1 = r.end / kFence;  // fences inside
+  if (f0 < f1) {
+    auto b = fence.begin() + f0, e = fence.begin() + f1;
+    auto it = std::partition_point(b, e, before);
+    auto f = static_cast<std::uint32_t>(it - fence.begin());
+    if (f > f0) lo = (f - 1) * kFence;
+    if (f < f1) hi = f * kFence;
+  }
+  auto pb = perm.begin() + lo, pe = perm.begin() + hi;
+  auto it = std::partition_point(pb, pe, [&](std::uint32_t row) { return before(key(spo_[row])); });
+  return static_cast<std::uint32_t>(it - perm.begin());
+}
+
 TripleCursor TripleIndex::match(const TriplePattern& q) const {
   TripleCursor c;
   if (q.s == kNoTerm || q.p == kNoTerm || q.o == kNoTerm) return c;
@@ -199,17 +240,27 @@ TripleCursor TripleIndex::match(const TriplePattern& q) const {
       c.i_ = static_cast<std::uint32_t>(lo - spo_.begin());
       c.end_ = static_cast<std::uint32_t>(hi - spo_.begin());
     }
+  } else if (auto ro = objectRows(q.o); o && ro.end - ro.begin <= kShortRange) {
+    // (? p o) or (s ? o) with a rarely used object: scan its rows.
+    c.perm_ = osp_.data();
+    c.i_ = ro.begin;
+    c.end_ = ro.end;
+    c.filtered_ = p || s;
+    c.filter_ = q;
+  } else if (auto rs = subjectRows(q.s); s && o && rs.end - rs.begin <= kShortRange) {
+    c.i_ = rs.begin;  // (s ? o) with a subject of few triples
+    c.end_ = rs.end;
+    c.filtered_ = true;
+    c.filter_ = q;
   } else if (p) {
     auto r = predicateRows(q.p);
     c.perm_ = pos_.data();
     c.i_ = r.begin;
     c.end_ = r.end;
     if (o) {
-      auto b = pos_.begin() + r.begin, e = pos_.begin() + r.end;
-      auto lo = std::partition_point(b, e, [&](std::uint32_t row) { return spo_[row].o < q.o; });
-      auto hi = std::partition_point(lo, e, [&](std::uint32_t row) { return spo_[row].o <= q.o; });
-      c.i_ = static_cast<std::uint32_t>(lo - pos_.begin());
-      c.end_ = static_cast<std::uint32_t>(hi - pos_.begin());
+      auto key = [](const Triple& t) { return t.o; };
+      c.i_ = searchPermutation(pos_, posFence_, r, q.o, false, key);
+      c.end_ = searchPermutation(pos_, posFence_, {c.i_, r.end}, q.o, true, key);
     }
   } else {
     auto r = objectRows(q.o);
@@ -217,11 +268,9 @@ TripleCursor TripleIndex::match(const TriplePattern& q) const {
     c.i_ = r.begin;
     c.end_ = r.end;
     if (s) {
-      auto b = osp_.begin() + r.begin, e = osp_.begin() + r.end;
-      auto lo = std::partition_point(b, e, [&](std::uint32_t row) { return spo_[row].s < q.s; });
-      auto hi = std::partition_point(lo, e, [&](std::uint32_t row) { return spo_[row].s <= q.s; });
-      c.i_ = static_cast<std::uint32_t>(lo - osp_.begin());
-      c.end_ = static_cast<std::uint32_t>(hi - osp_.begin());
+      auto key = [](const Triple& t) { return t.s; };
+      c.i_ = searchPermutation(osp_, ospFence_, r, q.s, false, key);
+      c.end_ = searchPermutation(osp_, ospFence_, {c.i_, r.end}, q.s, true, key);
     }
   }
   auto [db, de] = deltaRange(dSpo_, dPos_, dOsp_, q);
@@ -249,6 +298,16 @@ PredicateStats TripleIndex::predicateStats(TermId p) const {
 
 void TripleIndex::insert(std::span<const Triple> added) {
   if (added.empty()) return;
+  if (size() == 0) {  // first load: the batch is the new base
+    dSpo_.clear();
+    dPos_.clear();
+    dOsp_.clear();
+    std::vector<Triple> base;
+    detail::reserveHuge(base, added.size());
+    base.assign(added.begin(), added.end());
+    rebuild(std::move(base));
+    return;
+  }
   if (added.size() >= spo_.size() / 4 && added.size() > 4096) {
     // A large batch: merge straight into a new base.
     std::vector<Triple> merged;
@@ -347,6 +406,7 @@ void TripleIndex::compact() {
 
 std::size_t TripleIndex::memoryBytes() const {
   return spo_.capacity() * sizeof(Triple) + (pos_.capacity() + osp_.capacity()) * 4 +
+         (posFence_.capacity() + ospFence_.capacity()) * 4 +
          (subjectStart_.capacity() + objectStart_.capacity()) * 4 +
          predicateStart_.capacity() * sizeof(predicateStart_[0]) + dead_.capacity() * 8 +
          (dSpo_.capacity() + dPos_.capacity() + dOsp_.capacity()) * sizeof(Triple) +

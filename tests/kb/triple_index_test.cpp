@@ -122,6 +122,24 @@ TEST(TripleIndex, RandomUpdatesMatchBruteForce) {
   }
 }
 
+TEST(TripleIndex, SparseDataScansShortRanges) {
+  // Many ids, few triples each: bound subjects and objects take the short-range scan.
+  std::mt19937 rng(9);
+  TripleIndex index;
+  std::set<Triple> truth;
+  std::vector<Triple> data;
+  for (int i = 0; i < 6000; ++i) {
+    auto t = randomTriple(rng, 4000);
+    if (truth.insert(t).second) data.push_back(t);
+  }
+  index.assign(data);
+  checkAllShapes(index, truth, rng, 4000, 400);
+  std::vector<Triple> gone(truth.begin(), std::next(truth.begin(), 500));
+  index.erase(gone);
+  for (const auto& t : gone) truth.erase(t);
+  checkAllShapes(index, truth, rng, 4000, 400);
+}
+
 TEST(TripleIndex, PredicateStatsCountDistinctSubjectsAndObjects) {
   TripleIndex index;
   index.assign({{1, 9, 2}, {1, 9, 3}, {4, 9, 3}, {5, 8, 5}});

@@ -18,7 +18,7 @@ inline constexpr TermId kNoTerm = 0xFFFFFFFFu;
 /// Maps terms to dense ids 0, 1, 2, ... and back. Terms live in one byte arena as compact keys:
 /// an IRI is stored as (namespace id, local name), a literal as (datatype-or-language id,
 /// lexical form), so the long shared parts are stored once. Lookup is one hash probe sequence
-/// (open addressing, linear probing) over 32-bit slots. Not thread-safe for writers.
+/// (open addressing, linear probing). Not thread-safe for writers.
 class Dictionary {
  public:
   Dictionary();
@@ -35,7 +35,7 @@ class Dictionary {
 
   std::size_t size() const { return offsets_.size() - 1; }
   Term term(TermId id) const;
-  TermKind kind(TermId id) const { return static_cast<TermKind>(arena_[offsets_[id]]); }
+  TermKind kind(TermId id) const { return static_cast<TermKind>(key(id).front()); }
   /// Appends the IRI, blank label or lexical form of `id` to `out`.
   void appendValue(TermId id, std::string& out) const;
   std::string value(TermId id) const;
@@ -50,11 +50,18 @@ class Dictionary {
   /// Bytes held by the arena, offsets, hashes and hash table.
   std::size_t memoryBytes() const;
   void reserve(std::size_t terms, std::size_t arenaBytes);
+  /// Releases the growth slack of the arena and offsets (after a bulk load).
+  void shrinkToFit();
 
  private:
+  struct TransparentHash {
+    using is_transparent = void;
+    std::size_t operator()(std::string_view s) const { return std::hash<std::string_view>{}(s); }
+  };
   struct SideTable {  // namespaces, or literal suffixes ("<datatype>" or "@lang")
     std::vector<std::string> values;
-    std::unordered_map<std::string, std::uint32_t> ids;
+    std::unordered_map<std::string, std::uint32_t, TransparentHash, std::equal_to<>> ids;
+    std::uint32_t lastId = 0;  // consecutive terms often share a namespace
     std::uint32_t intern(std::string_view v);
     std::optional<std::uint32_t> find(std::string_view v) const;
   };
@@ -64,16 +71,19 @@ class Dictionary {
                      std::string& key, bool create) const;
   std::optional<TermId> lookup(std::string_view key, std::uint32_t hash) const;
   TermId insert(std::string_view key);
-  std::string_view key(TermId id) const {
-    return {arena_.data() + offsets_[id], offsets_[id + 1] - offsets_[id]};
-  }
+  // An arena entry is [id: 4 bytes][key length: varint][key], so that a probe that lands on
+  // an entry finds key and id in one cache line.
+  std::string_view keyAt(std::uint32_t entry) const;
+  TermId idAt(std::uint32_t entry) const;
+  std::string_view key(TermId id) const { return keyAt(offsets_[id]); }
   void rehash(std::size_t capacity);
   void eraseFromTable(TermId id);
 
   std::string arena_;
-  std::vector<std::uint32_t> offsets_;  // size() + 1 entries
-  std::vector<std::uint32_t> hashes_;   // one per id
-  std::vector<std::uint32_t> slots_;    // 0 = empty, else id + 1
+  std::vector<std::uint32_t> offsets_;  // entry offset per id, plus the arena end
+  // Open addressing: a slot holds (hash << 32 | entry offset + 1), 0 when empty, so a probe
+  // rejects most mismatches without touching the arena.
+  std::vector<std::uint64_t> slots_;
   std::size_t mask_ = 0;
   mutable SideTable namespaces_;
   mutable SideTable suffixes_;

@@ -31,13 +31,18 @@ class Transaction {
   void add(const Triple& t) { ops_.push_back({t, true}); }
   void add(TermId s, TermId p, TermId o) { add(Triple{s, p, o}); }
   void add(const Term& s, const Term& p, const Term& o);
+  /// Adds many triples at once (a bulk load), without per-triple bookkeeping.
+  void addAll(std::vector<Triple> triples);
   void remove(const Triple& t) { ops_.push_back({t, false}); }
   void remove(const Term& s, const Term& p, const Term& o);
-  std::size_t pending() const { return ops_.size(); }
+  std::size_t pending() const { return ops_.size() + bulk_.size(); }
   /// Applies the batch, bumps the revision and publishes one ChangeEvent (also when the batch
   /// changed nothing, the revision does not move and no event is published). Returns it.
   const ChangeEvent& commit();
-  void clear() { ops_.clear(); }
+  void clear() {
+    ops_.clear();
+    bulk_.clear();
+  }
 
  private:
   struct Op {
@@ -46,6 +51,7 @@ class Transaction {
   };
   Store* store_;
   std::vector<Op> ops_;
+  std::vector<Triple> bulk_;
   ChangeEvent last_;
 };
 

@@ -22,6 +22,7 @@ class TripleCursor {
       std::uint32_t row = perm_ ? perm_[i_] : i_;
       ++i_;
       if (dead_ && (dead_[row >> 6] >> (row & 63) & 1u)) continue;
+      if (filtered_ && !filter_.matches(base_[row])) continue;
       out = base_[row];
       return true;
     }
@@ -38,6 +39,8 @@ class TripleCursor {
   const std::uint32_t* perm_ = nullptr;  // null: rows of base_ in order
   std::uint32_t i_ = 0, end_ = 0;
   const std::uint64_t* dead_ = nullptr;
+  bool filtered_ = false;  // a short range scanned with a filter instead of searched
+  TriplePattern filter_;
   const Triple* delta_ = nullptr;
   const Triple* deltaEnd_ = nullptr;
 };
@@ -83,6 +86,11 @@ class TripleIndex {
   Range predicateRows(TermId p) const;  // positions in pos_
   Range objectRows(TermId o) const;     // positions in osp_
   std::ptrdiff_t findBaseRow(const Triple& t) const;
+  // First position in perm[r) whose key(row) is not less than (or, with upper, greater than) v.
+  template <typename Key>
+  std::uint32_t searchPermutation(const std::vector<std::uint32_t>& perm,
+                                  const std::vector<TermId>& fence, Range r, TermId v, bool upper,
+                                  Key key) const;
   void rebuild(std::vector<Triple> spoSorted);
   bool isDead(std::uint32_t row) const {
     return !dead_.empty() && (dead_[row >> 6] >> (row & 63) & 1u);
@@ -92,6 +100,12 @@ class TripleIndex {
   std::vector<std::uint32_t> pos_, osp_;
   std::vector<std::uint32_t> subjectStart_, objectStart_;         // per id, plus one
   std::vector<std::pair<TermId, std::uint32_t>> predicateStart_;  // sorted, plus sentinel
+  // Every 64th key of a permutation (o of POS, s of OSP), so that a lookup inside a large
+  // predicate or object range binary-searches contiguous memory before touching rows.
+  static constexpr std::uint32_t kFence = 64;
+  // A bound subject or object with at most this many rows is scanned rather than searched.
+  static constexpr std::uint32_t kShortRange = 16;
+  std::vector<TermId> posFence_, ospFence_;
   std::vector<std::uint64_t> dead_;
   std::size_t deadCount_ = 0;
   std::vector<Triple> dSpo_, dPos_, dOsp_;
