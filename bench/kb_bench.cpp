@@ -106,11 +106,14 @@ void run(const fs::path& file, const std::string& label) {
   std::printf("N-Triples load         %.3f s  = %.0f triples/s (median of %d; best %.0f/s)\n", load,
               n / load, kRuns, n / best);
   if (serd > 0)
-    std::printf("serdi parse only       %.3f s  = %.0f triples/s   (ontoplan load is %.2fx faster)\n",
-                serd, n / serd, serd / load);
-  std::printf("memory per triple      %.1f B accounted (dictionary %.1f + indexes %.1f), %.1f B RSS growth\n",
-              double(dictBytes + indexBytes) / n, double(dictBytes) / n, double(indexBytes) / n,
-              double(rss1 - rss0) / n);
+    std::printf(
+        "serdi parse only       %.3f s  = %.0f triples/s   (ontoplan load is %.2fx faster)\n", serd,
+        n / serd, serd / load);
+  std::printf(
+      "memory per triple      %.1f B accounted (dictionary %.1f + indexes %.1f), %.1f B RSS "
+      "growth\n",
+      double(dictBytes + indexBytes) / n, double(dictBytes) / n, double(indexBytes) / n,
+      double(rss1 - rss0) / n);
 
   // Pattern lookups: pick real triples and query each shape.
   std::vector<Triple> sample;
@@ -122,7 +125,8 @@ void run(const fs::path& file, const std::string& label) {
   struct Shape {
     const char* name;
     int mask;
-  } shapes[] = {{"(s p o)", 7}, {"(s ? ?)", 1}, {"(s p ?)", 3}, {"(? p o)", 6}, {"(? ? o)", 4}, {"(s ? o)", 5}};
+  } shapes[] = {{"(s p o)", 7}, {"(s ? ?)", 1}, {"(s p ?)", 3},
+                {"(? p o)", 6}, {"(? ? o)", 4}, {"(s ? o)", 5}};
   for (const auto& sh : shapes) {
     std::size_t matches = 0;
     auto a = Clock::now();
@@ -145,7 +149,8 @@ void run(const fs::path& file, const std::string& label) {
     Triple x;
     while (c.next(x)) ++m;
     auto b = Clock::now();
-    std::printf("scan (? p ?)           %zu triples at %.0f M triples/s\n", m, m / seconds(a, b) / 1e6);
+    std::printf("scan (? p ?)           %zu triples at %.0f M triples/s\n", m,
+                m / seconds(a, b) / 1e6);
   }
   delete store;
 
@@ -166,8 +171,8 @@ void run(const fs::path& file, const std::string& label) {
     auto a = Clock::now();
     SqliteStore reopened(db.string(), s);
     auto b = Clock::now();
-    std::printf("SQLite reopen          %.3f s (%zu triples, %.1f MB file)\n", seconds(a, b), s.size(),
-                double(fs::file_size(db)) / 1e6);
+    std::printf("SQLite reopen          %.3f s (%zu triples, %.1f MB file)\n", seconds(a, b),
+                s.size(), double(fs::file_size(db)) / 1e6);
   }
   for (const char* sfx : {"", "-wal", "-shm"}) fs::remove(db.string() + sfx);
 }
@@ -184,8 +189,7 @@ int main(int argc, char** argv) {
     } else if (a == "--generate" && i + 2 < argc) {  // write a data set and stop
       generate(argv[i + 2], std::stoull(argv[i + 1]));
       return 0;
-    }
-    else
+    } else
       sizes.push_back(std::stoull(a));
   }
   if (sizes.empty() && lubm.empty()) sizes = {100000, 1000000};
