@@ -65,15 +65,13 @@ ChangeEvent RdfLoader::commit() {
   auto tx = store_.begin();
   tx.addAll(std::move(triples_));
   triples_ = {};
-  PrefixMap before = store_.prefixes();
-  for (const auto& [p, iri] : prefixes_.entries()) store_.prefixes().set(p, iri);
+  for (const auto& [p, iri] : prefixes_.entries()) tx.declarePrefix(p, iri);
   try {
     ChangeEvent ev = tx.commit();
     store_.dictionary().shrinkToFit();
     done_ = true;
     return ev;
   } catch (...) {
-    store_.prefixes() = before;
     rollback();
     throw;
   }

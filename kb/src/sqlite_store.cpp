@@ -167,12 +167,12 @@ void SqliteStore::load() {
       throw std::runtime_error("corrupt triples table (unknown term id)");
     triples.push_back({static_cast<TermId>(s), static_cast<TermId>(p), static_cast<TermId>(o)});
   }
+  PrefixMap prefixMap = PrefixMap::withStandardPrefixes();
   Statement prefixes(db_, "SELECT prefix, iri FROM prefixes");
-  while (prefixes.step()) store_.prefixes().set(prefixes.text(0), prefixes.text(1));
-  persistedPrefixes_ = store_.prefixes();
+  while (prefixes.step()) prefixMap.set(prefixes.text(0), prefixes.text(1));
   Statement rev(db_, "SELECT value FROM meta WHERE key = 'revision'");
   Revision revision = rev.step() ? std::stoull(rev.text(0)) : 0;
-  store_.restore(std::move(triples), revision);
+  store_.restore(std::move(triples), revision, std::move(prefixMap));
 }
 
 void SqliteStore::persist(const Store& store, const ChangeEvent& change) {
@@ -223,10 +223,10 @@ void SqliteStore::persist(const Store& store, const ChangeEvent& change) {
         ins.run();
       }
     }
-    if (!(store.prefixes() == persistedPrefixes_)) {
+    if (change.prefixes) {
       exec("DELETE FROM prefixes");
       Statement put(db_, "INSERT INTO prefixes(prefix, iri) VALUES (?1, ?2)");
-      for (const auto& [p, iri] : store.prefixes().entries()) {
+      for (const auto& [p, iri] : change.prefixes->entries()) {
         put.bind(1, p);
         put.bind(2, iri);
         put.run();
@@ -236,7 +236,6 @@ void SqliteStore::persist(const Store& store, const ChangeEvent& change) {
     rev.bind(1, std::to_string(change.revision));
     rev.run();
     exec("COMMIT");
-    persistedPrefixes_ = store.prefixes();
   } catch (...) {
     sqlite3_exec(db_, "ROLLBACK", nullptr, nullptr, nullptr);
     throw;

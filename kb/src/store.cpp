@@ -53,7 +53,9 @@ const ChangeEvent& Transaction::commit() {
     }
   }
   ops_.clear();
-  last_ = store_->apply(std::move(adds), std::move(removes));
+  auto prefixes = std::move(prefixes_);
+  prefixes_.clear();
+  last_ = store_->apply(std::move(adds), std::move(removes), prefixes);
   return last_;
 }
 
@@ -69,7 +71,8 @@ void Store::unsubscribe(SubscriptionId id) {
   std::erase_if(subscribers_, [id](const auto& e) { return e.first == id; });
 }
 
-ChangeEvent Store::apply(std::vector<Triple> adds, std::vector<Triple> removes) {
+ChangeEvent Store::apply(std::vector<Triple> adds, std::vector<Triple> removes,
+                         const std::vector<std::pair<std::string, std::string>>& prefixes) {
   radixSortSpo(adds, dict_.size());
   adds.erase(std::unique(adds.begin(), adds.end()), adds.end());
   if (index_.size() > 0) std::erase_if(adds, [&](const Triple& t) { return index_.contains(t); });
@@ -77,12 +80,17 @@ ChangeEvent Store::apply(std::vector<Triple> adds, std::vector<Triple> removes) 
   removes.erase(std::unique(removes.begin(), removes.end()), removes.end());
   std::erase_if(removes, [&](const Triple& t) { return !index_.contains(t); });
 
+  PrefixMap newPrefixes = prefixes_;
+  for (const auto& [p, iri] : prefixes) newPrefixes.set(p, iri);
+  bool prefixesChanged = !(newPrefixes == prefixes_);
+
   ChangeEvent ev;
   ev.firstNewTerm = persistedTerms_;
-  if (adds.empty() && removes.empty()) {
+  if (adds.empty() && removes.empty() && !prefixesChanged) {
     ev.revision = revision_;
     return ev;
   }
+  if (prefixesChanged) ev.prefixes = &newPrefixes;
   ev.revision = revision_ + 1;
   ev.added = std::move(adds);
   ev.removed = std::move(removes);
@@ -91,12 +99,17 @@ ChangeEvent Store::apply(std::vector<Triple> adds, std::vector<Triple> removes) 
   index_.insert(ev.added);
   revision_ = ev.revision;
   persistedTerms_ = dict_.size();
+  if (prefixesChanged) {
+    prefixes_ = std::move(newPrefixes);
+    ev.prefixes = &prefixes_;
+  }
   for (const auto& [id, fn] : subscribers_) fn(ev);
   return ev;
 }
 
-void Store::restore(std::vector<Triple> triples, Revision revision) {
+void Store::restore(std::vector<Triple> triples, Revision revision, PrefixMap prefixes) {
   index_.assign(std::move(triples));
+  prefixes_ = std::move(prefixes);
   revision_ = revision;
   persistedTerms_ = dict_.size();
 }

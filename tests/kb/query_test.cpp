@@ -18,8 +18,8 @@ Term ex(const std::string& local) {
 
 Store siteStore() {
   Store store;
-  store.prefixes().set("ex", "http://ex.org/");
   auto tx = store.begin();
+  tx.declarePrefix("ex", "http://ex.org/");
   auto type = Term::iri("http://www.w3.org/1999/02/22-rdf-syntax-ns#type");
   tx.add(ex("c1"), type, ex("Circle"));
   tx.add(ex("c1"), ex("radius"), Term::decimal(0.5));

@@ -70,6 +70,31 @@ TEST(SqliteStore, ReopenGivesTheIdenticalStore) {
   EXPECT_EQ(again.revision(), 4u);
 }
 
+TEST(SqliteStore, APrefixOnlyChangeIsCommittedAndPersisted) {
+  TempDb db;
+  {
+    Store store;
+    SqliteStore persisted(db.path.string(), store);
+    RdfLoader a(store);
+    a.addText("@prefix ex: <http://ex.org/> . ex:a ex:p ex:b .", RdfSyntax::Turtle, "a.ttl");
+    a.commit();
+    RdfLoader b(store);  // the same triple, one new prefix
+    b.addText(
+        "@prefix other: <http://other.org/> . <http://ex.org/a> <http://ex.org/p> "
+        "<http://ex.org/b> .",
+        RdfSyntax::Turtle, "b.ttl");
+    auto ev = b.commit();
+    EXPECT_TRUE(ev.added.empty());
+    ASSERT_NE(ev.prefixes, nullptr);
+    EXPECT_EQ(store.revision(), 2u);
+  }
+  Store again;
+  SqliteStore reopened(db.path.string(), again);
+  EXPECT_EQ(*again.prefixes().get("other"), "http://other.org/");
+  EXPECT_EQ(*again.prefixes().get("ex"), "http://ex.org/");
+  EXPECT_EQ(*again.prefixes().get("rdf"), "http://www.w3.org/1999/02/22-rdf-syntax-ns#");
+}
+
 TEST(SqliteStore, ReadableViewShowsTerms) {
   TempDb db;
   {

@@ -3,6 +3,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "ontoplan/kb/prefix_map.hpp"
 #include "ontoplan/kb/triple.hpp"
 
 namespace ontoplan::kb {
@@ -18,6 +19,8 @@ struct ChangeEvent {
   std::vector<Triple> removed;
   /// Dictionary size before the commit: ids >= this were new in it.
   std::size_t firstNewTerm = 0;
+  /// The prefix declarations after the commit, when the commit changed them; else null.
+  const PrefixMap* prefixes = nullptr;
 };
 
 }  // namespace ontoplan::kb

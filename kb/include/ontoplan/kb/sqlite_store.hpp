@@ -38,7 +38,6 @@ class SqliteStore : public CommitJournal {
   std::string path_;
   Store& store_;
   sqlite3* db_ = nullptr;
-  PrefixMap persistedPrefixes_;
 };
 
 }  // namespace ontoplan::kb

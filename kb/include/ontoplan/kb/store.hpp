@@ -34,14 +34,19 @@ class Transaction {
   /// Adds many triples at once (a bulk load), without per-triple bookkeeping.
   void addAll(std::vector<Triple> triples);
   void remove(const Triple& t) { ops_.push_back({t, false}); }
+  /// Declares (or redeclares) a prefix as part of this transaction.
+  void declarePrefix(std::string prefix, std::string iri) {
+    prefixes_.emplace_back(std::move(prefix), std::move(iri));
+  }
   void remove(const Term& s, const Term& p, const Term& o);
   std::size_t pending() const { return ops_.size() + bulk_.size(); }
-  /// Applies the batch, bumps the revision and publishes one ChangeEvent (also when the batch
-  /// changed nothing, the revision does not move and no event is published). Returns it.
+  /// Applies the batch, bumps the revision and publishes one ChangeEvent. A batch that changes
+  /// nothing (no triple, no prefix) keeps the revision and publishes nothing. Returns the event.
   const ChangeEvent& commit();
   void clear() {
     ops_.clear();
     bulk_.clear();
+    prefixes_.clear();
   }
 
  private:
@@ -52,6 +57,7 @@ class Transaction {
   Store* store_;
   std::vector<Op> ops_;
   std::vector<Triple> bulk_;
+  std::vector<std::pair<std::string, std::string>> prefixes_;
   ChangeEvent last_;
 };
 
@@ -68,7 +74,6 @@ class Store {
 
   Dictionary& dictionary() { return dict_; }
   const Dictionary& dictionary() const { return dict_; }
-  PrefixMap& prefixes() { return prefixes_; }
   const PrefixMap& prefixes() const { return prefixes_; }
   const TripleIndex& index() const { return index_; }
 
@@ -88,13 +93,14 @@ class Store {
 
   /// Replaces the whole content at a given revision without publishing (used when reopening
   /// a persisted store).
-  void restore(std::vector<Triple> triples, Revision revision);
+  void restore(std::vector<Triple> triples, Revision revision, PrefixMap prefixes);
   /// All triples, sorted in SPO id order.
   std::vector<Triple> triples() const;
 
  private:
   friend class Transaction;
-  ChangeEvent apply(std::vector<Triple> adds, std::vector<Triple> removes);
+  ChangeEvent apply(std::vector<Triple> adds, std::vector<Triple> removes,
+                    const std::vector<std::pair<std::string, std::string>>& prefixes);
 
   Dictionary dict_;
   PrefixMap prefixes_;
