@@ -101,7 +101,7 @@ void run(const fs::path& file, const std::string& label) {
   double best = *std::min_element(loadTimes.begin(), loadTimes.end());
   std::size_t n = store->size();
   std::size_t dictBytes = store->dictionary().memoryBytes();
-  std::size_t indexBytes = store->index().memoryBytes();
+  std::size_t indexBytes = store->memoryBytes() - dictBytes;
   std::printf("triples                %zu (terms %zu)\n", n, store->dictionary().size());
   std::printf("N-Triples load         %.3f s  = %.0f triples/s (median of %d; best %.0f/s)\n", load,
               n / load, kRuns, n / best);

@@ -15,17 +15,16 @@ std::uint32_t Query::variable(const std::string& name) {
 namespace {
 
 double estimateAtom(const Store& store, const QueryAtom& a, const std::vector<bool>& isBound) {
-  const auto& index = store.index();
   auto constId = [](const QueryTerm& t) { return t.isVariable ? kAny : t.id; };
   TriplePattern constants{constId(a.s), constId(a.p), constId(a.o)};
   if (constants.s == kNoTerm || constants.p == kNoTerm || constants.o == kNoTerm) return 0;
-  double n = static_cast<double>(index.estimate(constants));
+  double n = static_cast<double>(store.estimate(constants));
   bool sVar = a.s.isVariable && isBound[a.s.var];
   bool oVar = a.o.isVariable && isBound[a.o.var];
   bool pVar = a.p.isVariable && isBound[a.p.var];
   if (!sVar && !oVar && !pVar) return n;
   if (!a.p.isVariable) {
-    auto st = index.predicateStats(a.p.id);
+    auto st = store.predicateStats(a.p.id);
     if (sVar && constants.o == kAny) n /= std::max<double>(1, static_cast<double>(st.subjects));
     if (oVar && constants.s == kAny) n /= std::max<double>(1, static_cast<double>(st.objects));
     if (sVar && oVar) n = std::min(n, 1.0);

@@ -10,7 +10,7 @@ namespace ontoplan::kb {
 
 namespace {
 
-constexpr int kSchemaVersion = 1;
+constexpr int kSchemaVersion = 2;
 
 constexpr const char* kSchema = R"sql(
 CREATE TABLE IF NOT EXISTS meta(key TEXT PRIMARY KEY, value TEXT NOT NULL);
@@ -23,6 +23,7 @@ CREATE TABLE IF NOT EXISTS terms(
 );
 CREATE TABLE IF NOT EXISTS triples(
   s INTEGER NOT NULL, p INTEGER NOT NULL, o INTEGER NOT NULL,
+  derived INTEGER NOT NULL DEFAULT 0,  -- 1: concluded by the rules, 0: asserted
   PRIMARY KEY(s, p, o)
 ) WITHOUT ROWID;
 CREATE TABLE IF NOT EXISTS prefixes(prefix TEXT PRIMARY KEY, iri TEXT NOT NULL);
@@ -35,8 +36,8 @@ CREATE VIEW IF NOT EXISTS terms_text(id, text) AS
       WHEN datatype = 'http://www.w3.org/2001/XMLSchema#string' THEN ''
       ELSE '^^<' || datatype || '>' END
   END FROM terms;
-CREATE VIEW IF NOT EXISTS triples_text(subject, predicate, object) AS
-  SELECT ts.text, tp.text, tobj.text FROM triples
+CREATE VIEW IF NOT EXISTS triples_text(subject, predicate, object, derived) AS
+  SELECT ts.text, tp.text, tobj.text, triples.derived FROM triples
   JOIN terms_text ts ON ts.id = triples.s
   JOIN terms_text tp ON tp.id = triples.p
   JOIN terms_text tobj ON tobj.id = triples.o;
@@ -153,26 +154,27 @@ void SqliteStore::load() {
     if (static_cast<std::int64_t>(got) != id)
       throw std::runtime_error("corrupt terms table (id " + std::to_string(id) + ")");
   }
-  std::vector<Triple> triples;
+  std::vector<Triple> triples, derived;
   {
-    Statement count(db_, "SELECT count(*) FROM triples");
+    Statement count(db_, "SELECT count(*) FROM triples WHERE derived = 0");
     count.step();
     triples.reserve(static_cast<std::size_t>(count.integer(0)));
   }
-  Statement rows(db_, "SELECT s, p, o FROM triples");
+  Statement rows(db_, "SELECT s, p, o, derived FROM triples");
   auto limit = static_cast<std::int64_t>(dict.size());
   while (rows.step()) {
     auto s = rows.integer(0), p = rows.integer(1), o = rows.integer(2);
     if (s < 0 || p < 0 || o < 0 || s >= limit || p >= limit || o >= limit)
       throw std::runtime_error("corrupt triples table (unknown term id)");
-    triples.push_back({static_cast<TermId>(s), static_cast<TermId>(p), static_cast<TermId>(o)});
+    Triple t{static_cast<TermId>(s), static_cast<TermId>(p), static_cast<TermId>(o)};
+    (rows.integer(3) ? derived : triples).push_back(t);
   }
   PrefixMap prefixMap = PrefixMap::withStandardPrefixes();
   Statement prefixes(db_, "SELECT prefix, iri FROM prefixes");
   while (prefixes.step()) prefixMap.set(prefixes.text(0), prefixes.text(1));
   Statement rev(db_, "SELECT value FROM meta WHERE key = 'revision'");
   Revision revision = rev.step() ? std::stoull(rev.text(0)) : 0;
-  store_.restore(std::move(triples), revision, std::move(prefixMap));
+  store_.restore(std::move(triples), std::move(derived), revision, std::move(prefixMap));
 }
 
 void SqliteStore::persist(const Store& store, const ChangeEvent& change) {
@@ -205,24 +207,24 @@ void SqliteStore::persist(const Store& store, const ChangeEvent& change) {
         put.run();
       }
     }
-    if (!change.removed.empty()) {
-      Statement del(db_, "DELETE FROM triples WHERE s = ?1 AND p = ?2 AND o = ?3");
-      for (const auto& t : change.removed) {
-        del.bind(1, t.s);
-        del.bind(2, t.p);
-        del.bind(3, t.o);
-        del.run();
+    auto write = [&](const char* sql, const std::vector<Triple>& triples) {
+      if (triples.empty()) return;
+      Statement st(db_, sql);
+      for (const auto& t : triples) {
+        st.bind(1, t.s);
+        st.bind(2, t.p);
+        st.bind(3, t.o);
+        st.run();
       }
-    }
-    if (!change.added.empty()) {
-      Statement ins(db_, "INSERT OR IGNORE INTO triples(s, p, o) VALUES (?1, ?2, ?3)");
-      for (const auto& t : change.added) {
-        ins.bind(1, t.s);
-        ins.bind(2, t.p);
-        ins.bind(3, t.o);
-        ins.run();
-      }
-    }
+    };
+    write("DELETE FROM triples WHERE s = ?1 AND p = ?2 AND o = ?3 AND derived = 1",
+          change.derivedRemoved);
+    write("DELETE FROM triples WHERE s = ?1 AND p = ?2 AND o = ?3 AND derived = 0",
+          change.assertedRemoved);
+    write("INSERT OR REPLACE INTO triples(s, p, o, derived) VALUES (?1, ?2, ?3, 0)",
+          change.assertedAdded);
+    write("INSERT OR IGNORE INTO triples(s, p, o, derived) VALUES (?1, ?2, ?3, 1)",
+          change.derivedAdded);
     if (change.prefixes) {
       exec("DELETE FROM prefixes");
       Statement put(db_, "INSERT INTO prefixes(prefix, iri) VALUES (?1, ?2)");

@@ -1,6 +1,7 @@
 #include "ontoplan/kb/store.hpp"
 
 #include <algorithm>
+#include <iterator>
 
 namespace ontoplan::kb {
 
@@ -28,34 +29,40 @@ void Transaction::addAll(std::vector<Triple> triples) {
 }
 
 const ChangeEvent& Transaction::commit() {
+  Store::Batch batch;
   // Bulk additions precede every queued operation.
-  std::vector<Triple> adds = std::move(bulk_), removes;
+  batch.assertedAdds = std::move(bulk_);
   bulk_.clear();
-  bool anyRemove = std::any_of(ops_.begin(), ops_.end(), [](const Op& op) { return !op.add; });
-  if (!anyRemove) {
-    adds.reserve(adds.size() + ops_.size());
-    for (const auto& op : ops_) adds.push_back(op.t);
+  bool simple = std::all_of(ops_.begin(), ops_.end(),
+                            [](const Op& op) { return op.add && op.graph == Graph::Asserted; });
+  if (simple) {
+    batch.assertedAdds.reserve(batch.assertedAdds.size() + ops_.size());
+    for (const auto& op : ops_) batch.assertedAdds.push_back(op.t);
   } else {
-    // Mixed batch: the last operation on each triple wins.
+    // Mixed batch: per graph, the last operation on each triple wins.
     std::vector<Op> all;
-    all.reserve(adds.size() + ops_.size());
-    for (const auto& t : adds) all.push_back({t, true});
+    all.reserve(batch.assertedAdds.size() + ops_.size());
+    for (const auto& t : batch.assertedAdds) all.push_back({t, true, Graph::Asserted});
     all.insert(all.end(), ops_.begin(), ops_.end());
-    adds.clear();
+    batch.assertedAdds.clear();
     std::vector<std::size_t> order(all.size());
     for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+    auto key = [&](std::size_t i) { return std::pair{all[i].graph, all[i].t}; };
     std::stable_sort(order.begin(), order.end(),
-                     [&](std::size_t a, std::size_t b) { return all[a].t < all[b].t; });
+                     [&](std::size_t a, std::size_t b) { return key(a) < key(b); });
     for (std::size_t i = 0; i < order.size(); ++i) {
-      if (i + 1 < order.size() && all[order[i + 1]].t == all[order[i]].t) continue;
+      if (i + 1 < order.size() && key(order[i + 1]) == key(order[i])) continue;
       const auto& op = all[order[i]];
-      (op.add ? adds : removes).push_back(op.t);
+      if (op.graph == Graph::Asserted)
+        (op.add ? batch.assertedAdds : batch.assertedRemoves).push_back(op.t);
+      else
+        (op.add ? batch.derivedAdds : batch.derivedRemoves).push_back(op.t);
     }
   }
   ops_.clear();
   auto prefixes = std::move(prefixes_);
   prefixes_.clear();
-  last_ = store_->apply(std::move(adds), std::move(removes), prefixes);
+  last_ = store_->apply(std::move(batch), prefixes);
   return last_;
 }
 
@@ -71,32 +78,84 @@ void Store::unsubscribe(SubscriptionId id) {
   std::erase_if(subscribers_, [id](const auto& e) { return e.first == id; });
 }
 
-ChangeEvent Store::apply(std::vector<Triple> adds, std::vector<Triple> removes,
+PredicateStats Store::predicateStats(TermId p) const {
+  auto a = asserted_.predicateStats(p), d = derived_.predicateStats(p);
+  return {a.triples + d.triples,
+          std::max(a.subjects, d.subjects) + std::min(a.subjects, d.subjects) / 2,
+          std::max(a.objects, d.objects) + std::min(a.objects, d.objects) / 2};
+}
+
+std::size_t Store::memoryBytes() const {
+  return dict_.memoryBytes() + asserted_.memoryBytes() + derived_.memoryBytes();
+}
+
+namespace {
+void sortUnique(std::vector<Triple>& v, std::size_t idLimit) {
+  radixSortSpo(v, idLimit);
+  v.erase(std::unique(v.begin(), v.end()), v.end());
+}
+std::vector<Triple> setUnion(const std::vector<Triple>& a, const std::vector<Triple>& b) {
+  std::vector<Triple> out;
+  out.reserve(a.size() + b.size());
+  std::set_union(a.begin(), a.end(), b.begin(), b.end(), std::back_inserter(out));
+  return out;
+}
+std::vector<Triple> setMinus(const std::vector<Triple>& a, const std::vector<Triple>& b) {
+  std::vector<Triple> out;
+  std::set_difference(a.begin(), a.end(), b.begin(), b.end(), std::back_inserter(out));
+  return out;
+}
+}  // namespace
+
+ChangeEvent Store::apply(Batch b,
                          const std::vector<std::pair<std::string, std::string>>& prefixes) {
-  radixSortSpo(adds, dict_.size());
-  adds.erase(std::unique(adds.begin(), adds.end()), adds.end());
-  if (index_.size() > 0) std::erase_if(adds, [&](const Triple& t) { return index_.contains(t); });
-  radixSortSpo(removes, dict_.size());
-  removes.erase(std::unique(removes.begin(), removes.end()), removes.end());
-  std::erase_if(removes, [&](const Triple& t) { return !index_.contains(t); });
+  const std::size_t limit = dict_.size();
+  for (auto* v : {&b.assertedAdds, &b.assertedRemoves, &b.derivedAdds, &b.derivedRemoves})
+    sortUnique(*v, limit);
+  ChangeEvent ev;
+  // Asserted graph.
+  if (asserted_.size() > 0)
+    std::erase_if(b.assertedAdds, [&](const Triple& t) { return asserted_.contains(t); });
+  std::erase_if(b.assertedRemoves, [&](const Triple& t) { return !asserted_.contains(t); });
+  // Derived graph: nothing asserted (before or after this commit) is also derived.
+  std::erase_if(b.derivedAdds, [&](const Triple& t) {
+    bool assertedAfter =
+        (asserted_.contains(t) &&
+         !std::binary_search(b.assertedRemoves.begin(), b.assertedRemoves.end(), t)) ||
+        std::binary_search(b.assertedAdds.begin(), b.assertedAdds.end(), t);
+    return assertedAfter || derived_.contains(t);
+  });
+  std::erase_if(b.derivedRemoves, [&](const Triple& t) { return !derived_.contains(t); });
+  // Asserting a derived triple moves it out of the derived graph.
+  std::vector<Triple> moved;
+  if (derived_.size() > 0)
+    for (const auto& t : b.assertedAdds)
+      if (derived_.contains(t)) moved.push_back(t);
+  ev.derivedRemoved = setUnion(b.derivedRemoves, moved);
+  ev.derivedAdded = std::move(b.derivedAdds);
+  ev.assertedAdded = std::move(b.assertedAdds);
+  ev.assertedRemoved = std::move(b.assertedRemoves);
+  // Visible changes.
+  ev.added = setUnion(setMinus(ev.assertedAdded, moved), ev.derivedAdded);
+  ev.removed = setUnion(ev.assertedRemoved, b.derivedRemoves);
 
   PrefixMap newPrefixes = prefixes_;
   for (const auto& [p, iri] : prefixes) newPrefixes.set(p, iri);
   bool prefixesChanged = !(newPrefixes == prefixes_);
-
-  ChangeEvent ev;
   ev.firstNewTerm = persistedTerms_;
-  if (adds.empty() && removes.empty() && !prefixesChanged) {
+  bool any = !ev.assertedAdded.empty() || !ev.assertedRemoved.empty() || !ev.derivedAdded.empty() ||
+             !ev.derivedRemoved.empty();
+  if (!any && !prefixesChanged) {
     ev.revision = revision_;
     return ev;
   }
-  if (prefixesChanged) ev.prefixes = &newPrefixes;
   ev.revision = revision_ + 1;
-  ev.added = std::move(adds);
-  ev.removed = std::move(removes);
+  if (prefixesChanged) ev.prefixes = &newPrefixes;
   if (journal_) journal_->persist(*this, ev);  // throws: nothing changed
-  index_.erase(ev.removed);
-  index_.insert(ev.added);
+  derived_.erase(ev.derivedRemoved);
+  asserted_.erase(ev.assertedRemoved);
+  asserted_.insert(ev.assertedAdded);
+  derived_.insert(ev.derivedAdded);
   revision_ = ev.revision;
   persistedTerms_ = dict_.size();
   if (prefixesChanged) {
@@ -107,21 +166,28 @@ ChangeEvent Store::apply(std::vector<Triple> adds, std::vector<Triple> removes,
   return ev;
 }
 
-void Store::restore(std::vector<Triple> triples, Revision revision, PrefixMap prefixes) {
-  index_.assign(std::move(triples));
-  prefixes_ = std::move(prefixes);
+void Store::restore(std::vector<Triple> asserted, std::vector<Triple> derived, Revision revision,
+                    PrefixMap prefixes) {
+  asserted_.assign(std::move(asserted));
+  derived_.assign(std::move(derived));
   revision_ = revision;
+  prefixes_ = std::move(prefixes);
   persistedTerms_ = dict_.size();
 }
 
-std::vector<Triple> Store::triples() const {
+std::vector<Triple> Store::triples(Graph g) const {
+  const TripleIndex& index = graph(g);
   std::vector<Triple> out;
-  out.reserve(size());
-  auto c = index_.match({});
+  out.reserve(index.size());
+  auto c = index.match({});
   Triple t;
   while (c.next(t)) out.push_back(t);
   std::sort(out.begin(), out.end());
   return out;
+}
+
+std::vector<Triple> Store::triples() const {
+  return setUnion(triples(Graph::Asserted), triples(Graph::Derived));
 }
 
 }  // namespace ontoplan::kb

@@ -61,6 +61,7 @@ TEST(SqliteStore, ReopenGivesTheIdenticalStore) {
   SqliteStore reopened(db.path.string(), again);
   EXPECT_EQ(again.revision(), 3u);
   EXPECT_EQ(again.triples(), ids);  // same ids too
+  EXPECT_EQ(again.triples(Graph::Derived).size(), 1u);
   EXPECT_EQ(ntriples(again), before);
   EXPECT_EQ(*again.prefixes().get("sp"), "http://ex.org/sparql-style#");
   // Keeps working after reopening.

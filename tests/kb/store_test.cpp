@@ -125,3 +125,47 @@ TEST(Store, LargeMixedBatch) {
   EXPECT_EQ(ev.added.size(), 100u);
   EXPECT_EQ(store.size(), 5100u);
 }
+
+TEST(Store, DerivedTriplesAreAGraphOfTheirOwn) {
+  Store store;
+  auto a = store.intern(ex("a")), p = store.intern(ex("p")), b = store.intern(ex("b")),
+       c = store.intern(ex("c"));
+  std::vector<ChangeEvent> events;
+  store.subscribe([&](const ChangeEvent& e) { events.push_back(e); });
+  auto tx = store.begin();
+  tx.add({a, p, b});
+  tx.add({a, p, c}, Graph::Derived);
+  tx.add({a, p, b}, Graph::Derived);  // already asserted: not derived as well
+  tx.commit();
+  EXPECT_TRUE(store.isAsserted({a, p, b}));
+  EXPECT_FALSE(store.isDerived({a, p, b}));
+  EXPECT_TRUE(store.isDerived({a, p, c}));
+  EXPECT_EQ(store.size(), 2u);
+  EXPECT_EQ(events.back().added.size(), 2u);
+  EXPECT_EQ(events.back().derivedAdded.size(), 1u);
+  EXPECT_TRUE(events.back().changesAsserted());
+
+  // Asserting a derived triple moves it: no visible change, both graph lists say so.
+  tx.add({a, p, c});
+  tx.commit();
+  EXPECT_TRUE(events.back().added.empty());
+  EXPECT_EQ(events.back().assertedAdded.size(), 1u);
+  EXPECT_EQ(events.back().derivedRemoved.size(), 1u);
+  EXPECT_TRUE(store.isAsserted({a, p, c}));
+  EXPECT_FALSE(store.isDerived({a, p, c}));
+
+  // A reasoner-only commit changes no asserted triple.
+  tx.add({b, p, c}, Graph::Derived);
+  tx.commit();
+  EXPECT_FALSE(events.back().changesAsserted());
+  tx.remove({b, p, c}, Graph::Derived);
+  tx.remove({a, p, b}, Graph::Derived);  // not derived: ignored
+  tx.commit();
+  EXPECT_EQ(events.back().removed.size(), 1u);
+  EXPECT_TRUE(store.contains({a, p, b}));
+  std::size_t seen = 0;
+  auto cur = store.match({a, kAny, kAny});
+  Triple t;
+  while (cur.next(t)) ++seen;
+  EXPECT_EQ(seen, 2u);
+}

@@ -1,5 +1,6 @@
 #pragma once
-// The knowledge base: dictionary, triple index, prefixes, revisions and change subscribers.
+// The knowledge base: dictionary, asserted and derived triples, prefixes, revisions and change
+// subscribers.
 #include <functional>
 #include <memory>
 #include <string>
@@ -22,23 +23,28 @@ class CommitJournal {
   virtual void persist(const Store& store, const ChangeEvent& change) = 0;
 };
 
-/// A batch of additions and removals that commits atomically. Operations on the same triple
-/// resolve in call order (the last one wins). Destroying an uncommitted transaction discards it.
-/// Example: auto tx = store.begin(); tx.add(s, p, o); tx.remove(t); tx.commit();
+/// Which of the store's two graphs a triple belongs to: what was said (loaded files, sensors,
+/// users) or what the rules concluded. A triple is in at most one: asserting a derived triple
+/// moves it.
+enum class Graph : std::uint8_t { Asserted, Derived };
+
+/// A batch of additions and removals that commits atomically. Operations on the same triple and
+/// graph resolve in call order (the last one wins). Destroying an uncommitted transaction
+/// discards it. Example: auto tx = store.begin(); tx.add(s, p, o); tx.remove(t); tx.commit();
 class Transaction {
  public:
   explicit Transaction(Store& store) : store_(&store) {}
-  void add(const Triple& t) { ops_.push_back({t, true}); }
+  void add(const Triple& t, Graph g = Graph::Asserted) { ops_.push_back({t, true, g}); }
   void add(TermId s, TermId p, TermId o) { add(Triple{s, p, o}); }
   void add(const Term& s, const Term& p, const Term& o);
-  /// Adds many triples at once (a bulk load), without per-triple bookkeeping.
+  /// Adds many asserted triples at once (a bulk load), without per-triple bookkeeping.
   void addAll(std::vector<Triple> triples);
-  void remove(const Triple& t) { ops_.push_back({t, false}); }
+  void remove(const Triple& t, Graph g = Graph::Asserted) { ops_.push_back({t, false, g}); }
+  void remove(const Term& s, const Term& p, const Term& o);
   /// Declares (or redeclares) a prefix as part of this transaction.
   void declarePrefix(std::string prefix, std::string iri) {
     prefixes_.emplace_back(std::move(prefix), std::move(iri));
   }
-  void remove(const Term& s, const Term& p, const Term& o);
   std::size_t pending() const { return ops_.size() + bulk_.size(); }
   /// Applies the batch, bumps the revision and publishes one ChangeEvent. A batch that changes
   /// nothing (no triple, no prefix) keeps the revision and publishes nothing. Returns the event.
@@ -53,6 +59,7 @@ class Transaction {
   struct Op {
     Triple t;
     bool add;
+    Graph graph;
   };
   Store* store_;
   std::vector<Op> ops_;
@@ -61,10 +68,20 @@ class Transaction {
   ChangeEvent last_;
 };
 
-/// An in-memory RDF store of id triples (see TripleIndex), whose only way of changing is a
-/// committed Transaction. Every commit increments the revision and notifies subscribers with
-/// one ChangeEvent, so reasoners and executors hang off a single source of change.
-/// Single-threaded: callers serialise access.
+/// Iterates the matches of a pattern in the asserted graph, then in the derived one.
+class StoreCursor {
+ public:
+  StoreCursor(TripleCursor asserted, TripleCursor derived) : a_(asserted), d_(derived) {}
+  bool next(Triple& out) { return a_.next(out) || d_.next(out); }
+
+ private:
+  TripleCursor a_, d_;
+};
+
+/// An in-memory RDF store of id triples (see TripleIndex) in two disjoint graphs, asserted and
+/// derived, whose only way of changing is a committed Transaction. Every commit increments the
+/// revision and notifies subscribers with one ChangeEvent, so reasoners and executors hang off
+/// a single source of change. Queries see both graphs. Single-threaded: callers serialise access.
 class Store {
  public:
   using Subscriber = std::function<void(const ChangeEvent&)>;
@@ -75,12 +92,22 @@ class Store {
   Dictionary& dictionary() { return dict_; }
   const Dictionary& dictionary() const { return dict_; }
   const PrefixMap& prefixes() const { return prefixes_; }
-  const TripleIndex& index() const { return index_; }
+  const TripleIndex& graph(Graph g) const { return g == Graph::Asserted ? asserted_ : derived_; }
 
   Revision revision() const { return revision_; }
-  std::size_t size() const { return index_.size(); }
-  bool contains(const Triple& t) const { return index_.contains(t); }
-  TripleCursor match(const TriplePattern& q) const { return index_.match(q); }
+  std::size_t size() const { return asserted_.size() + derived_.size(); }
+  bool contains(const Triple& t) const { return asserted_.contains(t) || derived_.contains(t); }
+  bool isAsserted(const Triple& t) const { return asserted_.contains(t); }
+  bool isDerived(const Triple& t) const { return derived_.contains(t); }
+  StoreCursor match(const TriplePattern& q) const {
+    return {asserted_.match(q), derived_.match(q)};
+  }
+  /// Upper bound of the matches of `q` (index range sizes), for join ordering.
+  std::size_t estimate(const TriplePattern& q) const {
+    return asserted_.estimate(q) + derived_.estimate(q);
+  }
+  PredicateStats predicateStats(TermId p) const;
+  std::size_t memoryBytes() const;
 
   TermId intern(const Term& t) { return dict_.intern(t); }
   /// The id of `t`, or kNoTerm when the store has never seen it.
@@ -93,18 +120,22 @@ class Store {
 
   /// Replaces the whole content at a given revision without publishing (used when reopening
   /// a persisted store).
-  void restore(std::vector<Triple> triples, Revision revision, PrefixMap prefixes);
-  /// All triples, sorted in SPO id order.
+  void restore(std::vector<Triple> asserted, std::vector<Triple> derived, Revision revision,
+               PrefixMap prefixes);
+  /// All triples of both graphs (or of one), sorted in SPO id order.
   std::vector<Triple> triples() const;
+  std::vector<Triple> triples(Graph g) const;
 
  private:
   friend class Transaction;
-  ChangeEvent apply(std::vector<Triple> adds, std::vector<Triple> removes,
-                    const std::vector<std::pair<std::string, std::string>>& prefixes);
+  struct Batch {
+    std::vector<Triple> assertedAdds, assertedRemoves, derivedAdds, derivedRemoves;
+  };
+  ChangeEvent apply(Batch batch, const std::vector<std::pair<std::string, std::string>>& prefixes);
 
   Dictionary dict_;
   PrefixMap prefixes_;
-  TripleIndex index_;
+  TripleIndex asserted_, derived_;
   Revision revision_ = 0;
   std::size_t persistedTerms_ = 0;
   CommitJournal* journal_ = nullptr;
