@@ -52,6 +52,9 @@ TEST(SqliteStore, ReopenGivesTheIdenticalStore) {
     auto tx = store.begin();
     tx.remove(Term::iri("http://ex.org/pillar1"), Term::iri("http://ex.org/radius"),
               Term::decimal(0.5));
+    tx.add({store.intern(Term::iri("http://ex.org/pillar1")),
+            store.intern(Term::iri("http://ex.org/d")), store.intern(Term::integer(1))},
+           Graph::Derived);
     tx.commit();
     before = ntriples(store);
     ids = store.triples();
