@@ -29,6 +29,7 @@ endif()
 set(ONTOPLAN_SOURCE_DIR ${CMAKE_CURRENT_SOURCE_DIR})
 
 add_subdirectory(kb)
+add_subdirectory(rules)
 add_subdirectory(cli)
 
 if(ONTOPLAN_BUILD_TESTS)

@@ -1,0 +1,53 @@
+#pragma once
+// The checked form of a rule file: rules whose terms are resolved RDF terms or variables.
+#include <string>
+#include <vector>
+
+#include "ontoplan/kb/prefix_map.hpp"
+#include "ontoplan/kb/term.hpp"
+
+namespace ontoplan::rules {
+
+/// Where something was written: file, 1-based line and column.
+struct SourcePos {
+  std::string file;
+  unsigned line = 0;
+  unsigned column = 0;
+};
+
+/// A variable (?x) or a constant term, resolved: CURIEs are already expanded.
+struct RuleTerm {
+  bool isVariable = false;
+  std::string var;    // without '?'
+  kb::Term constant;  // when not a variable
+  SourcePos pos;
+  std::string text() const { return isVariable ? "?" + var : constant.toNTriples(); }
+};
+
+/// A body or head clause: a triple pattern (s p o) or a builtin call name(args...).
+struct Clause {
+  enum class Kind { Triple, Builtin };
+  Kind kind = Kind::Triple;
+  RuleTerm s, p, o;           // Triple
+  std::string builtin;        // Builtin
+  std::vector<RuleTerm> args;  // Builtin
+  SourcePos pos;
+};
+
+/// A forward rule: when every body clause holds, the head clauses are asserted as derived.
+/// Example (Jena syntax): [sco: (?x rdf:type ?a) (?a rdfs:subClassOf ?b) -> (?x rdf:type ?b)]
+struct Rule {
+  std::string name;  // "" when the rule has none; diagnostics then use file:line
+  std::vector<Clause> body, head;
+  SourcePos pos;
+  std::string label() const;
+};
+
+/// Every rule of a file and of the files it includes, in order, with the prefixes declared.
+struct RuleSet {
+  std::vector<Rule> rules;
+  kb::PrefixMap prefixes;
+  std::vector<std::string> files;  // the file and its includes, in load order
+};
+
+}  // namespace ontoplan::rules

@@ -1,0 +1,25 @@
+#pragma once
+// Reading rule files in Apache Jena's rule syntax.
+#include <string>
+#include <string_view>
+
+#include "ontoplan/kb/diagnostic.hpp"
+#include "ontoplan/rules/ast.hpp"
+#include "ontoplan/rules/builtin_catalog.hpp"
+
+namespace ontoplan::rules {
+
+/// Reads a rule file and its @include files: @prefix p: <iri>. , @include <file>. , comments
+/// (# and //), rules [name: body -> head] and the unbracketed form body -> head . Terms: ?vars,
+/// <iri>, prefix:local, 'text', "text", numbers, 'v'^^xsd:double, "t"@en. The rules are then
+/// checked (unknown builtins, wrong arity, unbound head variables, variables a test uses but
+/// nothing binds, negation that is not stratifiable). Throws kb::InputError with every error of
+/// every file, each as file:line:column: message.
+RuleSet parseRuleFile(const std::string& path,
+                      const BuiltinCatalog& builtins = BuiltinCatalog::standard());
+
+/// The same for text; @include paths are relative to `baseDir`.
+RuleSet parseRuleText(std::string_view text, std::string_view name, const std::string& baseDir = ".",
+                      const BuiltinCatalog& builtins = BuiltinCatalog::standard());
+
+}  // namespace ontoplan::rules
