@@ -8,5 +8,6 @@ add_executable(ontoplan
   src/cmd_load.cpp
   src/cmd_export.cpp
   src/cmd_query.cpp
+  src/cmd_reason.cpp
 )
-target_link_libraries(ontoplan PRIVATE ontoplan::kb CLI11::CLI11)
+target_link_libraries(ontoplan PRIVATE ontoplan::reasoner ontoplan::rules ontoplan::kb CLI11::CLI11)

@@ -7,6 +7,7 @@ namespace ontoplan::cli {
 void addLoadCommand(CLI::App& app);
 void addExportCommand(CLI::App& app);
 void addQueryCommand(CLI::App& app);
+void addReasonCommand(CLI::App& app);
 
 /// Thrown by a subcommand to exit with `code` after printing `message` (one line).
 struct CommandError {

@@ -3,6 +3,7 @@
 
 #include "commands.hpp"
 #include "ontoplan/kb/diagnostic.hpp"
+#include "ontoplan/reasoner/reasoner.hpp"
 
 int main(int argc, char** argv) {
   CLI::App app{"ontoplan: a knowledge engine that couples an ontology with a temporal planner"};
@@ -11,6 +12,7 @@ int main(int argc, char** argv) {
   ontoplan::cli::addLoadCommand(app);
   ontoplan::cli::addExportCommand(app);
   ontoplan::cli::addQueryCommand(app);
+  ontoplan::cli::addReasonCommand(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -18,6 +20,9 @@ int main(int argc, char** argv) {
   } catch (const ontoplan::kb::InputError& e) {
     for (const auto& d : e.diagnostics()) std::cerr << d.format() << '\n';
     return 1;
+  } catch (const ontoplan::reasoner::DerivationLimitExceeded& e) {
+    std::cerr << "ontoplan: " << e.what() << '\n';
+    return 3;
   } catch (const ontoplan::cli::CommandError& e) {
     std::cerr << "ontoplan: " << e.message << '\n';
     return e.code;

@@ -76,6 +76,13 @@ Store::SubscriptionId Store::subscribe(Subscriber fn) {
 
 void Store::unsubscribe(SubscriptionId id) {
   std::erase_if(subscribers_, [id](const auto& e) { return e.first == id; });
+  std::erase_if(hooks_, [id](const auto& e) { return e.first == id; });
+}
+
+Store::SubscriptionId Store::addCommitHook(Subscriber fn) {
+  auto id = nextSubscription_++;
+  hooks_.emplace_back(id, std::move(fn));
+  return id;
 }
 
 PredicateStats Store::predicateStats(TermId p) const {
@@ -163,6 +170,8 @@ ChangeEvent Store::apply(Batch b,
     ev.prefixes = &prefixes_;
   }
   for (const auto& [id, fn] : subscribers_) fn(ev);
+  auto hooks = hooks_;  // a hook may commit, and so re-enter apply
+  for (const auto& [id, fn] : hooks) fn(ev);
   return ev;
 }
 

@@ -116,6 +116,9 @@ class Store {
   Transaction begin() { return Transaction(*this); }
   SubscriptionId subscribe(Subscriber fn);
   void unsubscribe(SubscriptionId id);
+  /// A maintainer (the reasoner) runs after every subscriber has seen a commit, and may commit
+  /// a follow-up transaction of its own; that one is delivered in order, as the next revision.
+  SubscriptionId addCommitHook(Subscriber fn);
   void setJournal(CommitJournal* journal) { journal_ = journal; }
 
   /// Replaces the whole content at a given revision without publishing (used when reopening
@@ -140,6 +143,7 @@ class Store {
   std::size_t persistedTerms_ = 0;
   CommitJournal* journal_ = nullptr;
   std::vector<std::pair<SubscriptionId, Subscriber>> subscribers_;
+  std::vector<std::pair<SubscriptionId, Subscriber>> hooks_;
   SubscriptionId nextSubscription_ = 1;
 };
 

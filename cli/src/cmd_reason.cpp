@@ -1,0 +1,75 @@
+// ontoplan reason --rules R... --data D... [-o out.nt] [--derived-only]
+#include <fstream>
+#include <iostream>
+
+#include "commands.hpp"
+#include "ontoplan/kb/rdf_io.hpp"
+#include "ontoplan/reasoner/reasoner.hpp"
+#include "ontoplan/rules/parser.hpp"
+
+namespace ontoplan::cli {
+
+namespace {
+
+void writeGraph(const kb::Store& store, bool derivedOnly, std::ostream& out) {
+  if (!derivedOnly) {
+    kb::writeNTriples(store, out);
+    return;
+  }
+  // Only the derived graph, in the same sorted order as a full export.
+  kb::Store view;
+  auto tx = view.begin();
+  for (const auto& t : store.triples(kb::Graph::Derived))
+    tx.add(store.dictionary().term(t.s), store.dictionary().term(t.p), store.dictionary().term(t.o));
+  tx.commit();
+  kb::writeNTriples(view, out);
+}
+
+}  // namespace
+
+void addReasonCommand(CLI::App& app) {
+  auto* cmd = app.add_subcommand(
+      "reason", "Compute the closure of data files under rule files and write it as N-Triples");
+  auto rulesFiles = std::make_shared<std::vector<std::string>>();
+  auto dataFiles = std::make_shared<std::vector<std::string>>();
+  auto output = std::make_shared<std::string>();
+  auto derivedOnly = std::make_shared<bool>(false);
+  auto limit = std::make_shared<std::size_t>(reasoner::ReasonerOptions{}.maxDerived);
+  cmd->add_option("--rules", *rulesFiles, "rule file (Jena syntax); repeat for more")
+      ->required()
+      ->check(CLI::ExistingFile);
+  cmd->add_option("--data", *dataFiles, "data file (.nt, .ttl); repeat for more")
+      ->required()
+      ->check(CLI::ExistingFile);
+  cmd->add_option("-o,--output", *output, "output file (default: standard output)");
+  cmd->add_flag("--derived-only", *derivedOnly, "write only the derived triples");
+  cmd->add_option("--max-derived", *limit, "stop with an error past this many derived triples");
+  cmd->callback([=] {
+    rules::RuleSet all;
+    all.prefixes = kb::PrefixMap::withStandardPrefixes();
+    for (const auto& f : *rulesFiles) {
+      auto rs = rules::parseRuleFile(f);
+      all.rules.insert(all.rules.end(), rs.rules.begin(), rs.rules.end());
+    }
+    kb::Store store;
+    kb::RdfLoader loader(store);
+    for (const auto& f : *dataFiles) loader.addFile(f);
+    loader.commit();
+    reasoner::Reasoner r(store, std::move(all), reasoner::BuiltinRegistry::standard(),
+                         {.maxDerived = *limit});
+    auto st = r.materialize();
+    std::cerr << "reason: " << store.graph(kb::Graph::Asserted).size() << " asserted, "
+              << st.derivedAdded << " derived triples in " << st.seconds << " s (" << st.rounds
+              << " rounds)\n";
+    if (output->empty()) {
+      writeGraph(store, *derivedOnly, std::cout);
+      return;
+    }
+    std::ofstream out(*output, std::ios::binary);
+    if (!out) throw CommandError{"cannot write " + *output};
+    writeGraph(store, *derivedOnly, out);
+    if (!out) throw CommandError{"error writing " + *output};
+  });
+}
+
+}  // namespace ontoplan::cli

@@ -1,0 +1,75 @@
+#pragma once
+// Forward chaining over a store: materialisation, incremental maintenance, explanations.
+#include <memory>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "ontoplan/kb/store.hpp"
+#include "ontoplan/reasoner/builtins.hpp"
+#include "ontoplan/rules/ast.hpp"
+
+namespace ontoplan::reasoner {
+
+struct ReasonerOptions {
+  /// Stops a closure that would grow past this many derived triples (makeSkolem chains can be
+  /// infinite) with DerivationLimitExceeded.
+  std::size_t maxDerived = 20'000'000;
+};
+
+/// Thrown when the derivation limit is reached; the store is left as it was.
+class DerivationLimitExceeded : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+struct ReasonerStats {
+  std::size_t derivedAdded = 0;
+  std::size_t derivedRemoved = 0;
+  std::size_t rounds = 0;
+  double seconds = 0;
+  bool recomputed = false;  // an incremental update fell back to a full recomputation
+};
+
+/// One way a derived triple follows: the rule and the facts that matched its body.
+struct Justification {
+  std::string rule;
+  std::vector<kb::Triple> premises;
+};
+
+/// The forward-chaining reasoner. Rules compile to join plans over the store's indexes and run
+/// semi-naively to a fixpoint, stratum by stratum (a stratum reads the negated predicates of
+/// lower strata only). The store's derived graph holds exactly what the rules conclude from the
+/// asserted graph. Once attached, every commit that changes asserted triples is followed by one
+/// commit of the derived changes: additions run semi-naively from the new facts; removals use
+/// DRed (over-delete what a removed fact supported, then re-derive what still has support).
+/// Where a change could flip a negation (noValue) in a higher stratum, the strata from there up
+/// are recomputed.
+class Reasoner {
+ public:
+  Reasoner(kb::Store& store, rules::RuleSet rules,
+           BuiltinRegistry builtins = BuiltinRegistry::standard(), ReasonerOptions options = {});
+  ~Reasoner();
+  Reasoner(const Reasoner&) = delete;
+  Reasoner& operator=(const Reasoner&) = delete;
+
+  /// Recomputes the derived graph from the asserted one, committing the difference.
+  ReasonerStats materialize();
+  /// Follows every later commit of asserted triples (see above).
+  void attach();
+  void detach();
+  const ReasonerStats& lastStats() const { return last_; }
+
+  /// The justifications of `t` (empty when it is asserted or not derivable), and recursively
+  /// of its derived premises, down to asserted facts.
+  std::vector<Justification> why(const kb::Triple& t) const;
+
+  std::size_t ruleCount() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+  ReasonerStats last_;
+};
+
+}  // namespace ontoplan::reasoner

@@ -1,0 +1,241 @@
+#include "ontoplan/reasoner/builtins.hpp"
+
+#include <cmath>
+#include <regex>
+
+#include "ontoplan/kb/triple.hpp"
+#include "ontoplan/kb/vocabulary.hpp"
+
+namespace ontoplan::reasoner {
+
+namespace {
+
+using kb::Number;
+using kb::TermId;
+
+std::optional<Number> num(BuiltinCall& c, std::size_t i) { return c.dict.number(c.args[i]); }
+
+TermId internNumber(kb::Dictionary& d, const Number& n) {
+  switch (n.kind) {
+    case Number::Kind::Integer: return d.internLiteral(kb::formatNumber(n), kb::vocab::kXsdInteger);
+    case Number::Kind::Decimal: return d.internLiteral(kb::formatNumber(n), kb::vocab::kXsdDecimal);
+    case Number::Kind::Double: return d.internLiteral(kb::formatNumber(n), kb::vocab::kXsdDouble);
+  }
+  return kb::kNoTerm;
+}
+
+// Writes `value` to the output argument, or compares it with a bound one (by value).
+bool output(BuiltinCall& c, std::size_t i, TermId value) {
+  if (c.args[i] == kb::kAny) {
+    c.args[i] = value;
+    return true;
+  }
+  if (c.args[i] == value) return true;
+  auto a = c.dict.number(c.args[i]), b = c.dict.number(value);
+  return a && b && kb::compare(*a, *b) == 0;
+}
+
+bool outputNumber(BuiltinCall& c, std::size_t i, const Number& n) {
+  return output(c, i, internNumber(c.dict, n));
+}
+
+// The kind of a result of two operands: integer op integer stays integer (except quotient).
+Number::Kind widest(const Number& a, const Number& b) {
+  if (a.kind == Number::Kind::Double || b.kind == Number::Kind::Double) return Number::Kind::Double;
+  if (a.kind == Number::Kind::Decimal || b.kind == Number::Kind::Decimal) return Number::Kind::Decimal;
+  return Number::Kind::Integer;
+}
+
+Number make(Number::Kind k, double v) {
+  return k == Number::Kind::Double ? Number::ofDouble(v) : Number::ofDecimal(v);
+}
+
+BuiltinFn arithmetic(char op) {
+  return [op](BuiltinCall& c) {
+    auto a = num(c, 0), b = num(c, 1);
+    if (!a || !b) return false;
+    auto k = widest(*a, *b);
+    if (k == Number::Kind::Integer && op != '/') {
+      std::int64_t r = 0;
+      bool overflow = false;
+      switch (op) {
+        case '+': overflow = __builtin_add_overflow(a->integer, b->integer, &r); break;
+        case '-': overflow = __builtin_sub_overflow(a->integer, b->integer, &r); break;
+        case '*': overflow = __builtin_mul_overflow(a->integer, b->integer, &r); break;
+        case 'm': r = std::min(a->integer, b->integer); break;
+        case 'M': r = std::max(a->integer, b->integer); break;
+      }
+      if (!overflow) return outputNumber(c, 2, Number::ofInteger(r));
+      k = Number::Kind::Double;
+    }
+    double x = a->asDouble(), y = b->asDouble(), r = 0;
+    switch (op) {
+      case '+': r = x + y; break;
+      case '-': r = x - y; break;
+      case '*': r = x * y; break;
+      case '/':
+        if (y == 0) return false;  // no result rather than infinity
+        r = x / y;
+        if (k == Number::Kind::Integer) k = Number::Kind::Decimal;
+        break;
+      case 'm': r = std::min(x, y); break;
+      case 'M': r = std::max(x, y); break;
+    }
+    return outputNumber(c, 2, make(k, r));
+  };
+}
+
+BuiltinFn unaryMath(double (*f)(double)) {
+  return [f](BuiltinCall& c) {
+    auto a = num(c, 0);
+    if (!a) return false;
+    double r = f(a->asDouble());
+    if (!std::isfinite(r)) return false;
+    return outputNumber(c, 1, Number::ofDouble(r));
+  };
+}
+
+enum class Cmp { Eq, Ne, Lt, Gt, Le, Ge };
+
+// Numbers compare by value; other terms are equal when identical and ordered by lexical form
+// (literals only: an IRI is neither less nor greater than anything).
+BuiltinFn comparison(Cmp op) {
+  return [op](BuiltinCall& c) {
+    auto a = c.dict.number(c.args[0]), b = c.dict.number(c.args[1]);
+    std::partial_ordering o = std::partial_ordering::unordered;
+    if (a && b) {
+      o = kb::compare(*a, *b);
+    } else if (op == Cmp::Eq || op == Cmp::Ne) {
+      return (c.args[0] == c.args[1]) == (op == Cmp::Eq);
+    } else if (c.dict.kind(c.args[0]) == kb::TermKind::Literal &&
+               c.dict.kind(c.args[1]) == kb::TermKind::Literal) {
+      o = c.dict.value(c.args[0]) <=> c.dict.value(c.args[1]);
+    }
+    switch (op) {
+      case Cmp::Eq: return o == 0;
+      case Cmp::Ne: return o != 0;
+      case Cmp::Lt: return o < 0;
+      case Cmp::Gt: return o > 0;
+      case Cmp::Le: return o <= 0;
+      case Cmp::Ge: return o >= 0;
+    }
+    return false;
+  };
+}
+
+std::uint64_t fnv(std::string_view s, std::uint64_t h) {
+  for (unsigned char ch : s) {
+    h ^= ch;
+    h *= 1099511628211ull;
+  }
+  return h;
+}
+
+}  // namespace
+
+void BuiltinRegistry::add(rules::BuiltinSignature sig, BuiltinFn fn) {
+  fns_[sig.name] = std::move(fn);
+  catalog_.declare(std::move(sig));
+}
+
+const BuiltinFn* BuiltinRegistry::find(std::string_view name) const {
+  auto it = fns_.find(name);
+  return it == fns_.end() ? nullptr : &it->second;
+}
+
+BuiltinRegistry BuiltinRegistry::standard() {
+  BuiltinRegistry r;
+  const auto& std = rules::BuiltinCatalog::standard();
+  auto sig = [&](const char* n) { return *std.find(n); };
+  r.add(sig("equal"), comparison(Cmp::Eq));
+  r.add(sig("notEqual"), comparison(Cmp::Ne));
+  r.add(sig("lessThan"), comparison(Cmp::Lt));
+  r.add(sig("greaterThan"), comparison(Cmp::Gt));
+  r.add(sig("le"), comparison(Cmp::Le));
+  r.add(sig("ge"), comparison(Cmp::Ge));
+  r.add(sig("sum"), arithmetic('+'));
+  r.add(sig("difference"), arithmetic('-'));
+  r.add(sig("product"), arithmetic('*'));
+  r.add(sig("quotient"), arithmetic('/'));
+  r.add(sig("min"), arithmetic('m'));
+  r.add(sig("max"), arithmetic('M'));
+  r.add(sig("absolute"), [](BuiltinCall& c) {
+    auto a = num(c, 0);
+    if (!a) return false;
+    if (a->kind == Number::Kind::Integer)
+      return a->integer != INT64_MIN && outputNumber(c, 1, Number::ofInteger(std::llabs(a->integer)));
+    return outputNumber(c, 1, make(a->kind, std::fabs(a->real)));
+  });
+  r.add(sig("sqrt"), unaryMath([](double x) { return std::sqrt(x); }));
+  r.add(sig("sin"), unaryMath([](double x) { return std::sin(x); }));
+  r.add(sig("cos"), unaryMath([](double x) { return std::cos(x); }));
+  r.add(sig("atan2"), [](BuiltinCall& c) {
+    auto y = num(c, 0), x = num(c, 1);
+    if (!y || !x) return false;
+    return outputNumber(c, 2, Number::ofDouble(std::atan2(y->asDouble(), x->asDouble())));
+  });
+  r.add(sig("pi"), [](BuiltinCall& c) { return outputNumber(c, 0, Number::ofDouble(M_PI)); });
+  auto kindIs = [](kb::TermKind k, bool want) {
+    return [k, want](BuiltinCall& c) { return (c.dict.kind(c.args[0]) == k) == want; };
+  };
+  r.add(sig("isLiteral"), kindIs(kb::TermKind::Literal, true));
+  r.add(sig("notLiteral"), kindIs(kb::TermKind::Literal, false));
+  r.add(sig("isBNode"), kindIs(kb::TermKind::Blank, true));
+  r.add(sig("notBNode"), kindIs(kb::TermKind::Blank, false));
+  r.add(sig("bound"), [](BuiltinCall& c) {
+    for (auto a : c.args)
+      if (a == kb::kAny) return false;
+    return true;
+  });
+  r.add(sig("unbound"), [](BuiltinCall& c) {
+    for (auto a : c.args)
+      if (a != kb::kAny) return false;
+    return true;
+  });
+  auto concat = [](bool iri) {
+    return [iri](BuiltinCall& c) {
+      std::string s;
+      for (std::size_t i = 0; i + 1 < c.args.size(); ++i) c.dict.appendValue(c.args[i], s);
+      TermId v = iri ? c.dict.internIri(s) : c.dict.internLiteral(s, {});
+      return output(c, c.args.size() - 1, v);
+    };
+  };
+  r.add(sig("strConcat"), concat(false));
+  r.add(sig("uriConcat"), concat(true));
+  r.add(sig("makeSkolem"), [](BuiltinCall& c) {
+    // A blank node named by a hash of the arguments' N-Triples forms: the same arguments give
+    // the same node in every run and after reopening a persisted store.
+    std::uint64_t h = 1469598103934665603ull;
+    for (std::size_t i = 1; i < c.args.size(); ++i) {
+      h = fnv(c.dict.toNTriples(c.args[i]), h);
+      h = fnv("\x1f", h);
+    }
+    char label[24];
+    std::snprintf(label, sizeof label, "sk%016llx", static_cast<unsigned long long>(h));
+    return output(c, 0, c.dict.internBlank(label));
+  });
+  r.add(sig("regex"), [](BuiltinCall& c) {
+    static thread_local std::map<std::string, std::regex> cache;
+    std::string pattern = c.dict.value(c.args[1]);
+    auto it = cache.find(pattern);
+    if (it == cache.end()) {
+      try {
+        it = cache.emplace(pattern, std::regex(pattern, std::regex::ECMAScript)).first;
+      } catch (const std::regex_error&) {
+        return false;
+      }
+    }
+    std::string text = c.dict.value(c.args[0]);
+    std::smatch m;
+    if (!std::regex_match(text, m, it->second)) return false;
+    for (std::size_t i = 2; i < c.args.size(); ++i) {
+      std::size_t g = i - 1;
+      TermId v = c.dict.internLiteral(g < m.size() ? m[g].str() : std::string(), {});
+      if (!output(c, i, v)) return false;
+    }
+    return true;
+  });
+  return r;
+}
+
+}  // namespace ontoplan::reasoner

@@ -1,0 +1,192 @@
+#pragma once
+// Rules compiled to variable slots and dictionary ids, with a join order per delta position
+// (internal to reasoner/). This layer includes no parser header beyond the checked AST.
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "ontoplan/kb/store.hpp"
+#include "ontoplan/reasoner/builtins.hpp"
+#include "ontoplan/rules/ast.hpp"
+
+namespace ontoplan::reasoner::detail {
+
+/// A rule position: variable number `var`, or constant `id`.
+struct Slot {
+  bool isVar = false;
+  std::uint32_t var = 0;
+  kb::TermId id = kb::kNoTerm;
+};
+
+struct Atom {
+  Slot s, p, o;
+};
+
+struct Builtin {
+  std::string name;
+  rules::BuiltinRole role = rules::BuiltinRole::Test;
+  const BuiltinFn* fn = nullptr;  // null for noValue
+  std::vector<Slot> args;
+};
+
+/// One step of a join: match body atom `index`, or run builtin `index`.
+struct Step {
+  bool atom = true;
+  std::size_t index = 0;
+};
+
+struct CompiledRule {
+  std::string name;
+  std::size_t ruleIndex = 0;
+  int stratum = 0;
+  std::uint32_t vars = 0;
+  std::vector<std::string> varNames;
+  std::vector<Atom> body;
+  std::vector<Builtin> builtins;
+  std::vector<Atom> head;
+  /// plans[i]: the join order when body atom i ranges over the delta; plans.back() is the order
+  /// for naive evaluation (no delta).
+  std::vector<std::vector<Step>> plans;
+  bool hasNegation = false;
+};
+
+/// Interns the rules' constants and orders each rule's joins.
+std::vector<CompiledRule> compileRules(const rules::RuleSet& rules, kb::Store& store,
+                                       const BuiltinRegistry& builtins);
+
+/// The facts a join reads: several indexes seen as one set. A source may hide the facts of an
+/// exclusion index (DRed's over-deleted facts are hidden from the derived graph).
+class FactView {
+ public:
+  void add(const kb::TripleIndex* index, const kb::TripleIndex* excluded = nullptr) {
+    sources_.push_back({index, excluded});
+  }
+  bool contains(const kb::Triple& t) const {
+    for (const auto& s : sources_)
+      if (s.index->contains(t) && !(s.excluded && s.excluded->contains(t))) return true;
+    return false;
+  }
+  template <typename Fn>
+  bool forEach(const kb::TriplePattern& q, Fn&& fn) const {  // fn returns false to stop
+    kb::Triple t;
+    for (const auto& s : sources_) {
+      auto c = s.index->match(q);
+      while (c.next(t)) {
+        if (s.excluded && s.excluded->contains(t)) continue;
+        if (!fn(t)) return false;
+      }
+    }
+    return true;
+  }
+  bool any(const kb::TriplePattern& q) const {
+    return !forEach(q, [](const kb::Triple&) { return false; });
+  }
+
+ private:
+  struct Source {
+    const kb::TripleIndex* index;
+    const kb::TripleIndex* excluded;
+  };
+  std::vector<Source> sources_;
+};
+
+/// Evaluates a compiled rule's body: every complete binding goes to `onMatch(row)`.
+/// With `delta`, body atom `deltaAtom` ranges over `delta` only and the atoms before it (in rule
+/// order) skip facts of `delta` (semi-naive evaluation); `row` may hold initial bindings.
+class Joiner {
+ public:
+  Joiner(kb::Dictionary& dict, const FactView& all) : dict_(dict), all_(all) {}
+
+  template <typename OnMatch>
+  void run(const CompiledRule& rule, const kb::TripleIndex* delta, std::size_t deltaAtom,
+           std::vector<kb::TermId>& row, OnMatch&& onMatch) {
+    rule_ = &rule;
+    delta_ = delta;
+    deltaAtom_ = deltaAtom;
+    const auto& plan = delta ? rule.plans[deltaAtom] : rule.plans.back();
+    step(plan, 0, row, onMatch);
+  }
+
+ private:
+  kb::TermId value(const Slot& s, const std::vector<kb::TermId>& row) const {
+    return s.isVar ? row[s.var] : s.id;
+  }
+
+  template <typename OnMatch>
+  void step(const std::vector<Step>& plan, std::size_t k, std::vector<kb::TermId>& row,
+            OnMatch& onMatch) {
+    if (k == plan.size()) {
+      onMatch(row);
+      return;
+    }
+    const Step& st = plan[k];
+    if (!st.atom) {
+      runBuiltin(rule_->builtins[st.index], plan, k, row, onMatch);
+      return;
+    }
+    const Atom& a = rule_->body[st.index];
+    kb::TriplePattern q{value(a.s, row), value(a.p, row), value(a.o, row)};
+    bool bindS = a.s.isVar && q.s == kb::kAny;
+    bool bindP = a.p.isVar && q.p == kb::kAny;
+    bool bindO = a.o.isVar && q.o == kb::kAny;
+    bool fromDelta = delta_ && st.index == deltaAtom_;
+    bool skipDelta = delta_ && st.index < deltaAtom_;
+    auto visit = [&](const kb::Triple& t) {
+      if (skipDelta && delta_->contains(t)) return true;
+      if (bindS) row[a.s.var] = t.s;
+      if (bindP) {
+        if (bindS && a.p.var == a.s.var && t.p != t.s) return true;
+        row[a.p.var] = t.p;
+      }
+      if (bindO) {
+        if ((bindS && a.o.var == a.s.var && t.o != t.s) ||
+            (bindP && a.o.var == a.p.var && t.o != t.p))
+          return true;
+        row[a.o.var] = t.o;
+      }
+      step(plan, k + 1, row, onMatch);
+      return true;
+    };
+    if (fromDelta) {
+      auto c = delta_->match(q);
+      kb::Triple t;
+      while (c.next(t)) visit(t);
+    } else {
+      all_.forEach(q, visit);
+    }
+    if (bindS) row[a.s.var] = kb::kAny;
+    if (bindP) row[a.p.var] = kb::kAny;
+    if (bindO) row[a.o.var] = kb::kAny;
+  }
+
+  template <typename OnMatch>
+  void runBuiltin(const Builtin& b, const std::vector<Step>& plan, std::size_t k,
+                  std::vector<kb::TermId>& row, OnMatch& onMatch) {
+    if (b.role == rules::BuiltinRole::Negation) {
+      kb::TriplePattern q{value(b.args[0], row), value(b.args[1], row),
+                          b.args.size() > 2 ? value(b.args[2], row) : kb::kAny};
+      if (!all_.any(q)) step(plan, k + 1, row, onMatch);
+      return;
+    }
+    std::vector<kb::TermId> args(b.args.size());
+    for (std::size_t i = 0; i < args.size(); ++i) args[i] = value(b.args[i], row);
+    BuiltinCall call{dict_, args};
+    if (!(*b.fn)(call)) return;
+    std::vector<std::uint32_t> bound;
+    for (std::size_t i = 0; i < args.size(); ++i)
+      if (b.args[i].isVar && row[b.args[i].var] == kb::kAny && args[i] != kb::kAny) {
+        row[b.args[i].var] = args[i];
+        bound.push_back(b.args[i].var);
+      }
+    step(plan, k + 1, row, onMatch);
+    for (auto v : bound) row[v] = kb::kAny;
+  }
+
+  kb::Dictionary& dict_;
+  const FactView& all_;
+  const CompiledRule* rule_ = nullptr;
+  const kb::TripleIndex* delta_ = nullptr;
+  std::size_t deltaAtom_ = 0;
+};
+
+}  // namespace ontoplan::reasoner::detail

@@ -1,0 +1,361 @@
+#include "ontoplan/reasoner/reasoner.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <set>
+
+#include "compiled_rule.hpp"
+
+namespace ontoplan::reasoner {
+
+using detail::CompiledRule;
+using detail::FactView;
+using detail::Joiner;
+using kb::Triple;
+using kb::TripleIndex;
+
+struct Reasoner::Impl {
+  kb::Store& store;
+  rules::RuleSet rules;
+  BuiltinRegistry builtins;
+  ReasonerOptions options;
+  std::vector<CompiledRule> compiled;
+  int strata = 1;
+  bool negation = false;
+  kb::Store::SubscriptionId hook = 0;
+  bool committing = false;
+
+  Impl(kb::Store& s, rules::RuleSet r, BuiltinRegistry b, ReasonerOptions o)
+      : store(s), rules(std::move(r)), builtins(std::move(b)), options(o) {
+    compiled = detail::compileRules(rules, store, builtins);
+    for (const auto& c : compiled) {
+      strata = std::max(strata, c.stratum + 1);
+      negation = negation || c.hasNegation;
+    }
+  }
+
+  Triple instantiate(const detail::Atom& a, const std::vector<kb::TermId>& row) const {
+    auto v = [&](const detail::Slot& s) { return s.isVar ? row[s.var] : s.id; };
+    return {v(a.s), v(a.p), v(a.o)};
+  }
+
+  void checkLimit(std::size_t derived) const {
+    if (derived > options.maxDerived)
+      throw DerivationLimitExceeded(
+          "derivation limit reached: more than " + std::to_string(options.maxDerived) +
+          " derived triples (a rule such as a makeSkolem chain may never terminate; raise the "
+          "limit if the closure is really this large)");
+  }
+
+  // Semi-naive rounds from `delta` over the rules of `stratum` (or of every stratum when -1):
+  // new facts (not in `all`) go into `work`, which `all` must include.
+  std::size_t saturate(const FactView& all, TripleIndex& work, std::vector<Triple> delta,
+                       int stratum, std::size_t& rounds) {
+    kb::Dictionary& dict = store.dictionary();
+    Joiner joiner(dict, all);
+    std::size_t added = 0;
+    while (!delta.empty()) {
+      ++rounds;
+      TripleIndex deltaIndex;
+      deltaIndex.assign(std::move(delta));
+      std::vector<Triple> fresh;
+      for (const auto& rule : compiled) {
+        if (stratum >= 0 && rule.stratum != stratum) continue;
+        std::vector<kb::TermId> row(rule.vars, kb::kAny);
+        for (std::size_t i = 0; i < rule.body.size(); ++i)
+          joiner.run(rule, &deltaIndex, i, row, [&](const std::vector<kb::TermId>& r) {
+            for (const auto& h : rule.head) {
+              Triple t = instantiate(h, r);
+              if (dict.kind(t.p) != kb::TermKind::Iri || dict.kind(t.s) == kb::TermKind::Literal)
+                continue;  // not an RDF triple (a literal subject, a non-IRI predicate)
+              if (!all.contains(t)) fresh.push_back(t);
+            }
+          });
+      }
+      kb::radixSortSpo(fresh, dict.size());
+      fresh.erase(std::unique(fresh.begin(), fresh.end()), fresh.end());
+      added += fresh.size();
+      checkLimit(work.size() + fresh.size());
+      work.insert(fresh);
+      delta = std::move(fresh);
+    }
+    return added;
+  }
+
+  // Naive first round of a stratum: every rule over everything.
+  std::vector<Triple> naiveRound(const FactView& all, int stratum) {
+    kb::Dictionary& dict = store.dictionary();
+    Joiner joiner(dict, all);
+    std::vector<Triple> fresh;
+    for (const auto& rule : compiled) {
+      if (rule.stratum != stratum) continue;
+      std::vector<kb::TermId> row(rule.vars, kb::kAny);
+      joiner.run(rule, nullptr, 0, row, [&](const std::vector<kb::TermId>& r) {
+        for (const auto& h : rule.head) {
+          Triple t = instantiate(h, r);
+          if (dict.kind(t.p) != kb::TermKind::Iri || dict.kind(t.s) == kb::TermKind::Literal)
+            continue;
+          if (!all.contains(t)) fresh.push_back(t);
+        }
+        checkLimit(fresh.size());
+      });
+    }
+    kb::radixSortSpo(fresh, dict.size());
+    fresh.erase(std::unique(fresh.begin(), fresh.end()), fresh.end());
+    return fresh;
+  }
+
+  // The closure of the asserted graph, from scratch.
+  TripleIndex closure(std::size_t& rounds) {
+    TripleIndex work;
+    FactView all;
+    all.add(&store.graph(kb::Graph::Asserted));
+    all.add(&work);
+    for (int s = 0; s < strata; ++s) {
+      auto first = naiveRound(all, s);
+      ++rounds;
+      checkLimit(work.size() + first.size());
+      work.insert(first);
+      saturate(all, work, std::move(first), s, rounds);
+    }
+    return work;
+  }
+
+  // Commits the difference between the store's derived graph and `target`.
+  ReasonerStats commitDerived(const std::vector<Triple>& add, const std::vector<Triple>& remove) {
+    ReasonerStats st;
+    auto tx = store.begin();
+    for (const auto& t : remove) tx.remove(t, kb::Graph::Derived);
+    for (const auto& t : add) tx.add(t, kb::Graph::Derived);
+    committing = true;
+    try {
+      const auto& ev = tx.commit();
+      st.derivedAdded = ev.derivedAdded.size();
+      st.derivedRemoved = ev.derivedRemoved.size();
+    } catch (...) {
+      committing = false;
+      throw;
+    }
+    committing = false;
+    return st;
+  }
+
+  ReasonerStats materialize() {
+    std::size_t rounds = 0;
+    TripleIndex work = closure(rounds);
+    auto target = triplesOf(work);
+    auto current = store.triples(kb::Graph::Derived);
+    std::vector<Triple> add, remove;
+    std::set_difference(target.begin(), target.end(), current.begin(), current.end(),
+                        std::back_inserter(add));
+    std::set_difference(current.begin(), current.end(), target.begin(), target.end(),
+                        std::back_inserter(remove));
+    auto st = commitDerived(add, remove);
+    st.rounds = rounds;
+    return st;
+  }
+
+  static std::vector<Triple> triplesOf(const TripleIndex& index) {
+    std::vector<Triple> v;
+    v.reserve(index.size());
+    auto c = index.match({});
+    Triple t;
+    while (c.next(t)) v.push_back(t);
+    std::sort(v.begin(), v.end());
+    return v;
+  }
+
+  // Whether `t` follows in one step from `all`.
+  bool derivable(const Triple& t, const FactView& all) {
+    Joiner joiner(store.dictionary(), all);
+    for (const auto& rule : compiled)
+      for (const auto& h : rule.head) {
+        std::vector<kb::TermId> row(rule.vars, kb::kAny);
+        auto unify = [&](const detail::Slot& s, kb::TermId v) {
+          if (!s.isVar) return s.id == v;
+          if (row[s.var] == kb::kAny) row[s.var] = v;
+          return row[s.var] == v;
+        };
+        if (!unify(h.s, t.s) || !unify(h.p, t.p) || !unify(h.o, t.o)) continue;
+        bool found = false;
+        joiner.run(rule, nullptr, 0, row, [&](const std::vector<kb::TermId>&) { found = true; });
+        if (found) return true;
+      }
+    return false;
+  }
+
+  // Incremental maintenance after a commit of asserted triples (monotone rules only).
+  ReasonerStats update(const kb::ChangeEvent& ev) {
+    std::size_t rounds = 0;
+    const TripleIndex& asserted = store.graph(kb::Graph::Asserted);
+    const TripleIndex& derived = store.graph(kb::Graph::Derived);
+    TripleIndex overdeleted, work;
+    if (!ev.assertedRemoved.empty()) {
+      // DRed, step 1: everything derived that a removed fact supported, transitively, judged
+      // on the state before the removal.
+      TripleIndex removed;
+      removed.assign(ev.assertedRemoved);
+      FactView before;
+      before.add(&asserted);
+      before.add(&removed);
+      before.add(&derived);
+      Joiner joiner(store.dictionary(), before);
+      std::vector<Triple> frontier = ev.assertedRemoved;
+      while (!frontier.empty()) {
+        ++rounds;
+        TripleIndex delta;
+        delta.assign(frontier);
+        std::vector<Triple> next;
+        for (const auto& rule : compiled) {
+          std::vector<kb::TermId> row(rule.vars, kb::kAny);
+          for (std::size_t i = 0; i < rule.body.size(); ++i)
+            joiner.run(rule, &delta, i, row, [&](const std::vector<kb::TermId>& r) {
+              for (const auto& h : rule.head) {
+                Triple t = instantiate(h, r);
+                if (derived.contains(t) && !overdeleted.contains(t)) next.push_back(t);
+              }
+            });
+        }
+        std::sort(next.begin(), next.end());
+        next.erase(std::unique(next.begin(), next.end()), next.end());
+        overdeleted.insert(next);
+        frontier = std::move(next);
+      }
+      // Step 2: re-derive what still follows without them (removed facts included: a fact
+      // can be both asserted and derivable), then propagate the survivors as additions.
+      FactView after = currentView(overdeleted, work);
+      std::vector<Triple> survivors;
+      auto candidates = triplesOf(overdeleted);
+      candidates.insert(candidates.end(), ev.assertedRemoved.begin(), ev.assertedRemoved.end());
+      for (const auto& t : candidates)
+        if (derivable(t, after)) survivors.push_back(t);
+      std::sort(survivors.begin(), survivors.end());
+      survivors.erase(std::unique(survivors.begin(), survivors.end()), survivors.end());
+      work.insert(survivors);
+      saturate(after, work, std::move(survivors), -1, rounds);
+    }
+    if (!ev.added.empty()) {
+      std::vector<Triple> delta;
+      for (const auto& t : ev.added)
+        if (asserted.contains(t)) delta.push_back(t);
+      FactView view = currentView(overdeleted, work);
+      saturate(view, work, std::move(delta), -1, rounds);
+    }
+    // The new derived graph: (derived - overdeleted) + work.
+    auto gone = triplesOf(overdeleted);
+    auto back = triplesOf(work);
+    std::vector<Triple> remove, add;
+    std::set_difference(gone.begin(), gone.end(), back.begin(), back.end(),
+                        std::back_inserter(remove));
+    for (const auto& t : back)
+      if (!derived.contains(t)) add.push_back(t);
+    auto st = commitDerived(add, remove);
+    st.rounds = rounds;
+    return st;
+  }
+
+  // The facts as they stand during an update: asserted, derived minus over-deleted, and the
+  // facts (re-)derived so far.
+  FactView currentView(const TripleIndex& overdeleted, const TripleIndex& work) const {
+    FactView view;
+    view.add(&store.graph(kb::Graph::Asserted));
+    view.add(&store.graph(kb::Graph::Derived), &overdeleted);
+    view.add(&work);
+    return view;
+  }
+
+  // Follow-up of a commit: incremental where it is exact, recomputation where negation could
+  // flip.
+  ReasonerStats onCommit(const kb::ChangeEvent& ev) {
+    auto t0 = std::chrono::steady_clock::now();
+    ReasonerStats st;
+    if (negation) {
+      st = materialize();
+      st.recomputed = true;
+    } else {
+      st = update(ev);
+    }
+    st.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    return st;
+  }
+
+  std::vector<Justification> why(const Triple& t) const;
+};
+
+}  // namespace ontoplan::reasoner
+
+namespace ontoplan::reasoner {
+
+std::vector<Justification> Reasoner::Impl::why(const Triple& target) const {
+  std::vector<Justification> out;
+  FactView all;
+  all.add(&store.graph(kb::Graph::Asserted));
+  all.add(&store.graph(kb::Graph::Derived));
+  std::set<Triple> explained;
+  std::vector<Triple> todo{target};
+  auto& dict = const_cast<kb::Dictionary&>(store.dictionary());
+  Joiner joiner(dict, all);
+  while (!todo.empty() && out.size() < 1000) {
+    Triple t = todo.back();
+    todo.pop_back();
+    if (!store.isDerived(t) || !explained.insert(t).second) continue;
+    bool done = false;
+    for (const auto& rule : compiled) {
+      for (const auto& h : rule.head) {
+        if (done) break;
+        std::vector<kb::TermId> row(rule.vars, kb::kAny);
+        auto unify = [&](const detail::Slot& s, kb::TermId v) {
+          if (!s.isVar) return s.id == v;
+          if (row[s.var] == kb::kAny) row[s.var] = v;
+          return row[s.var] == v;
+        };
+        if (!unify(h.s, t.s) || !unify(h.p, t.p) || !unify(h.o, t.o)) continue;
+        joiner.run(rule, nullptr, 0, row, [&](const std::vector<kb::TermId>& r) {
+          if (done) return;
+          // A premise that is the fact itself would be circular.
+          Justification j{rule.name, {}};
+          for (const auto& b : rule.body) j.premises.push_back(instantiate(b, r));
+          if (std::find(j.premises.begin(), j.premises.end(), t) != j.premises.end()) return;
+          for (const auto& p : j.premises) todo.push_back(p);
+          out.push_back(std::move(j));
+          done = true;
+        });
+      }
+      if (done) break;
+    }
+  }
+  return out;
+}
+
+Reasoner::Reasoner(kb::Store& store, rules::RuleSet rules, BuiltinRegistry builtins,
+                   ReasonerOptions options)
+    : impl_(std::make_unique<Impl>(store, std::move(rules), std::move(builtins), options)) {}
+
+Reasoner::~Reasoner() { detach(); }
+
+ReasonerStats Reasoner::materialize() {
+  auto t0 = std::chrono::steady_clock::now();
+  last_ = impl_->materialize();
+  last_.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return last_;
+}
+
+void Reasoner::attach() {
+  if (impl_->hook) return;
+  impl_->hook = impl_->store.addCommitHook([this](const kb::ChangeEvent& ev) {
+    if (impl_->committing || !ev.changesAsserted()) return;
+    last_ = impl_->onCommit(ev);
+  });
+}
+
+void Reasoner::detach() {
+  if (!impl_->hook) return;
+  impl_->store.unsubscribe(impl_->hook);
+  impl_->hook = 0;
+}
+
+std::vector<Justification> Reasoner::why(const kb::Triple& t) const { return impl_->why(t); }
+
+std::size_t Reasoner::ruleCount() const { return impl_->compiled.size(); }
+
+}  // namespace ontoplan::reasoner
