@@ -22,6 +22,16 @@ gtest_discover_tests(kb_tests DISCOVERY_TIMEOUT 30)
 add_executable(kb_crash_writer kb/crash_writer.cpp)
 target_link_libraries(kb_crash_writer PRIVATE ontoplan::kb)
 
+add_executable(reasoner_tests
+  rules/parser_test.cpp
+  reasoner/reasoner_test.cpp
+)
+target_link_libraries(reasoner_tests PRIVATE ontoplan::reasoner ontoplan::rules ontoplan::kb GTest::gtest_main)
+target_compile_definitions(reasoner_tests PRIVATE
+  ONTOPLAN_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
+  ONTOPLAN_SOURCE="${ONTOPLAN_SOURCE_DIR}")
+gtest_discover_tests(reasoner_tests DISCOVERY_TIMEOUT 30)
+
 add_test(NAME cli_kb COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/kb_cli_test.sh
          $<TARGET_FILE:ontoplan> ${CMAKE_CURRENT_SOURCE_DIR}/cli ${ONTOPLAN_SOURCE_DIR}/data/examples)
 

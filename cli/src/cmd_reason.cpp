@@ -20,7 +20,8 @@ void writeGraph(const kb::Store& store, bool derivedOnly, std::ostream& out) {
   kb::Store view;
   auto tx = view.begin();
   for (const auto& t : store.triples(kb::Graph::Derived))
-    tx.add(store.dictionary().term(t.s), store.dictionary().term(t.p), store.dictionary().term(t.o));
+    tx.add(store.dictionary().term(t.s), store.dictionary().term(t.p),
+           store.dictionary().term(t.o));
   tx.commit();
   kb::writeNTriples(view, out);
 }

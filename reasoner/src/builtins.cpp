@@ -13,13 +13,18 @@ namespace {
 using kb::Number;
 using kb::TermId;
 
-std::optional<Number> num(BuiltinCall& c, std::size_t i) { return c.dict.number(c.args[i]); }
+std::optional<Number> num(BuiltinCall& c, std::size_t i) {
+  return c.dict.number(c.args[i]);
+}
 
 TermId internNumber(kb::Dictionary& d, const Number& n) {
   switch (n.kind) {
-    case Number::Kind::Integer: return d.internLiteral(kb::formatNumber(n), kb::vocab::kXsdInteger);
-    case Number::Kind::Decimal: return d.internLiteral(kb::formatNumber(n), kb::vocab::kXsdDecimal);
-    case Number::Kind::Double: return d.internLiteral(kb::formatNumber(n), kb::vocab::kXsdDouble);
+    case Number::Kind::Integer:
+      return d.internLiteral(kb::formatNumber(n), kb::vocab::kXsdInteger);
+    case Number::Kind::Decimal:
+      return d.internLiteral(kb::formatNumber(n), kb::vocab::kXsdDecimal);
+    case Number::Kind::Double:
+      return d.internLiteral(kb::formatNumber(n), kb::vocab::kXsdDouble);
   }
   return kb::kNoTerm;
 }
@@ -42,7 +47,8 @@ bool outputNumber(BuiltinCall& c, std::size_t i, const Number& n) {
 // The kind of a result of two operands: integer op integer stays integer (except quotient).
 Number::Kind widest(const Number& a, const Number& b) {
   if (a.kind == Number::Kind::Double || b.kind == Number::Kind::Double) return Number::Kind::Double;
-  if (a.kind == Number::Kind::Decimal || b.kind == Number::Kind::Decimal) return Number::Kind::Decimal;
+  if (a.kind == Number::Kind::Decimal || b.kind == Number::Kind::Decimal)
+    return Number::Kind::Decimal;
   return Number::Kind::Integer;
 }
 
@@ -59,27 +65,47 @@ BuiltinFn arithmetic(char op) {
       std::int64_t r = 0;
       bool overflow = false;
       switch (op) {
-        case '+': overflow = __builtin_add_overflow(a->integer, b->integer, &r); break;
-        case '-': overflow = __builtin_sub_overflow(a->integer, b->integer, &r); break;
-        case '*': overflow = __builtin_mul_overflow(a->integer, b->integer, &r); break;
-        case 'm': r = std::min(a->integer, b->integer); break;
-        case 'M': r = std::max(a->integer, b->integer); break;
+        case '+':
+          overflow = __builtin_add_overflow(a->integer, b->integer, &r);
+          break;
+        case '-':
+          overflow = __builtin_sub_overflow(a->integer, b->integer, &r);
+          break;
+        case '*':
+          overflow = __builtin_mul_overflow(a->integer, b->integer, &r);
+          break;
+        case 'm':
+          r = std::min(a->integer, b->integer);
+          break;
+        case 'M':
+          r = std::max(a->integer, b->integer);
+          break;
       }
       if (!overflow) return outputNumber(c, 2, Number::ofInteger(r));
       k = Number::Kind::Double;
     }
     double x = a->asDouble(), y = b->asDouble(), r = 0;
     switch (op) {
-      case '+': r = x + y; break;
-      case '-': r = x - y; break;
-      case '*': r = x * y; break;
+      case '+':
+        r = x + y;
+        break;
+      case '-':
+        r = x - y;
+        break;
+      case '*':
+        r = x * y;
+        break;
       case '/':
         if (y == 0) return false;  // no result rather than infinity
         r = x / y;
         if (k == Number::Kind::Integer) k = Number::Kind::Decimal;
         break;
-      case 'm': r = std::min(x, y); break;
-      case 'M': r = std::max(x, y); break;
+      case 'm':
+        r = std::min(x, y);
+        break;
+      case 'M':
+        r = std::max(x, y);
+        break;
     }
     return outputNumber(c, 2, make(k, r));
   };
@@ -112,12 +138,18 @@ BuiltinFn comparison(Cmp op) {
       o = c.dict.value(c.args[0]) <=> c.dict.value(c.args[1]);
     }
     switch (op) {
-      case Cmp::Eq: return o == 0;
-      case Cmp::Ne: return o != 0;
-      case Cmp::Lt: return o < 0;
-      case Cmp::Gt: return o > 0;
-      case Cmp::Le: return o <= 0;
-      case Cmp::Ge: return o >= 0;
+      case Cmp::Eq:
+        return o == 0;
+      case Cmp::Ne:
+        return o != 0;
+      case Cmp::Lt:
+        return o < 0;
+      case Cmp::Gt:
+        return o > 0;
+      case Cmp::Le:
+        return o <= 0;
+      case Cmp::Ge:
+        return o >= 0;
     }
     return false;
   };
@@ -145,6 +177,7 @@ const BuiltinFn* BuiltinRegistry::find(std::string_view name) const {
 
 BuiltinRegistry BuiltinRegistry::standard() {
   BuiltinRegistry r;
+  r.catalog_ = rules::BuiltinCatalog::standard();  // noValue has no function: evaluated inline
   const auto& std = rules::BuiltinCatalog::standard();
   auto sig = [&](const char* n) { return *std.find(n); };
   r.add(sig("equal"), comparison(Cmp::Eq));
@@ -163,7 +196,8 @@ BuiltinRegistry BuiltinRegistry::standard() {
     auto a = num(c, 0);
     if (!a) return false;
     if (a->kind == Number::Kind::Integer)
-      return a->integer != INT64_MIN && outputNumber(c, 1, Number::ofInteger(std::llabs(a->integer)));
+      return a->integer != INT64_MIN &&
+             outputNumber(c, 1, Number::ofInteger(std::llabs(a->integer)));
     return outputNumber(c, 1, make(a->kind, std::fabs(a->real)));
   });
   r.add(sig("sqrt"), unaryMath([](double x) { return std::sqrt(x); }));

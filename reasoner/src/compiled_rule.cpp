@@ -40,10 +40,18 @@ void builtinIo(const Builtin& b, std::vector<std::uint32_t>& in, std::vector<std
                const std::set<std::uint32_t>& atomVars) {
   std::size_t first = b.args.size(), last = b.args.size();
   switch (b.role) {
-    case rules::BuiltinRole::Function: first = b.args.size() - 1; break;
-    case rules::BuiltinRole::Skolem: first = 0; last = 1; break;
-    case rules::BuiltinRole::Regex: first = 2; break;
-    default: break;
+    case rules::BuiltinRole::Function:
+      first = b.args.size() - 1;
+      break;
+    case rules::BuiltinRole::Skolem:
+      first = 0;
+      last = 1;
+      break;
+    case rules::BuiltinRole::Regex:
+      first = 2;
+      break;
+    default:
+      break;
   }
   for (std::size_t i = 0; i < b.args.size(); ++i) {
     if (!b.args[i].isVar) continue;
@@ -90,7 +98,7 @@ std::vector<Step> planFrom(const CompiledRule& r, std::size_t first, const kb::S
   };
   placeBuiltins();
   if (first < r.body.size()) take(first);
-  for (std::size_t n = plan.size(); ; ) {
+  for (std::size_t n = plan.size();;) {
     // Next: the atom with the most bound positions, then the smallest estimate.
     std::size_t best = r.body.size();
     int bestBound = -1;

@@ -331,7 +331,9 @@ Reasoner::Reasoner(kb::Store& store, rules::RuleSet rules, BuiltinRegistry built
                    ReasonerOptions options)
     : impl_(std::make_unique<Impl>(store, std::move(rules), std::move(builtins), options)) {}
 
-Reasoner::~Reasoner() { detach(); }
+Reasoner::~Reasoner() {
+  detach();
+}
 
 ReasonerStats Reasoner::materialize() {
   auto t0 = std::chrono::steady_clock::now();
@@ -354,8 +356,12 @@ void Reasoner::detach() {
   impl_->hook = 0;
 }
 
-std::vector<Justification> Reasoner::why(const kb::Triple& t) const { return impl_->why(t); }
+std::vector<Justification> Reasoner::why(const kb::Triple& t) const {
+  return impl_->why(t);
+}
 
-std::size_t Reasoner::ruleCount() const { return impl_->compiled.size(); }
+std::size_t Reasoner::ruleCount() const {
+  return impl_->compiled.size();
+}
 
 }  // namespace ontoplan::reasoner

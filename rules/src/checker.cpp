@@ -39,7 +39,8 @@ void checkRule(const Rule& r, const BuiltinCatalog& builtins, std::vector<kb::Di
     int n = static_cast<int>(c.args.size());
     if (n < sig->minArgs || (sig->maxArgs >= 0 && n > sig->maxArgs)) {
       errors.push_back(at(c.pos, c.builtin + " takes " + arityText(*sig) + " argument" +
-                                     (sig->maxArgs == 1 ? "" : "s") + ", got " + std::to_string(n)));
+                                     (sig->maxArgs == 1 ? "" : "s") + ", got " +
+                                     std::to_string(n)));
       continue;
     }
     pending.push_back({&c, sig});
@@ -54,10 +55,18 @@ void checkRule(const Rule& r, const BuiltinCatalog& builtins, std::vector<kb::Di
       const auto& args = c.args;
       std::size_t firstOut = args.size(), lastOut = args.size();  // [firstOut, lastOut)
       switch (it->sig->role) {
-        case BuiltinRole::Function: firstOut = args.size() - 1; break;
-        case BuiltinRole::Skolem: firstOut = 0; lastOut = 1; break;
-        case BuiltinRole::Regex: firstOut = 2; break;
-        default: break;
+        case BuiltinRole::Function:
+          firstOut = args.size() - 1;
+          break;
+        case BuiltinRole::Skolem:
+          firstOut = 0;
+          lastOut = 1;
+          break;
+        case BuiltinRole::Regex:
+          firstOut = 2;
+          break;
+        default:
+          break;
       }
       bool ready = true;
       if (it->sig->role != BuiltinRole::Negation && it->sig->role != BuiltinRole::Bound)

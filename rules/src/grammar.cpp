@@ -14,7 +14,9 @@ namespace {
 using Iterator = std::string_view::const_iterator;
 thread_local Iterator gBegin;  // start of the document, for offsets
 
-std::size_t offsetOf(Iterator it) { return static_cast<std::size_t>(it - gBegin); }
+std::size_t offsetOf(Iterator it) {
+  return static_cast<std::size_t>(it - gBegin);
+}
 
 template <typename Range>
 Token tokenOf(const Range& r) {
@@ -34,8 +36,7 @@ const auto pnameTok = x3::lexeme[-(x3::alpha >> *nameChar) >> ':' >> *nameChar];
 const auto sqTok = x3::lexeme['\'' >> *(('\\' >> x3::char_) | ~x3::char_("'\\\n")) >> '\''];
 const auto dqTok = x3::lexeme['"' >> *(('\\' >> x3::char_) | ~x3::char_("\"\\\n")) >> '"'];
 const auto langTok = x3::lexeme['@' >> +(x3::alnum | x3::char_('-'))];
-const auto literalTok =
-    x3::lexeme[(sqTok | dqTok) >> -(("^^" >> (iriTok | pnameTok)) | langTok)];
+const auto literalTok = x3::lexeme[(sqTok | dqTok) >> -(("^^" >> (iriTok | pnameTok)) | langTok)];
 const auto sign = x3::char_('+') | x3::char_('-');
 const auto numberTok = x3::lexeme[-sign >> +x3::digit >> -('.' >> +x3::digit) >>
                                   -((x3::char_('e') | x3::char_('E')) >> -sign >> +x3::digit)];
@@ -64,8 +65,8 @@ const x3::rule<triple_class, Clause> triple = "triple pattern";
 const x3::rule<builtin_class, Clause> builtin = "builtin call";
 const x3::rule<clause_class, Clause> clause = "clause";
 
-const auto triple_def = x3::lit('(')[startTriple] > termTok[pushTerm] > termTok[pushTerm] >
-                        termTok[pushTerm] > ')';
+const auto triple_def =
+    x3::lit('(')[startTriple] > termTok[pushTerm] > termTok[pushTerm] > termTok[pushTerm] > ')';
 const auto builtin_def = x3::raw[nameTok][startBuiltin] >> '(' >
                          -(termTok[pushTerm] % -x3::lit(',')) > ')';
 const auto clause_def = triple | builtin;
@@ -80,7 +81,9 @@ const x3::rule<rule_class, Rule> bracketRule = "rule";
 const x3::rule<bare_rule_class, Rule> bareRule = "rule";
 const x3::rule<directive_class, Directive> directive = "directive";
 
-const auto setRuleStart = [](auto& ctx) { x3::_val(ctx).offset = offsetOf(x3::_where(ctx).begin()); };
+const auto setRuleStart = [](auto& ctx) {
+  x3::_val(ctx).offset = offsetOf(x3::_where(ctx).begin());
+};
 const auto setName = [](auto& ctx) { x3::_val(ctx).name = tokenOf(x3::_attr(ctx)); };
 const auto setBody = [](auto& ctx) { x3::_val(ctx).body = x3::_attr(ctx); };
 const auto setHead = [](auto& ctx) { x3::_val(ctx).head = x3::_attr(ctx); };
@@ -93,11 +96,11 @@ const x3::rule<arrow_class, boost::iterator_range<Iterator>> arrow = "'->' betwe
 const auto arrow_def = x3::raw[x3::lit("->") | x3::lit("<-")];
 BOOST_SPIRIT_DEFINE(arrow)
 
-const auto bracketRule_def = x3::lit('[')[setRuleStart] >
+const auto bracketRule_def = x3::raw[x3::lit('[')][setRuleStart] >
                              -(x3::raw[ruleNameTok][setName] >> ':' >> !x3::lit(':')) >
                              clauses[setBody] > arrow[setArrow] > clauses[setHead] > ']';
-const auto bareRule_def = x3::eps[setRuleStart] >> clauses[setBody] >> arrow[setArrow] >
-                          clauses[setHead] > '.';
+const auto bareRule_def =
+    x3::eps[setRuleStart] >> clauses[setBody] >> arrow[setArrow] > clauses[setHead] > '.';
 
 const auto setPrefixKind = [](auto& ctx) {
   x3::_val(ctx).kind = Directive::Kind::Prefix;
@@ -114,8 +117,7 @@ const auto prefixNameTok = x3::lexeme[*nameChar >> ':'];
 const auto directive_def =
     (x3::raw[x3::lexeme["@prefix" >> !x3::alnum]][setPrefixKind] >
      x3::raw[prefixNameTok][setPrefixName] > x3::raw[iriTok][setIri] > '.') |
-    (x3::raw[x3::lexeme["@include" >> !x3::alnum]][setIncludeKind] > x3::raw[iriTok][setIri] >
-     '.');
+    (x3::raw[x3::lexeme["@include" >> !x3::alnum]][setIncludeKind] > x3::raw[iriTok][setIri] > '.');
 BOOST_SPIRIT_DEFINE(bracketRule, bareRule, directive)
 
 std::string describe(const std::string& which) {
@@ -149,12 +151,14 @@ Document parseDocument(std::string_view text) {
         doc.errors.push_back({offsetOf(start), "unknown directive (expected @prefix or @include)"});
       } else if (*it == '[') {
         if (x3::phrase_parse(it, end, bracketRule, skipper, item.rule)) {
+          item.rule.offset = offsetOf(start);
           doc.items.push_back(std::move(item));
           continue;
         }
         doc.errors.push_back({offsetOf(start), "malformed rule"});
       } else {
         if (x3::phrase_parse(it, end, bareRule, skipper, item.rule)) {
+          item.rule.offset = offsetOf(start);
           doc.items.push_back(std::move(item));
           continue;
         }

@@ -102,7 +102,9 @@ class Resolver {
     if ((c >= '0' && c <= '9') || c == '+' || c == '-') {
       bool exp = s.find_first_of("eE") != std::string::npos;
       bool dot = s.find('.') != std::string::npos;
-      std::string dt(exp ? kb::vocab::kXsdDouble : dot ? kb::vocab::kXsdDecimal : kb::vocab::kXsdInteger);
+      std::string dt(exp   ? kb::vocab::kXsdDouble
+                     : dot ? kb::vocab::kXsdDecimal
+                           : kb::vocab::kXsdInteger);
       t.constant = kb::Term::literal(s, dt);
       return t;
     }
@@ -127,10 +129,17 @@ class Resolver {
       if (s[i] == '\\' && i + 1 < s.size()) {
         char e = s[++i];
         switch (e) {
-          case 'n': lex += '\n'; break;
-          case 't': lex += '\t'; break;
-          case 'r': lex += '\r'; break;
-          default: lex += e;
+          case 'n':
+            lex += '\n';
+            break;
+          case 't':
+            lex += '\t';
+            break;
+          case 'r':
+            lex += '\r';
+            break;
+          default:
+            lex += e;
         }
       } else {
         lex += s[i];
@@ -167,7 +176,10 @@ class Resolver {
     std::vector<RuleTerm> terms;
     for (const auto& tok : c.terms) {
       auto t = term(tok);
-      if (!t) ok = false; else terms.push_back(std::move(*t));
+      if (!t)
+        ok = false;
+      else
+        terms.push_back(std::move(*t));
     }
     if (!ok) return std::nullopt;
     if (c.builtin) {
@@ -193,8 +205,9 @@ class Resolver {
 
   void rule(const raw::Rule& r) {
     if (r.backward) {
-      error(r.offset, "backward rules (<-) are not supported: ontoplan's reasoner is forward "
-                      "chaining; write the rule as body -> head");
+      error(r.offset,
+            "backward rules (<-) are not supported: ontoplan's reasoner is forward "
+            "chaining; write the rule as body -> head");
       return;
     }
     Rule out;
@@ -203,11 +216,17 @@ class Resolver {
     bool ok = true;
     for (const auto& c : r.body) {
       auto cl = clause(c);
-      if (cl) out.body.push_back(std::move(*cl)); else ok = false;
+      if (cl)
+        out.body.push_back(std::move(*cl));
+      else
+        ok = false;
     }
     for (const auto& c : r.head) {
       auto cl = clause(c);
-      if (cl) out.head.push_back(std::move(*cl)); else ok = false;
+      if (cl)
+        out.head.push_back(std::move(*cl));
+      else
+        ok = false;
     }
     if (ok) out_.rules.push_back(std::move(out));
   }

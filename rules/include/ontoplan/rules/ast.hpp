@@ -28,8 +28,8 @@ struct RuleTerm {
 struct Clause {
   enum class Kind { Triple, Builtin };
   Kind kind = Kind::Triple;
-  RuleTerm s, p, o;           // Triple
-  std::string builtin;        // Builtin
+  RuleTerm s, p, o;            // Triple
+  std::string builtin;         // Builtin
   std::vector<RuleTerm> args;  // Builtin
   SourcePos pos;
 };

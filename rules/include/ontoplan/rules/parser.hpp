@@ -19,7 +19,8 @@ RuleSet parseRuleFile(const std::string& path,
                       const BuiltinCatalog& builtins = BuiltinCatalog::standard());
 
 /// The same for text; @include paths are relative to `baseDir`.
-RuleSet parseRuleText(std::string_view text, std::string_view name, const std::string& baseDir = ".",
+RuleSet parseRuleText(std::string_view text, std::string_view name,
+                      const std::string& baseDir = ".",
                       const BuiltinCatalog& builtins = BuiltinCatalog::standard());
 
 }  // namespace ontoplan::rules

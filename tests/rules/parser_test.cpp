@@ -1,0 +1,93 @@
+#include <gtest/gtest.h>
+
+#include "ontoplan/rules/parser.hpp"
+#include "ontoplan/rules/strata.hpp"
+
+using namespace ontoplan;
+
+namespace {
+const std::string kDir = std::string(ONTOPLAN_TEST_DATA) + "/rules";
+}
+
+TEST(RuleParser, EveryFormParses) {
+  auto rs = rules::parseRuleFile(kDir + "/main.rules");
+  ASSERT_EQ(rs.rules.size(), 5u);
+  EXPECT_EQ(rs.rules[0].name, "inc-rule");  // the include comes first
+  EXPECT_EQ(rs.rules[1].name, "named-rule.1");
+  EXPECT_EQ(rs.rules[1].pos.line, 5u);
+  EXPECT_EQ(rs.rules[1].pos.column, 1u);
+  EXPECT_EQ(rs.rules[1].body.size(), 2u);
+  EXPECT_EQ(rs.rules[1].body[0].p.constant.value, "http://ex.org/p");
+  const auto& r2 = rs.rules[2];
+  EXPECT_EQ(r2.name, "");
+  ASSERT_EQ(r2.body.size(), 3u);
+  EXPECT_EQ(r2.body[0].o.constant, kb::Term::literal("text"));
+  EXPECT_EQ(r2.body[1].o.constant, kb::Term::langLiteral("double", "en"));
+  EXPECT_EQ(r2.body[2].builtin, "lessThan");
+  EXPECT_EQ(r2.body[2].args[1].constant,
+            kb::Term::literal("2.5", "http://www.w3.org/2001/XMLSchema#decimal"));
+  EXPECT_EQ(rs.rules[3].head[0].p.constant.value, "http://ex.org/linkedFrom");  // unbracketed
+  EXPECT_EQ(rs.rules[4].body[0].o.constant,
+            kb::Term::literal("1.5", "http://www.w3.org/2001/XMLSchema#double"));
+  EXPECT_EQ(rs.files.size(), 2u);
+}
+
+TEST(RuleParser, EveryErrorKindWithItsPosition) {
+  try {
+    rules::parseRuleFile(kDir + "/errors.rules");
+    FAIL();
+  } catch (const kb::InputError& e) {
+    std::vector<std::string> got;
+    for (const auto& d : e.diagnostics()) got.push_back(d.format());
+    std::string f = kDir + "/errors.rules";
+    std::vector<std::string> want = {
+        f + ":7:18: expected ')'",
+        f + ":5:10: unknown prefix 'zz:'",
+        f + ":11:1: backward rules (<-) are not supported: ontoplan's reasoner is forward "
+            "chaining; write the rule as body -> head",
+        f + ":3:31: unbound head variable ?c in rule 'r1'",
+        f + ":4:19: lessThan takes 2 arguments, got 1",
+        f + ":6:19: unknown builtin 'frobnicate'",
+        f + ":12:43: variable ?d is used by lessThan but no clause of the body binds it",
+        f + ":10:19: negation is not stratifiable: the noValue of rule 'r7' depends on its own "
+            "conclusions",
+    };
+    EXPECT_EQ(got, want);
+  }
+}
+
+TEST(RuleParser, CyclicIncludeIsAnError) {
+  try {
+    rules::parseRuleFile(kDir + "/cycle_a.rules");
+    FAIL();
+  } catch (const kb::InputError& e) {
+    ASSERT_EQ(e.diagnostics().size(), 1u) << e.what();
+    EXPECT_NE(e.diagnostics()[0].message.find("cyclic @include"), std::string::npos);
+    EXPECT_EQ(e.diagnostics()[0].line, 1u);
+  }
+}
+
+TEST(RuleParser, MissingIncludeAndEmptyAndGarbage) {
+  EXPECT_THROW(rules::parseRuleText("@include <nope.rules>.", "x.rules"), kb::InputError);
+  EXPECT_TRUE(rules::parseRuleText("", "empty.rules").rules.empty());
+  EXPECT_TRUE(rules::parseRuleText("# only a comment\n", "c.rules").rules.empty());
+  EXPECT_THROW(rules::parseRuleText("\x7f"
+                                    "ELF\x01\x02 garbage ]]] [[[",
+                                    "bin.rules"),
+               kb::InputError);
+  EXPECT_THROW(rules::parseRuleText("[r: (?a <http://p> ?b) -> (?a <http://q> ?b)", "t.rules"),
+               kb::InputError);
+}
+
+TEST(Stratification, NegationRunsAfterWhatItNegates) {
+  auto rs = rules::parseRuleText(R"(
+@prefix ex: <http://ex.org/>.
+[base: (?x ex:a ?y) -> (?x ex:b ?y)]
+[neg: (?x ex:a ?y) noValue(?x ex:b ?y) -> (?x ex:c ?y)]
+[top: (?x ex:c ?y) noValue(?y ex:c ?x) -> (?x ex:d ?y)]
+)",
+                                 "s.rules");
+  auto st = rules::stratify(rs);
+  ASSERT_FALSE(st.cycleThroughRule);
+  EXPECT_EQ(st.stratumOfRule, (std::vector<int>{0, 1, 2}));
+}
