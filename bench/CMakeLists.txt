@@ -1,3 +1,7 @@
 # Benchmarks: small drivers that print figures (run by scripts/bench-*.sh, not by CI).
 add_executable(kb_bench kb_bench.cpp)
 target_link_libraries(kb_bench PRIVATE ontoplan::kb)
+
+add_executable(reasoner_bench reasoner_bench.cpp)
+target_link_libraries(reasoner_bench PRIVATE ontoplan::reasoner ontoplan::rules ontoplan::kb)
+target_compile_definitions(reasoner_bench PRIVATE ONTOPLAN_SOURCE="${ONTOPLAN_SOURCE_DIR}")

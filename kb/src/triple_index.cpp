@@ -122,6 +122,13 @@ void TripleIndex::rebuild(std::vector<Triple> spoSorted) {
   for (const auto& t : spo_) maxId = std::max({maxId, t.s, t.p, t.o});
   std::size_t limit = spo_.empty() ? 0 : std::size_t(maxId) + 1;
   auto n = static_cast<std::uint32_t>(spo_.size());
+  // A small index over a large dictionary (a reasoner's delta) sorts by comparison and
+  // searches instead of keeping offset arrays sized by the largest id.
+  dense_ = n >= 64 && limit <= std::size_t(n) * 64;
+  if (!dense_) {
+    rebuildSparse();
+    return;
+  }
 
   detail::assignHuge(subjectStart_, limit + 1, 0u);
   for (const auto& t : spo_) ++subjectStart_[t.s + 1];
@@ -168,12 +175,59 @@ void TripleIndex::rebuild(std::vector<Triple> spoSorted) {
     stats_.emplace(predicateStart_[k].first, perPredicate[k]);
 }
 
+void TripleIndex::rebuildSparse() {
+  auto n = static_cast<std::uint32_t>(spo_.size());
+  subjectStart_.clear();
+  objectStart_.clear();
+  osp_.resize(n);
+  pos_.resize(n);
+  for (std::uint32_t i = 0; i < n; ++i) osp_[i] = pos_[i] = i;
+  std::sort(osp_.begin(), osp_.end(),
+            [&](std::uint32_t a, std::uint32_t b) { return OspLess{}(spo_[a], spo_[b]); });
+  std::sort(pos_.begin(), pos_.end(),
+            [&](std::uint32_t a, std::uint32_t b) { return PosLess{}(spo_[a], spo_[b]); });
+  predicateStart_.clear();
+  stats_.clear();
+  for (std::uint32_t i = 0; i < n; ++i) {
+    TermId p = spo_[pos_[i]].p;
+    if (i == 0 || p != spo_[pos_[i - 1]].p) predicateStart_.emplace_back(p, i);
+    ++stats_[p].triples;
+  }
+  predicateStart_.emplace_back(kAny, n);
+  for (std::uint32_t i = 0; i < n; ++i) {
+    if (i == 0 || spo_[i].s != spo_[i - 1].s || spo_[i].p != spo_[i - 1].p)
+      ++stats_[spo_[i].p].subjects;
+    const Triple& t = spo_[pos_[i]];
+    if (i == 0 || t.p != spo_[pos_[i - 1]].p || t.o != spo_[pos_[i - 1]].o) ++stats_[t.p].objects;
+  }
+  posFence_.clear();
+  ospFence_.clear();
+  for (std::uint32_t i = 0; i < n; i += kFence) {
+    posFence_.push_back(spo_[pos_[i]].o);
+    ospFence_.push_back(spo_[osp_[i]].s);
+  }
+}
+
 TripleIndex::Range TripleIndex::subjectRows(TermId s) const {
+  if (!dense_) {
+    auto lo =
+        std::partition_point(spo_.begin(), spo_.end(), [&](const Triple& t) { return t.s < s; });
+    auto hi = std::partition_point(lo, spo_.end(), [&](const Triple& t) { return t.s <= s; });
+    return {static_cast<std::uint32_t>(lo - spo_.begin()),
+            static_cast<std::uint32_t>(hi - spo_.begin())};
+  }
   if (std::size_t(s) + 1 >= subjectStart_.size()) return {};
   return {subjectStart_[s], subjectStart_[s + 1]};
 }
 
 TripleIndex::Range TripleIndex::objectRows(TermId o) const {
+  if (!dense_) {
+    auto lo = std::partition_point(osp_.begin(), osp_.end(),
+                                   [&](std::uint32_t r) { return spo_[r].o < o; });
+    auto hi = std::partition_point(lo, osp_.end(), [&](std::uint32_t r) { return spo_[r].o <= o; });
+    return {static_cast<std::uint32_t>(lo - osp_.begin()),
+            static_cast<std::uint32_t>(hi - osp_.begin())};
+  }
   if (std::size_t(o) + 1 >= objectStart_.size()) return {};
   return {objectStart_[o], objectStart_[o + 1]};
 }

@@ -92,6 +92,7 @@ class TripleIndex {
                                   const std::vector<TermId>& fence, Range r, TermId v, bool upper,
                                   Key key) const;
   void rebuild(std::vector<Triple> spoSorted);
+  void rebuildSparse();
   bool isDead(std::uint32_t row) const {
     return !dead_.empty() && (dead_[row >> 6] >> (row & 63) & 1u);
   }
@@ -108,6 +109,7 @@ class TripleIndex {
   std::vector<TermId> posFence_, ospFence_;
   std::vector<std::uint64_t> dead_;
   std::size_t deadCount_ = 0;
+  bool dense_ = false;  // per-id offset arrays (large indexes) or searches (small ones)
   std::vector<Triple> dSpo_, dPos_, dOsp_;
   std::unordered_map<TermId, PredicateStats> stats_;
 };

@@ -1,0 +1,148 @@
+// Reasoner benchmark. Prints materialisation time and derived triples per second, incremental
+// add and retract of 1, 100 and 1000 facts, and (with --lubm DIR) the LUBM closure and the
+// answer counts of the 14 LUBM queries against their reference values.
+// Usage: reasoner_bench [--lubm DIR] [--triples N]
+#include <chrono>
+#include <cstdio>
+#include <fstream>
+#include <random>
+#include <sstream>
+#include <string>
+
+#include "ontoplan/kb/pattern_parser.hpp"
+#include "ontoplan/kb/rdf_io.hpp"
+#include "ontoplan/reasoner/reasoner.hpp"
+#include "ontoplan/rules/parser.hpp"
+
+using namespace ontoplan;
+using Clock = std::chrono::steady_clock;
+
+namespace {
+
+double since(Clock::time_point t) {
+  return std::chrono::duration<double>(Clock::now() - t).count();
+}
+
+const std::string kRdf = "http://www.w3.org/1999/02/22-rdf-syntax-ns#";
+const std::string kRdfs = "http://www.w3.org/2000/01/rdf-schema#";
+
+void incremental(kb::Store& store, reasoner::Reasoner& r, const std::string& ns,
+                 std::size_t classes) {
+  r.attach();
+  std::mt19937 rng(9);
+  for (int n : {1, 100, 1000}) {
+    std::vector<std::array<kb::Term, 3>> facts;
+    for (int i = 0; i < n; ++i)
+      facts.push_back({kb::Term::iri(ns + "new" + std::to_string(rng())),
+                       kb::Term::iri(kRdf + "type"),
+                       kb::Term::iri(ns + "C" + std::to_string(rng() % classes))});
+    auto tx = store.begin();
+    for (const auto& f : facts) tx.add(f[0], f[1], f[2]);
+    auto t0 = Clock::now();
+    tx.commit();
+    double add = since(t0);
+    auto added = r.lastStats().derivedAdded;
+    for (const auto& f : facts) tx.remove(f[0], f[1], f[2]);
+    t0 = Clock::now();
+    tx.commit();
+    double del = since(t0);
+    std::printf(
+        "  incremental %4d facts: add %8.3f ms (%zu derived), retract %8.3f ms (%zu removed)\n", n,
+        add * 1e3, added, del * 1e3, r.lastStats().derivedRemoved);
+  }
+  r.detach();
+}
+
+// A class tree (each class has a parent, depth about log3 of the classes), instances typed with
+// random leaves, and RDFS rules: a mission-sized or larger store.
+void synthetic(std::size_t triples, const std::string& rulesPath) {
+  const std::string ns = "http://bench.ontoplan.org/";
+  kb::Store store;
+  auto tx = store.begin();
+  std::size_t classes = 3000;
+  for (std::size_t c = 1; c < classes; ++c)
+    tx.add(kb::Term::iri(ns + "C" + std::to_string(c)), kb::Term::iri(kRdfs + "subClassOf"),
+           kb::Term::iri(ns + "C" + std::to_string((c - 1) / 3)));
+  std::mt19937 rng(1);
+  for (std::size_t i = 0; store.size() + tx.pending() < triples && i < triples; ++i) {
+    auto s = kb::Term::iri(ns + "i" + std::to_string(i));
+    tx.add(s, kb::Term::iri(kRdf + "type"),
+           kb::Term::iri(ns + "C" + std::to_string(classes / 3 + rng() % (classes - classes / 3))));
+    tx.add(s, kb::Term::iri(ns + "link"),
+           kb::Term::iri(ns + "i" + std::to_string(rng() % (triples / 2))));
+  }
+  tx.commit();
+  reasoner::Reasoner r(store, rules::parseRuleFile(rulesPath));
+  auto st = r.materialize();
+  std::printf("synthetic RDFS, %zu asserted: %zu derived in %.3f s = %.0f derived/s\n",
+              store.graph(kb::Graph::Asserted).size(), st.derivedAdded, st.seconds,
+              st.derivedAdded / st.seconds);
+  incremental(store, r, ns, classes);
+}
+
+void lubm(const std::string& dir, const std::string& file) {
+  kb::Store store;
+  kb::RdfLoader loader(store);
+  loader.addFile(dir + "/" + file);
+  loader.addFile(dir + "/univ-bench.nt");
+  loader.commit();
+  reasoner::Reasoner r(store, rules::parseRuleFile(dir + "/owl2rl-lubm.rules"));
+  auto st = r.materialize();
+  std::printf("%s: %zu asserted, %zu derived in %.3f s = %.0f derived/s\n", file.c_str(),
+              store.graph(kb::Graph::Asserted).size(), st.derivedAdded, st.seconds,
+              st.derivedAdded / st.seconds);
+  // The 14 queries: SPARQL WHERE { a . b } becomes the pattern (a) (b).
+  const std::vector<std::size_t> reference = {4,    0,   6, 34,  719, 7790, 67,
+                                              7790, 208, 4, 224, 15,  1,    5916};
+  std::ifstream in(dir + "/lubm-queries.rq");
+  std::string line;
+  kb::PrefixMap prefixes = store.prefixes();
+  prefixes.set("ub", "http://swat.cse.lehigh.edu/onto/univ-bench.owl#");
+  std::size_t q = 0;
+  std::string counts;
+  bool allRight = true;
+  while (std::getline(in, line)) {
+    if (line.empty() || line[0] != 'Q') continue;
+    auto open = line.find('{'), close = line.rfind('}');
+    std::string body = line.substr(open + 1, close - open - 1), pattern;
+    std::size_t from = 0;
+    while (from < body.size()) {
+      auto dot = body.find(" . ", from);
+      std::string part =
+          body.substr(from, dot == std::string::npos ? std::string::npos : dot - from);
+      pattern += "(" + part + ") ";
+      if (dot == std::string::npos) break;
+      from = dot + 3;
+    }
+    auto query = kb::parsePattern(pattern, prefixes, store.dictionary(), line.substr(0, 3));
+    auto t0 = Clock::now();
+    std::size_t n = kb::evaluate(store, query, [](std::span<const kb::TermId>) { return true; });
+    double secs = since(t0);
+    counts += " Q" + std::to_string(q + 1) + "=" + std::to_string(n) + " (" +
+              std::to_string(static_cast<int>(secs * 1e6)) + " us)";
+    if (file == "lubm1.nt" && q < reference.size() && n != reference[q]) allRight = false;
+    ++q;
+  }
+  std::printf("  queries:%s\n", counts.c_str());
+  if (file == "lubm1.nt")
+    std::printf("  LUBM(1) counts %s the reference\n", allRight ? "all equal" : "DIFFER FROM");
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::string lubmDir;
+  std::size_t triples = 1000000;
+  std::string rulesPath = std::string(ONTOPLAN_SOURCE) + "/rules/std/rdfs.rules";
+  for (int i = 1; i + 1 < argc; i += 2) {
+    std::string a = argv[i];
+    if (a == "--lubm") lubmDir = argv[i + 1];
+    if (a == "--triples") triples = std::stoull(argv[i + 1]);
+  }
+  for (std::size_t n : {triples / 10, triples}) synthetic(n, rulesPath);
+  if (!lubmDir.empty()) {
+    lubm(lubmDir, "lubm1.nt");
+    if (std::ifstream(lubmDir + "/lubm10.nt")) lubm(lubmDir, "lubm10.nt");
+  }
+  return 0;
+}
