@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # The main job. Builds ontoplan if needed, then runs the end-to-end demo of what exists:
-# load a seabed site into a SQLite knowledge base, query it, export it.
+# load a seabed site into a SQLite knowledge base, query it, reason over it, export it.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/bootstrap.sh
@@ -19,6 +19,9 @@ echo "== circles with a radius under 2 m"
 echo
 echo "== connections between waypoints"
 "$ontoplan" query --db "$db" '(?a ex:connected ?b) (?a a ex:Waypoint)'
+echo
+echo "== what RDFS entailment adds (rules/std/rdfs.rules)"
+"$ontoplan" reason --rules rules/std/rdfs.rules --data data/examples/site.ttl --derived-only
 echo
 echo "== export as Turtle to out/site.ttl (sorted, deterministic)"
 "$ontoplan" export --db "$db" --format ttl -o out/site.ttl

@@ -34,6 +34,16 @@ struct Reasoner::Impl {
     }
   }
 
+  // Binds `row` so that head atom `h` becomes `t`; false when it cannot.
+  static bool unifyHead(const detail::Atom& h, const Triple& t, std::vector<kb::TermId>& row) {
+    auto unify = [&](const detail::Slot& s, kb::TermId v) {
+      if (!s.isVar) return s.id == v;
+      if (row[s.var] == kb::kAny) row[s.var] = v;
+      return row[s.var] == v;
+    };
+    return unify(h.s, t.s) && unify(h.p, t.p) && unify(h.o, t.o);
+  }
+
   Triple instantiate(const detail::Atom& a, const std::vector<kb::TermId>& row) const {
     auto v = [&](const detail::Slot& s) { return s.isVar ? row[s.var] : s.id; };
     return {v(a.s), v(a.p), v(a.o)};
@@ -171,12 +181,7 @@ struct Reasoner::Impl {
     for (const auto& rule : compiled)
       for (const auto& h : rule.head) {
         std::vector<kb::TermId> row(rule.vars, kb::kAny);
-        auto unify = [&](const detail::Slot& s, kb::TermId v) {
-          if (!s.isVar) return s.id == v;
-          if (row[s.var] == kb::kAny) row[s.var] = v;
-          return row[s.var] == v;
-        };
-        if (!unify(h.s, t.s) || !unify(h.p, t.p) || !unify(h.o, t.o)) continue;
+        if (!unifyHead(h, t, row)) continue;
         bool found = false;
         joiner.run(rule, nullptr, 0, row, [&](const std::vector<kb::TermId>&) { found = true; });
         if (found) return true;
@@ -304,12 +309,7 @@ std::vector<Justification> Reasoner::Impl::why(const Triple& target) const {
       for (const auto& h : rule.head) {
         if (done) break;
         std::vector<kb::TermId> row(rule.vars, kb::kAny);
-        auto unify = [&](const detail::Slot& s, kb::TermId v) {
-          if (!s.isVar) return s.id == v;
-          if (row[s.var] == kb::kAny) row[s.var] = v;
-          return row[s.var] == v;
-        };
-        if (!unify(h.s, t.s) || !unify(h.p, t.p) || !unify(h.o, t.o)) continue;
+        if (!unifyHead(h, t, row)) continue;
         joiner.run(rule, nullptr, 0, row, [&](const std::vector<kb::TermId>& r) {
           if (done) return;
           // A premise that is the fact itself would be circular.
