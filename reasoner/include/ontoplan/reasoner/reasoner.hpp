@@ -43,8 +43,9 @@ struct Justification {
 /// asserted graph. Once attached, every commit that changes asserted triples is followed by one
 /// commit of the derived changes: additions run semi-naively from the new facts; removals use
 /// DRed (over-delete what a removed fact supported, then re-derive what still has support).
-/// Where a change could flip a negation (noValue) in a higher stratum, the strata from there up
-/// are recomputed.
+/// A rule set with negation (noValue) is recomputed in full after each such commit. If that
+/// follow-up fails (DerivationLimitExceeded), the exception leaves the commit() that triggered
+/// it: the asserted change is committed, the derived graph is left as it was.
 class Reasoner {
  public:
   Reasoner(kb::Store& store, rules::RuleSet rules,
