@@ -9,25 +9,6 @@
 
 namespace ontoplan::cli {
 
-namespace {
-
-void writeGraph(const kb::Store& store, bool derivedOnly, std::ostream& out) {
-  if (!derivedOnly) {
-    kb::writeNTriples(store, out);
-    return;
-  }
-  // Only the derived graph, in the same sorted order as a full export.
-  kb::Store view;
-  auto tx = view.begin();
-  for (const auto& t : store.triples(kb::Graph::Derived))
-    tx.add(store.dictionary().term(t.s), store.dictionary().term(t.p),
-           store.dictionary().term(t.o));
-  tx.commit();
-  kb::writeNTriples(view, out);
-}
-
-}  // namespace
-
 void addReasonCommand(CLI::App& app) {
   auto* cmd = app.add_subcommand(
       "reason", "Compute the closure of data files under rule files and write it as N-Triples");
@@ -62,13 +43,14 @@ void addReasonCommand(CLI::App& app) {
     std::cerr << "reason: " << store.graph(kb::Graph::Asserted).size() << " asserted, "
               << st.derivedAdded << " derived triples in " << st.seconds << " s (" << st.rounds
               << " rounds)\n";
+    auto graph = *derivedOnly ? std::optional(kb::Graph::Derived) : std::nullopt;
     if (output->empty()) {
-      writeGraph(store, *derivedOnly, std::cout);
+      kb::writeNTriples(store, std::cout, graph);
       return;
     }
     std::ofstream out(*output, std::ios::binary);
     if (!out) throw CommandError{"cannot write " + *output};
-    writeGraph(store, *derivedOnly, out);
+    kb::writeNTriples(store, out, graph);
     if (!out) throw CommandError{"error writing " + *output};
   });
 }

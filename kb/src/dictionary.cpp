@@ -67,14 +67,6 @@ Dictionary::Dictionary() {
   namespaces_.intern("");
 }
 
-void Dictionary::reserve(std::size_t terms, std::size_t arenaBytes) {
-  detail::reserveHuge(arena_, arenaBytes);
-  detail::reserveHuge(offsets_, terms + 1);
-  std::size_t cap = slots_.size();
-  while (cap * 7 < terms * 10) cap *= 2;
-  if (cap != slots_.size()) rehash(cap);
-}
-
 void Dictionary::shrinkToFit() {
   if (arena_.capacity() > arena_.size() + arena_.size() / 8) arena_.shrink_to_fit();
   if (offsets_.capacity() > offsets_.size() + offsets_.size() / 8) offsets_.shrink_to_fit();

@@ -93,7 +93,11 @@ bool evaluateFilter(const Dictionary& dict, const QueryFilter& f, std::span<cons
   } else {
     order = lexicalOf(dict, a) <=> lexicalOf(dict, b);
   }
-  switch (f.op) {
+  return holds(f.op, order);
+}
+
+bool holds(CompareOp op, std::partial_ordering order) {
+  switch (op) {
     case CompareOp::Equal:
       return order == 0;
     case CompareOp::NotEqual:

@@ -8,8 +8,8 @@
 
 namespace ontoplan::kb {
 
-std::vector<Triple> sortedForExport(const Store& store) {
-  std::vector<Triple> triples = store.triples();
+std::vector<Triple> sortedForExport(const Store& store, std::optional<Graph> graph) {
+  std::vector<Triple> triples = graph ? store.triples(*graph) : store.triples();
   const Dictionary& dict = store.dictionary();
   // Rank every used term by its N-Triples text, then sort triples by rank.
   std::vector<TermId> used;
@@ -36,10 +36,10 @@ std::vector<Triple> sortedForExport(const Store& store) {
   return triples;
 }
 
-void writeNTriples(const Store& store, std::ostream& out) {
+void writeNTriples(const Store& store, std::ostream& out, std::optional<Graph> graph) {
   const Dictionary& dict = store.dictionary();
   std::string line;
-  for (const auto& t : sortedForExport(store)) {
+  for (const auto& t : sortedForExport(store, graph)) {
     line.clear();
     line += dict.toNTriples(t.s);
     line += ' ';

@@ -185,14 +185,7 @@ void Store::restore(std::vector<Triple> asserted, std::vector<Triple> derived, R
 }
 
 std::vector<Triple> Store::triples(Graph g) const {
-  const TripleIndex& index = graph(g);
-  std::vector<Triple> out;
-  out.reserve(index.size());
-  auto c = index.match({});
-  Triple t;
-  while (c.next(t)) out.push_back(t);
-  std::sort(out.begin(), out.end());
-  return out;
+  return graph(g).triples();
 }
 
 std::vector<Triple> Store::triples() const {

@@ -125,11 +125,17 @@ void TripleIndex::rebuild(std::vector<Triple> spoSorted) {
   // A small index over a large dictionary (a reasoner's delta) sorts by comparison and
   // searches instead of keeping offset arrays sized by the largest id.
   dense_ = n >= 64 && limit <= std::size_t(n) * 64;
-  if (!dense_) {
-    rebuildSparse();
-    return;
-  }
+  if (dense_)
+    buildDense(limit);
+  else
+    buildSparse();
+  pos_.shrink_to_fit();
+  osp_.shrink_to_fit();
+  buildFencesAndStats(limit);
+}
 
+void TripleIndex::buildDense(std::size_t limit) {
+  auto n = static_cast<std::uint32_t>(spo_.size());
   detail::assignHuge(subjectStart_, limit + 1, 0u);
   for (const auto& t : spo_) ++subjectStart_[t.s + 1];
   for (std::size_t i = 1; i <= limit; ++i) subjectStart_[i] += subjectStart_[i - 1];
@@ -146,36 +152,9 @@ void TripleIndex::rebuild(std::vector<Triple> spoSorted) {
     if (predicateCount[p + 1] != predicateCount[p])
       predicateStart_.emplace_back(static_cast<TermId>(p), predicateCount[p]);
   predicateStart_.emplace_back(kAny, n);
-  pos_.shrink_to_fit();
-  osp_.shrink_to_fit();
-  posFence_.clear();
-  ospFence_.clear();
-  for (std::uint32_t i = 0; i < n; i += kFence) {
-    posFence_.push_back(spo_[pos_[i]].o);
-    ospFence_.push_back(spo_[osp_[i]].s);
-  }
-
-  // Per-predicate statistics: distinct (s, p) pairs in SPO order give the subjects of p,
-  // distinct (p, o) pairs in POS order its objects.
-  std::vector<PredicateStats> perPredicate(predicateStart_.size());
-  std::vector<std::uint32_t> slotOfPredicate(limit, 0);
-  for (std::size_t k = 0; k + 1 < predicateStart_.size(); ++k) {
-    slotOfPredicate[predicateStart_[k].first] = static_cast<std::uint32_t>(k);
-    perPredicate[k].triples = predicateStart_[k + 1].second - predicateStart_[k].second;
-  }
-  for (std::size_t i = 0; i < spo_.size(); ++i)
-    if (i == 0 || spo_[i].s != spo_[i - 1].s || spo_[i].p != spo_[i - 1].p)
-      ++perPredicate[slotOfPredicate[spo_[i].p]].subjects;
-  for (std::size_t k = 0; k + 1 < predicateStart_.size(); ++k)
-    for (std::uint32_t i = predicateStart_[k].second; i < predicateStart_[k + 1].second; ++i)
-      if (i == predicateStart_[k].second || spo_[pos_[i]].o != spo_[pos_[i - 1]].o)
-        ++perPredicate[k].objects;
-  stats_.clear();
-  for (std::size_t k = 0; k + 1 < predicateStart_.size(); ++k)
-    stats_.emplace(predicateStart_[k].first, perPredicate[k]);
 }
 
-void TripleIndex::rebuildSparse() {
+void TripleIndex::buildSparse() {
   auto n = static_cast<std::uint32_t>(spo_.size());
   subjectStart_.clear();
   objectStart_.clear();
@@ -187,25 +166,45 @@ void TripleIndex::rebuildSparse() {
   std::sort(pos_.begin(), pos_.end(),
             [&](std::uint32_t a, std::uint32_t b) { return PosLess{}(spo_[a], spo_[b]); });
   predicateStart_.clear();
-  stats_.clear();
-  for (std::uint32_t i = 0; i < n; ++i) {
-    TermId p = spo_[pos_[i]].p;
-    if (i == 0 || p != spo_[pos_[i - 1]].p) predicateStart_.emplace_back(p, i);
-    ++stats_[p].triples;
-  }
+  for (std::uint32_t i = 0; i < n; ++i)
+    if (i == 0 || spo_[pos_[i]].p != spo_[pos_[i - 1]].p)
+      predicateStart_.emplace_back(spo_[pos_[i]].p, i);
   predicateStart_.emplace_back(kAny, n);
-  for (std::uint32_t i = 0; i < n; ++i) {
-    if (i == 0 || spo_[i].s != spo_[i - 1].s || spo_[i].p != spo_[i - 1].p)
-      ++stats_[spo_[i].p].subjects;
-    const Triple& t = spo_[pos_[i]];
-    if (i == 0 || t.p != spo_[pos_[i - 1]].p || t.o != spo_[pos_[i - 1]].o) ++stats_[t.p].objects;
-  }
+}
+
+void TripleIndex::buildFencesAndStats(std::size_t limit) {
+  auto n = static_cast<std::uint32_t>(spo_.size());
   posFence_.clear();
   ospFence_.clear();
   for (std::uint32_t i = 0; i < n; i += kFence) {
     posFence_.push_back(spo_[pos_[i]].o);
     ospFence_.push_back(spo_[osp_[i]].s);
   }
+  // Per-predicate statistics: distinct (s, p) pairs in SPO order give the subjects of p,
+  // distinct (p, o) pairs in POS order its objects.
+  std::size_t predicates = predicateStart_.size() - 1;
+  std::vector<PredicateStats> perPredicate(predicates);
+  std::vector<std::uint32_t> slotOfPredicate(dense_ ? limit : 0, 0);
+  for (std::size_t k = 0; k < predicates; ++k) {
+    if (dense_) slotOfPredicate[predicateStart_[k].first] = static_cast<std::uint32_t>(k);
+    perPredicate[k].triples = predicateStart_[k + 1].second - predicateStart_[k].second;
+  }
+  auto slotOf = [&](TermId p) -> std::size_t {
+    if (dense_) return slotOfPredicate[p];
+    auto it = std::lower_bound(predicateStart_.begin(), predicateStart_.end() - 1, p,
+                               [](const auto& e, TermId v) { return e.first < v; });
+    return static_cast<std::size_t>(it - predicateStart_.begin());
+  };
+  for (std::size_t i = 0; i < n; ++i)
+    if (i == 0 || spo_[i].s != spo_[i - 1].s || spo_[i].p != spo_[i - 1].p)
+      ++perPredicate[slotOf(spo_[i].p)].subjects;
+  for (std::size_t k = 0; k < predicates; ++k)
+    for (std::uint32_t i = predicateStart_[k].second; i < predicateStart_[k + 1].second; ++i)
+      if (i == predicateStart_[k].second || spo_[pos_[i]].o != spo_[pos_[i - 1]].o)
+        ++perPredicate[k].objects;
+  stats_.clear();
+  for (std::size_t k = 0; k < predicates; ++k)
+    stats_.emplace(predicateStart_[k].first, perPredicate[k]);
 }
 
 TripleIndex::Range TripleIndex::subjectRows(TermId s) const {
@@ -352,53 +351,49 @@ PredicateStats TripleIndex::predicateStats(TermId p) const {
 
 void TripleIndex::insert(std::span<const Triple> added) {
   if (added.empty()) return;
-  if (size() == 0) {  // first load: the batch is the new base
-    dSpo_.clear();
-    dPos_.clear();
-    dOsp_.clear();
-    std::vector<Triple> base;
-    detail::reserveHuge(base, added.size());
-    base.assign(added.begin(), added.end());
-    rebuild(std::move(base));
-    return;
-  }
-  if (added.size() >= spo_.size() / 4 && added.size() > 4096) {
-    // A large batch: merge straight into a new base.
-    std::vector<Triple> merged;
-    merged.reserve(size() + added.size());
-    std::vector<Triple> live;
-    live.reserve(spo_.size() - deadCount_);
-    for (std::uint32_t r = 0; r < spo_.size(); ++r)
-      if (!isDead(r)) live.push_back(spo_[r]);
-    std::vector<Triple> tmp;
-    std::merge(live.begin(), live.end(), dSpo_.begin(), dSpo_.end(), std::back_inserter(tmp),
-               SpoLess{});
-    std::merge(tmp.begin(), tmp.end(), added.begin(), added.end(), std::back_inserter(merged),
-               SpoLess{});
-    dSpo_.clear();
-    dPos_.clear();
-    dOsp_.clear();
-    rebuild(std::move(merged));
+  if (size() == 0 || (added.size() >= spo_.size() / 4 && added.size() > 4096)) {
+    // A first load or a large batch: merge straight into a new base.
+    rebuild(mergedBase(added));
     return;
   }
   auto mergeInto = [&](std::vector<Triple>& delta, auto less) {
-    std::vector<Triple> batch(added.begin(), added.end());
-    std::sort(batch.begin(), batch.end(), less);
     auto mid = delta.size();
-    delta.insert(delta.end(), batch.begin(), batch.end());
+    delta.insert(delta.end(), added.begin(), added.end());
+    std::sort(delta.begin() + static_cast<std::ptrdiff_t>(mid), delta.end(), less);
     std::inplace_merge(delta.begin(), delta.begin() + static_cast<std::ptrdiff_t>(mid), delta.end(),
                        less);
   };
-  {
-    auto mid = dSpo_.size();
-    dSpo_.insert(dSpo_.end(), added.begin(), added.end());
-    std::inplace_merge(dSpo_.begin(), dSpo_.begin() + static_cast<std::ptrdiff_t>(mid), dSpo_.end(),
-                       SpoLess{});
-  }
+  mergeInto(dSpo_, SpoLess{});
   mergeInto(dPos_, PosLess{});
   mergeInto(dOsp_, OspLess{});
   std::size_t limit = std::max<std::size_t>(4096, spo_.size() / 16);
   if (dSpo_.size() > limit) compact();
+}
+
+std::vector<Triple> TripleIndex::mergedBase(std::span<const Triple> extra) {
+  // Live base rows and the delta, in one ordered pass; then `extra` (sorted SPO) merged in.
+  std::vector<Triple> merged;
+  detail::reserveHuge(merged, size() + extra.size());
+  std::size_t r = 0, d = 0;
+  while (r < spo_.size() || d < dSpo_.size()) {
+    if (r < spo_.size() && isDead(static_cast<std::uint32_t>(r))) {
+      ++r;
+      continue;
+    }
+    if (d == dSpo_.size() || (r < spo_.size() && SpoLess{}(spo_[r], dSpo_[d]))) {
+      merged.push_back(spo_[r++]);
+    } else {
+      merged.push_back(dSpo_[d++]);
+    }
+  }
+  if (!extra.empty()) {
+    auto mid = merged.size();
+    merged.insert(merged.end(), extra.begin(), extra.end());
+    std::inplace_merge(merged.begin(), merged.begin() + static_cast<std::ptrdiff_t>(mid),
+                       merged.end(), SpoLess{});
+  }
+  for (auto* delta : {&dSpo_, &dPos_, &dOsp_}) std::vector<Triple>().swap(*delta);
+  return merged;
 }
 
 void TripleIndex::erase(std::span<const Triple> removed) {
@@ -435,27 +430,17 @@ void TripleIndex::erase(std::span<const Triple> removed) {
 
 void TripleIndex::compact() {
   if (dSpo_.empty() && deadCount_ == 0) return;
-  std::vector<Triple> merged;
-  merged.reserve(size());
-  std::size_t r = 0, d = 0;
-  while (r < spo_.size() || d < dSpo_.size()) {
-    if (r < spo_.size() && isDead(static_cast<std::uint32_t>(r))) {
-      ++r;
-      continue;
-    }
-    if (d == dSpo_.size() || (r < spo_.size() && SpoLess{}(spo_[r], dSpo_[d]))) {
-      merged.push_back(spo_[r++]);
-    } else {
-      merged.push_back(dSpo_[d++]);
-    }
-  }
-  dSpo_.clear();
-  dPos_.clear();
-  dOsp_.clear();
-  dSpo_.shrink_to_fit();
-  dPos_.shrink_to_fit();
-  dOsp_.shrink_to_fit();
-  rebuild(std::move(merged));
+  rebuild(mergedBase({}));
+}
+
+std::vector<Triple> TripleIndex::triples() const {
+  std::vector<Triple> out;
+  out.reserve(size());
+  auto c = match({});
+  Triple t;
+  while (c.next(t)) out.push_back(t);
+  std::sort(out.begin(), out.end());
+  return out;
 }
 
 std::size_t TripleIndex::memoryBytes() const {

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <regex>
 
+#include "ontoplan/kb/query.hpp"
 #include "ontoplan/kb/triple.hpp"
 #include "ontoplan/kb/vocabulary.hpp"
 
@@ -121,37 +122,23 @@ BuiltinFn unaryMath(double (*f)(double)) {
   };
 }
 
-enum class Cmp { Eq, Ne, Lt, Gt, Le, Ge };
+using kb::CompareOp;
 
 // Numbers compare by value; other terms are equal when identical and ordered by lexical form
 // (literals only: an IRI is neither less nor greater than anything).
-BuiltinFn comparison(Cmp op) {
+BuiltinFn comparison(CompareOp op) {
   return [op](BuiltinCall& c) {
     auto a = c.dict.number(c.args[0]), b = c.dict.number(c.args[1]);
     std::partial_ordering o = std::partial_ordering::unordered;
     if (a && b) {
       o = kb::compare(*a, *b);
-    } else if (op == Cmp::Eq || op == Cmp::Ne) {
-      return (c.args[0] == c.args[1]) == (op == Cmp::Eq);
+    } else if (op == CompareOp::Equal || op == CompareOp::NotEqual) {
+      return (c.args[0] == c.args[1]) == (op == CompareOp::Equal);
     } else if (c.dict.kind(c.args[0]) == kb::TermKind::Literal &&
                c.dict.kind(c.args[1]) == kb::TermKind::Literal) {
       o = c.dict.value(c.args[0]) <=> c.dict.value(c.args[1]);
     }
-    switch (op) {
-      case Cmp::Eq:
-        return o == 0;
-      case Cmp::Ne:
-        return o != 0;
-      case Cmp::Lt:
-        return o < 0;
-      case Cmp::Gt:
-        return o > 0;
-      case Cmp::Le:
-        return o <= 0;
-      case Cmp::Ge:
-        return o >= 0;
-    }
-    return false;
+    return kb::holds(op, o);
   };
 }
 
@@ -180,12 +167,12 @@ BuiltinRegistry BuiltinRegistry::standard() {
   r.catalog_ = rules::BuiltinCatalog::standard();  // noValue has no function: evaluated inline
   const auto& std = rules::BuiltinCatalog::standard();
   auto sig = [&](const char* n) { return *std.find(n); };
-  r.add(sig("equal"), comparison(Cmp::Eq));
-  r.add(sig("notEqual"), comparison(Cmp::Ne));
-  r.add(sig("lessThan"), comparison(Cmp::Lt));
-  r.add(sig("greaterThan"), comparison(Cmp::Gt));
-  r.add(sig("le"), comparison(Cmp::Le));
-  r.add(sig("ge"), comparison(Cmp::Ge));
+  r.add(sig("equal"), comparison(CompareOp::Equal));
+  r.add(sig("notEqual"), comparison(CompareOp::NotEqual));
+  r.add(sig("lessThan"), comparison(CompareOp::Less));
+  r.add(sig("greaterThan"), comparison(CompareOp::Greater));
+  r.add(sig("le"), comparison(CompareOp::LessEqual));
+  r.add(sig("ge"), comparison(CompareOp::GreaterEqual));
   r.add(sig("sum"), arithmetic('+'));
   r.add(sig("difference"), arithmetic('-'));
   r.add(sig("product"), arithmetic('*'));

@@ -98,7 +98,7 @@ std::vector<Step> planFrom(const CompiledRule& r, std::size_t first, const kb::S
   };
   placeBuiltins();
   if (first < r.body.size()) take(first);
-  for (std::size_t n = plan.size();;) {
+  while (true) {
     // Next: the atom with the most bound positions, then the smallest estimate.
     std::size_t best = r.body.size();
     int bestBound = -1;
@@ -128,7 +128,6 @@ std::vector<Step> planFrom(const CompiledRule& r, std::size_t first, const kb::S
     }
     if (best == r.body.size()) break;
     take(best);
-    (void)n;
   }
   return plan;
 }

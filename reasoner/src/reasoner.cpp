@@ -49,6 +49,18 @@ struct Reasoner::Impl {
     return {v(a.s), v(a.p), v(a.o)};
   }
 
+  // Appends the head triples of a match that `all` does not hold yet.
+  void collectHeads(const CompiledRule& rule, const std::vector<kb::TermId>& row,
+                    const FactView& all, std::vector<Triple>& fresh) const {
+    const kb::Dictionary& dict = store.dictionary();
+    for (const auto& h : rule.head) {
+      Triple t = instantiate(h, row);
+      if (dict.kind(t.p) != kb::TermKind::Iri || dict.kind(t.s) == kb::TermKind::Literal)
+        continue;  // not an RDF triple (a literal subject, a non-IRI predicate)
+      if (!all.contains(t)) fresh.push_back(t);
+    }
+  }
+
   void checkLimit(std::size_t derived) const {
     if (derived > options.maxDerived)
       throw DerivationLimitExceeded(
@@ -73,14 +85,8 @@ struct Reasoner::Impl {
         if (stratum >= 0 && rule.stratum != stratum) continue;
         std::vector<kb::TermId> row(rule.vars, kb::kAny);
         for (std::size_t i = 0; i < rule.body.size(); ++i)
-          joiner.run(rule, &deltaIndex, i, row, [&](const std::vector<kb::TermId>& r) {
-            for (const auto& h : rule.head) {
-              Triple t = instantiate(h, r);
-              if (dict.kind(t.p) != kb::TermKind::Iri || dict.kind(t.s) == kb::TermKind::Literal)
-                continue;  // not an RDF triple (a literal subject, a non-IRI predicate)
-              if (!all.contains(t)) fresh.push_back(t);
-            }
-          });
+          joiner.run(rule, &deltaIndex, i, row,
+                     [&](const std::vector<kb::TermId>& r) { collectHeads(rule, r, all, fresh); });
       }
       kb::radixSortSpo(fresh, dict.size());
       fresh.erase(std::unique(fresh.begin(), fresh.end()), fresh.end());
@@ -101,12 +107,7 @@ struct Reasoner::Impl {
       if (rule.stratum != stratum) continue;
       std::vector<kb::TermId> row(rule.vars, kb::kAny);
       joiner.run(rule, nullptr, 0, row, [&](const std::vector<kb::TermId>& r) {
-        for (const auto& h : rule.head) {
-          Triple t = instantiate(h, r);
-          if (dict.kind(t.p) != kb::TermKind::Iri || dict.kind(t.s) == kb::TermKind::Literal)
-            continue;
-          if (!all.contains(t)) fresh.push_back(t);
-        }
+        collectHeads(rule, r, all, fresh);
         checkLimit(fresh.size());
       });
     }
@@ -153,7 +154,7 @@ struct Reasoner::Impl {
   ReasonerStats materialize() {
     std::size_t rounds = 0;
     TripleIndex work = closure(rounds);
-    auto target = triplesOf(work);
+    auto target = work.triples();
     auto current = store.triples(kb::Graph::Derived);
     std::vector<Triple> add, remove;
     std::set_difference(target.begin(), target.end(), current.begin(), current.end(),
@@ -163,16 +164,6 @@ struct Reasoner::Impl {
     auto st = commitDerived(add, remove);
     st.rounds = rounds;
     return st;
-  }
-
-  static std::vector<Triple> triplesOf(const TripleIndex& index) {
-    std::vector<Triple> v;
-    v.reserve(index.size());
-    auto c = index.match({});
-    Triple t;
-    while (c.next(t)) v.push_back(t);
-    std::sort(v.begin(), v.end());
-    return v;
   }
 
   // Whether `t` follows in one step from `all`.
@@ -230,7 +221,7 @@ struct Reasoner::Impl {
       // can be both asserted and derivable), then propagate the survivors as additions.
       FactView after = currentView(overdeleted, work);
       std::vector<Triple> survivors;
-      auto candidates = triplesOf(overdeleted);
+      auto candidates = overdeleted.triples();
       candidates.insert(candidates.end(), ev.assertedRemoved.begin(), ev.assertedRemoved.end());
       for (const auto& t : candidates)
         if (derivable(t, after)) survivors.push_back(t);
@@ -247,8 +238,8 @@ struct Reasoner::Impl {
       saturate(view, work, std::move(delta), -1, rounds);
     }
     // The new derived graph: (derived - overdeleted) + work.
-    auto gone = triplesOf(overdeleted);
-    auto back = triplesOf(work);
+    auto gone = overdeleted.triples();
+    auto back = work.triples();
     std::vector<Triple> remove, add;
     std::set_difference(gone.begin(), gone.end(), back.begin(), back.end(),
                         std::back_inserter(remove));

@@ -81,9 +81,6 @@ const x3::rule<rule_class, Rule> bracketRule = "rule";
 const x3::rule<bare_rule_class, Rule> bareRule = "rule";
 const x3::rule<directive_class, Directive> directive = "directive";
 
-const auto setRuleStart = [](auto& ctx) {
-  x3::_val(ctx).offset = offsetOf(x3::_where(ctx).begin());
-};
 const auto setName = [](auto& ctx) { x3::_val(ctx).name = tokenOf(x3::_attr(ctx)); };
 const auto setBody = [](auto& ctx) { x3::_val(ctx).body = x3::_attr(ctx); };
 const auto setHead = [](auto& ctx) { x3::_val(ctx).head = x3::_attr(ctx); };
@@ -96,20 +93,16 @@ const x3::rule<arrow_class, boost::iterator_range<Iterator>> arrow = "'->' betwe
 const auto arrow_def = x3::raw[x3::lit("->") | x3::lit("<-")];
 BOOST_SPIRIT_DEFINE(arrow)
 
-const auto bracketRule_def = x3::raw[x3::lit('[')][setRuleStart] >
-                             -(x3::raw[ruleNameTok][setName] >> ':' >> !x3::lit(':')) >
-                             clauses[setBody] > arrow[setArrow] > clauses[setHead] > ']';
-const auto bareRule_def =
-    x3::eps[setRuleStart] >> clauses[setBody] >> arrow[setArrow] > clauses[setHead] > '.';
+const auto bracketRule_def =
+    x3::lit('[') > -(x3::raw[ruleNameTok][setName] >> ':' >>
+                     !x3::lit(':')) > clauses[setBody] > arrow[setArrow] > clauses[setHead] > ']';
+const auto bareRule_def = clauses[setBody] >> arrow[setArrow] > clauses[setHead] > '.';
 
-const auto setPrefixKind = [](auto& ctx) {
-  x3::_val(ctx).kind = Directive::Kind::Prefix;
-  x3::_val(ctx).offset = offsetOf(x3::_where(ctx).begin());
+const auto setKind = [](Directive::Kind kind) {
+  return [kind](auto& ctx) { x3::_val(ctx).kind = kind; };
 };
-const auto setIncludeKind = [](auto& ctx) {
-  x3::_val(ctx).kind = Directive::Kind::Include;
-  x3::_val(ctx).offset = offsetOf(x3::_where(ctx).begin());
-};
+const auto setPrefixKind = setKind(Directive::Kind::Prefix);
+const auto setIncludeKind = setKind(Directive::Kind::Include);
 const auto setPrefixName = [](auto& ctx) { x3::_val(ctx).prefix = tokenOf(x3::_attr(ctx)); };
 const auto setIri = [](auto& ctx) { x3::_val(ctx).iri = tokenOf(x3::_attr(ctx)); };
 const auto prefixNameTok = x3::lexeme[*nameChar >> ':'];
@@ -145,6 +138,7 @@ Document parseDocument(std::string_view text) {
       if (*it == '@') {
         item.isRule = false;
         if (x3::phrase_parse(it, end, directive, skipper, item.directive)) {
+          item.directive.offset = offsetOf(start);
           doc.items.push_back(std::move(item));
           continue;
         }

@@ -16,6 +16,12 @@ std::string ntriples(const Store& s) {
   return out.str();
 }
 
+void loadText(Store& s, const std::string& text, RdfSyntax syntax, const char* name) {
+  RdfLoader loader(s);
+  loader.addText(text, syntax, name);
+  loader.commit();
+}
+
 std::string turtle(const Store& s) {
   std::ostringstream out;
   writeTurtle(s, out);
@@ -36,15 +42,11 @@ TEST(RdfIo, NTriplesExportLoadsBackToTheSameTriples) {
   loadFile(a, kData + "/roundtrip.ttl");
   std::string nt = ntriples(a);
   Store b;
-  RdfLoader loader(b);
-  loader.addText(nt, RdfSyntax::NTriples, "export.nt");
-  loader.commit();
+  loadText(b, nt, RdfSyntax::NTriples, "export.nt");
   EXPECT_EQ(b.size(), a.size());
   // Blank labels gain the new document's scope prefix; compare with blanks renamed.
   Store c;
-  RdfLoader again(c);
-  again.addText(nt, RdfSyntax::NTriples, "export.nt");
-  again.commit();
+  loadText(c, nt, RdfSyntax::NTriples, "export.nt");
   EXPECT_EQ(ntriples(b), ntriples(c));
 }
 
@@ -55,15 +57,11 @@ TEST(RdfIo, TurtleExportLoadsBackToTheSameGraph) {
   EXPECT_NE(ttl.find("@prefix ex: <http://ex.org/> ."), std::string::npos);
   EXPECT_NE(ttl.find(" ;\n"), std::string::npos);  // grouped by subject
   Store b;
-  RdfLoader loader(b);
-  loader.addText(ttl, RdfSyntax::Turtle, "export.ttl");
-  loader.commit();
+  loadText(b, ttl, RdfSyntax::Turtle, "export.ttl");
   ASSERT_EQ(b.size(), a.size());
   // Exporting the reloaded store is stable (deterministic output).
   Store c;
-  RdfLoader l2(c);
-  l2.addText(turtle(b), RdfSyntax::Turtle, "again.ttl");
-  l2.commit();
+  loadText(c, turtle(b), RdfSyntax::Turtle, "again.ttl");
   EXPECT_EQ(c.size(), a.size());
 }
 

@@ -38,6 +38,14 @@ rules::RuleSet rulesOf(const std::string& text) {
 
 const char* kPrefix = "@prefix ex: <http://ex.org/>.\n";
 
+// The asserted graph of `from`, as terms, committed into `to`.
+void copyAsserted(const kb::Store& from, kb::Store& to) {
+  auto tx = to.begin();
+  for (const auto& t : from.triples(kb::Graph::Asserted))
+    tx.add(from.dictionary().term(t.s), from.dictionary().term(t.p), from.dictionary().term(t.o));
+  tx.commit();
+}
+
 }  // namespace
 
 TEST(Reasoner, RdfsClosureOfASmallHierarchy) {
@@ -182,12 +190,7 @@ TEST(Reasoner, SemiNaiveEqualsNaive) {
   r.materialize();
   // Naive: apply every rule to everything until nothing changes, in a separate store.
   kb::Store naive;
-  auto ntx = naive.begin();
-  for (const auto& t : store.triples(kb::Graph::Asserted))
-    ntx.add(store.dictionary().term(t.s), store.dictionary().term(t.p),
-            store.dictionary().term(t.o));
-  ntx.commit();
-  naive.begin().commit();
+  copyAsserted(store, naive);
   auto rs = rulesOf(text);
   for (bool changed = true; changed;) {
     changed = false;
@@ -262,11 +265,7 @@ TEST_P(IncrementalVsRecompute, RandomUpdateSequences) {
     tx.commit();
     // Recompute in a fresh store with the same asserted triples.
     kb::Store fresh;
-    auto ftx = fresh.begin();
-    for (const auto& t : store.triples(kb::Graph::Asserted))
-      ftx.add(store.dictionary().term(t.s), store.dictionary().term(t.p),
-              store.dictionary().term(t.o));
-    ftx.commit();
+    copyAsserted(store, fresh);
     reasoner::Reasoner full(fresh, rulesOf(text));
     full.materialize();
     ASSERT_EQ(derivedText(store), derivedText(fresh)) << "step " << step;

@@ -49,7 +49,6 @@ class Dictionary {
   void truncate(std::size_t newSize);
   /// Bytes held by the arena, offsets, hashes and hash table.
   std::size_t memoryBytes() const;
-  void reserve(std::size_t terms, std::size_t arenaBytes);
   /// Releases the growth slack of the arena and offsets (after a bulk load).
   void shrinkToFit();
 

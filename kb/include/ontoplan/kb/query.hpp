@@ -1,5 +1,6 @@
 #pragma once
 // Basic graph patterns with filters, and their evaluation over a store.
+#include <compare>
 #include <cstdint>
 #include <functional>
 #include <optional>
@@ -27,6 +28,9 @@ struct QueryAtom {
 };
 
 enum class CompareOp { Equal, NotEqual, Less, Greater, LessEqual, GreaterEqual };
+
+/// Whether `order` (of a left against a right operand) satisfies `op`.
+bool holds(CompareOp op, std::partial_ordering order);
 
 /// A comparison filter. Two numeric literals compare as numbers ("2"^^xsd:integer equals
 /// "2.0"^^xsd:decimal); otherwise equality is term identity and order compares lexical forms.

@@ -47,11 +47,12 @@ class RdfLoader {
 ChangeEvent loadFile(Store& store, const std::string& path,
                      std::optional<RdfSyntax> syntax = std::nullopt);
 
-/// All triples in a deterministic order: by subject, predicate, object, each term compared by
-/// its N-Triples text.
-std::vector<Triple> sortedForExport(const Store& store);
+/// The triples of both graphs (or of one) in a deterministic order: by subject, predicate,
+/// object, each term compared by its N-Triples text.
+std::vector<Triple> sortedForExport(const Store& store, std::optional<Graph> graph = std::nullopt);
 
-void writeNTriples(const Store& store, std::ostream& out);
+void writeNTriples(const Store& store, std::ostream& out,
+                   std::optional<Graph> graph = std::nullopt);
 /// Turtle with the store's prefixes, grouped with ';' and ',' (serd writer).
 void writeTurtle(const Store& store, std::ostream& out);
 

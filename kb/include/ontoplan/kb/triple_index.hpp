@@ -75,6 +75,8 @@ class TripleIndex {
   void erase(std::span<const Triple> removed);
   /// Merges delta and tombstones into the base run.
   void compact();
+  /// Every triple, sorted in SPO id order.
+  std::vector<Triple> triples() const;
 
   std::size_t memoryBytes() const;
 
@@ -92,7 +94,11 @@ class TripleIndex {
                                   const std::vector<TermId>& fence, Range r, TermId v, bool upper,
                                   Key key) const;
   void rebuild(std::vector<Triple> spoSorted);
-  void rebuildSparse();
+  void buildDense(std::size_t idLimit);
+  void buildSparse();
+  void buildFencesAndStats(std::size_t idLimit);
+  /// Live base rows, the delta and `extra`, merged in SPO order; empties the delta.
+  std::vector<Triple> mergedBase(std::span<const Triple> extra);
   bool isDead(std::uint32_t row) const {
     return !dead_.empty() && (dead_[row >> 6] >> (row & 63) & 1u);
   }
