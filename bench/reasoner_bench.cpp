@@ -9,8 +9,8 @@
 #include <sstream>
 #include <string>
 
-#include "ontoplan/kb/pattern_parser.hpp"
 #include "ontoplan/kb/rdf_io.hpp"
+#include "ontoplan/kb/sparql.hpp"
 #include "ontoplan/reasoner/reasoner.hpp"
 #include "ontoplan/rules/parser.hpp"
 
@@ -91,7 +91,7 @@ void lubm(const std::string& dir, const std::string& file) {
   std::printf("%s: %zu asserted, %zu derived in %.3f s = %.0f derived/s\n", file.c_str(),
               store.graph(kb::Graph::Asserted).size(), st.derivedAdded, st.seconds,
               st.derivedAdded / st.seconds);
-  // The 14 queries: SPARQL WHERE { a . b } becomes the pattern (a) (b).
+  // The 14 queries, as SPARQL SELECT (one per line: id<TAB>query).
   const std::vector<std::size_t> reference = {4,    0,   6, 34,  719, 7790, 67,
                                               7790, 208, 4, 224, 15,  1,    5916};
   std::ifstream in(dir + "/lubm-queries.rq");
@@ -103,20 +103,11 @@ void lubm(const std::string& dir, const std::string& file) {
   bool allRight = true;
   while (std::getline(in, line)) {
     if (line.empty() || line[0] != 'Q') continue;
-    auto open = line.find('{'), close = line.rfind('}');
-    std::string body = line.substr(open + 1, close - open - 1), pattern;
-    std::size_t from = 0;
-    while (from < body.size()) {
-      auto dot = body.find(" . ", from);
-      std::string part =
-          body.substr(from, dot == std::string::npos ? std::string::npos : dot - from);
-      pattern += "(" + part + ") ";
-      if (dot == std::string::npos) break;
-      from = dot + 3;
-    }
-    auto query = kb::parsePattern(pattern, prefixes, store.dictionary(), line.substr(0, 3));
+    auto tab = line.find('\t');
+    auto query = kb::parseSparqlSelect(line.substr(tab + 1), prefixes, store.dictionary(),
+                                       line.substr(0, tab));
     auto t0 = Clock::now();
-    std::size_t n = kb::evaluate(store, query, [](std::span<const kb::TermId>) { return true; });
+    std::size_t n = kb::runSelect(store, query).rows.size();
     double secs = since(t0);
     counts += " Q" + std::to_string(q + 1) + "=" + std::to_string(n) + " (" +
               std::to_string(static_cast<int>(secs * 1e6)) + " us)";

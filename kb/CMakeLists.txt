@@ -16,7 +16,10 @@ add_library(ontoplan_kb
   src/rdf_loader.cpp
   src/rdf_write.cpp
   src/query.cpp
+  src/query_text_reader.cpp
   src/pattern_parser.cpp
+  src/sparql_parser.cpp
+  src/select.cpp
   src/sqlite_store.cpp
 )
 target_include_directories(ontoplan_kb PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

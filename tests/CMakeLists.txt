@@ -7,6 +7,7 @@ add_executable(kb_tests
   kb/triple_index_test.cpp
   kb/store_test.cpp
   kb/query_test.cpp
+  kb/sparql_test.cpp
   kb/rdf_io_test.cpp
   kb/sqlite_store_test.cpp
 )
