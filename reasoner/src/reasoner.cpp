@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <chrono>
+#include <functional>
+#include <map>
 #include <set>
 
 #include "compiled_rule.hpp"
@@ -282,38 +284,63 @@ struct Reasoner::Impl {
 
 namespace ontoplan::reasoner {
 
+// A well-founded derivation of `target`: each derived premise is explained without using a
+// fact on the path above it, so the explanation ends in asserted facts (a support cycle such as
+// a -> b -> a is never offered as a reason). Depth first; a budget bounds pathological cases.
 std::vector<Justification> Reasoner::Impl::why(const Triple& target) const {
-  std::vector<Justification> out;
+  if (!store.isDerived(target)) return {};
   FactView all;
   all.add(&store.graph(kb::Graph::Asserted));
   all.add(&store.graph(kb::Graph::Derived));
-  std::set<Triple> explained;
-  std::vector<Triple> todo{target};
   auto& dict = const_cast<kb::Dictionary&>(store.dictionary());
   Joiner joiner(dict, all);
-  while (!todo.empty() && out.size() < 1000) {
-    Triple t = todo.back();
-    todo.pop_back();
-    if (!store.isDerived(t) || !explained.insert(t).second) continue;
-    bool done = false;
+  std::map<Triple, Justification> proven;
+  std::set<Triple> path;
+  std::size_t budget = 200'000;  // candidate justifications examined
+  constexpr std::size_t kCandidatesPerHead = 256;
+  std::function<bool(const Triple&)> prove = [&](const Triple& t) -> bool {
+    if (store.isAsserted(t) || proven.count(t)) return true;
+    if (!store.isDerived(t) || path.count(t) || budget == 0) return false;
+    path.insert(t);
     for (const auto& rule : compiled) {
       for (const auto& h : rule.head) {
-        if (done) break;
         std::vector<kb::TermId> row(rule.vars, kb::kAny);
         if (!unifyHead(h, t, row)) continue;
+        std::vector<Justification> candidates;
         joiner.run(rule, nullptr, 0, row, [&](const std::vector<kb::TermId>& r) {
-          if (done) return;
-          // A premise that is the fact itself would be circular.
-          Justification j{rule.name, {}};
+          if (candidates.size() >= kCandidatesPerHead) return;
+          Justification j{t, rule.name, {}};
           for (const auto& b : rule.body) j.premises.push_back(instantiate(b, r));
-          if (std::find(j.premises.begin(), j.premises.end(), t) != j.premises.end()) return;
-          for (const auto& p : j.premises) todo.push_back(p);
-          out.push_back(std::move(j));
-          done = true;
+          for (const auto& p : j.premises)
+            if (path.count(p)) return;
+          candidates.push_back(std::move(j));
         });
+        for (auto& j : candidates) {
+          if (budget == 0) break;
+          --budget;
+          if (std::all_of(j.premises.begin(), j.premises.end(), prove)) {
+            proven.emplace(t, std::move(j));
+            path.erase(t);
+            return true;
+          }
+        }
       }
-      if (done) break;
     }
+    path.erase(t);
+    return false;
+  };
+  if (!prove(target)) return {};
+  std::vector<Justification> out;
+  std::set<Triple> emitted;
+  std::vector<Triple> todo{target};
+  while (!todo.empty()) {
+    Triple t = todo.back();
+    todo.pop_back();
+    auto it = proven.find(t);
+    if (it == proven.end() || !emitted.insert(t).second) continue;
+    out.push_back(it->second);
+    for (auto p = it->second.premises.rbegin(); p != it->second.premises.rend(); ++p)
+      todo.push_back(*p);
   }
   return out;
 }

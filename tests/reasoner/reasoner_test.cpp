@@ -1,5 +1,7 @@
 #include <gtest/gtest.h>
 
+#include <functional>
+#include <map>
 #include <random>
 #include <set>
 #include <sstream>
@@ -170,6 +172,39 @@ TEST(Reasoner, WhyExplainsDownToAssertedFacts) {
   EXPECT_LE(explained.size(), why.size() - 1);
   EXPECT_TRUE(r.why({store.lookup(ex("x")), store.lookup(Term::iri(kType)), store.lookup(ex("A"))})
                   .empty());  // asserted
+}
+
+// With symmetric and transitive rules on a random graph, support is full of cycles; every
+// explanation must still be a derivation tree that ends in asserted facts.
+TEST(Reasoner, WhyNeverOffersCircularSupport) {
+  std::mt19937 rng(11);
+  kb::Store store;
+  auto tx = store.begin();
+  for (int i = 0; i < 30; ++i)
+    tx.add(ex("n" + std::to_string(rng() % 12)), ex("p"), ex("n" + std::to_string(rng() % 12)));
+  tx.commit();
+  reasoner::Reasoner r(
+      store, rulesOf(std::string(kPrefix) + "[sym: (?a ex:p ?b) -> (?b ex:p ?a)]\n"
+                                            "[tra: (?a ex:p ?b) (?b ex:p ?c) -> (?a ex:p ?c)]\n"));
+  r.materialize();
+  ASSERT_GT(store.graph(kb::Graph::Derived).size(), 20u);
+  for (const auto& t : store.triples(kb::Graph::Derived)) {
+    auto why = r.why(t);
+    ASSERT_FALSE(why.empty());
+    EXPECT_EQ(why[0].conclusion, t);
+    std::map<kb::Triple, const reasoner::Justification*> byConclusion;
+    for (const auto& j : why) EXPECT_TRUE(byConclusion.emplace(j.conclusion, &j).second);
+    // Walk the tree: every premise is asserted or explained, and no fact supports itself.
+    std::set<kb::Triple> onPath;
+    std::function<void(const kb::Triple&)> walk = [&](const kb::Triple& f) {
+      if (store.isAsserted(f)) return;
+      ASSERT_TRUE(byConclusion.count(f)) << "unexplained derived premise";
+      ASSERT_TRUE(onPath.insert(f).second) << "circular support";
+      for (const auto& p : byConclusion[f]->premises) walk(p);
+      onPath.erase(f);
+    };
+    walk(t);
+  }
 }
 
 // Semi-naive materialisation equals a naive fixpoint computed with the kb query engine.

@@ -33,6 +33,7 @@ struct ReasonerStats {
 
 /// One way a derived triple follows: the rule and the facts that matched its body.
 struct Justification {
+  kb::Triple conclusion;
   std::string rule;
   std::vector<kb::Triple> premises;
 };
@@ -61,8 +62,9 @@ class Reasoner {
   void detach();
   const ReasonerStats& lastStats() const { return last_; }
 
-  /// The justifications of `t` (empty when it is asserted or not derivable), and recursively
-  /// of its derived premises, down to asserted facts.
+  /// A derivation of `t` down to asserted facts: the justification of `t` first, then one for
+  /// each derived premise, depth first, each fact explained once; never a circular support.
+  /// Empty when `t` is asserted or not derived.
   std::vector<Justification> why(const kb::Triple& t) const;
 
   std::size_t ruleCount() const;
