@@ -1,5 +1,7 @@
 # cli: the ontoplan executable; one source file per subcommand.
 find_package(CLI11 REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(LIBEDIT REQUIRED IMPORTED_TARGET libedit)
 
 add_executable(ontoplan
   src/main.cpp
@@ -9,5 +11,8 @@ add_executable(ontoplan
   src/cmd_export.cpp
   src/cmd_query.cpp
   src/cmd_reason.cpp
+  src/cmd_repl.cpp
+  src/repl_session.cpp
+  src/line_input.cpp
 )
-target_link_libraries(ontoplan PRIVATE ontoplan::reasoner ontoplan::rules ontoplan::kb CLI11::CLI11)
+target_link_libraries(ontoplan PRIVATE ontoplan::reasoner ontoplan::rules ontoplan::kb CLI11::CLI11 PkgConfig::LIBEDIT)

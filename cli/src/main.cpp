@@ -13,6 +13,7 @@ int main(int argc, char** argv) {
   ontoplan::cli::addExportCommand(app);
   ontoplan::cli::addQueryCommand(app);
   ontoplan::cli::addReasonCommand(app);
+  ontoplan::cli::addReplCommand(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

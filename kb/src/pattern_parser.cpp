@@ -89,7 +89,60 @@ class PatternParser {
   std::vector<Diagnostic> errors_;
 };
 
+/// Reads ground triples for add/remove/why, collecting every error.
+class TripleListParser {
+ public:
+  TripleListParser(std::string_view text, const PrefixMap& prefixes, std::string_view source)
+      : in_(text, prefixes, emptyDictionary(), source) {}
+
+  std::vector<std::array<Term, 3>> parse() {
+    while (!in_.atEnd()) {
+      try {
+        bool grouped = in_.accept('(');
+        std::array<Term, 3> t;
+        for (int i = 0; i < 3; ++i) {
+          std::size_t at = in_.here();
+          QueryTerm q = in_.term(scratch_);
+          if (q.isVariable)
+            in_.fail(at, "a triple to add, remove or explain cannot contain variables");
+          if (i == 1 && q.term.kind != TermKind::Iri) in_.fail(at, "the predicate must be an IRI");
+          if (i == 0 && q.term.kind == TermKind::Literal)
+            in_.fail(at, "the subject cannot be a literal");
+          t[static_cast<std::size_t>(i)] = std::move(q.term);
+        }
+        if (grouped) in_.expect(')', "')' after the three terms of a triple");
+        if (!grouped && !in_.atEnd() && in_.peek() != '(') in_.expect('.', "'.' after a triple");
+        in_.accept('.');
+        in_.accept(',');
+        out_.push_back(std::move(t));
+      } catch (const Diagnostic& d) {
+        errors_.push_back(d);
+        // Resume after the next ')' or '.'.
+        auto stop = in_.text().find_first_of(").", in_.pos());
+        in_.setPos(stop == std::string_view::npos ? in_.text().size() : stop + 1);
+      }
+    }
+    if (!errors_.empty()) throw InputError(errors_);
+    return std::move(out_);
+  }
+
+ private:
+  static const Dictionary& emptyDictionary() {
+    static const Dictionary empty;
+    return empty;
+  }
+  QueryTextReader in_;
+  Query scratch_;
+  std::vector<std::array<Term, 3>> out_;
+  std::vector<Diagnostic> errors_;
+};
+
 }  // namespace
+
+std::vector<std::array<Term, 3>> parseTriples(std::string_view text, const PrefixMap& prefixes,
+                                              std::string_view source) {
+  return TripleListParser(text, prefixes, source).parse();
+}
 
 Query parsePattern(std::string_view text, const PrefixMap& prefixes, const Dictionary& dict,
                    std::string_view source) {

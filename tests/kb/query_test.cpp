@@ -180,3 +180,23 @@ TEST(Query, JoinOrderStartsWithTheSelectiveAtom) {
   auto plan = planJoin(store, q);
   EXPECT_EQ(plan.order.front(), 1u);
 }
+
+TEST(Pattern, GroundTriplesInBothForms) {
+  PrefixMap prefixes;
+  prefixes.set("ex", "http://ex.org/");
+  auto ts = parseTriples("(ex:a ex:p ex:b) ex:c ex:q 2.5 . ex:d a ex:E", prefixes);
+  ASSERT_EQ(ts.size(), 3u);
+  EXPECT_EQ(ts[0][2], ex("b"));
+  EXPECT_EQ(ts[1][2], Term::literal("2.5", "http://www.w3.org/2001/XMLSchema#decimal"));
+  EXPECT_EQ(ts[2][1], Term::iri("http://www.w3.org/1999/02/22-rdf-syntax-ns#type"));
+  try {
+    parseTriples("(?x ex:p ex:b) (ex:a \"p\" ex:b) (zz:a ex:p ex:b)", prefixes, "t");
+    FAIL() << "expected errors";
+  } catch (const InputError& e) {
+    ASSERT_EQ(e.diagnostics().size(), 3u);
+    EXPECT_EQ(e.diagnostics()[0].format(),
+              "t:1:2: a triple to add, remove or explain cannot contain variables");
+    EXPECT_EQ(e.diagnostics()[1].format(), "t:1:22: the predicate must be an IRI");
+    EXPECT_EQ(e.diagnostics()[2].format(), "t:1:33: unknown prefix 'zz:'");
+  }
+}

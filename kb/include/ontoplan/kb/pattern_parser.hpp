@@ -1,6 +1,8 @@
 #pragma once
 // The textual form of a basic graph pattern, as in a Jena rule body.
+#include <array>
 #include <string_view>
+#include <vector>
 
 #include "ontoplan/kb/query.hpp"
 
@@ -14,5 +16,11 @@ namespace ontoplan::kb {
 /// Throws InputError listing every problem as source:1:column.
 Query parsePattern(std::string_view text, const PrefixMap& prefixes, const Dictionary& dict,
                    std::string_view source = "<query>");
+
+/// Parses ground triples, as `(s p o)` groups or `s p o .` statements in any mix (the final
+/// '.' may be left out), with the term syntax above. Variables are errors. Throws InputError
+/// listing every problem as source:1:column.
+std::vector<std::array<Term, 3>> parseTriples(std::string_view text, const PrefixMap& prefixes,
+                                              std::string_view source = "<input>");
 
 }  // namespace ontoplan::kb
