@@ -26,6 +26,7 @@ target_link_libraries(kb_crash_writer PRIVATE ontoplan::kb)
 add_executable(reasoner_tests
   rules/parser_test.cpp
   reasoner/reasoner_test.cpp
+  reasoner/auv_rules_test.cpp
 )
 target_link_libraries(reasoner_tests PRIVATE ontoplan::reasoner ontoplan::rules ontoplan::kb GTest::gtest_main)
 target_compile_definitions(reasoner_tests PRIVATE

@@ -2,32 +2,59 @@
 
 #include <algorithm>
 #include <map>
-#include <set>
+
+#include "ontoplan/kb/vocabulary.hpp"
 
 namespace ontoplan::rules {
 
-Stratification stratify(const RuleSet& rules) {
-  // Predicates by IRI; "" stands for a variable predicate (any predicate).
-  std::map<std::string, int> level;
-  auto predOf = [](const RuleTerm& p) { return p.isVariable ? std::string() : p.constant.value; };
-  for (const auto& r : rules.rules) {
-    for (const auto& c : r.head)
-      if (c.kind == Clause::Kind::Triple) level[predOf(c.p)] = 0;
-    for (const auto& c : r.body) {
-      if (c.kind == Clause::Kind::Triple) level[predOf(c.p)] = 0;
-      if (c.kind == Clause::Kind::Builtin && c.builtin == "noValue" && c.args.size() >= 2)
-        level[predOf(c.args[1])] = 0;
-    }
+namespace {
+
+// What a clause reads or writes, as finely as the rule text tells: a predicate, and for
+// rdf:type with a constant class the class too (so that "is a Pillar" and "is an
+// InspectionGoal" are different relations, as unary predicates are in Datalog). An empty
+// predicate stands for any predicate, an empty class for any class.
+struct Key {
+  std::string predicate, cls;
+  auto operator<=>(const Key&) const = default;
+  bool isType() const { return predicate == kb::vocab::kRdfType; }
+  // Whether a write of this key may produce a fact of `other`.
+  bool covers(const Key& other) const {
+    if (predicate.empty()) return true;
+    if (predicate != other.predicate) return false;
+    return cls.empty() || cls == other.cls;
   }
-  level[""] = 0;
-  // The level a body read of predicate q needs: q's own, and that of any variable-head rule.
-  auto readLevel = [&](const std::string& q) {
-    if (q.empty()) {
-      int m = 0;
-      for (const auto& [k, v] : level) m = std::max(m, v);
-      return m;
-    }
-    return std::max(level[q], level[""]);
+};
+
+Key keyOf(const RuleTerm& p, const RuleTerm* o) {
+  if (p.isVariable) return {};
+  Key k{p.constant.value, {}};
+  if (k.isType() && o && !o->isVariable) k.cls = o->constant.value;
+  return k;
+}
+
+std::optional<Key> negatedKey(const Clause& c) {
+  if (c.kind != Clause::Kind::Builtin || c.builtin != "noValue" || c.args.size() < 2)
+    return std::nullopt;
+  return keyOf(c.args[1], c.args.size() >= 3 ? &c.args[2] : nullptr);
+}
+
+}  // namespace
+
+Stratification stratify(const RuleSet& rules) {
+  std::map<Key, int> level;
+  for (const auto& r : rules.rules) {
+    for (const auto* clauses : {&r.head, &r.body})
+      for (const auto& c : *clauses) {
+        if (c.kind == Clause::Kind::Triple) level[keyOf(c.p, &c.o)] = 0;
+        if (auto k = negatedKey(c)) level[*k] = 0;
+      }
+  }
+  // A read of `k` needs every key whose writes may produce facts of k, or that k's reads cover.
+  auto readLevel = [&](const Key& k) {
+    int m = 0;
+    for (const auto& [other, v] : level)
+      if (k.covers(other) || other.covers(k)) m = std::max(m, v);
+    return m;
   };
   Stratification out;
   const int limit = static_cast<int>(level.size()) + 1;
@@ -39,24 +66,18 @@ Stratification stratify(const RuleSet& rules) {
       const auto& r = rules.rules[i];
       int need = 0;
       for (const auto& c : r.body) {
-        if (c.kind == Clause::Kind::Triple) need = std::max(need, readLevel(predOf(c.p)));
-        if (c.kind == Clause::Kind::Builtin && c.builtin == "noValue" && c.args.size() >= 2)
-          need = std::max(need, readLevel(predOf(c.args[1])) + 1);
+        if (c.kind == Clause::Kind::Triple) need = std::max(need, readLevel(keyOf(c.p, &c.o)));
+        if (auto k = negatedKey(c)) need = std::max(need, readLevel(*k) + 1);
       }
       ruleLevel[i] = need;
       for (const auto& c : r.head) {
         if (c.kind != Clause::Kind::Triple) continue;
-        auto h = predOf(c.p);
-        if (h.empty()) {  // may write any predicate
-          for (auto& [k, v] : level)
-            if (v < need) {
-              v = need;
-              changed = true;
-            }
-        } else if (level[h] < need) {
-          level[h] = need;
-          changed = true;
-        }
+        Key h = keyOf(c.p, &c.o);
+        for (auto& [k, v] : level)
+          if (h.covers(k) && v < need) {
+            v = need;
+            changed = true;
+          }
       }
       if (need > limit) {
         out.cycleThroughRule = i;

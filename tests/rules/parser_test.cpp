@@ -91,3 +91,26 @@ TEST(Stratification, NegationRunsAfterWhatItNegates) {
   ASSERT_FALSE(st.cycleThroughRule);
   EXPECT_EQ(st.stratumOfRule, (std::vector<int>{0, 1, 2}));
 }
+
+// rdf:type with a constant class is its own relation: negating "is a Pillar" while deriving
+// "is a Candidate" stratifies; a rule that reads every type still depends on all of them.
+TEST(Stratification, TypesWithAConstantClassAreSeparateRelations) {
+  auto rs = rules::parseRuleText(R"(
+@prefix ex: <http://ex.org/>.
+[pillar: (?x ex:arc ?a) ge(?a, 200) -> (?x rdf:type ex:Pillar)]
+[candidate: (?x rdf:type ex:Circle) noValue(?x rdf:type ex:Pillar) -> (?x rdf:type ex:Candidate)]
+[anyType: (?x rdf:type ?t) -> (?x ex:typed ?t)]
+)",
+                                 "s.rules");
+  auto st = rules::stratify(rs);
+  ASSERT_FALSE(st.cycleThroughRule);
+  EXPECT_EQ(st.stratumOfRule, (std::vector<int>{0, 1, 1}));
+
+  EXPECT_THROW(rules::parseRuleText(R"(
+@prefix ex: <http://ex.org/>.
+[seen: (?x ex:p ?y) noValue(?x ex:done) -> (?x rdf:type ex:Seen)]
+[done: (?x rdf:type ?t) -> (?x ex:done 1)]
+)",
+                                    "s.rules"),
+               kb::InputError);
+}
