@@ -80,6 +80,102 @@ void synthetic(std::size_t triples, const std::string& rulesPath) {
   incremental(store, r, ns, classes);
 }
 
+// A mission-like scene for rules/auv/: circles (every third a pillar) and waypoints spread over
+// a site, then the updates perception makes: a circle's estimate moves, a circle becomes a
+// pillar, a waypoint appears, a view is blocked. Each incremental update is timed against a
+// full recomputation of the same store in the same run.
+void missionLike(std::size_t circles, std::size_t waypoints) {
+  const std::string auv = "http://ontoplan.org/auv#";
+  const std::string ns = "http://bench.ontoplan.org/site/";
+  auto A = [&](const std::string& l) { return kb::Term::iri(auv + l); };
+  auto N = [&](const std::string& l) { return kb::Term::iri(ns + l); };
+  auto type = kb::Term::iri(kRdf + "type");
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> pos(0, 100), depth(-12, -4), rad(0.5, 2);
+  kb::Store store;
+  auto tx = store.begin();
+  struct Est {
+    double x, y, z, r, arc;
+  };
+  std::vector<Est> est;
+  for (std::size_t i = 0; i < circles; ++i) {
+    Est e{pos(rng), pos(rng), -8, rad(rng), i % 3 == 0 ? 300.0 : 120.0};
+    est.push_back(e);
+    auto c = N("c" + std::to_string(i));
+    tx.add(c, type, A("Circle"));
+    tx.add(c, A("x"), kb::Term::real(e.x));
+    tx.add(c, A("y"), kb::Term::real(e.y));
+    tx.add(c, A("z"), kb::Term::real(e.z));
+    tx.add(c, A("radius"), kb::Term::real(e.r));
+    tx.add(c, A("arcSeen"), kb::Term::real(e.arc));
+    tx.add(c, A("slicesSeen"), kb::Term::integer(3));
+  }
+  auto addWaypoint = [&](kb::Transaction& t, const std::string& name) {
+    t.add(N(name), type, A("Waypoint"));
+    t.add(N(name), A("x"), kb::Term::real(pos(rng)));
+    t.add(N(name), A("y"), kb::Term::real(pos(rng)));
+    t.add(N(name), A("z"), kb::Term::real(depth(rng)));
+  };
+  for (std::size_t i = 0; i < waypoints; ++i) addWaypoint(tx, "w" + std::to_string(i));
+  tx.commit();
+  auto rules = rules::parseRuleFile(std::string(ONTOPLAN_SOURCE) + "/rules/auv/mission.rules");
+  reasoner::Reasoner r(store, rules);
+  auto st = r.materialize();
+  std::printf(
+      "mission-like, %zu circles, %zu waypoints, %zu asserted: %zu derived in %.3f s = "
+      "%.0f derived/s\n",
+      circles, waypoints, store.graph(kb::Graph::Asserted).size(), st.derivedAdded, st.seconds,
+      st.derivedAdded / st.seconds);
+  r.attach();
+  auto recompute = [&] {
+    kb::Store fresh;
+    auto copy = fresh.begin();
+    for (const auto& t : store.triples(kb::Graph::Asserted))
+      copy.add(store.dictionary().term(t.s), store.dictionary().term(t.p),
+               store.dictionary().term(t.o));
+    copy.commit();
+    reasoner::Reasoner again(fresh, rules);
+    auto t0 = Clock::now();
+    again.materialize();
+    return since(t0);
+  };
+  auto report = [&](const char* what, kb::Transaction& t) {
+    auto t0 = Clock::now();
+    t.commit();
+    double inc = since(t0);
+    double full = recompute();
+    std::printf("  %-34s %8.3f ms (+%zu -%zu derived); full recomputation %8.1f ms: %.0fx\n", what,
+                inc * 1e3, r.lastStats().derivedAdded, r.lastStats().derivedRemoved, full * 1e3,
+                full / inc);
+  };
+  {  // A ping refines circle 1's estimate.
+    auto t = store.begin();
+    auto c = N("c1");
+    t.remove(c, A("x"), kb::Term::real(est[1].x));
+    t.remove(c, A("y"), kb::Term::real(est[1].y));
+    t.add(c, A("x"), kb::Term::real(est[1].x + 0.2));
+    t.add(c, A("y"), kb::Term::real(est[1].y - 0.1));
+    report("circle estimate moves", t);
+  }
+  {  // Circle 2 is seen from enough sides: it becomes a pillar.
+    auto t = store.begin();
+    t.remove(N("c2"), A("arcSeen"), kb::Term::real(est[2].arc));
+    t.add(N("c2"), A("arcSeen"), kb::Term::real(260.0));
+    report("circle becomes a pillar", t);
+  }
+  {
+    auto t = store.begin();
+    addWaypoint(t, "wNew");
+    report("roadmap gains a waypoint", t);
+  }
+  {
+    auto t = store.begin();
+    t.add(N("w0"), A("blockedView"), N("c0"));
+    report("a pillar view is blocked", t);
+  }
+  r.detach();
+}
+
 void lubm(const std::string& dir, const std::string& file) {
   kb::Store store;
   kb::RdfLoader loader(store);
@@ -131,6 +227,8 @@ int main(int argc, char** argv) {
     if (a == "--triples") triples = std::stoull(argv[i + 1]);
   }
   for (std::size_t n : {triples / 10, triples}) synthetic(n, rulesPath);
+  missionLike(30, 300);
+  missionLike(100, 2000);
   if (!lubmDir.empty()) {
     lubm(lubmDir, "lubm1.nt");
     if (std::ifstream(lubmDir + "/lubm10.nt")) lubm(lubmDir, "lubm10.nt");

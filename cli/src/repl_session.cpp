@@ -384,9 +384,8 @@ void ReplSession::stats() {
   row("database", db_ ? db_->path() : "none (in memory)");
   if (reasoner_) {
     const auto& st = reasoner_->lastStats();
-    std::snprintf(buf, sizeof buf, "+%zu -%zu derived in %.3f ms (%zu rounds%s)", st.derivedAdded,
-                  st.derivedRemoved, st.seconds * 1e3, st.rounds,
-                  st.recomputed ? ", recomputed" : "");
+    std::snprintf(buf, sizeof buf, "+%zu -%zu derived in %.3f ms (%zu rounds)", st.derivedAdded,
+                  st.derivedRemoved, st.seconds * 1e3, st.rounds);
     row("last reasoning", buf);
   }
 }

@@ -15,19 +15,7 @@ using kb::Number;
 using kb::TermId;
 
 std::optional<Number> num(BuiltinCall& c, std::size_t i) {
-  return c.dict.number(c.args[i]);
-}
-
-TermId internNumber(kb::Dictionary& d, const Number& n) {
-  switch (n.kind) {
-    case Number::Kind::Integer:
-      return d.internLiteral(kb::formatNumber(n), kb::vocab::kXsdInteger);
-    case Number::Kind::Decimal:
-      return d.internLiteral(kb::formatNumber(n), kb::vocab::kXsdDecimal);
-    case Number::Kind::Double:
-      return d.internLiteral(kb::formatNumber(n), kb::vocab::kXsdDouble);
-  }
-  return kb::kNoTerm;
+  return c.number(i);
 }
 
 // Writes `value` to the output argument, or compares it with a bound one (by value).
@@ -42,7 +30,7 @@ bool output(BuiltinCall& c, std::size_t i, TermId value) {
 }
 
 bool outputNumber(BuiltinCall& c, std::size_t i, const Number& n) {
-  return output(c, i, internNumber(c.dict, n));
+  return c.outputNumber(i, n);
 }
 
 // The kind of a result of two operands: integer op integer stays integer (except quotient).
@@ -128,10 +116,12 @@ using kb::CompareOp;
 // (literals only: an IRI is neither less nor greater than anything).
 BuiltinFn comparison(CompareOp op) {
   return [op](BuiltinCall& c) {
-    auto a = c.dict.number(c.args[0]), b = c.dict.number(c.args[1]);
+    auto a = c.number(0), b = c.number(1);
     std::partial_ordering o = std::partial_ordering::unordered;
     if (a && b) {
       o = kb::compare(*a, *b);
+    } else if (NumberScratch::isScratch(c.args[0]) || NumberScratch::isScratch(c.args[1])) {
+      return op == CompareOp::NotEqual;  // a number against a term that is not one
     } else if (op == CompareOp::Equal || op == CompareOp::NotEqual) {
       return (c.args[0] == c.args[1]) == (op == CompareOp::Equal);
     } else if (c.dict.kind(c.args[0]) == kb::TermKind::Literal &&
@@ -151,6 +141,63 @@ std::uint64_t fnv(std::string_view s, std::uint64_t h) {
 }
 
 }  // namespace
+
+TermId internNumber(kb::Dictionary& d, const Number& n) {
+  switch (n.kind) {
+    case Number::Kind::Integer:
+      return d.internLiteral(kb::formatNumber(n), kb::vocab::kXsdInteger);
+    case Number::Kind::Decimal:
+      return d.internLiteral(kb::formatNumber(n), kb::vocab::kXsdDecimal);
+    case Number::Kind::Double:
+      return d.internLiteral(kb::formatNumber(n), kb::vocab::kXsdDouble);
+  }
+  return kb::kNoTerm;
+}
+
+TermId NumberScratch::add(const Number& n) {
+  values_.push_back(n);
+  return kBase + static_cast<TermId>(values_.size() - 1);
+}
+
+std::optional<Number> NumberScratch::number(const kb::Dictionary& dict, TermId id) {
+  if (isScratch(id)) return values_[id - kBase];
+  if (id == kb::kAny || id == kb::kNoTerm) return std::nullopt;
+  if (cache_.empty()) cache_.resize(kCacheSize);
+  Cached& slot = cache_[id % kCacheSize];
+  if (slot.id != id) {
+    auto n = dict.number(id);
+    slot = {id, n.has_value(), n.value_or(Number{})};
+  }
+  if (!slot.isNumber) return std::nullopt;
+  return slot.value;
+}
+
+TermId NumberScratch::intern(kb::Dictionary& dict, TermId id) const {
+  return isScratch(id) ? internNumber(dict, values_[id - kBase]) : id;
+}
+
+TermId NumberScratch::find(const kb::Dictionary& dict, TermId id) const {
+  if (!isScratch(id)) return id;
+  const Number& n = values_[id - kBase];
+  auto dt = n.kind == Number::Kind::Integer   ? kb::vocab::kXsdInteger
+            : n.kind == Number::Kind::Decimal ? kb::vocab::kXsdDecimal
+                                              : kb::vocab::kXsdDouble;
+  return dict.find(kb::Term::literal(kb::formatNumber(n), std::string(dt))).value_or(kb::kNoTerm);
+}
+
+std::optional<Number> BuiltinCall::number(std::size_t i) const {
+  if (scratch) return scratch->number(dict, args[i]);
+  return dict.number(args[i]);
+}
+
+bool BuiltinCall::outputNumber(std::size_t i, const Number& n) {
+  if (args[i] == kb::kAny) {
+    args[i] = scratch ? scratch->add(n) : internNumber(dict, n);
+    return true;
+  }
+  auto bound = number(i);
+  return bound && kb::compare(*bound, n) == 0;
+}
 
 void BuiltinRegistry::add(rules::BuiltinSignature sig, BuiltinFn fn) {
   fns_[sig.name] = std::move(fn);
@@ -196,6 +243,11 @@ BuiltinRegistry BuiltinRegistry::standard() {
     return outputNumber(c, 2, Number::ofDouble(std::atan2(y->asDouble(), x->asDouble())));
   });
   r.add(sig("pi"), [](BuiltinCall& c) { return outputNumber(c, 0, Number::ofDouble(M_PI)); });
+  for (const char* n :
+       {"equal",      "notEqual", "lessThan", "greaterThan", "le",    "ge",       "sum",
+        "difference", "product",  "quotient", "min",         "max",   "absolute", "sqrt",
+        "sin",        "cos",      "atan2",    "pi",          "bound", "unbound"})
+    r.numeric_.insert(n);
   auto kindIs = [](kb::TermKind k, bool want) {
     return [k, want](BuiltinCall& c) { return (c.dict.kind(c.args[0]) == k) == want; };
   };

@@ -72,6 +72,15 @@ std::vector<Step> planFrom(const CompiledRule& r, std::size_t first, const kb::S
   std::vector<bool> bound(r.vars, false);
   std::vector<bool> usedAtom(r.body.size(), false), usedBuiltin(r.builtins.size(), false);
   std::vector<Step> plan;
+  // A builtin runs as soon as its inputs are bound, so that tests prune early; except those
+  // that make terms (makeSkolem, string functions), which wait until every atom is joined
+  // unless an atom needs their result: a term made for a match that a later test rejects is a
+  // wasted dictionary entry.
+  auto makesTerms = [&](const Builtin& b) {
+    return b.role == rules::BuiltinRole::Skolem ||
+           (b.role == rules::BuiltinRole::Function && !b.numeric);
+  };
+  bool allAtoms = false;
   auto placeBuiltins = [&] {
     bool progress = true;
     while (progress) {
@@ -80,6 +89,9 @@ std::vector<Step> planFrom(const CompiledRule& r, std::size_t first, const kb::S
         if (usedBuiltin[i]) continue;
         std::vector<std::uint32_t> in, out;
         builtinIo(r.builtins[i], in, out, atomVars);
+        if (!allAtoms && makesTerms(r.builtins[i]) &&
+            std::none_of(out.begin(), out.end(), [&](auto v) { return atomVars.count(v) > 0; }))
+          continue;
         bool ready = true;
         for (auto v : in) ready = ready && bound[v];
         if (!ready) continue;
@@ -129,6 +141,8 @@ std::vector<Step> planFrom(const CompiledRule& r, std::size_t first, const kb::S
     if (best == r.body.size()) break;
     take(best);
   }
+  allAtoms = true;
+  placeBuiltins();
   return plan;
 }
 
@@ -155,6 +169,8 @@ std::vector<CompiledRule> compileRules(const rules::RuleSet& rules, kb::Store& s
       const auto* sig = builtins.catalog().find(cl.builtin);
       b.role = sig ? sig->role : rules::BuiltinRole::Test;
       b.fn = builtins.find(cl.builtin);
+      b.numeric =
+          builtins.isNumeric(cl.builtin) && store.dictionary().size() < NumberScratch::kBase;
       for (const auto& a : cl.args) b.args.push_back(comp.slot(a));
       if (b.role == rules::BuiltinRole::Negation) c.hasNegation = true;
       c.builtins.push_back(std::move(b));
@@ -163,6 +179,17 @@ std::vector<CompiledRule> compileRules(const rules::RuleSet& rules, kb::Store& s
       if (cl.kind == rules::Clause::Kind::Triple)
         c.head.push_back({comp.slot(cl.s), comp.slot(cl.p), comp.slot(cl.o)});
     c.vars = static_cast<std::uint32_t>(comp.vars.size());
+    std::vector<bool> reported(c.vars, false);
+    for (const auto* atoms : {&c.body, &c.head})
+      for (const auto& a : *atoms)
+        for (const auto* slot : {&a.s, &a.p, &a.o})
+          if (slot->isVar) reported[slot->var] = true;
+    for (std::uint32_t v = 0; v < c.vars; ++v)
+      if (reported[v]) c.reportedVars.push_back(v);
+    c.atomVar.assign(c.vars, false);
+    for (const auto& a : c.body)
+      for (const auto* slot : {&a.s, &a.p, &a.o})
+        if (slot->isVar) c.atomVar[slot->var] = true;
     for (std::size_t i = 0; i < c.body.size(); ++i) c.plans.push_back(planFrom(c, i, store));
     c.plans.push_back(planFrom(c, c.body.size(), store));  // naive
     out.push_back(std::move(c));

@@ -1,8 +1,11 @@
 #pragma once
 // Rules compiled to variable slots and dictionary ids, with a join order per delta position
 // (internal to reasoner/). This layer includes no parser header beyond the checked AST.
+#include <array>
 #include <cstdint>
+#include <span>
 #include <string>
+#include <unordered_map>
 #include <vector>
 
 #include "ontoplan/kb/store.hpp"
@@ -26,6 +29,7 @@ struct Builtin {
   std::string name;
   rules::BuiltinRole role = rules::BuiltinRole::Test;
   const BuiltinFn* fn = nullptr;  // null for noValue
+  bool numeric = false;           // may see NumberScratch ids (BuiltinRegistry::isNumeric)
   std::vector<Slot> args;
 };
 
@@ -48,6 +52,10 @@ struct CompiledRule {
   /// for naive evaluation (no delta).
   std::vector<std::vector<Step>> plans;
   bool hasNegation = false;
+  /// Variables that occur in the head or in a body atom: interned before a match is reported.
+  std::vector<std::uint32_t> reportedVars;
+  /// atomVar[v]: variable v occurs in a body atom (binding it narrows the join).
+  std::vector<bool> atomVar;
 };
 
 /// Interns the rules' constants and orders each rule's joins.
@@ -93,9 +101,14 @@ class FactView {
 /// Evaluates a compiled rule's body: every complete binding goes to `onMatch(row)`.
 /// With `delta`, body atom `deltaAtom` ranges over `delta` only and the atoms before it (in rule
 /// order) skip facts of `delta` (semi-naive evaluation); `row` may hold initial bindings.
+/// Where each Skolem node came from: the arguments of the makeSkolem call that made it, so
+/// that a conclusion about a Skolem node can be traced back to the bindings that produced it.
+using SkolemOrigins = std::unordered_map<kb::TermId, std::vector<kb::TermId>>;
+
 class Joiner {
  public:
-  Joiner(kb::Dictionary& dict, const FactView& all) : dict_(dict), all_(all) {}
+  Joiner(kb::Dictionary& dict, const FactView& all, SkolemOrigins* origins = nullptr)
+      : dict_(dict), all_(all), origins_(origins) {}
 
   template <typename OnMatch>
   void run(const CompiledRule& rule, const kb::TripleIndex* delta, std::size_t deltaAtom,
@@ -111,11 +124,17 @@ class Joiner {
   kb::TermId value(const Slot& s, const std::vector<kb::TermId>& row) const {
     return s.isVar ? row[s.var] : s.id;
   }
+  // The id to look up in an index: a scratch number becomes its dictionary id, if any.
+  kb::TermId lookupValue(const Slot& s, const std::vector<kb::TermId>& row) const {
+    return scratch_.find(dict_, value(s, row));
+  }
 
   template <typename OnMatch>
   void step(const std::vector<Step>& plan, std::size_t k, std::vector<kb::TermId>& row,
             OnMatch& onMatch) {
     if (k == plan.size()) {
+      for (auto v : rule_->reportedVars)
+        if (NumberScratch::isScratch(row[v])) row[v] = scratch_.intern(dict_, row[v]);
       onMatch(row);
       return;
     }
@@ -125,7 +144,7 @@ class Joiner {
       return;
     }
     const Atom& a = rule_->body[st.index];
-    kb::TriplePattern q{value(a.s, row), value(a.p, row), value(a.o, row)};
+    kb::TriplePattern q{lookupValue(a.s, row), lookupValue(a.p, row), lookupValue(a.o, row)};
     bool bindS = a.s.isVar && q.s == kb::kAny;
     bool bindP = a.p.isVar && q.p == kb::kAny;
     bool bindO = a.o.isVar && q.o == kb::kAny;
@@ -163,27 +182,54 @@ class Joiner {
   void runBuiltin(const Builtin& b, const std::vector<Step>& plan, std::size_t k,
                   std::vector<kb::TermId>& row, OnMatch& onMatch) {
     if (b.role == rules::BuiltinRole::Negation) {
-      kb::TriplePattern q{value(b.args[0], row), value(b.args[1], row),
-                          b.args.size() > 2 ? value(b.args[2], row) : kb::kAny};
+      kb::TriplePattern q{lookupValue(b.args[0], row), lookupValue(b.args[1], row),
+                          b.args.size() > 2 ? lookupValue(b.args[2], row) : kb::kAny};
       if (!all_.any(q)) step(plan, k + 1, row, onMatch);
       return;
     }
-    std::vector<kb::TermId> args(b.args.size());
-    for (std::size_t i = 0; i < args.size(); ++i) args[i] = value(b.args[i], row);
-    BuiltinCall call{dict_, args};
-    if (!(*b.fn)(call)) return;
-    std::vector<std::uint32_t> bound;
+    // Arguments and newly bound variables on the stack: builtins run once per partial match.
+    constexpr std::size_t kInline = 8;
+    std::array<kb::TermId, kInline> inlineArgs;
+    std::vector<kb::TermId> heapArgs;
+    if (b.args.size() > kInline) heapArgs.resize(b.args.size());
+    std::span<kb::TermId> args = b.args.size() > kInline
+                                     ? std::span<kb::TermId>(heapArgs)
+                                     : std::span<kb::TermId>(inlineArgs.data(), b.args.size());
+    for (std::size_t i = 0; i < args.size(); ++i) {
+      args[i] = value(b.args[i], row);
+      if (!b.numeric) args[i] = scratch_.intern(dict_, args[i]);
+    }
+    std::size_t mark = scratch_.mark();
+    BuiltinCall call{dict_, args, b.numeric ? &scratch_ : nullptr};
+    if (!(*b.fn)(call)) {
+      scratch_.release(mark);
+      return;
+    }
+    if (origins_ && b.role == rules::BuiltinRole::Skolem && args[0] != kb::kAny &&
+        value(b.args[0], row) == kb::kAny && !origins_->count(args[0]))
+      origins_->emplace(args[0], std::vector<kb::TermId>(args.begin() + 1, args.end()));
+    std::array<std::uint32_t, kInline> inlineBound;
+    std::vector<std::uint32_t> heapBound;
+    std::size_t boundCount = 0;
     for (std::size_t i = 0; i < args.size(); ++i)
       if (b.args[i].isVar && row[b.args[i].var] == kb::kAny && args[i] != kb::kAny) {
         row[b.args[i].var] = args[i];
-        bound.push_back(b.args[i].var);
+        if (boundCount < kInline)
+          inlineBound[boundCount] = b.args[i].var;
+        else
+          heapBound.push_back(b.args[i].var);
+        ++boundCount;
       }
     step(plan, k + 1, row, onMatch);
-    for (auto v : bound) row[v] = kb::kAny;
+    for (std::size_t i = 0; i < boundCount; ++i)
+      row[i < kInline ? inlineBound[i] : heapBound[i - kInline]] = kb::kAny;
+    scratch_.release(mark);
   }
 
   kb::Dictionary& dict_;
   const FactView& all_;
+  NumberScratch scratch_;
+  SkolemOrigins* origins_;
   const CompiledRule* rule_ = nullptr;
   const kb::TripleIndex* delta_ = nullptr;
   std::size_t deltaAtom_ = 0;

@@ -23,8 +23,8 @@ struct Reasoner::Impl {
   ReasonerOptions options;
   std::vector<CompiledRule> compiled;
   int strata = 1;
-  bool negation = false;
   kb::Store::SubscriptionId hook = 0;
+  detail::SkolemOrigins skolems;  // filled as rules make Skolem nodes
   bool committing = false;
 
   Impl(kb::Store& s, rules::RuleSet r, BuiltinRegistry b, ReasonerOptions o)
@@ -32,7 +32,6 @@ struct Reasoner::Impl {
     compiled = detail::compileRules(rules, store, builtins);
     for (const auto& c : compiled) {
       strata = std::max(strata, c.stratum + 1);
-      negation = negation || c.hasNegation;
     }
   }
 
@@ -76,7 +75,7 @@ struct Reasoner::Impl {
   std::size_t saturate(const FactView& all, TripleIndex& work, std::vector<Triple> delta,
                        int stratum, std::size_t& rounds) {
     kb::Dictionary& dict = store.dictionary();
-    Joiner joiner(dict, all);
+    Joiner joiner(dict, all, &skolems);
     std::size_t added = 0;
     while (!delta.empty()) {
       ++rounds;
@@ -103,7 +102,7 @@ struct Reasoner::Impl {
   // Naive first round of a stratum: every rule over everything.
   std::vector<Triple> naiveRound(const FactView& all, int stratum) {
     kb::Dictionary& dict = store.dictionary();
-    Joiner joiner(dict, all);
+    Joiner joiner(dict, all, &skolems);
     std::vector<Triple> fresh;
     for (const auto& rule : compiled) {
       if (rule.stratum != stratum) continue;
@@ -168,76 +167,219 @@ struct Reasoner::Impl {
     return st;
   }
 
-  // Whether `t` follows in one step from `all`.
-  bool derivable(const Triple& t, const FactView& all) {
-    Joiner joiner(store.dictionary(), all);
-    for (const auto& rule : compiled)
-      for (const auto& h : rule.head) {
-        std::vector<kb::TermId> row(rule.vars, kb::kAny);
-        if (!unifyHead(h, t, row)) continue;
-        bool found = false;
-        joiner.run(rule, nullptr, 0, row, [&](const std::vector<kb::TermId>&) { found = true; });
-        if (found) return true;
+  // Binds the arguments of each makeSkolem whose output the row already holds, from the call
+  // that made the node. False when they contradict the row (this rule cannot conclude that).
+  bool bindSkolemOrigins(const CompiledRule& rule, std::vector<kb::TermId>& row) const {
+    for (const auto& b : rule.builtins) {
+      if (b.role != rules::BuiltinRole::Skolem || !b.args[0].isVar) continue;
+      kb::TermId node = row[b.args[0].var];
+      if (node == kb::kAny) continue;
+      auto it = skolems.find(node);
+      if (it == skolems.end() || it->second.size() + 1 != b.args.size()) continue;
+      for (std::size_t i = 1; i < b.args.size(); ++i) {
+        kb::TermId want = it->second[i - 1];
+        const auto& slot = b.args[i];
+        if (!slot.isVar) {
+          if (slot.id != want) return false;
+        } else if (row[slot.var] == kb::kAny) {
+          row[slot.var] = want;
+        } else if (row[slot.var] != want) {
+          return false;
+        }
       }
-    return false;
+    }
+    return true;
   }
 
-  // Incremental maintenance after a commit of asserted triples (monotone rules only).
+  // DRed's re-derivation: the candidates that a rule of `stratum` derives in one step from
+  // `all`. A candidate whose head binds a variable of the body's atoms (directly, or through
+  // the origin of a Skolem node) is checked alone; the others of a rule head are checked
+  // together by one evaluation of the rule.
+  std::vector<Triple> rederive(const std::vector<Triple>& candidates, const FactView& all,
+                               int stratum) {
+    Joiner joiner(store.dictionary(), all, &skolems);
+    std::set<Triple> pending(candidates.begin(), candidates.end());
+    std::vector<Triple> out;
+    for (const auto& rule : compiled) {
+      if (rule.stratum != stratum) continue;
+      for (const auto& h : rule.head) {
+        std::set<Triple> together;
+        for (auto it = pending.begin(); it != pending.end();) {
+          std::vector<kb::TermId> row(rule.vars, kb::kAny);
+          if (!unifyHead(h, *it, row) || !bindSkolemOrigins(rule, row)) {
+            ++it;
+            continue;
+          }
+          bool selective = false;
+          for (std::uint32_t v = 0; v < rule.vars; ++v)
+            selective = selective || (rule.atomVar[v] && row[v] != kb::kAny);
+          if (!selective && !rule.body.empty()) {
+            together.insert(*it);
+            ++it;
+            continue;
+          }
+          bool found = false;
+          joiner.run(rule, nullptr, 0, row, [&](const std::vector<kb::TermId>&) { found = true; });
+          if (found) {
+            out.push_back(*it);
+            it = pending.erase(it);
+          } else {
+            ++it;
+          }
+        }
+        if (together.empty()) continue;
+        std::vector<kb::TermId> row(rule.vars, kb::kAny);
+        joiner.run(rule, nullptr, 0, row, [&](const std::vector<kb::TermId>& r) {
+          Triple t = instantiate(h, r);
+          if (together.erase(t) && pending.erase(t)) out.push_back(t);
+        });
+      }
+    }
+    return out;
+  }
+
+  static void sortUnique(std::vector<Triple>& v) {
+    std::sort(v.begin(), v.end());
+    v.erase(std::unique(v.begin(), v.end()), v.end());
+  }
+
+  // Calls onMatch(rule, row) for each body match of a stratum-`stratum` rule in which a noValue
+  // pattern, bound to a fact of `facts`, would be matched by that fact: the rule instances
+  // that a new fact blocks (evaluated on the old facts) or a vanished fact unblocks (on the
+  // new ones).
+  template <typename OnMatch>
+  void negationInstances(int stratum, const std::vector<Triple>& facts, const FactView& view,
+                         OnMatch&& onMatch) {
+    Joiner joiner(store.dictionary(), view, &skolems);
+    for (const auto& rule : compiled) {
+      if (rule.stratum != stratum || !rule.hasNegation) continue;
+      // Only variables that the positive atoms bind may be taken from the fact: a variable
+      // that occurs in the noValue alone means "any value" there and must stay free.
+      std::vector<bool> positive(rule.vars, false);
+      for (const auto& a : rule.body)
+        for (const auto* slot : {&a.s, &a.p, &a.o})
+          if (slot->isVar) positive[slot->var] = true;
+      for (const auto& b : rule.builtins) {
+        if (b.role != rules::BuiltinRole::Negation) continue;
+        detail::Atom pattern{b.args[0], b.args[1],
+                             b.args.size() > 2 ? b.args[2] : detail::Slot{true, rule.vars, 0}};
+        for (const auto& f : facts) {
+          std::vector<kb::TermId> row(rule.vars + 1, kb::kAny);  // slot rule.vars: "any"
+          if (!unifyHead(pattern, f, row)) continue;
+          row.pop_back();
+          for (std::uint32_t v = 0; v < rule.vars; ++v)
+            if (!positive[v]) row[v] = kb::kAny;
+          joiner.run(rule, nullptr, 0, row,
+                     [&](const std::vector<kb::TermId>& r) { onMatch(rule, r); });
+        }
+      }
+    }
+  }
+
+  // DRed's over-deletion: adds to `overdeleted` every derived fact that `frontier` supported,
+  // transitively, judged on the facts before the change.
+  void overdelete(const FactView& before, std::vector<Triple> frontier, TripleIndex& overdeleted,
+                  std::size_t& rounds) {
+    const TripleIndex& derived = store.graph(kb::Graph::Derived);
+    Joiner joiner(store.dictionary(), before, &skolems);
+    while (!frontier.empty()) {
+      ++rounds;
+      TripleIndex delta;
+      delta.assign(frontier);
+      std::vector<Triple> next;
+      for (const auto& rule : compiled) {
+        std::vector<kb::TermId> row(rule.vars, kb::kAny);
+        for (std::size_t i = 0; i < rule.body.size(); ++i)
+          joiner.run(rule, &delta, i, row, [&](const std::vector<kb::TermId>& r) {
+            for (const auto& h : rule.head) {
+              Triple t = instantiate(h, r);
+              if (derived.contains(t) && !overdeleted.contains(t)) next.push_back(t);
+            }
+          });
+      }
+      sortUnique(next);
+      overdeleted.insert(next);
+      frontier = std::move(next);
+    }
+  }
+
+  // Incremental maintenance after a commit of asserted triples, stratum by stratum (DRed with
+  // stratified negation). For each stratum, in order: (1) over-delete what a fact that is new
+  // below now blocks through a noValue; (2) re-derive the over-deleted facts that a rule of
+  // this stratum still derives; (3) derive semi-naively from what is new below, from the
+  // re-derived facts, and from the rule instances that a vanished fact below unblocks. The
+  // strata below are final when a stratum starts, so each noValue reads settled facts.
   ReasonerStats update(const kb::ChangeEvent& ev) {
     std::size_t rounds = 0;
     const TripleIndex& asserted = store.graph(kb::Graph::Asserted);
     const TripleIndex& derived = store.graph(kb::Graph::Derived);
+    // The facts before the commit: asserted without its visible additions, plus what it made
+    // invisible, plus the derived graph (still as it was).
+    TripleIndex addedNow, removedNow;
+    addedNow.assign(ev.added);
+    removedNow.assign(ev.removed);
+    FactView before;
+    before.add(&asserted, &addedNow);
+    before.add(&removedNow);
+    before.add(&derived);
+
     TripleIndex overdeleted, work;
-    if (!ev.assertedRemoved.empty()) {
-      // DRed, step 1: everything derived that a removed fact supported, transitively, judged
-      // on the state before the removal.
-      TripleIndex removed;
-      removed.assign(ev.assertedRemoved);
-      FactView before;
-      before.add(&asserted);
-      before.add(&removed);
-      before.add(&derived);
-      Joiner joiner(store.dictionary(), before);
-      std::vector<Triple> frontier = ev.assertedRemoved;
-      while (!frontier.empty()) {
-        ++rounds;
-        TripleIndex delta;
-        delta.assign(frontier);
-        std::vector<Triple> next;
-        for (const auto& rule : compiled) {
-          std::vector<kb::TermId> row(rule.vars, kb::kAny);
-          for (std::size_t i = 0; i < rule.body.size(); ++i)
-            joiner.run(rule, &delta, i, row, [&](const std::vector<kb::TermId>& r) {
-              for (const auto& h : rule.head) {
-                Triple t = instantiate(h, r);
-                if (derived.contains(t) && !overdeleted.contains(t)) next.push_back(t);
-              }
-            });
-        }
-        std::sort(next.begin(), next.end());
-        next.erase(std::unique(next.begin(), next.end()), next.end());
-        overdeleted.insert(next);
-        frontier = std::move(next);
+    overdelete(before, ev.assertedRemoved, overdeleted, rounds);
+    std::vector<Triple> assertedAdds;
+    for (const auto& t : ev.added)
+      if (asserted.contains(t)) assertedAdds.push_back(t);
+    std::vector<Triple> decided;  // re-derived already: not a candidate any more
+    for (int s = 0; s < strata; ++s) {
+      FactView now = currentView(overdeleted, work);
+      // Facts of the strata below that are new, and that have vanished.
+      std::vector<Triple> newBelow = assertedAdds, goneBelow;
+      if (s > 0) {
+        for (const auto& t : ev.removed)
+          if (!work.contains(t)) goneBelow.push_back(t);
+        for (const auto& t : work.triples())
+          if (!before.contains(t)) newBelow.push_back(t);
+        for (const auto& t : overdeleted.triples())
+          if (!work.contains(t) && !asserted.contains(t)) goneBelow.push_back(t);
+        sortUnique(newBelow);
+        sortUnique(goneBelow);
+        // (1) Rule instances a new fact now blocks lose their conclusions.
+        std::vector<Triple> blocked;
+        negationInstances(s, newBelow, before,
+                          [&](const CompiledRule& rule, const std::vector<kb::TermId>& r) {
+                            for (const auto& h : rule.head) {
+                              Triple t = instantiate(h, r);
+                              if (derived.contains(t) && !overdeleted.contains(t))
+                                blocked.push_back(t);
+                            }
+                          });
+        sortUnique(blocked);
+        overdeleted.insert(blocked);
+        overdelete(before, std::move(blocked), overdeleted, rounds);
       }
-      // Step 2: re-derive what still follows without them (removed facts included: a fact
-      // can be both asserted and derivable), then propagate the survivors as additions.
-      FactView after = currentView(overdeleted, work);
-      std::vector<Triple> survivors;
-      auto candidates = overdeleted.triples();
-      candidates.insert(candidates.end(), ev.assertedRemoved.begin(), ev.assertedRemoved.end());
-      for (const auto& t : candidates)
-        if (derivable(t, after)) survivors.push_back(t);
-      std::sort(survivors.begin(), survivors.end());
-      survivors.erase(std::unique(survivors.begin(), survivors.end()), survivors.end());
+      // (2) Re-derive: over-deleted facts (and removed asserted ones) that still follow.
+      std::vector<Triple> candidates;
+      for (const auto& t : overdeleted.triples())
+        if (!work.contains(t)) candidates.push_back(t);
+      for (const auto& t : ev.assertedRemoved)
+        if (!work.contains(t) && !asserted.contains(t)) candidates.push_back(t);
+      std::vector<Triple> survivors = rederive(candidates, now, s);
+      sortUnique(survivors);
       work.insert(survivors);
-      saturate(after, work, std::move(survivors), -1, rounds);
-    }
-    if (!ev.added.empty()) {
-      std::vector<Triple> delta;
-      for (const auto& t : ev.added)
-        if (asserted.contains(t)) delta.push_back(t);
-      FactView view = currentView(overdeleted, work);
-      saturate(view, work, std::move(delta), -1, rounds);
+      // (3) Derive from what is new: facts below, survivors, unblocked rule instances.
+      std::vector<Triple> unblocked;
+      if (s > 0)
+        negationInstances(s, goneBelow, now,
+                          [&](const CompiledRule& rule, const std::vector<kb::TermId>& r) {
+                            collectHeads(rule, r, now, unblocked);
+                          });
+      sortUnique(unblocked);
+      checkLimit(work.size() + unblocked.size());
+      work.insert(unblocked);
+      std::vector<Triple> delta = std::move(newBelow);
+      delta.insert(delta.end(), survivors.begin(), survivors.end());
+      delta.insert(delta.end(), unblocked.begin(), unblocked.end());
+      sortUnique(delta);
+      saturate(now, work, std::move(delta), s, rounds);
     }
     // The new derived graph: (derived - overdeleted) + work.
     auto gone = overdeleted.triples();
@@ -262,17 +404,10 @@ struct Reasoner::Impl {
     return view;
   }
 
-  // Follow-up of a commit: incremental where it is exact, recomputation where negation could
-  // flip.
+  // Follow-up of a commit.
   ReasonerStats onCommit(const kb::ChangeEvent& ev) {
     auto t0 = std::chrono::steady_clock::now();
-    ReasonerStats st;
-    if (negation) {
-      st = materialize();
-      st.recomputed = true;
-    } else {
-      st = update(ev);
-    }
+    ReasonerStats st = update(ev);
     st.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     return st;
   }

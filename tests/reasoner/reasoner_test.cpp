@@ -315,6 +315,17 @@ INSTANTIATE_TEST_SUITE_P(
         "[typ: (?x rdf:type ?a) (?a rdfs:subClassOf ?b) -> (?x rdf:type ?b)]\n"
         "[tr: (?a ex:p ?b) (?b ex:p ?c) -> (?a ex:p ?c)]\n"
         "[sym: (?a ex:q ?b) -> (?b ex:q ?a)]\n",
-        // With negation: recomputed above the negated stratum.
+        // With negation over a recursive predicate.
         "[tr: (?a ex:p ?b) (?b ex:p ?c) -> (?a ex:p ?c)]\n"
-        "[neg: (?a ex:p2 ?b) noValue(?a ex:p ?b) -> (?a ex:only2 ?b)]\n"));
+        "[neg: (?a ex:p2 ?b) noValue(?a ex:p ?b) -> (?a ex:only2 ?b)]\n",
+        // Four strata: recursion above a negation, negation of a derived recursive
+        // predicate, a two-argument noValue, a noValue with a variable of its own, and
+        // negated types.
+        "[tr: (?a ex:p ?b) (?b ex:p ?c) -> (?a ex:p ?c)]\n"
+        "[neg: (?a ex:q ?b) noValue(?a ex:p ?b) -> (?a ex:r ?b)]\n"
+        "[rtr: (?a ex:r ?b) (?b ex:r ?c) -> (?a ex:r ?c)]\n"
+        "[neg2: (?a ex:p2 ?b) noValue(?b ex:r ?a) -> (?a ex:s ?b)]\n"
+        "[two: (?a ex:p2 ?b) noValue(?a ex:r) -> (?a ex:t ?b)]\n"
+        "[own: (?a ex:q ?b) noValue(?b ex:p ?z) -> (?b rdf:type ex:Sink)]\n"
+        "[typ: (?x rdf:type ex:Sink) noValue(?x rdf:type ex:C1) -> (?x ex:sinkNotC1 ?x)]\n"
+        "[sco: (?x rdf:type ?a) (?a rdfs:subClassOf ?b) -> (?x ex:typed ?b)]\n"));

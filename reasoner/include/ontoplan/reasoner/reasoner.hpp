@@ -28,7 +28,6 @@ struct ReasonerStats {
   std::size_t derivedRemoved = 0;
   std::size_t rounds = 0;
   double seconds = 0;
-  bool recomputed = false;  // an incremental update fell back to a full recomputation
 };
 
 /// One way a derived triple follows: the rule and the facts that matched its body.
@@ -44,7 +43,9 @@ struct Justification {
 /// asserted graph. Once attached, every commit that changes asserted triples is followed by one
 /// commit of the derived changes: additions run semi-naively from the new facts; removals use
 /// DRed (over-delete what a removed fact supported, then re-derive what still has support).
-/// A rule set with negation (noValue) is recomputed in full after each such commit. If that
+/// With negation (noValue) this runs stratum by stratum: a fact that appears below blocks the
+/// rule instances it negates (their conclusions are over-deleted), one that vanishes unblocks
+/// them (they are derived). If that
 /// follow-up fails (DerivationLimitExceeded), the exception leaves the commit() that triggered
 /// it: the asserted change is committed, the derived graph is left as it was.
 class Reasoner {
