@@ -2,6 +2,7 @@
 // add and retract of 1, 100 and 1000 facts, and (with --lubm DIR) the LUBM closure and the
 // answer counts of the 14 LUBM queries against their reference values.
 // Usage: reasoner_bench [--lubm DIR] [--triples N]
+//        reasoner_bench --write-rdfs N FILE | --write-mission CIRCLES WAYPOINTS FILE
 #include <chrono>
 #include <cstdio>
 #include <fstream>
@@ -55,11 +56,13 @@ void incremental(kb::Store& store, reasoner::Reasoner& r, const std::string& ns,
 
 // A class tree (each class has a parent, depth about log3 of the classes), instances typed with
 // random leaves, and RDFS rules: a mission-sized or larger store.
-void synthetic(std::size_t triples, const std::string& rulesPath) {
-  const std::string ns = "http://bench.ontoplan.org/";
-  kb::Store store;
+const std::string kSyntheticNs = "http://bench.ontoplan.org/";
+constexpr std::size_t kSyntheticClasses = 3000;
+
+void fillSynthetic(kb::Store& store, std::size_t triples) {
+  const std::string& ns = kSyntheticNs;
   auto tx = store.begin();
-  std::size_t classes = 3000;
+  std::size_t classes = kSyntheticClasses;
   for (std::size_t c = 1; c < classes; ++c)
     tx.add(kb::Term::iri(ns + "C" + std::to_string(c)), kb::Term::iri(kRdfs + "subClassOf"),
            kb::Term::iri(ns + "C" + std::to_string((c - 1) / 3)));
@@ -72,59 +75,80 @@ void synthetic(std::size_t triples, const std::string& rulesPath) {
            kb::Term::iri(ns + "i" + std::to_string(rng() % (triples / 2))));
   }
   tx.commit();
+}
+
+void synthetic(std::size_t triples, const std::string& rulesPath) {
+  kb::Store store;
+  fillSynthetic(store, triples);
   reasoner::Reasoner r(store, rules::parseRuleFile(rulesPath));
   auto st = r.materialize();
   std::printf("synthetic RDFS, %zu asserted: %zu derived in %.3f s = %.0f derived/s\n",
               store.graph(kb::Graph::Asserted).size(), st.derivedAdded, st.seconds,
               st.derivedAdded / st.seconds);
-  incremental(store, r, ns, classes);
+  incremental(store, r, kSyntheticNs, kSyntheticClasses);
 }
 
 // A mission-like scene for rules/auv/: circles (every third a pillar) and waypoints spread over
-// a site, then the updates perception makes: a circle's estimate moves, a circle becomes a
-// pillar, a waypoint appears, a view is blocked. Each incremental update is timed against a
-// full recomputation of the same store in the same run.
-void missionLike(std::size_t circles, std::size_t waypoints) {
-  const std::string auv = "http://ontoplan.org/auv#";
-  const std::string ns = "http://bench.ontoplan.org/site/";
-  auto A = [&](const std::string& l) { return kb::Term::iri(auv + l); };
-  auto N = [&](const std::string& l) { return kb::Term::iri(ns + l); };
-  auto type = kb::Term::iri(kRdf + "type");
-  std::mt19937 rng(3);
-  std::uniform_real_distribution<double> pos(0, 100), depth(-12, -4), rad(0.5, 2);
-  kb::Store store;
-  auto tx = store.begin();
-  struct Est {
+// a 100 m site.
+struct MissionScene {
+  struct Estimate {
     double x, y, z, r, arc;
   };
-  std::vector<Est> est;
-  for (std::size_t i = 0; i < circles; ++i) {
-    Est e{pos(rng), pos(rng), -8, rad(rng), i % 3 == 0 ? 300.0 : 120.0};
-    est.push_back(e);
-    auto c = N("c" + std::to_string(i));
-    tx.add(c, type, A("Circle"));
-    tx.add(c, A("x"), kb::Term::real(e.x));
-    tx.add(c, A("y"), kb::Term::real(e.y));
-    tx.add(c, A("z"), kb::Term::real(e.z));
-    tx.add(c, A("radius"), kb::Term::real(e.r));
-    tx.add(c, A("arcSeen"), kb::Term::real(e.arc));
-    tx.add(c, A("slicesSeen"), kb::Term::integer(3));
+  kb::Store store;
+  std::vector<Estimate> circles;
+  std::mt19937 rng{3};
+  std::uniform_real_distribution<double> pos{0, 100}, depth{-12, -4}, rad{0.5, 2};
+
+  static kb::Term auv(const std::string& l) {
+    return kb::Term::iri("http://ontoplan.org/auv#" + l);
   }
-  auto addWaypoint = [&](kb::Transaction& t, const std::string& name) {
-    t.add(N(name), type, A("Waypoint"));
-    t.add(N(name), A("x"), kb::Term::real(pos(rng)));
-    t.add(N(name), A("y"), kb::Term::real(pos(rng)));
-    t.add(N(name), A("z"), kb::Term::real(depth(rng)));
-  };
-  for (std::size_t i = 0; i < waypoints; ++i) addWaypoint(tx, "w" + std::to_string(i));
-  tx.commit();
+  static kb::Term site(const std::string& l) {
+    return kb::Term::iri("http://bench.ontoplan.org/site/" + l);
+  }
+
+  MissionScene(std::size_t circleCount, std::size_t waypoints) {
+    auto tx = store.begin();
+    auto type = kb::Term::iri(kRdf + "type");
+    for (std::size_t i = 0; i < circleCount; ++i) {
+      Estimate e{pos(rng), pos(rng), -8, rad(rng), i % 3 == 0 ? 300.0 : 120.0};
+      circles.push_back(e);
+      auto c = site("c" + std::to_string(i));
+      tx.add(c, type, auv("Circle"));
+      tx.add(c, auv("x"), kb::Term::real(e.x));
+      tx.add(c, auv("y"), kb::Term::real(e.y));
+      tx.add(c, auv("z"), kb::Term::real(e.z));
+      tx.add(c, auv("radius"), kb::Term::real(e.r));
+      tx.add(c, auv("arcSeen"), kb::Term::real(e.arc));
+      tx.add(c, auv("slicesSeen"), kb::Term::integer(3));
+    }
+    for (std::size_t i = 0; i < waypoints; ++i) addWaypoint(tx, "w" + std::to_string(i));
+    tx.commit();
+  }
+
+  void addWaypoint(kb::Transaction& t, const std::string& name) {
+    t.add(site(name), kb::Term::iri(kRdf + "type"), auv("Waypoint"));
+    t.add(site(name), auv("x"), kb::Term::real(pos(rng)));
+    t.add(site(name), auv("y"), kb::Term::real(pos(rng)));
+    t.add(site(name), auv("z"), kb::Term::real(depth(rng)));
+  }
+};
+
+// The updates perception makes on a mission-like scene: a circle's estimate moves, a circle
+// becomes a pillar, a waypoint appears, a view is blocked. Each incremental update is timed
+// against a full recomputation of the same store in the same run.
+void missionLike(std::size_t circleCount, std::size_t waypoints) {
+  MissionScene scene(circleCount, waypoints);
+  kb::Store& store = scene.store;
+  auto& est = scene.circles;
+  auto A = [](const std::string& l) { return MissionScene::auv(l); };
+  auto N = [](const std::string& l) { return MissionScene::site(l); };
   auto rules = rules::parseRuleFile(std::string(ONTOPLAN_SOURCE) + "/rules/auv/mission.rules");
   reasoner::Reasoner r(store, rules);
   auto st = r.materialize();
   std::printf(
       "mission-like, %zu circles, %zu waypoints, %zu asserted: %zu derived in %.3f s = "
       "%.0f derived/s\n",
-      circles, waypoints, store.graph(kb::Graph::Asserted).size(), st.derivedAdded, st.seconds,
+      circleCount, waypoints, store.graph(kb::Graph::Asserted).size(), st.derivedAdded, st.seconds,
       st.derivedAdded / st.seconds);
   r.attach();
   auto recompute = [&] {
@@ -165,7 +189,7 @@ void missionLike(std::size_t circles, std::size_t waypoints) {
   }
   {
     auto t = store.begin();
-    addWaypoint(t, "wNew");
+    scene.addWaypoint(t, "wNew");
     report("roadmap gains a waypoint", t);
   }
   {
@@ -221,10 +245,25 @@ int main(int argc, char** argv) {
   std::string lubmDir;
   std::size_t triples = 1000000;
   std::string rulesPath = std::string(ONTOPLAN_SOURCE) + "/rules/std/rdfs.rules";
-  for (int i = 1; i + 1 < argc; i += 2) {
+  for (int i = 1; i < argc; ++i) {
     std::string a = argv[i];
-    if (a == "--lubm") lubmDir = argv[i + 1];
-    if (a == "--triples") triples = std::stoull(argv[i + 1]);
+    // The data sets as files, for the side-by-side run with Jena (bench/jena/compare.sh).
+    if (a == "--write-rdfs" && i + 2 < argc) {
+      kb::Store store;
+      fillSynthetic(store, std::stoull(argv[i + 1]));
+      std::ofstream out(argv[i + 2], std::ios::binary);
+      kb::writeNTriples(store, out);
+      return out ? 0 : 1;
+    }
+    if (a == "--write-mission" && i + 3 < argc) {
+      MissionScene scene(std::stoull(argv[i + 1]), std::stoull(argv[i + 2]));
+      std::ofstream out(argv[i + 3], std::ios::binary);
+      kb::writeNTriples(scene.store, out);
+      return out ? 0 : 1;
+    }
+    if (i + 1 >= argc) break;
+    if (a == "--lubm") lubmDir = argv[++i];
+    if (a == "--triples") triples = std::stoull(argv[++i]);
   }
   for (std::size_t n : {triples / 10, triples}) synthetic(n, rulesPath);
   missionLike(30, 300);

@@ -186,6 +186,17 @@ std::vector<CompiledRule> compileRules(const rules::RuleSet& rules, kb::Store& s
           if (slot->isVar) reported[slot->var] = true;
     for (std::uint32_t v = 0; v < c.vars; ++v)
       if (reported[v]) c.reportedVars.push_back(v);
+    std::vector<bool> notLiteral(c.vars, false), isIri(c.vars, false);
+    for (const auto& a : c.body) {
+      if (a.s.isVar) notLiteral[a.s.var] = true;
+      if (a.p.isVar) notLiteral[a.p.var] = isIri[a.p.var] = true;
+    }
+    for (const auto& h : c.head) {
+      bool sOk = h.s.isVar ? notLiteral[h.s.var]
+                           : store.dictionary().kind(h.s.id) != kb::TermKind::Literal;
+      bool pOk = h.p.isVar ? isIri[h.p.var] : store.dictionary().kind(h.p.id) == kb::TermKind::Iri;
+      c.headChecked.push_back(!(sOk && pOk));
+    }
     c.atomVar.assign(c.vars, false);
     for (const auto& a : c.body)
       for (const auto* slot : {&a.s, &a.p, &a.o})

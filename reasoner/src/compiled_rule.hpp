@@ -56,6 +56,10 @@ struct CompiledRule {
   std::vector<std::uint32_t> reportedVars;
   /// atomVar[v]: variable v occurs in a body atom (binding it narrows the join).
   std::vector<bool> atomVar;
+  /// headChecked[i]: head atom i may produce something that is not an RDF triple (a literal
+  /// subject, a predicate that is not an IRI), so each instance is checked. Variables matched
+  /// in a body subject or predicate position are known to be fine.
+  std::vector<bool> headChecked;
 };
 
 /// Interns the rules' constants and orders each rule's joins.

@@ -50,17 +50,50 @@ struct Reasoner::Impl {
     return {v(a.s), v(a.p), v(a.o)};
   }
 
-  // Appends the head triples of a match that `all` does not hold yet.
+  // Appends the head triples of a match; with `all`, only those it does not hold yet.
   void collectHeads(const CompiledRule& rule, const std::vector<kb::TermId>& row,
-                    const FactView& all, std::vector<Triple>& fresh) const {
+                    const FactView* all, std::vector<Triple>& fresh) const {
     const kb::Dictionary& dict = store.dictionary();
-    for (const auto& h : rule.head) {
-      Triple t = instantiate(h, row);
-      if (dict.kind(t.p) != kb::TermKind::Iri || dict.kind(t.s) == kb::TermKind::Literal)
+    for (std::size_t i = 0; i < rule.head.size(); ++i) {
+      Triple t = instantiate(rule.head[i], row);
+      if (rule.headChecked[i] &&
+          (dict.kind(t.p) != kb::TermKind::Iri || dict.kind(t.s) == kb::TermKind::Literal))
         continue;  // not an RDF triple (a literal subject, a non-IRI predicate)
-      if (!all.contains(t)) fresh.push_back(t);
+      if (!all || !all->contains(t)) fresh.push_back(t);
     }
   }
+
+  // Conclusions of a round, collected unchecked and then sorted, de-duplicated and filtered
+  // against the known facts in SPO order: a round repeats many conclusions, and looking each up
+  // as it comes is a random access per repetition.
+  class Conclusions {
+   public:
+    Conclusions(const Impl& impl, const FactView& all) : impl_(impl), all_(all) {}
+    std::vector<Triple>& buffer() { return items_; }
+    // Keeps the buffer bounded; call after each match.
+    void maybeCompact() {
+      if (items_.size() >= limit_) {
+        compact();
+        limit_ = std::max(limit_, 2 * items_.size());
+      }
+    }
+    std::vector<Triple> finish() {
+      compact();
+      return std::move(items_);
+    }
+
+   private:
+    void compact() {
+      kb::radixSortSpo(items_, impl_.store.dictionary().size());
+      items_.erase(std::unique(items_.begin(), items_.end()), items_.end());
+      std::erase_if(items_, [&](const Triple& t) { return all_.contains(t); });
+      impl_.checkLimit(items_.size());
+    }
+    const Impl& impl_;
+    const FactView& all_;
+    std::vector<Triple> items_;
+    std::size_t limit_ = 1 << 22;
+  };
 
   void checkLimit(std::size_t derived) const {
     if (derived > options.maxDerived)
@@ -81,16 +114,17 @@ struct Reasoner::Impl {
       ++rounds;
       TripleIndex deltaIndex;
       deltaIndex.assign(std::move(delta));
-      std::vector<Triple> fresh;
+      Conclusions conclusions(*this, all);
       for (const auto& rule : compiled) {
         if (stratum >= 0 && rule.stratum != stratum) continue;
         std::vector<kb::TermId> row(rule.vars, kb::kAny);
         for (std::size_t i = 0; i < rule.body.size(); ++i)
-          joiner.run(rule, &deltaIndex, i, row,
-                     [&](const std::vector<kb::TermId>& r) { collectHeads(rule, r, all, fresh); });
+          joiner.run(rule, &deltaIndex, i, row, [&](const std::vector<kb::TermId>& r) {
+            collectHeads(rule, r, nullptr, conclusions.buffer());
+            conclusions.maybeCompact();
+          });
       }
-      kb::radixSortSpo(fresh, dict.size());
-      fresh.erase(std::unique(fresh.begin(), fresh.end()), fresh.end());
+      std::vector<Triple> fresh = conclusions.finish();
       added += fresh.size();
       checkLimit(work.size() + fresh.size());
       work.insert(fresh);
@@ -103,18 +137,16 @@ struct Reasoner::Impl {
   std::vector<Triple> naiveRound(const FactView& all, int stratum) {
     kb::Dictionary& dict = store.dictionary();
     Joiner joiner(dict, all, &skolems);
-    std::vector<Triple> fresh;
+    Conclusions conclusions(*this, all);
     for (const auto& rule : compiled) {
       if (rule.stratum != stratum) continue;
       std::vector<kb::TermId> row(rule.vars, kb::kAny);
       joiner.run(rule, nullptr, 0, row, [&](const std::vector<kb::TermId>& r) {
-        collectHeads(rule, r, all, fresh);
-        checkLimit(fresh.size());
+        collectHeads(rule, r, nullptr, conclusions.buffer());
+        conclusions.maybeCompact();
       });
     }
-    kb::radixSortSpo(fresh, dict.size());
-    fresh.erase(std::unique(fresh.begin(), fresh.end()), fresh.end());
-    return fresh;
+    return conclusions.finish();
   }
 
   // The closure of the asserted graph, from scratch.
@@ -155,13 +187,17 @@ struct Reasoner::Impl {
   ReasonerStats materialize() {
     std::size_t rounds = 0;
     TripleIndex work = closure(rounds);
-    auto target = work.triples();
-    auto current = store.triples(kb::Graph::Derived);
     std::vector<Triple> add, remove;
-    std::set_difference(target.begin(), target.end(), current.begin(), current.end(),
-                        std::back_inserter(add));
-    std::set_difference(current.begin(), current.end(), target.begin(), target.end(),
-                        std::back_inserter(remove));
+    if (store.graph(kb::Graph::Derived).size() == 0) {
+      add = work.triples();  // the usual first run: everything is new
+    } else {
+      auto target = work.triples();
+      auto current = store.triples(kb::Graph::Derived);
+      std::set_difference(target.begin(), target.end(), current.begin(), current.end(),
+                          std::back_inserter(add));
+      std::set_difference(current.begin(), current.end(), target.begin(), target.end(),
+                          std::back_inserter(remove));
+    }
     auto st = commitDerived(add, remove);
     st.rounds = rounds;
     return st;
@@ -370,7 +406,7 @@ struct Reasoner::Impl {
       if (s > 0)
         negationInstances(s, goneBelow, now,
                           [&](const CompiledRule& rule, const std::vector<kb::TermId>& r) {
-                            collectHeads(rule, r, now, unblocked);
+                            collectHeads(rule, r, &now, unblocked);
                           });
       sortUnique(unblocked);
       checkLimit(work.size() + unblocked.size());

@@ -1,0 +1,81 @@
+#!/usr/bin/env bash
+# Side by side: ontoplan's reasoner and Apache Jena's forward RETE engine (the Debian package
+# libapache-jena-java, driven by JenaClosure.java) on the same rules and the same data files.
+# For each data set it prints derived triples, materialisation time of both, the time ratio, and
+# whether the two closures are the same graph (compare_closures.py). Not run by CI.
+# Usage: bench/jena/compare.sh [BUILD_DIR]
+#   BUILD_DIR defaults to build/default; LUBM10=1 adds LUBM(10) (Jena needs ~5 min, 5 GB);
+#   JENA_HEAP sets the JVM heap (default 6g). LUBM comes from ../shared/benchmarks/lubm if present.
+set -euo pipefail
+here=$(cd "$(dirname "$0")" && pwd)
+root=$(cd "$here/../.." && pwd)
+build=${1:-$root/build/default}
+ontoplan=$build/cli/ontoplan
+bench=$build/bench/reasoner_bench
+work=${WORK:-/tmp/ontoplan-jena}
+lubm=${LUBM_DIR:-$root/../shared/benchmarks/lubm}
+heap=${JENA_HEAP:-6g}
+[ -x "$ontoplan" ] && [ -x "$bench" ] || { echo "build first: cmake --build $build" >&2; exit 1; }
+
+if [ ! -f /usr/share/java/jena-core.jar ] || ! command -v javac > /dev/null; then
+  if [ "$(id -u)" = 0 ]; then
+    apt-get install -y --no-install-recommends libapache-jena-java default-jdk-headless
+  else
+    echo "needs libapache-jena-java and a JDK (apt-get install libapache-jena-java default-jdk-headless)" >&2
+    exit 1
+  fi
+fi
+mkdir -p "$work/classes" "$work/overlay"
+# Debian's jena 4.5.0-2 looks for its relocated xerces message bundles under xerces/impl/...:
+# an overlay jar with the two folders at the expected place lets it start.
+if [ ! -f "$work/xerces-overlay.jar" ]; then
+  (cd "$work/overlay" &&
+   unzip -qo /usr/share/java/jena-core.jar 'org/apache/jena/ext/xerces/impl/msg/*' \
+     'org/apache/jena/ext/xerces/impl/xpath/regex/*' &&
+   mkdir -p xerces/impl/xpath &&
+   cp -r org/apache/jena/ext/xerces/impl/msg xerces/impl/ &&
+   cp -r org/apache/jena/ext/xerces/impl/xpath/regex xerces/impl/xpath/ &&
+   jar cf "$work/xerces-overlay.jar" xerces)
+fi
+cp="/usr/share/java/*:$work/xerces-overlay.jar:$work/classes"
+javac -nowarn -cp "$cp" -d "$work/classes" "$here/JenaClosure.java"
+
+printf '%-22s %10s %10s %10s %10s %8s  %s\n' "data set" "derived" "ontoplan" "jena" "jena/ours" "jena" "closures"
+run_case() {  # name rules data...
+  local name=$1 rules=$2
+  shift 2
+  local args=() f
+  for f in "$@"; do args+=(--data "$f"); done
+  "$ontoplan" reason --rules "$rules" "${args[@]}" -o "$work/$name.ours.nt" 2> "$work/$name.ours.log"
+  local ours derived
+  ours=$(sed -n 's/.* \([0-9]*\) derived triples in \([0-9.e+-]*\) s.*/\2/p' "$work/$name.ours.log")
+  derived=$(sed -n 's/.* \([0-9]*\) derived triples in .*/\1/p' "$work/$name.ours.log")
+  python3 "$here/flatten_rules.py" "$rules" > "$work/$name.rules"
+  java -Xmx"$heap" -cp "$cp" JenaClosure "$work/$name.rules" "$work/$name.jena.nt" "$@" \
+    2> "$work/$name.jena.err" > "$work/$name.jena.log"
+  local jena jderived verdict
+  jena=$(sed -n 's/^jena: .* \([0-9]*\) derived in \([0-9.]*\) s.*/\2/p' "$work/$name.jena.log")
+  jderived=$(sed -n 's/^jena: .* \([0-9]*\) derived in .*/\1/p' "$work/$name.jena.log")
+  verdict=$(python3 "$here/compare_closures.py" "$work/$name.ours.nt" "$work/$name.jena.nt" | head -1)
+  printf '%-22s %10s %9.3fs %9.3fs %9.0fx %8s  %s\n' "$name" "$derived" "$ours" "$jena" \
+    "$(python3 -c "print($jena / max($ours, 1e-9))")" "$jderived" "$verdict"
+}
+
+"$bench" --write-mission 30 300 "$work/mission30.nt"
+"$bench" --write-mission 100 2000 "$work/mission100.nt"
+"$bench" --write-rdfs 100000 "$work/rdfs100k.nt"
+"$bench" --write-rdfs 1000000 "$work/rdfs1m.nt"
+run_case mission-30x300 "$root/rules/auv/mission.rules" "$work/mission30.nt"
+run_case mission-100x2000 "$root/rules/auv/mission.rules" "$work/mission100.nt"
+run_case rdfs-100k "$root/rules/std/rdfs.rules" "$work/rdfs100k.nt"
+run_case rdfs-1M "$root/rules/std/rdfs.rules" "$work/rdfs1m.nt"
+if [ -f "$lubm/lubm1.nt.gz" ]; then
+  gunzip -c "$lubm/lubm1.nt.gz" > "$work/lubm1.nt"
+  run_case lubm1 "$lubm/owl2rl-lubm.rules" "$work/lubm1.nt" "$lubm/univ-bench.nt"
+  if [ "${LUBM10:-0}" = 1 ]; then
+    xz -dc "$lubm/lubm10.nt.xz" > "$work/lubm10.nt"
+    run_case lubm10 "$lubm/owl2rl-lubm.rules" "$work/lubm10.nt" "$lubm/univ-bench.nt"
+  fi
+else
+  echo "(LUBM skipped: $lubm not found)"
+fi
