@@ -54,6 +54,10 @@ std::optional<Number> numberOf(const Dictionary& d, const Operand& x) {
   return x.term->number();
 }
 
+TermKind kindOf(const Dictionary& d, const Operand& x) {
+  return x.id != kNoTerm ? d.kind(x.id) : x.term->kind;
+}
+
 std::string lexicalOf(const Dictionary& d, const Operand& x) {
   if (x.id != kNoTerm) return d.value(x.id);
   return x.term->value;
@@ -90,9 +94,9 @@ bool evaluateFilter(const Dictionary& dict, const QueryFilter& f, std::span<cons
     return sameTerm(dict, a, b);
   } else if (f.op == CompareOp::NotEqual) {
     return !sameTerm(dict, a, b);
-  } else {
+  } else if (kindOf(dict, a) == TermKind::Literal && kindOf(dict, b) == TermKind::Literal) {
     order = lexicalOf(dict, a) <=> lexicalOf(dict, b);
-  }
+  }  // IRIs and blank nodes are only equal or not, never less or greater (as in the reasoner)
   return holds(f.op, order);
 }
 

@@ -71,6 +71,10 @@ TEST(Query, StringComparisons) {
   EXPECT_EQ(rowsOf(store, "(?x ex:label ?l) lessThan(?l, 'p')").size(), 1u);
   EXPECT_EQ(rowsOf(store, "(?x ex:label ?l) equal(?l, \"south\")").size(), 1u);
   EXPECT_EQ(rowsOf(store, "(?x ex:label 'north')").size(), 1u);
+  // IRIs are not ordered: neither less nor greater, but equal or not.
+  EXPECT_TRUE(rowsOf(store, "(?x ex:label ?l) lessThan(?x, ex:zzz)").empty());
+  EXPECT_TRUE(rowsOf(store, "(?x ex:label ?l) ge(?x, ex:a)").empty());
+  EXPECT_EQ(rowsOf(store, "(?x ex:label ?l) notEqual(?x, ex:c1)").size(), 1u);
 }
 
 TEST(Query, UnknownConstantGivesNoRows) {

@@ -329,3 +329,37 @@ INSTANTIATE_TEST_SUITE_P(
         "[own: (?a ex:q ?b) noValue(?b ex:p ?z) -> (?b rdf:type ex:Sink)]\n"
         "[typ: (?x rdf:type ex:Sink) noValue(?x rdf:type ex:C1) -> (?x ex:sinkNotC1 ?x)]\n"
         "[sco: (?x rdf:type ?a) (?a rdfs:subClassOf ?b) -> (?x ex:typed ?b)]\n"));
+
+// The kb's query filters and the reasoner's comparison builtins agree on every pair of terms.
+TEST(Reasoner, ComparisonsAgreeWithQueryFilters) {
+  std::vector<Term> terms = {
+      Term::integer(2),   Term::decimal(2.0), Term::real(1.5), Term::literal("a"),
+      Term::literal("b"), Term::literal("2"), ex("a"),         ex("b"),
+      Term::blank("x")};
+  kb::Store store;
+  auto tx = store.begin();
+  for (std::size_t i = 0; i < terms.size(); ++i)
+    tx.add(ex("t" + std::to_string(i)), ex("v"), terms[i]);
+  tx.commit();
+  const char* ops[] = {"equal", "notEqual", "lessThan", "greaterThan", "le", "ge"};
+  for (const char* op : ops) {
+    reasoner::Reasoner r(store, rulesOf(std::string(kPrefix) + "[(?a ex:v ?x) (?b ex:v ?y) " + op +
+                                        "(?x, ?y) -> (?a ex:" + op + " ?b)]"));
+    r.materialize();
+    auto q = kb::parsePattern(
+        std::string("(?a ex:v ?x) (?b ex:v ?y) ") + op + "(?x, ?y)",
+        [] {
+          auto p = kb::PrefixMap::withStandardPrefixes();
+          p.set("ex", "http://ex.org/");
+          return p;
+        }(),
+        store.dictionary());
+    std::size_t filtered = kb::solve(store, q).size();
+    std::size_t derived = 0;
+    kb::Triple t;
+    auto c = store.match({kb::kAny, store.lookup(ex(op)), kb::kAny});
+    while (c.next(t)) ++derived;
+    EXPECT_EQ(derived, filtered) << op;
+    EXPECT_GT(filtered, 0u) << op;
+  }
+}

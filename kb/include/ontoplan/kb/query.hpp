@@ -33,7 +33,9 @@ enum class CompareOp { Equal, NotEqual, Less, Greater, LessEqual, GreaterEqual }
 bool holds(CompareOp op, std::partial_ordering order);
 
 /// A comparison filter. Two numeric literals compare as numbers ("2"^^xsd:integer equals
-/// "2.0"^^xsd:decimal); otherwise equality is term identity and order compares lexical forms.
+/// "2.0"^^xsd:decimal); otherwise equality is term identity, two literals are ordered by their
+/// lexical forms, and IRIs and blank nodes are neither less nor greater than anything. The
+/// reasoner's comparison builtins follow the same rules.
 struct QueryFilter {
   CompareOp op = CompareOp::Equal;
   QueryTerm lhs, rhs;
