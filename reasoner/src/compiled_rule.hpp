@@ -90,6 +90,11 @@ class FactView {
     }
     return true;
   }
+  std::size_t estimate(const kb::TriplePattern& q) const {
+    std::size_t n = 0;
+    for (const auto& s : sources_) n += s.index->estimate(q);
+    return n;
+  }
   bool any(const kb::TriplePattern& q) const {
     return !forEach(q, [](const kb::Triple&) { return false; });
   }
@@ -122,6 +127,28 @@ class Joiner {
     deltaAtom_ = deltaAtom;
     const auto& plan = delta ? rule.plans[deltaAtom] : rule.plans.back();
     step(plan, 0, row, onMatch);
+  }
+  /// Evaluates the body with `row` already binding some variables (a conclusion to check):
+  /// the join starts from the atom with the fewest facts for the values bound now, known only
+  /// at this point (rdfs9 checking "x is a Thing" should start from x's few types, not from the
+  /// thousands of subclasses of Thing).
+  template <typename OnMatch>
+  void runBound(const CompiledRule& rule, std::vector<kb::TermId>& row, OnMatch&& onMatch) {
+    rule_ = &rule;
+    delta_ = nullptr;
+    deltaAtom_ = 0;
+    std::size_t best = rule.body.size();
+    std::size_t bestSize = 0;
+    for (std::size_t i = 0; i < rule.body.size(); ++i) {
+      const Atom& a = rule.body[i];
+      kb::TriplePattern q{lookupValue(a.s, row), lookupValue(a.p, row), lookupValue(a.o, row)};
+      std::size_t size = all_.estimate(q);
+      if (best == rule.body.size() || size < bestSize) {
+        best = i;
+        bestSize = size;
+      }
+    }
+    step(rule.plans[best], 0, row, onMatch);
   }
 
  private:

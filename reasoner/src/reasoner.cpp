@@ -238,7 +238,8 @@ struct Reasoner::Impl {
     std::vector<Triple> out;
     for (const auto& rule : compiled) {
       if (rule.stratum != stratum) continue;
-      for (const auto& h : rule.head) {
+      for (std::size_t hi = 0; hi < rule.head.size(); ++hi) {
+        const auto& h = rule.head[hi];
         std::set<Triple> together;
         for (auto it = pending.begin(); it != pending.end();) {
           std::vector<kb::TermId> row(rule.vars, kb::kAny);
@@ -255,7 +256,7 @@ struct Reasoner::Impl {
             continue;
           }
           bool found = false;
-          joiner.run(rule, nullptr, 0, row, [&](const std::vector<kb::TermId>&) { found = true; });
+          joiner.runBound(rule, row, [&](const std::vector<kb::TermId>&) { found = true; });
           if (found) {
             out.push_back(*it);
             it = pending.erase(it);
@@ -474,11 +475,11 @@ std::vector<Justification> Reasoner::Impl::why(const Triple& target) const {
     if (!store.isDerived(t) || path.count(t) || budget == 0) return false;
     path.insert(t);
     for (const auto& rule : compiled) {
-      for (const auto& h : rule.head) {
+      for (std::size_t hi = 0; hi < rule.head.size(); ++hi) {
         std::vector<kb::TermId> row(rule.vars, kb::kAny);
-        if (!unifyHead(h, t, row)) continue;
+        if (!unifyHead(rule.head[hi], t, row) || !bindSkolemOrigins(rule, row)) continue;
         std::vector<Justification> candidates;
-        joiner.run(rule, nullptr, 0, row, [&](const std::vector<kb::TermId>& r) {
+        joiner.runBound(rule, row, [&](const std::vector<kb::TermId>& r) {
           if (candidates.size() >= kCandidatesPerHead) return;
           Justification j{t, rule.name, {}};
           for (const auto& b : rule.body) j.premises.push_back(instantiate(b, r));
