@@ -306,8 +306,7 @@ struct Reasoner::Impl {
           row.pop_back();
           for (std::uint32_t v = 0; v < rule.vars; ++v)
             if (!positive[v]) row[v] = kb::kAny;
-          joiner.run(rule, nullptr, 0, row,
-                     [&](const std::vector<kb::TermId>& r) { onMatch(rule, r); });
+          joiner.runBound(rule, row, [&](const std::vector<kb::TermId>& r) { onMatch(rule, r); });
         }
       }
     }
