@@ -31,6 +31,7 @@ set(ONTOPLAN_SOURCE_DIR ${CMAKE_CURRENT_SOURCE_DIR})
 add_subdirectory(kb)
 add_subdirectory(rules)
 add_subdirectory(reasoner)
+add_subdirectory(pddl)
 add_subdirectory(cli)
 
 if(ONTOPLAN_BUILD_TESTS)

@@ -42,3 +42,12 @@ add_test(NAME format_check COMMAND bash ${ONTOPLAN_SOURCE_DIR}/scripts/check-for
 
 add_test(NAME cli_repl COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/repl_test.sh
          $<TARGET_FILE:ontoplan> ${CMAKE_CURRENT_SOURCE_DIR}/cli ${ONTOPLAN_SOURCE_DIR}/rules)
+
+add_executable(pddl_tests
+  pddl/parser_test.cpp
+)
+target_link_libraries(pddl_tests PRIVATE ontoplan::pddl ontoplan::kb GTest::gtest_main)
+target_compile_definitions(pddl_tests PRIVATE
+  ONTOPLAN_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
+  ONTOPLAN_SOURCE="${ONTOPLAN_SOURCE_DIR}")
+gtest_discover_tests(pddl_tests DISCOVERY_TIMEOUT 30)

@@ -40,25 +40,36 @@ fi
 cp="/usr/share/java/*:$work/xerces-overlay.jar:$work/classes"
 javac -nowarn -cp "$cp" -d "$work/classes" "$here/JenaClosure.java"
 
-printf '%-22s %10s %10s %10s %10s %8s  %s\n' "data set" "derived" "ontoplan" "jena" "jena/ours" "jena" "closures"
+# Peak memory of each process (load included), when GNU time is there.
+measure=()
+[ -x /usr/bin/time ] && measure=(/usr/bin/time -f %M -o)
+peak() {  # file written by GNU time -> MiB
+  if [ -s "$1" ]; then echo "$(( $(tail -1 "$1") / 1024 ))MiB"; else echo "-"; fi
+}
+printf '%-18s %9s %9s %9s %8s %8s %8s %8s  %s\n' "data set" "derived" "ontoplan" "jena" "ratio" \
+  "jena der" "our mem" "jena mem" "closures"
 run_case() {  # name rules data...
   local name=$1 rules=$2
   shift 2
   local args=() f
   for f in "$@"; do args+=(--data "$f"); done
-  "$ontoplan" reason --rules "$rules" "${args[@]}" -o "$work/$name.ours.nt" 2> "$work/$name.ours.log"
+  rm -f "$work/$name.ours.mem" "$work/$name.jena.mem"
+  ${measure[@]+"${measure[@]}" "$work/$name.ours.mem"} \
+    "$ontoplan" reason --rules "$rules" "${args[@]}" -o "$work/$name.ours.nt" 2> "$work/$name.ours.log"
   local ours derived
   ours=$(sed -n 's/.* \([0-9]*\) derived triples in \([0-9.e+-]*\) s.*/\2/p' "$work/$name.ours.log")
   derived=$(sed -n 's/.* \([0-9]*\) derived triples in .*/\1/p' "$work/$name.ours.log")
   python3 "$here/flatten_rules.py" "$rules" > "$work/$name.rules"
-  java -Xmx"$heap" -cp "$cp" JenaClosure "$work/$name.rules" "$work/$name.jena.nt" "$@" \
+  ${measure[@]+"${measure[@]}" "$work/$name.jena.mem"} \
+    java -Xmx"$heap" -cp "$cp" JenaClosure "$work/$name.rules" "$work/$name.jena.nt" "$@" \
     2> "$work/$name.jena.err" > "$work/$name.jena.log"
   local jena jderived verdict
   jena=$(sed -n 's/^jena: .* \([0-9]*\) derived in \([0-9.]*\) s.*/\2/p' "$work/$name.jena.log")
   jderived=$(sed -n 's/^jena: .* \([0-9]*\) derived in .*/\1/p' "$work/$name.jena.log")
   verdict=$(python3 "$here/compare_closures.py" "$work/$name.ours.nt" "$work/$name.jena.nt" | head -1)
-  printf '%-22s %10s %9.3fs %9.3fs %9.0fx %8s  %s\n' "$name" "$derived" "$ours" "$jena" \
-    "$(python3 -c "print($jena / max($ours, 1e-9))")" "$jderived" "$verdict"
+  printf '%-18s %9s %8.3fs %8.3fs %7.0fx %8s %8s %8s  %s\n' "$name" "$derived" "$ours" "$jena" \
+    "$(python3 -c "print($jena / max($ours, 1e-9))")" "$jderived" "$(peak "$work/$name.ours.mem")" \
+    "$(peak "$work/$name.jena.mem")" "$verdict"
 }
 
 "$bench" --write-mission 30 300 "$work/mission30.nt"

@@ -1,0 +1,13 @@
+# pddl: PDDL2.1 AST, parser (Spirit X3 lexer in one translation unit), checks, writer.
+find_package(Boost 1.74 REQUIRED)
+
+add_library(ontoplan_pddl
+  src/sexpr_grammar.cpp
+  src/reader.cpp
+  src/check.cpp
+  src/parser.cpp
+  src/writer.cpp
+)
+target_include_directories(ontoplan_pddl PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(ontoplan_pddl PUBLIC ontoplan::kb PRIVATE Boost::boost)
+add_library(ontoplan::pddl ALIAS ontoplan_pddl)

@@ -1,0 +1,76 @@
+// The PDDL lexer in Spirit X3: the only translation unit of pddl/ that includes Spirit.
+#include <boost/spirit/home/x3.hpp>
+
+#include "ontoplan/kb/diagnostic.hpp"
+#include "sexpr.hpp"
+
+namespace ontoplan::pddl::detail {
+
+namespace x3 = boost::spirit::x3;
+
+SExprFile readSExpressions(std::string_view text, std::string_view file) {
+  SExprFile out;
+  out.text = text;
+  auto& nodes = out.nodes;
+  nodes.reserve(text.size() / 5 + 16);
+  std::vector<std::uint32_t> open;
+  std::vector<kb::Diagnostic> errors;
+  const char* base = text.data();
+  auto offsetOf = [base](auto it) { return static_cast<std::uint32_t>(&*it - base); };
+
+  // Actions read the matched range from raw[]'s attribute.
+  auto onOpen = [&](auto& ctx) {
+    open.push_back(static_cast<std::uint32_t>(nodes.size()));
+    nodes.push_back({SNode::Kind::List, offsetOf(x3::_attr(ctx).begin()), 0, {}});
+  };
+  auto onClose = [&](auto& ctx) {
+    if (open.empty()) {
+      errors.push_back(
+          kb::diagnosticAt(file, text, offsetOf(x3::_attr(ctx).begin()), "unmatched ')'"));
+      return;
+    }
+    nodes[open.back()].end = static_cast<std::uint32_t>(nodes.size());
+    open.pop_back();
+  };
+  auto atom = [&](SNode::Kind kind) {
+    return [&, kind](auto& ctx) {
+      auto range = x3::_attr(ctx);
+      auto n = static_cast<std::uint32_t>(nodes.size());
+      nodes.push_back({kind, offsetOf(range.begin()), n + 1,
+                       std::string_view(&*range.begin(),
+                                        static_cast<std::size_t>(range.end() - range.begin()))});
+    };
+  };
+
+  auto nameChar = x3::alnum | x3::char_("_-");
+  // lexeme[]: no skipping inside a token.
+  auto name = x3::lexeme[x3::alpha >> *nameChar];
+  auto number = x3::lexeme[-x3::lit('-') >> +x3::digit >> -('.' >> *x3::digit) >> !nameChar];
+  auto op = x3::lit("<=") | x3::lit(">=") | x3::char_("<>=+*/-");
+  auto token = x3::raw[x3::lit('(')][onOpen] | x3::raw[x3::lit(')')][onClose] |
+               x3::raw[number][atom(SNode::Kind::Number)] |
+               x3::raw[x3::lexeme['?' >> name]][atom(SNode::Kind::Variable)] |
+               x3::raw[x3::lexeme[':' >> name]][atom(SNode::Kind::Keyword)] |
+               x3::raw[name][atom(SNode::Kind::Symbol)] | x3::raw[op][atom(SNode::Kind::Symbol)];
+  auto comment = ';' >> *(x3::char_ - x3::eol);
+  auto skipper = x3::space | comment;
+
+  const char* first = text.data();
+  const char* last = first + text.size();
+  x3::phrase_parse(first, last, *token, skipper);
+  if (first != last) {
+    std::size_t at = static_cast<std::size_t>(first - base);
+    while (at < text.size() &&
+           (text[at] == ' ' || text[at] == '\t' || text[at] == '\n' || text[at] == '\r'))
+      ++at;
+    if (at < text.size())
+      errors.push_back(
+          kb::diagnosticAt(file, text, at, std::string("unexpected character '") + text[at] + "'"));
+  }
+  for (auto i : open)
+    errors.push_back(kb::diagnosticAt(file, text, nodes[i].offset, "'(' is never closed"));
+  if (!errors.empty()) throw kb::InputError(std::move(errors));
+  return out;
+}
+
+}  // namespace ontoplan::pddl::detail
