@@ -12,7 +12,8 @@ add_executable(ontoplan
   src/cmd_query.cpp
   src/cmd_reason.cpp
   src/cmd_repl.cpp
+  src/cmd_validate.cpp
   src/repl_session.cpp
   src/line_input.cpp
 )
-target_link_libraries(ontoplan PRIVATE ontoplan::reasoner ontoplan::rules ontoplan::kb CLI11::CLI11 PkgConfig::LIBEDIT)
+target_link_libraries(ontoplan PRIVATE ontoplan::pddl ontoplan::reasoner ontoplan::rules ontoplan::kb CLI11::CLI11 PkgConfig::LIBEDIT)

@@ -7,6 +7,9 @@ add_library(ontoplan_pddl
   src/check.cpp
   src/parser.cpp
   src/writer.cpp
+  src/plan.cpp
+  src/world_state.cpp
+  src/validator.cpp
 )
 target_include_directories(ontoplan_pddl PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(ontoplan_pddl PUBLIC ontoplan::kb PRIVATE Boost::boost)

@@ -9,6 +9,7 @@ void addExportCommand(CLI::App& app);
 void addQueryCommand(CLI::App& app);
 void addReasonCommand(CLI::App& app);
 void addReplCommand(CLI::App& app);
+void addValidateCommand(CLI::App& app);
 
 /// Thrown by a subcommand to exit with `code` after printing `message` (one line).
 struct CommandError {

@@ -14,6 +14,7 @@ int main(int argc, char** argv) {
   ontoplan::cli::addQueryCommand(app);
   ontoplan::cli::addReasonCommand(app);
   ontoplan::cli::addReplCommand(app);
+  ontoplan::cli::addValidateCommand(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -1,0 +1,186 @@
+#include "ontoplan/pddl/plan.hpp"
+
+#include <cctype>
+#include <charconv>
+#include <cmath>
+
+#include "ontoplan/kb/diagnostic.hpp"
+
+namespace ontoplan::pddl {
+
+namespace {
+
+/// Reads one plan line; throws a Diagnostic at the offending column.
+class LineReader {
+ public:
+  LineReader(std::string_view line, std::string_view file, unsigned number)
+      : s_(line), file_(file), line_(number) {}
+
+  PlanStep read() {
+    PlanStep st;
+    st.line = line_;
+    st.time = number("a start time");
+    skip();
+    if (!eat(':')) fail("expected ':' after the start time");
+    skip();
+    if (!eat('(')) fail("expected '(' to open the action");
+    skip();
+    st.action = word("the action's name");
+    while (true) {
+      skip();
+      if (eat(')')) break;
+      if (at >= s_.size()) fail("expected ')' to close the action");
+      st.args.push_back(word("an argument"));
+    }
+    skip();
+    if (eat('[')) {
+      skip();
+      st.duration = number("a duration");
+      skip();
+      if (!eat(']')) fail("expected ']' after the duration");
+    }
+    skip();
+    if (at < s_.size()) fail("unexpected text after the step");
+    if (st.time < 0) fail("a step cannot start before time 0");
+    if (st.duration && *st.duration < 0) fail("a duration cannot be negative");
+    return st;
+  }
+
+ private:
+  [[noreturn]] void fail(std::string msg) const {
+    throw kb::Diagnostic{std::string(file_), line_, kb::columnOf(s_, at), std::move(msg)};
+  }
+  void skip() {
+    while (at < s_.size() && (s_[at] == ' ' || s_[at] == '\t' || s_[at] == '\r')) ++at;
+  }
+  bool eat(char c) {
+    if (at < s_.size() && s_[at] == c) {
+      ++at;
+      return true;
+    }
+    return false;
+  }
+  double number(const char* what) {
+    skip();
+    double v = 0;
+    auto r = std::from_chars(s_.data() + at, s_.data() + s_.size(), v);
+    if (r.ec != std::errc() || r.ptr == s_.data() + at) fail(std::string("expected ") + what);
+    at = static_cast<std::size_t>(r.ptr - s_.data());
+    return v;
+  }
+  std::string word(const char* what) {
+    std::size_t start = at;
+    while (at < s_.size() && (std::isalnum(static_cast<unsigned char>(s_[at])) || s_[at] == '_' ||
+                              s_[at] == '-' || s_[at] == '.'))
+      ++at;
+    if (at == start) fail(std::string("expected ") + what);
+    std::string w(s_.substr(start, at - start));
+    for (auto& c : w) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    return w;
+  }
+
+  std::string_view s_;
+  std::string_view file_;
+  unsigned line_;
+  std::size_t at = 0;
+};
+
+}  // namespace
+
+Plan parsePlan(std::string_view text, std::string_view file) {
+  Plan plan;
+  std::vector<kb::Diagnostic> errors;
+  unsigned number = 0;
+  std::size_t from = 0;
+  while (from <= text.size()) {
+    auto nl = text.find('\n', from);
+    std::string_view line = text.substr(from, nl == std::string_view::npos ? nl : nl - from);
+    ++number;
+    auto semi = line.find(';');
+    if (semi != std::string_view::npos) line = line.substr(0, semi);
+    bool blank = line.find_first_not_of(" \t\r") == std::string_view::npos;
+    if (!blank) {
+      try {
+        plan.steps.push_back(LineReader(line, file, number).read());
+      } catch (const kb::Diagnostic& d) {
+        errors.push_back(d);
+      }
+    }
+    if (nl == std::string_view::npos) break;
+    from = nl + 1;
+  }
+  if (!errors.empty()) throw kb::InputError(std::move(errors));
+  return plan;
+}
+
+Plan parsePlanFile(const std::string& path) {
+  return parsePlan(kb::readFile(path), path);
+}
+
+namespace {
+
+bool looksLikeStep(std::string_view line) {
+  std::size_t i = line.find_first_not_of(" \t");
+  if (i == std::string_view::npos ||
+      !(std::isdigit(static_cast<unsigned char>(line[i])) || line[i] == '.'))
+    return false;
+  while (i < line.size() && (std::isdigit(static_cast<unsigned char>(line[i])) || line[i] == '.'))
+    ++i;
+  while (i < line.size() && (line[i] == ' ' || line[i] == '\t')) ++i;
+  return i < line.size() && line[i] == ':';
+}
+
+}  // namespace
+
+Plan parseLastPlanInLog(std::string_view log, std::string_view file) {
+  std::vector<std::string_view> lines;
+  for (std::size_t from = 0; from <= log.size();) {
+    auto nl = log.find('\n', from);
+    lines.push_back(log.substr(from, nl == std::string_view::npos ? nl : nl - from));
+    if (nl == std::string_view::npos) break;
+    from = nl + 1;
+  }
+  // The last block: step lines, with comments and blank lines between them.
+  std::size_t end = lines.size(), begin = lines.size();
+  for (std::size_t i = lines.size(); i-- > 0;) {
+    std::string_view t = lines[i];
+    std::size_t first = t.find_first_not_of(" \t\r");
+    bool filler = first == std::string_view::npos || t[first] == ';';
+    if (looksLikeStep(t)) {
+      if (end == lines.size() || begin == end) end = end == lines.size() ? i + 1 : end;
+      begin = i;
+    } else if (!filler && begin != lines.size()) {
+      break;
+    }
+  }
+  if (begin == lines.size())
+    throw kb::InputError({{std::string(file), 1, 1, "the log holds no plan"}});
+  std::string text;
+  for (std::size_t i = 0; i < lines.size(); ++i) {
+    if (i >= begin && i < end) text += lines[i];
+    text += '\n';
+  }
+  return parsePlan(text, file);
+}
+
+std::string formatTime(double t) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.3f", t);
+  if (std::strtod(buf, nullptr) == t) return buf;
+  auto r = std::to_chars(buf, buf + sizeof buf, t, std::chars_format::fixed);
+  return std::string(buf, r.ptr);
+}
+
+std::string writePlan(const Plan& plan) {
+  std::string out;
+  for (const auto& s : plan.steps) {
+    out += formatTime(s.time) + ": (" + s.action;
+    for (const auto& a : s.args) out += " " + a;
+    out += ")";
+    if (s.duration) out += " [" + formatTime(*s.duration) + "]";
+    out += '\n';
+  }
+  return out;
+}
+
+}  // namespace ontoplan::pddl

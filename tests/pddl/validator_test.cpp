@@ -1,0 +1,181 @@
+#include <gtest/gtest.h>
+
+#include <filesystem>
+
+#include "ontoplan/kb/diagnostic.hpp"
+#include "ontoplan/pddl/parser.hpp"
+#include "ontoplan/pddl/plan.hpp"
+#include "ontoplan/pddl/validator.hpp"
+
+using namespace ontoplan;
+using namespace ontoplan::pddl;
+
+namespace {
+
+const std::string kData = std::string(ONTOPLAN_TEST_DATA) + "/pddl/";
+
+class Validator : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    domain_ = parseDomainFile(kData + "relay_domain.pddl");
+    problem_ = parseProblemFile(kData + "relay_problem.pddl", domain_);
+  }
+  ValidationResult run(const std::string& plan, const Problem* p = nullptr,
+                       ValidationOptions o = {}) {
+    return validate(domain_, p ? *p : problem_, parsePlan(plan, "plan"), o);
+  }
+  // The error of an invalid plan (empty when it is valid).
+  std::string error(const std::string& plan, ValidationOptions o = {}) {
+    auto r = run(plan, nullptr, o);
+    EXPECT_EQ(r.valid, r.error.empty());
+    return r.error;
+  }
+  Domain domain_;
+  Problem problem_;
+};
+
+const char* kRelay =
+    "; light first, observe 0.001 later, keep the light on until just after\n"
+    "0.000: (light auv1 w2 p1) [10.002]\n"
+    "0.001: (observe auv0 w1 p1) [10.000]\n";
+
+}  // namespace
+
+TEST_F(Validator, RequiredConcurrencyIsAccepted) {
+  auto r = run(kRelay);
+  EXPECT_TRUE(r.valid) << r.error;
+  EXPECT_DOUBLE_EQ(r.makespan, 10.002);
+  ASSERT_TRUE(r.metric);
+  EXPECT_DOUBLE_EQ(*r.metric, 10.002);
+  EXPECT_EQ(r.happenings, 4u);
+}
+
+TEST_F(Validator, OverAllConditionBrokenByAShortLight) {
+  EXPECT_EQ(error("0.000: (light auv1 w2 p1) [5]\n0.001: (observe auv0 w1 p1) [10]\n"),
+            "plan line 2, (observe auv0 w1 p1) (from 0.001 to 10.001): over all condition (lit ?p) "
+            "is broken at time 5.000: (lit p1) is false");
+}
+
+TEST_F(Validator, SimultaneousAndTooCloseHappeningsInterfere) {
+  EXPECT_EQ(error("0.000: (light auv1 w2 p1) [10.002]\n0.000: (observe auv0 w1 p1) [10]\n"),
+            "time 0.000: the start of (light auv1 w2 p1) and the start of (observe auv0 w1 p1) "
+            "happen together and interfere on (lit p1)");
+  EXPECT_EQ(
+      error("0.000: (light auv1 w2 p1) [10.002]\n0.0005: (observe auv0 w1 p1) [10]\n"),
+      "times 0.000 and 0.0005: the start of (light auv1 w2 p1) and the start of (observe auv0 "
+      "w1 p1) interfere on (lit p1) and are closer than the tolerance 0.001");
+  // A smaller tolerance accepts the same plan.
+  EXPECT_EQ(error("0.000: (light auv1 w2 p1) [10.002]\n0.0005: (observe auv0 w1 p1) [10]\n",
+                  {.tolerance = 0.0001}),
+            "");
+}
+
+TEST_F(Validator, ConditionsAtStartAndAtEnd) {
+  EXPECT_EQ(error("0.000: (light auv1 w2 p1) [20]\n0.001: (observe auv0 w2 p1) [10]\n"),
+            "plan line 2, (observe auv0 w2 p1), time 0.001: at start condition (at ?v ?w) does "
+            "not hold: (at auv0 w2) is false");
+  // auv0 leaves w1 at 0 (move starts): the observation from w1 cannot start at 1.
+  EXPECT_EQ(error("0.000: (move auv0 w1 w3) [5]\n0.000: (light auv1 w2 p1) [20]\n"
+                  "1.000: (observe auv0 w1 p1) [10]\n"),
+            "plan line 3, (observe auv0 w1 p1), time 1.000: at start condition (at ?v ?w) does "
+            "not hold: (at auv0 w1) is false");
+}
+
+TEST_F(Validator, DurationsAgainstTheirConstraints) {
+  EXPECT_EQ(error("0.000: (light auv1 w2 p1) [10.002]\n0.001: (observe auv0 w1 p1) [9]\n"),
+            "plan line 2, (observe auv0 w1 p1), time 0.001: the duration 9.000 breaks (= "
+            "?duration 10), which is 10 here");
+  EXPECT_EQ(error("0.000: (move auv0 w1 w3) [5.2]\n"),
+            "plan line 1, (move auv0 w1 w3), time 0.000: the duration 5.200 breaks (= ?duration "
+            "(distance ?a ?b)), which is 5 here");
+  // Rounded durations pass within the tolerance; a whole 0.001 off does not (VAL alike).
+  EXPECT_EQ(error("0.000: (move auv0 w1 w3) [5.0004]\n"),
+            "the goal does not hold at the end of the plan: (observed p1) is false");
+  EXPECT_NE(error("0.000: (move auv0 w1 w3) [4.9989]\n"), "");
+  EXPECT_EQ(error("0.000: (light auv1 w2 p1) [0]\n"),
+            "plan line 1, (light auv1 w2 p1): the duration must be positive, not 0.000");
+  EXPECT_EQ(error("0.000: (light auv1 w2 p1)\n"),
+            "plan line 1, (light auv1 w2 p1): a durative action needs a [duration]");
+}
+
+TEST_F(Validator, StepsThatDoNotGround) {
+  EXPECT_EQ(error("0.000: (fly auv1 w2)\n"), "plan line 1: the domain has no action 'fly'");
+  EXPECT_EQ(error("0.000: (light auv1 w2) [1]\n"),
+            "plan line 1, (light auv1 w2): light takes 3 arguments, the plan gives 2");
+  EXPECT_EQ(error("0.000: (light auv1 w9 p1) [1]\n"),
+            "plan line 1, (light auv1 w9 p1): 'w9' is not an object of the problem");
+  EXPECT_EQ(error("0.000: (light w2 auv1 p1) [1]\n"),
+            "plan line 1, (light w2 auv1 p1): 'w2' is not of the type of ?v (vehicle)");
+}
+
+TEST_F(Validator, GoalAndStrictNumericComparisons) {
+  EXPECT_EQ(error(""), "the goal does not hold at the end of the plan: (observed p1) is false");
+  // VAL treats (> (moves) 0) as >= and calls the empty plan valid; it is not.
+  Problem strict = parseProblem(R"((define (problem s) (:domain relay)
+    (:objects auv0 - vehicle w1 w3 - waypoint)
+    (:init (at auv0 w1) (connected w1 w3) (= (distance w1 w3) 5) (= (moves) 0))
+    (:goal (> (moves) 0))))",
+                                domain_, "s.pddl");
+  auto r = run("", &strict);
+  EXPECT_FALSE(r.valid);
+  EXPECT_EQ(r.error,
+            "the goal does not hold at the end of the plan: (> (moves) 0) is false (0 "
+            "against 0)");
+  r = run("0.000: (move auv0 w1 w3) [5]\n", &strict);
+  EXPECT_TRUE(r.valid) << r.error;
+  EXPECT_DOUBLE_EQ(r.makespan, 5);
+}
+
+TEST(PlanFile, ReadsAndWritesTheFormatPlannersUse) {
+  Plan p = parsePlan(
+      "; comment\n\n0.000: (Light AUV1 w2 p1)  [10.002] ; trailing\n"
+      "0.001:(observe auv0 w1 p1)[10]\n5: (recharge auv0)\n");
+  ASSERT_EQ(p.steps.size(), 3u);
+  EXPECT_EQ(p.steps[0].action, "light");
+  EXPECT_EQ(p.steps[0].args, (std::vector<std::string>{"auv1", "w2", "p1"}));
+  EXPECT_EQ(p.steps[0].line, 3u);
+  EXPECT_FALSE(p.steps[2].duration);
+  EXPECT_EQ(writePlan(p),
+            "0.000: (light auv1 w2 p1) [10.002]\n0.001: (observe auv0 w1 p1) [10.000]\n"
+            "5.000: (recharge auv0)\n");
+  EXPECT_EQ(formatTime(1.0 / 3), "0.3333333333333333");
+  try {
+    parsePlan("0.000 (a)\nx: (b)\n1: (c\n2: (d) [-1]\n", "p.plan");
+    FAIL();
+  } catch (const kb::InputError& e) {
+    ASSERT_EQ(e.diagnostics().size(), 4u);
+    EXPECT_EQ(e.diagnostics()[0].format(), "p.plan:1:7: expected ':' after the start time");
+    EXPECT_EQ(e.diagnostics()[1].format(), "p.plan:2:1: expected a start time");
+    EXPECT_EQ(e.diagnostics()[2].format(), "p.plan:3:6: expected ')' to close the action");
+    EXPECT_EQ(e.diagnostics()[3].format(), "p.plan:4:12: a duration cannot be negative");
+  }
+}
+
+TEST(PlanFile, LastPlanOfAPlannerLog) {
+  Plan p = parseLastPlanInLog(
+      "Initial heuristic = 3\n; Plan found with metric 20\n0.000: (a x) [20.000]\n\n"
+      "b (1.000 | 5.000)\n; Plan found with metric 10\n0.000: (b x) [5.000]\n; note\n"
+      "5.001: (c x) [5.000]\n\n;;;; Solution Found\n");
+  ASSERT_EQ(p.steps.size(), 2u);
+  EXPECT_EQ(p.steps[0].action, "b");
+  EXPECT_EQ(p.steps[1].line, 9u);
+  EXPECT_THROW(parseLastPlanInLog("no plan here\n"), kb::InputError);
+}
+
+// The PANDORA project's own mission problem and POPF's plan for it, from the planner's log.
+// Every step grounds and every duration fits (within the 0.001 that POPF's printing rounds
+// to), but turn_valve assigns (valve_state ?a) from (valve_goal ?a), which Mission0 never
+// defines: reading an undefined fluent makes the plan invalid in PDDL2.1, and we say so.
+TEST(PddlConformance, PandoraMissionPlanReadsAnUndefinedFluent) {
+  std::string dir = std::string(ONTOPLAN_SOURCE) + "/../shared/benchmarks/auv-pandora/";
+  if (!std::filesystem::exists(dir)) GTEST_SKIP() << "no " << dir;
+  Domain d = parseDomainFile(dir + "pandora_domain_persistent.pddl");
+  Problem p = parseProblemFile(dir + "pandora_problem_Mission0.pddl", d);
+  Plan plan = parseLastPlanInLog(kb::readFile(dir + "plan_Mission0.pddl"), "plan_Mission0.pddl");
+  auto r = validate(d, p, plan);
+  EXPECT_FALSE(r.valid);
+  EXPECT_EQ(r.error, "time 198.716: (valve_goal valve_000) has no value");
+  EXPECT_EQ(plan.steps.size(), 12u);
+  std::printf("Mission0: %zu steps, makespan %.3f, %s\n", plan.steps.size(), r.makespan,
+              r.valid ? "valid" : r.error.c_str());
+}
