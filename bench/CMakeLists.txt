@@ -5,3 +5,6 @@ target_link_libraries(kb_bench PRIVATE ontoplan::kb)
 add_executable(reasoner_bench reasoner_bench.cpp)
 target_link_libraries(reasoner_bench PRIVATE ontoplan::reasoner ontoplan::rules ontoplan::kb)
 target_compile_definitions(reasoner_bench PRIVATE ONTOPLAN_SOURCE="${ONTOPLAN_SOURCE_DIR}")
+
+add_executable(pddl_bench pddl_bench.cpp)
+target_link_libraries(pddl_bench PRIVATE ontoplan::pddl ontoplan::kb)

@@ -13,6 +13,7 @@ add_executable(ontoplan
   src/cmd_reason.cpp
   src/cmd_repl.cpp
   src/cmd_validate.cpp
+  src/cmd_pddl.cpp
   src/repl_session.cpp
   src/line_input.cpp
 )

@@ -10,6 +10,8 @@ add_library(ontoplan_pddl
   src/plan.cpp
   src/world_state.cpp
   src/validator.cpp
+  src/kb_mapping.cpp
+  src/kb_compiler.cpp
 )
 target_include_directories(ontoplan_pddl PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(ontoplan_pddl PUBLIC ontoplan::kb PRIVATE Boost::boost)

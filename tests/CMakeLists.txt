@@ -46,8 +46,9 @@ add_test(NAME cli_repl COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/repl_test.sh
 add_executable(pddl_tests
   pddl/parser_test.cpp
   pddl/validator_test.cpp
+  pddl/kb_compiler_test.cpp
 )
-target_link_libraries(pddl_tests PRIVATE ontoplan::pddl ontoplan::kb GTest::gtest_main)
+target_link_libraries(pddl_tests PRIVATE ontoplan::pddl ontoplan::reasoner ontoplan::rules ontoplan::kb GTest::gtest_main)
 target_compile_definitions(pddl_tests PRIVATE
   ONTOPLAN_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
   ONTOPLAN_SOURCE="${ONTOPLAN_SOURCE_DIR}")

@@ -10,6 +10,7 @@ void addQueryCommand(CLI::App& app);
 void addReasonCommand(CLI::App& app);
 void addReplCommand(CLI::App& app);
 void addValidateCommand(CLI::App& app);
+void addPddlCommand(CLI::App& app);
 
 /// Thrown by a subcommand to exit with `code` after printing `message` (one line).
 struct CommandError {

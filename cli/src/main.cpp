@@ -15,6 +15,7 @@ int main(int argc, char** argv) {
   ontoplan::cli::addReasonCommand(app);
   ontoplan::cli::addReplCommand(app);
   ontoplan::cli::addValidateCommand(app);
+  ontoplan::cli::addPddlCommand(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
