@@ -5,6 +5,8 @@
 #include <cstdio>
 #include <string>
 
+#include "ontoplan/kb/store.hpp"
+#include "ontoplan/pddl/kb_compiler.hpp"
 #include "ontoplan/pddl/parser.hpp"
 #include "ontoplan/pddl/plan.hpp"
 #include "ontoplan/pddl/validator.hpp"
@@ -91,5 +93,53 @@ int main(int argc, char** argv) {
   }
   std::printf("validation of a 1,000-step plan: %.3f s (%s, %zu happenings, makespan %.3f)\n", best,
               r.valid ? "valid" : r.error.c_str(), r.happenings, r.makespan);
-  return r.valid ? 0 : 1;
+  if (!r.valid) return 1;
+
+  // Compiling a knowledge base of roadmap edges (4 triples each) into a problem.
+  const char* mappingText = R"(@prefix ex: <http://bench.ontoplan.org/>.
+object vehicle (?x ex:kind ex:Vehicle)
+object waypoint (?x ex:kind ex:Waypoint)
+fact (at ?v ?w) (?v ex:at ?w)
+fact (connected ?a ?b) (?e ex:kind ex:Edge) (?e ex:from ?a) (?e ex:to ?b)
+value (distance ?a ?b) (?e ex:kind ex:Edge) (?e ex:from ?a) (?e ex:to ?b) (?e ex:length ?value)
+value (travelled ?v) (?v ex:travelled ?value)
+goal (visited ?w) (?w ex:goal ex:yes)
+metric minimize (total-time)
+)";
+  auto mapping = pddl::parseMapping(mappingText, domain, "bench.map");
+  for (std::size_t facts : {10000u, 100000u}) {
+    kb::Store store;
+    auto tx = store.begin();
+    const std::string ns = "http://bench.ontoplan.org/";
+    auto I = [&](const std::string& l) { return kb::Term::iri(ns + l); };
+    tx.add(I("auv0"), I("kind"), I("Vehicle"));
+    tx.add(I("auv0"), I("at"), I("wp0"));
+    tx.add(I("auv0"), I("travelled"), kb::Term::integer(0));
+    std::size_t edges = facts / 4, waypoints = edges / 4 + 2;
+    for (std::size_t w = 0; w < waypoints; ++w) {
+      tx.add(I("wp" + std::to_string(w)), I("kind"), I("Waypoint"));
+      if (w % 100 == 0) tx.add(I("wp" + std::to_string(w)), I("goal"), I("yes"));
+    }
+    for (std::size_t e = 0; e < edges; ++e) {
+      auto id = I("e" + std::to_string(e));
+      tx.add(id, I("kind"), I("Edge"));
+      tx.add(id, I("from"), I("wp" + std::to_string(e / 4)));
+      tx.add(id, I("to"), I("wp" + std::to_string((e / 4 + 1 + e % 4) % waypoints)));
+      tx.add(id, I("length"), kb::Term::real(1.0 + static_cast<double>(e % 7)));
+    }
+    tx.commit();
+    best = 1e9;
+    pddl::CompiledProblem c;
+    for (int rep = 0; rep < 3; ++rep) {
+      auto t0 = Clock::now();
+      c = pddl::compileProblem(store, domain, mapping, "bench");
+      best = std::min(best, since(t0));
+    }
+    std::printf(
+        "compile a %zu-triple knowledge base: %.3f s (%zu objects, %zu init elements, "
+        "%.1f MB of PDDL)\n",
+        store.size(), best, c.problem.objects.size(), c.problem.init.size(),
+        static_cast<double>(c.text.size()) / 1e6);
+  }
+  return 0;
 }

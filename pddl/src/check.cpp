@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <map>
 #include <set>
+#include <unordered_map>
 
 namespace ontoplan::pddl {
 
@@ -75,7 +76,7 @@ class Checker {
       for (const auto& t : o.types) checkType(t, o.pos);
     }
     durative_ = false;
-    std::map<std::pair<std::string, std::vector<std::string>>, double> valued;
+    std::unordered_map<std::string, double> valued;
     for (const auto& e : p.init) {
       switch (e.kind) {
         case InitElement::Kind::Fact:
@@ -86,15 +87,12 @@ class Checker {
           break;
         case InitElement::Kind::FluentValue: {
           checkAtom(e.atom, functions_, "function");
-          std::vector<std::string> args;
-          for (const auto& a : e.atom.args) args.push_back(a.name);
+          std::string key = e.atom.name;
+          for (const auto& a : e.atom.args) key += " " + a.name;
           // The same value twice is harmless (PANDORA's Mission0 repeats distances).
-          auto [it, fresh] = valued.emplace(std::make_pair(e.atom.name, args), e.value);
-          if (!fresh && it->second != e.value) {
-            std::string f = "(" + e.atom.name;
-            for (const auto& a : args) f += " " + a;
-            error(e.pos, f + ") is given two different values");
-          }
+          auto [it, fresh] = valued.emplace(key, e.value);
+          if (!fresh && it->second != e.value)
+            error(e.pos, "(" + key + ") is given two different values");
           break;
         }
       }
@@ -155,17 +153,18 @@ class Checker {
   }
 
   // The types a term may have, or empty when it is undefined (reported).
-  std::vector<std::string> typesOf(const Term& t) {
+  const std::vector<std::string>& typesOf(const Term& t) {
+    static const std::vector<std::string> none;
     if (t.isVariable) {
       for (auto s = scopes_.rbegin(); s != scopes_.rend(); ++s)
         if (auto it = s->find(t.name); it != s->end()) return it->second;
       error(t.pos, "undefined variable ?" + t.name);
-      return {};
+      return none;
     }
     auto it = objects_.find(t.name);
     if (it == objects_.end()) {
       error(t.pos, "undefined constant or object '" + t.name + "'");
-      return {};
+      return none;
     }
     return it->second;
   }
@@ -194,7 +193,7 @@ class Checker {
       return;
     }
     for (std::size_t i = 0; i < params.size(); ++i) {
-      auto have = typesOf(a.args[i]);
+      const auto& have = typesOf(a.args[i]);
       if (!have.empty() && !fits(have, params[i].types))
         error(a.args[i].pos, "argument " + std::to_string(i + 1) + " of '" + a.name +
                                  "' must be of type " + params[i].types[0] +

@@ -34,12 +34,24 @@ Reader::Reader(const SExprFile& f, std::string_view file) : f_(f), file_(file) {
 }
 
 SourcePos Reader::positionOf(std::uint32_t offset) const {
-  auto it = std::upper_bound(lineStarts_.begin(), lineStarts_.end(), offset);
-  auto line = static_cast<unsigned>(it - lineStarts_.begin());
-  std::uint32_t start = *(it - 1);
-  auto end = f_.text.find('\n', start);
-  std::string_view text = f_.text.substr(start, end == std::string_view::npos ? end : end - start);
-  return {line, kb::columnOf(text, offset - start)};
+  std::size_t k = lastLine_;
+  if (!(lineStarts_[k] <= offset && (k + 1 == lineStarts_.size() || offset < lineStarts_[k + 1]))) {
+    if (k + 1 < lineStarts_.size() && offset >= lineStarts_[k + 1] &&
+        (k + 2 == lineStarts_.size() || offset < lineStarts_[k + 2])) {
+      ++k;  // the next line: the common case when reading forward
+    } else {
+      auto it = std::upper_bound(lineStarts_.begin(), lineStarts_.end(), offset);
+      k = static_cast<std::size_t>(it - lineStarts_.begin()) - 1;
+    }
+    lastLine_ = k;
+  }
+  std::uint32_t start = lineStarts_[k];
+  std::string_view text = f_.text.substr(start, offset - start);
+  bool ascii = std::all_of(text.begin(), text.end(),
+                           [](char c) { return static_cast<unsigned char>(c) < 0x80; });
+  auto column = ascii ? static_cast<unsigned>(offset - start + 1)
+                      : kb::columnOf(f_.text.substr(start), offset - start);
+  return {static_cast<unsigned>(k + 1), column};
 }
 
 void Reader::fail(Index i, std::string message) const {
@@ -55,18 +67,19 @@ std::vector<Reader::Index> Reader::children(Index list) const {
 
 std::string Reader::lower(std::string_view s) const {
   std::string out(s);
-  for (auto& c : out) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  for (auto& c : out)
+    if (c >= 'A' && c <= 'Z') c = static_cast<char>(c - 'A' + 'a');
   return out;
 }
 
 std::string Reader::symbol(Index i, const char* what) const {
   if (node(i).kind != SNode::Kind::Symbol) fail(i, std::string("expected ") + what);
-  return lower(node(i).text);
+  return lower(text(i));
 }
 
 std::string Reader::keyword(Index i) const {
   if (node(i).kind != SNode::Kind::Keyword) fail(i, "expected a keyword such as :parameters");
-  return lower(node(i).text.substr(1));
+  return lower(text(i).substr(1));
 }
 
 // (define (KIND NAME) sections...): returns the section indexes.
@@ -119,7 +132,7 @@ std::vector<TypedName> Reader::typedList(const std::vector<Index>& items, bool v
   std::size_t untyped = 0;  // first entry still waiting for its type
   for (std::size_t k = 0; k < items.size(); ++k) {
     Index i = items[k];
-    if (node(i).kind == SNode::Kind::Symbol && node(i).text == "-") {
+    if (node(i).kind == SNode::Kind::Symbol && text(i) == "-") {
       if (k + 1 >= items.size()) fail(i, "expected a type after '-'");
       Index t = items[++k];
       std::vector<std::string> types;
@@ -139,25 +152,26 @@ std::vector<TypedName> Reader::typedList(const std::vector<Index>& items, bool v
     bool isVar = node(i).kind == SNode::Kind::Variable;
     if (variables && !isVar) fail(i, "expected a variable (?name)");
     if (!variables && node(i).kind != SNode::Kind::Symbol) fail(i, "expected a name");
-    out.push_back({lower(isVar ? node(i).text.substr(1) : node(i).text), {}, pos(i)});
+    out.push_back({lower(isVar ? text(i).substr(1) : text(i)), {}, pos(i)});
   }
   return out;
 }
 
 Term Reader::term(Index i) const {
   const SNode& n = node(i);
-  if (n.kind == SNode::Kind::Variable) return {true, lower(n.text.substr(1)), pos(i)};
-  if (n.kind == SNode::Kind::Symbol) return {false, lower(n.text), pos(i)};
+  if (n.kind == SNode::Kind::Variable) return {true, lower(text(i).substr(1)), pos(i)};
+  if (n.kind == SNode::Kind::Symbol) return {false, lower(text(i)), pos(i)};
   fail(i, "expected a variable or a constant");
 }
 
 Atom Reader::atom(Index list, bool allowVariables) const {
-  auto items = children(list);
-  if (items.empty()) fail(list, "expected (predicate arguments...)");
-  Atom a{symbol(items[0], "a predicate or function name"), {}, pos(list)};
-  for (std::size_t k = 1; k < items.size(); ++k) {
-    Term t = term(items[k]);
-    if (t.isVariable && !allowVariables) fail(items[k], "variables are not allowed here");
+  Index first = list + 1, end = node(list).end;
+  if (first >= end) fail(list, "expected (predicate arguments...)");
+  Atom a{symbol(first, "a predicate or function name"), {}, pos(list)};
+  a.args.reserve(end - first - 1);
+  for (Index c = node(first).end; c < end; c = node(c).end) {
+    Term t = term(c);
+    if (t.isVariable && !allowVariables) fail(c, "variables are not allowed here");
     a.args.push_back(std::move(t));
   }
   return a;
@@ -169,31 +183,31 @@ Expr Reader::expr(Index i) const {
   e.pos = pos(i);
   if (n.kind == SNode::Kind::Number) {
     e.kind = Expr::Kind::Number;
-    e.numberText = std::string(n.text);
-    e.number = toNumber(n.text);
+    e.numberText = std::string(text(i));
+    e.number = toNumber(text(i));
     return e;
   }
   if (n.kind == SNode::Kind::Variable) {
-    if (lower(n.text) != "?duration")
+    if (lower(text(i)) != "?duration")
       fail(i, "a variable is not a number here (only ?duration, in durative actions)");
     e.kind = Expr::Kind::Duration;
     return e;
   }
-  if (n.kind == SNode::Kind::Symbol && lower(n.text) == "total-time") {
+  if (n.kind == SNode::Kind::Symbol && lower(text(i)) == "total-time") {
     e.kind = Expr::Kind::TotalTime;
     return e;
   }
-  if (n.kind == SNode::Kind::Symbol && !comparisonOf(lower(n.text)) && n.text != "+" &&
-      n.text != "-" && n.text != "*" && n.text != "/") {
+  if (n.kind == SNode::Kind::Symbol && !comparisonOf(lower(text(i))) && text(i) != "+" &&
+      text(i) != "-" && text(i) != "*" && text(i) != "/") {
     // A function without arguments written without parentheses (IPC 2002's total-fuel-used).
     e.kind = Expr::Kind::Fluent;
-    e.fluent = {lower(n.text), {}, pos(i)};
+    e.fluent = {lower(text(i)), {}, pos(i)};
     return e;
   }
   if (!isList(i)) fail(i, "expected a number or (function arguments...)");
   auto items = children(i);
   if (items.empty()) fail(i, "empty expression");
-  std::string head = node(items[0]).kind == SNode::Kind::Symbol ? lower(node(items[0]).text) : "";
+  std::string head = node(items[0]).kind == SNode::Kind::Symbol ? lower(text(items[0])) : "";
   if (head == "+" || head == "-" || head == "*" || head == "/") {
     if (items.size() == 2 && head == "-") {
       e.kind = Expr::Kind::Negate;
@@ -236,7 +250,7 @@ Condition Reader::condition(Index i, bool durative) const {
   if (items.empty()) return c;  // () is the empty conjunction
   if (node(items[0]).kind != SNode::Kind::Symbol)
     fail(items[0], "expected a predicate or a connective");
-  std::string head = lower(node(items[0]).text);
+  std::string head = lower(text(items[0]));
   auto sub = [&](std::size_t from) {
     for (std::size_t k = from; k < items.size(); ++k)
       c.children.push_back(condition(items[k], durative));
@@ -266,20 +280,20 @@ Condition Reader::condition(Index i, bool durative) const {
     c.children.push_back(condition(items[2], durative));
   } else if (durative && items.size() == 3 &&
              ((head == "at" && node(items[1]).kind == SNode::Kind::Symbol &&
-               isTimeWord(lower(node(items[1]).text))) ||
-              (head == "over" && lower(node(items[1]).text) == "all"))) {
+               isTimeWord(lower(text(items[1])))) ||
+              (head == "over" && lower(text(items[1])) == "all"))) {
     c.kind = Condition::Kind::Timed;
-    std::string when = lower(node(items[1]).text);
+    std::string when = lower(text(items[1]));
     c.time = head == "over"    ? TimeSpec::OverAll
              : when == "start" ? TimeSpec::AtStart
                                : TimeSpec::AtEnd;
     c.children.push_back(condition(items[2], false));
   } else if (auto op = comparisonOf(head)) {
     arity(2);
-    bool terms =
-        !isList(items[1]) && !isList(items[2]) && node(items[1]).kind != SNode::Kind::Number &&
-        node(items[2]).kind != SNode::Kind::Number && lower(node(items[1]).text) != "?duration" &&
-        lower(node(items[2]).text) != "?duration";
+    bool terms = !isList(items[1]) && !isList(items[2]) &&
+                 node(items[1]).kind != SNode::Kind::Number &&
+                 node(items[2]).kind != SNode::Kind::Number &&
+                 lower(text(items[1])) != "?duration" && lower(text(items[2])) != "?duration";
     if (*op == Comparison::Equal && terms) {
       c.kind = Condition::Kind::Equal;
       c.left = term(items[1]);
@@ -306,7 +320,7 @@ Effect Reader::effect(Index i, bool durative) const {
   if (items.empty()) return e;
   if (node(items[0]).kind != SNode::Kind::Symbol)
     fail(items[0], "expected a predicate or an effect");
-  std::string head = lower(node(items[0]).text);
+  std::string head = lower(text(items[0]));
   auto arity = [&](std::size_t n) {
     if (items.size() != n + 1)
       fail(i, "'" + head + "' takes " + std::to_string(n) + (n == 1 ? " argument" : " arguments"));
@@ -342,16 +356,14 @@ Effect Reader::effect(Index i, bool durative) const {
     else  // a function without arguments, written without parentheses
       e.atom = {symbol(items[1], "(function arguments...)"), {}, pos(items[1])};
     if (isList(items[2]) && !children(items[2]).empty() &&
-        lower(node(children(items[2])[0]).text) == "*" && durative &&
-        children(items[2]).size() == 3 &&
-        (lower(node(children(items[2])[1]).text) == "#t" ||
-         lower(node(children(items[2])[2]).text) == "#t"))
+        lower(text(children(items[2])[0])) == "*" && durative && children(items[2]).size() == 3 &&
+        (lower(text(children(items[2])[1])) == "#t" || lower(text(children(items[2])[2])) == "#t"))
       fail(items[2], "continuous effects (#t) are not supported");
     e.value = expr(items[2]);
   } else if (durative && items.size() == 3 && head == "at" &&
-             node(items[1]).kind == SNode::Kind::Symbol && isTimeWord(lower(node(items[1]).text))) {
+             node(items[1]).kind == SNode::Kind::Symbol && isTimeWord(lower(text(items[1])))) {
     e.kind = Effect::Kind::Timed;
-    e.time = lower(node(items[1]).text) == "start" ? TimeSpec::AtStart : TimeSpec::AtEnd;
+    e.time = lower(text(items[1])) == "start" ? TimeSpec::AtStart : TimeSpec::AtEnd;
     e.children.push_back(effect(items[2], false));
   } else {
     e.kind = Effect::Kind::Add;
@@ -364,7 +376,7 @@ std::vector<DurationConstraint> Reader::durationConstraints(Index i) const {
   if (!isList(i)) fail(i, "expected a duration constraint such as (= ?duration 10)");
   auto items = children(i);
   if (items.empty()) return {};
-  std::string head = node(items[0]).kind == SNode::Kind::Symbol ? lower(node(items[0]).text) : "";
+  std::string head = node(items[0]).kind == SNode::Kind::Symbol ? lower(text(items[0])) : "";
   if (head == "and") {
     std::vector<DurationConstraint> out;
     for (std::size_t k = 1; k < items.size(); ++k)
@@ -376,7 +388,7 @@ std::vector<DurationConstraint> Reader::durationConstraints(Index i) const {
   if (!op || *op == Comparison::Less || *op == Comparison::Greater)
     fail(i, "expected (= ?duration e), (<= ?duration e) or (>= ?duration e)");
   if (items.size() != 3 || node(items[1]).kind != SNode::Kind::Variable ||
-      lower(node(items[1]).text) != "?duration")
+      lower(text(items[1])) != "?duration")
     fail(i, "a duration constraint compares ?duration with an expression");
   return {{*op, expr(items[2]), pos(i)}};
 }
@@ -455,7 +467,7 @@ Domain Reader::domain() {
       } else if (key == "functions") {
         for (std::size_t k = 0; k < rest.size(); ++k) {
           Index p = rest[k];
-          if (node(p).kind == SNode::Kind::Symbol && node(p).text == "-") {
+          if (node(p).kind == SNode::Kind::Symbol && text(p) == "-") {
             if (k + 1 >= rest.size()) fail(p, "expected a type after '-'");
             std::string type = symbol(rest[++k], "a function type");
             if (type != "number") fail(rest[k], "only numeric functions are supported (- number)");
@@ -488,23 +500,23 @@ InitElement Reader::initElement(Index i) const {
   if (!isList(i)) fail(i, "expected a fact in parentheses");
   auto items = children(i);
   if (items.empty()) fail(i, "empty fact");
-  std::string head = node(items[0]).kind == SNode::Kind::Symbol ? lower(node(items[0]).text) : "";
+  std::string head = node(items[0]).kind == SNode::Kind::Symbol ? lower(text(items[0])) : "";
   if (head == "=" && items.size() == 3 && isList(items[1])) {
     e.kind = InitElement::Kind::FluentValue;
     e.atom = atom(items[1], false);
     if (node(items[2]).kind != SNode::Kind::Number) fail(items[2], "expected a number");
-    e.valueText = std::string(node(items[2]).text);
-    e.value = toNumber(node(items[2]).text);
+    e.valueText = std::string(text(items[2]));
+    e.value = toNumber(text(items[2]));
     return e;
   }
   if (head == "at" && items.size() == 3 && node(items[1]).kind == SNode::Kind::Number) {
     e.kind = InitElement::Kind::Timed;
-    e.timeText = std::string(node(items[1]).text);
-    e.time = toNumber(node(items[1]).text);
+    e.timeText = std::string(text(items[1]));
+    e.time = toNumber(text(items[1]));
     Index lit = items[2];
     if (!isList(lit)) fail(lit, "expected a fact after the time");
     auto parts = children(lit);
-    if (!parts.empty() && lower(node(parts[0]).text) == "not") {
+    if (!parts.empty() && lower(text(parts[0])) == "not") {
       if (parts.size() != 2 || !isList(parts[1])) fail(lit, "expected (not (fact))");
       e.negated = true;
       lit = parts[1];

@@ -28,6 +28,7 @@ class Reader {
   using Index = std::uint32_t;
   const SNode& node(Index i) const { return f_.nodes[i]; }
   bool isList(Index i) const { return node(i).kind == SNode::Kind::List; }
+  std::string_view text(Index i) const { return f_.text.substr(node(i).offset, node(i).length); }
   std::vector<Index> children(Index list) const;
   SourcePos pos(Index i) const { return positionOf(node(i).offset); }
   [[noreturn]] void fail(Index i, std::string message) const;
@@ -53,7 +54,7 @@ class Reader {
   std::string file_;
   std::vector<std::uint32_t> lineStarts_;
   std::vector<kb::Diagnostic> errors_;
-  mutable std::vector<kb::Diagnostic> dummy_;
+  mutable std::size_t lastLine_ = 0;  // positions are mostly asked in increasing order
 };
 
 }  // namespace ontoplan::pddl::detail

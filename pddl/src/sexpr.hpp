@@ -12,7 +12,7 @@ struct SNode {
   Kind kind = Kind::List;
   std::uint32_t offset = 0;  // byte offset of the node in the text
   std::uint32_t end = 0;     // List: index one past its last descendant; atoms: own index + 1
-  std::string_view text;     // atoms: as written (`?x`, `:requirements`, `1.5`, `at`)
+  std::uint32_t length = 0;  // atoms: bytes of the token as written (`?x`, `:types`, `1.5`)
 };
 
 /// The top-level lists of a file. Throws kb::InputError (unbalanced parentheses, a character

@@ -21,7 +21,7 @@ SExprFile readSExpressions(std::string_view text, std::string_view file) {
   // Actions read the matched range from raw[]'s attribute.
   auto onOpen = [&](auto& ctx) {
     open.push_back(static_cast<std::uint32_t>(nodes.size()));
-    nodes.push_back({SNode::Kind::List, offsetOf(x3::_attr(ctx).begin()), 0, {}});
+    nodes.push_back({SNode::Kind::List, offsetOf(x3::_attr(ctx).begin()), 0, 0});
   };
   auto onClose = [&](auto& ctx) {
     if (open.empty()) {
@@ -37,8 +37,7 @@ SExprFile readSExpressions(std::string_view text, std::string_view file) {
       auto range = x3::_attr(ctx);
       auto n = static_cast<std::uint32_t>(nodes.size());
       nodes.push_back({kind, offsetOf(range.begin()), n + 1,
-                       std::string_view(&*range.begin(),
-                                        static_cast<std::size_t>(range.end() - range.begin()))});
+                       static_cast<std::uint32_t>(range.end() - range.begin())});
     };
   };
 
