@@ -176,7 +176,8 @@ bool ReplSession::execute(std::string_view command) {
     } else if (line.front() == '(') {
       query(line);
     } else {
-      auto [name, args] = splitWord(line);
+      auto split = splitWord(line);
+      std::string_view name = split.first, args = split.second;
       auto it = std::find_if(commands_.begin(), commands_.end(),
                              [&](const Command& c) { return c.name == name; });
       if (it == commands_.end())

@@ -1,0 +1,7 @@
+(define (problem relay-1)
+  (:domain relay)
+  (:objects auv0 auv1 - vehicle w1 w2 w3 - waypoint p1 - pillar)
+  (:init (at auv0 w1) (at auv1 w2) (sees w1 p1) (sees w2 p1) (sees w3 p1) (connected w1 w3)
+         (= (distance w1 w3) 5) (= (moves) 0))
+  (:goal (observed p1))
+  (:metric minimize (total-time)))
