@@ -1,5 +1,8 @@
 #include "ontoplan/kb/diagnostic.hpp"
 
+#include <cstdint>
+#include <cstring>
+
 #include "ontoplan/kb/file_contents.hpp"
 
 namespace ontoplan::kb {
@@ -52,6 +55,41 @@ Diagnostic diagnosticAt(std::string_view file, std::string_view text, std::size_
     }
   return {std::string(file), line, columnOf(text.substr(lineStart), offset - lineStart),
           std::move(message)};
+}
+
+}  // namespace ontoplan::kb
+
+namespace ontoplan::kb {
+
+std::size_t firstInvalidUtf8(std::string_view text) {
+  const auto* p = reinterpret_cast<const unsigned char*>(text.data());
+  std::size_t n = text.size(), i = 0;
+  while (i < n) {
+    // Eight ASCII bytes at a time: the common case.
+    if (i + 8 <= n) {
+      std::uint64_t w;
+      std::memcpy(&w, p + i, 8);
+      if ((w & 0x8080808080808080ull) == 0) {
+        i += 8;
+        continue;
+      }
+    }
+    unsigned char c = p[i];
+    if (c < 0x80) {
+      ++i;
+      continue;
+    }
+    std::size_t len = c >= 0xF0 ? 4 : c >= 0xE0 ? 3 : c >= 0xC0 ? 2 : 0;
+    if (len == 0 || c > 0xF4 || c == 0xC0 || c == 0xC1 || i + len > n) return i;
+    for (std::size_t k = 1; k < len; ++k)
+      if ((p[i + k] & 0xC0) != 0x80) return i;
+    unsigned char d = p[i + 1];
+    if ((c == 0xE0 && d < 0xA0) || (c == 0xED && d >= 0xA0) || (c == 0xF0 && d < 0x90) ||
+        (c == 0xF4 && d >= 0x90))
+      return i;  // overlong, surrogate, or beyond U+10FFFF
+    i += len;
+  }
+  return std::string_view::npos;
 }
 
 }  // namespace ontoplan::kb

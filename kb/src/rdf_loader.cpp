@@ -49,6 +49,12 @@ void RdfLoader::addFile(const std::string& path, std::optional<RdfSyntax> syntax
 }
 
 void RdfLoader::addText(std::string_view text, RdfSyntax syntax, std::string_view name) {
+  // RDF text is UTF-8; an ill-formed byte is an error here rather than a hazard later (serd's
+  // writer reads past its buffer on one).
+  if (auto bad = firstInvalidUtf8(text); bad != std::string_view::npos) {
+    errors_.push_back(diagnosticAt(name, text, bad, "invalid UTF-8"));
+    return;
+  }
   detail::reserveHuge(triples_, triples_.size() + text.size() / 90);  // ~100 bytes a line
   ParseTarget target{store_.dictionary(), triples_, &prefixes_, nextBlankPrefix()};
   auto errs = syntax == RdfSyntax::NTriples ? parseNTriples(text, name, target)

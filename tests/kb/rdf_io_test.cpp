@@ -2,6 +2,7 @@
 
 #include <sstream>
 
+#include "ontoplan/kb/diagnostic.hpp"
 #include "ontoplan/kb/rdf_io.hpp"
 
 using namespace ontoplan::kb;
@@ -172,4 +173,30 @@ TEST(RdfIo, SyntaxFromFileName) {
   EXPECT_EQ(syntaxForPath("x.TTL"), RdfSyntax::Turtle);
   EXPECT_FALSE(syntaxForPath("x.rdf"));
   EXPECT_FALSE(syntaxForPath("noext"));
+}
+
+// Found by fuzz_rdf: an IRI with an ill-formed UTF-8 byte was accepted, and serd's Turtle
+// writer then read past its buffer. Ill-formed UTF-8 is now an input error, in both syntaxes.
+TEST(RdfIo, InvalidUtf8IsRejectedWithItsPosition) {
+  std::string bad = readFile(std::string(ONTOPLAN_TEST_DATA) + "/fuzz/rdf_invalid_utf8_iri.nt");
+  for (auto syntax : {RdfSyntax::NTriples, RdfSyntax::Turtle}) {
+    Store store;
+    RdfLoader loader(store);
+    loader.addText(bad, syntax, "crash.nt");
+    try {
+      loader.commit();
+      FAIL() << "accepted ill-formed UTF-8";
+    } catch (const InputError& e) {
+      ASSERT_EQ(e.diagnostics().size(), 1u);
+      EXPECT_EQ(e.diagnostics()[0].line, 4u);
+      EXPECT_EQ(e.diagnostics()[0].message, "invalid UTF-8");
+    }
+    EXPECT_EQ(store.size(), 0u);
+  }
+  EXPECT_EQ(firstInvalidUtf8("caf\xc3\xa9 ok"), std::string_view::npos);
+  EXPECT_EQ(firstInvalidUtf8("ab\xc3"), 2u);            // truncated
+  EXPECT_EQ(firstInvalidUtf8("\xc0\xaf"), 0u);          // overlong '/'
+  EXPECT_EQ(firstInvalidUtf8("x\xed\xa0\x80"), 1u);     // a surrogate
+  EXPECT_EQ(firstInvalidUtf8("0123456789\x80"), 10u);   // stray continuation byte
+  EXPECT_EQ(firstInvalidUtf8("\xf4\x90\x80\x80"), 0u);  // beyond U+10FFFF
 }

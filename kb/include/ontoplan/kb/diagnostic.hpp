@@ -32,6 +32,10 @@ std::string readFile(const std::string& path);
 /// The 1-based column of byte `offset` within `line`, counting UTF-8 characters.
 unsigned columnOf(std::string_view line, std::size_t offset);
 
+/// The byte offset of the first ill-formed UTF-8 sequence in `text` (truncated, overlong,
+/// surrogate, beyond U+10FFFF, stray continuation byte), or npos when all of it is valid.
+std::size_t firstInvalidUtf8(std::string_view text);
+
 /// A diagnostic placed at byte `offset` of `text` (line and column computed).
 Diagnostic diagnosticAt(std::string_view file, std::string_view text, std::size_t offset,
                         std::string message);
