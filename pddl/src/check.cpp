@@ -178,7 +178,8 @@ class Checker {
   }
 
   template <typename Decl>
-  void checkAtom(const Atom& a, const std::map<std::string, const Decl*>& decls, const char* what) {
+  void checkAtom(const Atom& a, const std::unordered_map<std::string, const Decl*>& decls,
+                 const char* what) {
     auto it = decls.find(a.name);
     if (it == decls.end()) {
       error(a.pos, std::string("undefined ") + what + " '" + a.name + "'");
@@ -316,9 +317,10 @@ class Checker {
   const Domain& d_;
   std::string file_;
   std::set<std::string> types_;
-  std::map<std::string, const PredicateDecl*> predicates_;
-  std::map<std::string, const FunctionDecl*> functions_;
-  std::map<std::string, std::vector<std::string>> objects_;  // name -> its types
+  // Hash maps: a large problem looks up a name for every argument of every init fact.
+  std::unordered_map<std::string, const PredicateDecl*> predicates_;
+  std::unordered_map<std::string, const FunctionDecl*> functions_;
+  std::unordered_map<std::string, std::vector<std::string>> objects_;  // name -> its types
   std::vector<std::map<std::string, std::vector<std::string>>> scopes_;
   std::vector<kb::Diagnostic> errors_;
   bool durative_ = false;

@@ -498,6 +498,17 @@ InitElement Reader::initElement(Index i) const {
   InitElement e;
   e.pos = pos(i);
   if (!isList(i)) fail(i, "expected a fact in parentheses");
+  // Most elements are plain facts: read them without building the list of children.
+  if (i + 1 < node(i).end && node(i + 1).kind == SNode::Kind::Symbol) {
+    std::string head = lower(text(i + 1));
+    bool plain = head != "=" && head != "not" &&
+                 !(head == "at" && node(i + 1).end < node(i).end &&
+                   node(node(i + 1).end).kind == SNode::Kind::Number);
+    if (plain) {
+      e.atom = atom(i, false);
+      return e;
+    }
+  }
   auto items = children(i);
   if (items.empty()) fail(i, "empty fact");
   std::string head = node(items[0]).kind == SNode::Kind::Symbol ? lower(text(items[0])) : "";
