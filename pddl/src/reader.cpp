@@ -29,8 +29,17 @@ double toNumber(std::string_view s) {
 
 Reader::Reader(const SExprFile& f, std::string_view file) : f_(f), file_(file) {
   lineStarts_.push_back(0);
-  for (std::uint32_t i = 0; i < f.text.size(); ++i)
-    if (f.text[i] == '\n') lineStarts_.push_back(i + 1);
+  bool ascii = true;
+  for (std::uint32_t i = 0; i < f.text.size(); ++i) {
+    if (f.text[i] == '\n') {
+      lineStarts_.push_back(i + 1);
+      asciiLine_.push_back(ascii);
+      ascii = true;
+    } else if (static_cast<unsigned char>(f.text[i]) >= 0x80) {
+      ascii = false;
+    }
+  }
+  asciiLine_.push_back(ascii);
 }
 
 SourcePos Reader::positionOf(std::uint32_t offset) const {
@@ -46,11 +55,8 @@ SourcePos Reader::positionOf(std::uint32_t offset) const {
     lastLine_ = k;
   }
   std::uint32_t start = lineStarts_[k];
-  std::string_view text = f_.text.substr(start, offset - start);
-  bool ascii = std::all_of(text.begin(), text.end(),
-                           [](char c) { return static_cast<unsigned char>(c) < 0x80; });
-  auto column = ascii ? static_cast<unsigned>(offset - start + 1)
-                      : kb::columnOf(f_.text.substr(start), offset - start);
+  auto column = asciiLine_[k] ? static_cast<unsigned>(offset - start + 1)
+                              : kb::columnOf(f_.text.substr(start), offset - start);
   return {static_cast<unsigned>(k + 1), column};
 }
 

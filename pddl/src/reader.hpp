@@ -53,6 +53,7 @@ class Reader {
   const SExprFile& f_;
   std::string file_;
   std::vector<std::uint32_t> lineStarts_;
+  std::vector<bool> asciiLine_;  // a line without multi-byte characters: column = byte + 1
   std::vector<kb::Diagnostic> errors_;
   mutable std::size_t lastLine_ = 0;  // positions are mostly asked in increasing order
 };
