@@ -14,6 +14,7 @@ add_executable(ontoplan
   src/cmd_repl.cpp
   src/cmd_validate.cpp
   src/cmd_pddl.cpp
+  src/rule_files.cpp
   src/repl_session.cpp
   src/line_input.cpp
 )

@@ -9,7 +9,7 @@
 #include "ontoplan/pddl/kb_compiler.hpp"
 #include "ontoplan/pddl/parser.hpp"
 #include "ontoplan/reasoner/reasoner.hpp"
-#include "ontoplan/rules/parser.hpp"
+#include "rule_files.hpp"
 
 namespace ontoplan::cli {
 
@@ -50,13 +50,7 @@ void addPddlCommand(CLI::App& app) {
     }
     std::unique_ptr<reasoner::Reasoner> r;
     if (!rulesFiles->empty()) {
-      rules::RuleSet all;
-      all.prefixes = kb::PrefixMap::withStandardPrefixes();
-      for (const auto& f : *rulesFiles) {
-        auto rs = rules::parseRuleFile(f);
-        all.rules.insert(all.rules.end(), rs.rules.begin(), rs.rules.end());
-      }
-      r = std::make_unique<reasoner::Reasoner>(store, std::move(all));
+      r = std::make_unique<reasoner::Reasoner>(store, loadRuleFiles(*rulesFiles));
       r->materialize();
     }
     auto compiled = pddl::compileProblem(store, d, mapping, *name);

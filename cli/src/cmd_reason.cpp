@@ -5,7 +5,7 @@
 #include "commands.hpp"
 #include "ontoplan/kb/rdf_io.hpp"
 #include "ontoplan/reasoner/reasoner.hpp"
-#include "ontoplan/rules/parser.hpp"
+#include "rule_files.hpp"
 
 namespace ontoplan::cli {
 
@@ -27,12 +27,7 @@ void addReasonCommand(CLI::App& app) {
   cmd->add_flag("--derived-only", *derivedOnly, "write only the derived triples");
   cmd->add_option("--max-derived", *limit, "stop with an error past this many derived triples");
   cmd->callback([=] {
-    rules::RuleSet all;
-    all.prefixes = kb::PrefixMap::withStandardPrefixes();
-    for (const auto& f : *rulesFiles) {
-      auto rs = rules::parseRuleFile(f);
-      all.rules.insert(all.rules.end(), rs.rules.begin(), rs.rules.end());
-    }
+    rules::RuleSet all = loadRuleFiles(*rulesFiles);
     kb::Store store;
     kb::RdfLoader loader(store);
     for (const auto& f : *dataFiles) loader.addFile(f);

@@ -34,6 +34,12 @@ struct Event {
   double time;
   std::size_t step = 0;              // Start, End, Instant
   const InitElement* til = nullptr;  // Timed
+  // Which part of the action's conditions and effects this event runs.
+  TimeSpec when() const {
+    return kind == Kind::Start ? TimeSpec::AtStart
+           : kind == Kind::End ? TimeSpec::AtEnd
+                               : TimeSpec::None;
+  }
 };
 
 /// Runs one plan; the first failure ends it with a message.
@@ -154,9 +160,7 @@ class Run {
     GroundStep& s = steps_[e.step];
     const Action& a = *s.action;
     const Condition* c = a.condition ? &*a.condition : nullptr;
-    TimeSpec when = e.kind == Event::Kind::Start ? TimeSpec::AtStart
-                    : e.kind == Event::Kind::End ? TimeSpec::AtEnd
-                                                 : TimeSpec::None;
+    TimeSpec when = e.when();
     for (auto* part : Evaluator::timed(c, when)) ev_.footprint(*part, s.bindings, f);
     if (a.durative)
       for (auto* part : Evaluator::timed(c, TimeSpec::OverAll)) ev_.footprint(*part, s.bindings, f);
@@ -191,9 +195,7 @@ class Run {
     GroundStep& s = steps_[e.step];
     const Action& a = *s.action;
     const Condition* c = a.condition ? &*a.condition : nullptr;
-    TimeSpec when = e.kind == Event::Kind::Start ? TimeSpec::AtStart
-                    : e.kind == Event::Kind::End ? TimeSpec::AtEnd
-                                                 : TimeSpec::None;
+    TimeSpec when = e.when();
     if (e.kind == Event::Kind::Start) {
       for (const auto& dc : a.duration) {
         double v = ev_.value(dc.value, state_, s.bindings, s.duration);
@@ -248,9 +250,7 @@ class Run {
       }
       GroundStep& s = steps_[e.step];
       if (!s.action->effect) continue;
-      TimeSpec when = e.kind == Event::Kind::Start ? TimeSpec::AtStart
-                      : e.kind == Event::Kind::End ? TimeSpec::AtEnd
-                                                   : TimeSpec::None;
+      TimeSpec when = e.when();
       ev_.collect(*s.action->effect, state_, s.bindings, s.duration, when, ch);
     }
     for (const auto& k : ch.deletes) state_.facts.erase(k);

@@ -5,18 +5,7 @@ ontoplan=$1
 here=$2
 examples=$3
 data="$here/../data"
-tmp=$(mktemp -d)
-trap 'rm -rf "$tmp"' EXIT
-fails=0
-check() {  # name, expected, actual
-  if [ "$2" != "$3" ]; then
-    echo "FAIL: $1"
-    diff <(printf '%s\n' "$2") <(printf '%s\n' "$3") | head -20
-    fails=$((fails + 1))
-  else
-    echo "ok: $1"
-  fi
-}
+source "$(dirname "$0")/check.sh"
 
 db="$tmp/kb.db"
 out=$("$ontoplan" load "$examples/site.ttl" --db "$db" 2>&1); rc=$?

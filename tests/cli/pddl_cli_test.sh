@@ -3,18 +3,7 @@
 set -uo pipefail
 ontoplan=$1
 data=$2
-tmp=$(mktemp -d)
-trap 'rm -rf "$tmp"' EXIT
-fails=0
-check() {  # name, expected, actual
-  if [ "$2" != "$3" ]; then
-    echo "FAIL: $1"
-    diff <(printf '%s\n' "$2") <(printf '%s\n' "$3") | head -20
-    fails=$((fails + 1))
-  else
-    echo "ok: $1"
-  fi
-}
+source "$(dirname "$0")/check.sh"
 d="$data/relay_domain.pddl"
 p="$data/relay_problem.pddl"
 printf '0.000: (light auv1 w2 p1) [10.002]\n0.001: (observe auv0 w1 p1) [10.000]\n' > "$tmp/ok.plan"
@@ -43,4 +32,4 @@ out=$("$ontoplan" validate "$tmp/d.pddl" "$p" "$tmp/ok.plan" 2>&1); rc=$?
 check "bad domain exit" 1 "$rc"
 check "bad domain position" "$tmp/d.pddl:1:76: undefined predicate 'q'" "$out"
 
-[ "$fails" -eq 0 ] || { echo "$fails check(s) failed"; exit 1; }
+finish

@@ -4,18 +4,7 @@ set -uo pipefail
 ontoplan=$1
 here=$2
 rules=$3
-tmp=$(mktemp -d)
-trap 'rm -rf "$tmp"' EXIT
-fails=0
-check() {  # name, expected, actual
-  if [ "$2" != "$3" ]; then
-    echo "FAIL: $1"
-    diff <(printf '%s\n' "$2") <(printf '%s\n' "$3") | head -40
-    fails=$((fails + 1))
-  else
-    echo "ok: $1"
-  fi
-}
+source "$(dirname "$0")/check.sh"
 
 cd "$tmp"
 cp "$rules/std/rdfs.rules" rdfs.rules
@@ -49,4 +38,4 @@ head -c 300000 /dev/zero | tr '\000' '(' >> garbage.txt
 "$ontoplan" repl < garbage.txt > /dev/null 2>&1; rc=$?
 check "garbage input ends with status 1, not a crash" 1 "$rc"
 
-[ "$fails" -eq 0 ] || { echo "$fails check(s) failed"; exit 1; }
+finish

@@ -13,6 +13,7 @@
 #include "ontoplan/kb/query.hpp"
 #include "ontoplan/reasoner/reasoner.hpp"
 #include "ontoplan/rules/parser.hpp"
+#include "store_helpers.hpp"
 
 using namespace ontoplan;
 using kb::Term;
@@ -233,14 +234,10 @@ TEST_F(AuvRules, EnoughOfTheOutlineMakesAPillarWhoseGoalSubsumesItsPoints) {
 
   // The same store recomputed from scratch agrees with the incremental result.
   kb::Store fresh;
-  auto copy = fresh.begin();
-  for (const auto& t : store.triples(kb::Graph::Asserted))
-    copy.add(store.dictionary().term(t.s), store.dictionary().term(t.p),
-             store.dictionary().term(t.o));
-  copy.commit();
+  test_support::copyAsserted(store, fresh);
   reasoner::Reasoner again(fresh, rules_);
   again.materialize();
-  EXPECT_EQ(fresh.graph(kb::Graph::Derived).size(), store.graph(kb::Graph::Derived).size());
+  EXPECT_EQ(test_support::derivedText(fresh), test_support::derivedText(store));
 }
 
 // The thresholds live in parameters.rules: a mission that edits the file changes the result.
@@ -302,20 +299,10 @@ TEST_F(AuvRules, IncrementalUpdatesMatchRecomputationOnRandomPings) {
     tx.commit();
 
     kb::Store fresh;
-    auto copy = fresh.begin();
-    for (const auto& t : store.triples(kb::Graph::Asserted))
-      copy.add(store.dictionary().term(t.s), store.dictionary().term(t.p),
-               store.dictionary().term(t.o));
-    copy.commit();
+    test_support::copyAsserted(store, fresh);
     reasoner::Reasoner again(fresh, rules_);
     again.materialize();
-    std::set<std::string> a, b;
-    for (const auto& t : store.triples(kb::Graph::Derived))
-      a.insert(store.dictionary().toNTriples(t.s) + store.dictionary().toNTriples(t.p) +
-               store.dictionary().toNTriples(t.o));
-    for (const auto& t : fresh.triples(kb::Graph::Derived))
-      b.insert(fresh.dictionary().toNTriples(t.s) + fresh.dictionary().toNTriples(t.p) +
-               fresh.dictionary().toNTriples(t.o));
-    ASSERT_EQ(a, b) << "after step " << step;
+    ASSERT_EQ(test_support::derivedText(store), test_support::derivedText(fresh))
+        << "after step " << step;
   }
 }

@@ -11,9 +11,12 @@
 #include "ontoplan/kb/rdf_io.hpp"
 #include "ontoplan/reasoner/reasoner.hpp"
 #include "ontoplan/rules/parser.hpp"
+#include "store_helpers.hpp"
 
 using namespace ontoplan;
 using kb::Term;
+using test_support::copyAsserted;
+using test_support::derivedText;
 
 namespace {
 
@@ -26,27 +29,11 @@ Term ex(const std::string& local) {
   return Term::iri("http://ex.org/" + local);
 }
 
-std::set<std::string> derivedText(const kb::Store& s) {
-  std::set<std::string> out;
-  for (const auto& t : s.triples(kb::Graph::Derived))
-    out.insert(s.dictionary().toNTriples(t.s) + " " + s.dictionary().toNTriples(t.p) + " " +
-               s.dictionary().toNTriples(t.o));
-  return out;
-}
-
 rules::RuleSet rulesOf(const std::string& text) {
   return rules::parseRuleText(text, "test.rules");
 }
 
 const char* kPrefix = "@prefix ex: <http://ex.org/>.\n";
-
-// The asserted graph of `from`, as terms, committed into `to`.
-void copyAsserted(const kb::Store& from, kb::Store& to) {
-  auto tx = to.begin();
-  for (const auto& t : from.triples(kb::Graph::Asserted))
-    tx.add(from.dictionary().term(t.s), from.dictionary().term(t.p), from.dictionary().term(t.o));
-  tx.commit();
-}
 
 }  // namespace
 
