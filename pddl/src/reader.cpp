@@ -578,6 +578,7 @@ Problem Reader::problem() {
       } else if (key == "objects") {
         p.objects = typedList({items.begin() + 1, items.end()}, false);
       } else if (key == "init") {
+        p.init.reserve(p.init.size() + items.size());  // large problems: no regrowth copies
         for (std::size_t k = 1; k < items.size(); ++k) {
           try {
             p.init.push_back(initElement(items[k]));
