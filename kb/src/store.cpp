@@ -33,11 +33,13 @@ const ChangeEvent& Transaction::commit() {
   // Bulk additions precede every queued operation.
   batch.assertedAdds = std::move(bulk_);
   bulk_.clear();
-  bool simple = std::all_of(ops_.begin(), ops_.end(),
-                            [](const Op& op) { return op.add && op.graph == Graph::Asserted; });
-  if (simple) {
-    batch.assertedAdds.reserve(batch.assertedAdds.size() + ops_.size());
-    for (const auto& op : ops_) batch.assertedAdds.push_back(op.t);
+  // Without removals the order of operations cannot matter (adding twice is adding once; a
+  // triple added to both graphs is sorted out by apply), so no sort is needed: the reasoner
+  // commits millions of derived additions this way.
+  bool onlyAdds = std::all_of(ops_.begin(), ops_.end(), [](const Op& op) { return op.add; });
+  if (onlyAdds) {
+    for (const auto& op : ops_)
+      (op.graph == Graph::Asserted ? batch.assertedAdds : batch.derivedAdds).push_back(op.t);
   } else {
     // Mixed batch: per graph, the last operation on each triple wins.
     std::vector<Op> all;
