@@ -61,6 +61,20 @@ Diagnostic diagnosticAt(std::string_view file, std::string_view text, std::size_
 
 namespace ontoplan::kb {
 
+std::vector<std::string_view> splitLines(std::string_view text) {
+  std::vector<std::string_view> lines;
+  std::size_t from = 0;
+  while (true) {
+    auto nl = text.find('\n', from);
+    if (nl == std::string_view::npos) {
+      lines.push_back(text.substr(from));
+      return lines;
+    }
+    lines.push_back(text.substr(from, nl - from));
+    from = nl + 1;
+  }
+}
+
 std::size_t firstInvalidUtf8(std::string_view text) {
   const auto* p = reinterpret_cast<const unsigned char*>(text.data());
   std::size_t n = text.size(), i = 0;

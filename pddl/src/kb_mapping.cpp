@@ -56,26 +56,21 @@ class MappingReader {
   }
 
   KbMapping read() {
-    unsigned number = 0;
-    std::string pending;
+    std::string pending;  // a line continued with '\\'
     unsigned pendingLine = 0;
-    std::size_t from = 0;
-    while (from <= text_.size()) {
-      auto nl = text_.find('\n', from);
-      std::string_view line = text_.substr(from, nl == std::string_view::npos ? nl : nl - from);
-      ++number;
-      if (pending.empty()) pendingLine = number;
-      std::string_view t = trim(line);
+    auto lines = kb::splitLines(text_);
+    for (std::size_t i = 0; i < lines.size(); ++i) {
+      if (pending.empty()) pendingLine = static_cast<unsigned>(i + 1);
+      std::string_view t = trim(lines[i]);
       if (!t.empty() && t.back() == '\\') {
         pending += std::string(t.substr(0, t.size() - 1)) + " ";
       } else {
-        pending += std::string(line);
+        pending += std::string(lines[i]);
         entry(pending, pendingLine);
         pending.clear();
       }
-      if (nl == std::string_view::npos) break;
-      from = nl + 1;
     }
+    if (!pending.empty()) entry(pending, pendingLine);  // the file ended inside a continuation
     if (!errors_.empty()) throw kb::InputError(std::move(errors_));
     return std::move(m_);
   }
@@ -134,7 +129,7 @@ class MappingReader {
       m_.entries.push_back(std::move(e));
       return;
     }
-    std::map<std::string, KbMapping::Entry::Kind> kinds = {
+    static const std::map<std::string, KbMapping::Entry::Kind> kinds = {
         {"fact", KbMapping::Entry::Kind::Fact},
         {"value", KbMapping::Entry::Kind::Value},
         {"default", KbMapping::Entry::Kind::Default},

@@ -85,32 +85,31 @@ class LineReader {
   std::size_t at = 0;
 };
 
-}  // namespace
-
-Plan parsePlan(std::string_view text, std::string_view file) {
+// Reads lines [begin, end) as plan steps, numbered as in the whole text.
+Plan parseLines(const std::vector<std::string_view>& lines, std::size_t begin, std::size_t end,
+                std::string_view file) {
   Plan plan;
   std::vector<kb::Diagnostic> errors;
-  unsigned number = 0;
-  std::size_t from = 0;
-  while (from <= text.size()) {
-    auto nl = text.find('\n', from);
-    std::string_view line = text.substr(from, nl == std::string_view::npos ? nl : nl - from);
-    ++number;
+  for (std::size_t i = begin; i < end; ++i) {
+    std::string_view line = lines[i];
     auto semi = line.find(';');
     if (semi != std::string_view::npos) line = line.substr(0, semi);
-    bool blank = line.find_first_not_of(" \t\r") == std::string_view::npos;
-    if (!blank) {
-      try {
-        plan.steps.push_back(LineReader(line, file, number).read());
-      } catch (const kb::Diagnostic& d) {
-        errors.push_back(d);
-      }
+    if (line.find_first_not_of(" \t\r") == std::string_view::npos) continue;
+    try {
+      plan.steps.push_back(LineReader(line, file, static_cast<unsigned>(i + 1)).read());
+    } catch (const kb::Diagnostic& d) {
+      errors.push_back(d);
     }
-    if (nl == std::string_view::npos) break;
-    from = nl + 1;
   }
   if (!errors.empty()) throw kb::InputError(std::move(errors));
   return plan;
+}
+
+}  // namespace
+
+Plan parsePlan(std::string_view text, std::string_view file) {
+  auto lines = kb::splitLines(text);
+  return parseLines(lines, 0, lines.size(), file);
 }
 
 Plan parsePlanFile(const std::string& path) {
@@ -133,34 +132,23 @@ bool looksLikeStep(std::string_view line) {
 }  // namespace
 
 Plan parseLastPlanInLog(std::string_view log, std::string_view file) {
-  std::vector<std::string_view> lines;
-  for (std::size_t from = 0; from <= log.size();) {
-    auto nl = log.find('\n', from);
-    lines.push_back(log.substr(from, nl == std::string_view::npos ? nl : nl - from));
-    if (nl == std::string_view::npos) break;
-    from = nl + 1;
-  }
+  auto lines = kb::splitLines(log);
   // The last block: step lines, with comments and blank lines between them.
-  std::size_t end = lines.size(), begin = lines.size();
+  std::size_t begin = 0, end = 0;
+  bool found = false;
   for (std::size_t i = lines.size(); i-- > 0;) {
-    std::string_view t = lines[i];
-    std::size_t first = t.find_first_not_of(" \t\r");
-    bool filler = first == std::string_view::npos || t[first] == ';';
-    if (looksLikeStep(t)) {
-      if (end == lines.size() || begin == end) end = end == lines.size() ? i + 1 : end;
+    if (looksLikeStep(lines[i])) {
+      if (!found) end = i + 1;
+      found = true;
       begin = i;
-    } else if (!filler && begin != lines.size()) {
-      break;
+    } else if (found) {
+      std::size_t first = lines[i].find_first_not_of(" \t\r");
+      bool filler = first == std::string_view::npos || lines[i][first] == ';';
+      if (!filler) break;
     }
   }
-  if (begin == lines.size())
-    throw kb::InputError({{std::string(file), 1, 1, "the log holds no plan"}});
-  std::string text;
-  for (std::size_t i = 0; i < lines.size(); ++i) {
-    if (i >= begin && i < end) text += lines[i];
-    text += '\n';
-  }
-  return parsePlan(text, file);
+  if (!found) throw kb::InputError({{std::string(file), 1, 1, "the log holds no plan"}});
+  return parseLines(lines, begin, end, file);
 }
 
 std::string formatTime(double t) {

@@ -193,6 +193,8 @@ TEST(RdfIo, InvalidUtf8IsRejectedWithItsPosition) {
     }
     EXPECT_EQ(store.size(), 0u);
   }
+  EXPECT_EQ(splitLines("a\nb"), (std::vector<std::string_view>{"a", "b"}));
+  EXPECT_EQ(splitLines("a\n\nb\n"), (std::vector<std::string_view>{"a", "", "b", ""}));
   EXPECT_EQ(firstInvalidUtf8("caf\xc3\xa9 ok"), std::string_view::npos);
   EXPECT_EQ(firstInvalidUtf8("ab\xc3"), 2u);            // truncated
   EXPECT_EQ(firstInvalidUtf8("\xc0\xaf"), 0u);          // overlong '/'

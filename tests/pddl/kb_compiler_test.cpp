@@ -108,4 +108,7 @@ TEST(KbCompiler, MappingErrorsWithPositions) {
                 "metric, name, @prefix)",
                 "m.map:5:8: the domain has no type 'submarine'", "m.map:6:31: unknown prefix 'zz:'",
                 "m.map:7:24: expected a number"}));
+  // A continuation on the last line is still read (and here incomplete), never dropped.
+  EXPECT_EQ(mappingErrors("fact (at ?v ?w) \\"),
+            std::vector<std::string>{"m.map:1:16: expected a pattern after the template"});
 }

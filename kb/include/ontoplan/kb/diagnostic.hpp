@@ -2,6 +2,7 @@
 // Errors in user input, with the position where they were found.
 #include <stdexcept>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace ontoplan::kb {
@@ -31,6 +32,10 @@ std::string readFile(const std::string& path);
 
 /// The 1-based column of byte `offset` within `line`, counting UTF-8 characters.
 unsigned columnOf(std::string_view line, std::size_t offset);
+
+/// The lines of `text` without their '\n' (line k + 1 is element k); a final line without a
+/// newline counts, so "a\nb" and "a\nb\n" have 2 and 3 lines.
+std::vector<std::string_view> splitLines(std::string_view text);
 
 /// The byte offset of the first ill-formed UTF-8 sequence in `text` (truncated, overlong,
 /// surrogate, beyond U+10FFFF, stray continuation byte), or npos when all of it is valid.
