@@ -23,15 +23,8 @@ void addQueryCommand(CLI::App& app) {
     kb::Store store;
     kb::SqliteStore persisted(*db, store);
     kb::Query q = kb::parsePattern(*pattern, store.prefixes(), store.dictionary(), "pattern");
-    std::vector<std::string> header;
-    for (const auto& v : q.variables()) header.push_back("?" + v);
-    Table out(header);
-    std::size_t total = kb::evaluate(store, q, [&](std::span<const kb::TermId> row) {
-      std::vector<std::string> cells;
-      for (auto id : row) cells.push_back(displayTerm(store, id));
-      out.addRow(std::move(cells));
-      return *limit == 0 || out.rows() < *limit;
-    });
+    std::size_t total = 0;
+    Table out = patternTable(store, q, *limit, total);
     out.print(std::cout);
     std::cout << total << (total == 1 ? " row" : " rows") << '\n';
   });

@@ -263,16 +263,9 @@ void ReplSession::printChange(std::size_t assertedBefore, std::size_t derivedBef
 void ReplSession::query(std::string_view text) {
   if (trim(text).empty()) throw UsageError{"query needs a pattern or a SELECT query"};
   kb::Query q = kb::parsePattern(text, store_.prefixes(), store_.dictionary(), "query");
-  std::vector<std::string> header;
-  for (const auto& v : q.variables()) header.push_back("?" + v);
-  Table table(header);
-  std::size_t n = kb::evaluate(store_, q, [&](std::span<const kb::TermId> row) {
-    std::vector<std::string> cells;
-    for (auto id : row) cells.push_back(displayTerm(store_, id));
-    table.addRow(std::move(cells));
-    return true;
-  });
-  if (!header.empty()) table.print(out_);
+  std::size_t n = 0;
+  Table table = patternTable(store_, q, 0, n);
+  if (!q.variables().empty()) table.print(out_);
   out_ << plural(n, "row") << '\n';
 }
 
@@ -285,11 +278,7 @@ void ReplSession::sparql(std::string_view text) {
   if (q.count) {
     if (result.count) table.addRow({std::to_string(*result.count)});
   } else {
-    for (const auto& row : result.rows) {
-      std::vector<std::string> cells;
-      for (auto id : row) cells.push_back(displayTerm(store_, id));
-      table.addRow(std::move(cells));
-    }
+    for (const auto& row : result.rows) table.addRow(displayRow(store_, row));
   }
   table.print(out_);
   out_ << plural(table.rows(), "row") << '\n';

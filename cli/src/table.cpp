@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <ostream>
 
+#include "term_format.hpp"
+
 namespace ontoplan::cli {
 
 namespace {
@@ -35,6 +37,18 @@ void Table::print(std::ostream& out) const {
   for (auto w : width) rule.push_back(std::string(w, '-'));
   line(rule);
   for (const auto& row : rows_) line(row);
+}
+
+Table patternTable(const kb::Store& store, const kb::Query& query, std::size_t limit,
+                   std::size_t& delivered) {
+  std::vector<std::string> header;
+  for (const auto& v : query.variables()) header.push_back("?" + v);
+  Table table(header);
+  delivered = kb::evaluate(store, query, [&](std::span<const kb::TermId> row) {
+    table.addRow(displayRow(store, row));
+    return limit == 0 || table.rows() < limit;
+  });
+  return table;
 }
 
 }  // namespace ontoplan::cli

@@ -36,4 +36,11 @@ std::string displayTerm(const kb::Store& store, kb::TermId id) {
   return {};
 }
 
+std::vector<std::string> displayRow(const kb::Store& store, std::span<const kb::TermId> row) {
+  std::vector<std::string> cells;
+  cells.reserve(row.size());
+  for (auto id : row) cells.push_back(displayTerm(store, id));
+  return cells;
+}
+
 }  // namespace ontoplan::cli

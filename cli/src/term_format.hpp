@@ -1,6 +1,8 @@
 #pragma once
 // How terms are shown to people: CURIEs where a prefix fits, N-Triples otherwise.
+#include <span>
 #include <string>
+#include <vector>
 
 #include "ontoplan/kb/store.hpp"
 
@@ -9,5 +11,8 @@ namespace ontoplan::cli {
 /// ex:pillar1 for IRIs with a declared prefix, plain numbers for numeric literals, and the
 /// N-Triples form for everything else.
 std::string displayTerm(const kb::Store& store, kb::TermId id);
+
+/// displayTerm of each id of a result row.
+std::vector<std::string> displayRow(const kb::Store& store, std::span<const kb::TermId> row);
 
 }  // namespace ontoplan::cli
