@@ -1,6 +1,7 @@
 #include "ontoplan/kb/diagnostic.hpp"
 
 #include <cstdint>
+#include <cstdio>
 #include <cstring>
 
 #include "ontoplan/kb/file_contents.hpp"
@@ -60,6 +61,18 @@ Diagnostic diagnosticAt(std::string_view file, std::string_view text, std::size_
 }  // namespace ontoplan::kb
 
 namespace ontoplan::kb {
+
+std::string quotedCharAt(std::string_view text, std::size_t at) {
+  auto c = static_cast<unsigned char>(text[at]);
+  std::size_t len = c < 0x80 ? 1 : c >= 0xF0 ? 4 : c >= 0xE0 ? 3 : c >= 0xC0 ? 2 : 0;
+  bool printable = c >= 0x20 && c != 0x7F;
+  if (len > 0 && printable && at + len <= text.size() &&
+      firstInvalidUtf8(text.substr(at, len)) == std::string_view::npos)
+    return "'" + std::string(text.substr(at, len)) + "'";
+  char buf[16];
+  std::snprintf(buf, sizeof buf, "byte 0x%02X", c);
+  return buf;
+}
 
 std::vector<std::string_view> splitLines(std::string_view text) {
   std::vector<std::string_view> lines;

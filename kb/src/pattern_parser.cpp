@@ -63,7 +63,7 @@ class PatternParser {
     }
     std::size_t start = in_.pos();
     std::string_view name = in_.word();
-    if (name.empty()) in_.fail(start, std::string("unexpected '") + in_.text()[start] + "'");
+    if (name.empty()) in_.fail(start, "unexpected " + quotedCharAt(in_.text(), start));
     if (in_.peek() != '(')
       in_.fail(start, "expected '(' to start a triple pattern or a builtin call");
     const Builtin* builtin = nullptr;

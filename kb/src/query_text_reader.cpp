@@ -57,7 +57,7 @@ bool QueryTextReader::accept(char c) {
 
 void QueryTextReader::expect(char c, const char* what) {
   if (!accept(c)) {
-    std::string found = pos_ < text_.size() ? std::string("'") + text_[pos_] + "'" : "the end";
+    std::string found = pos_ < text_.size() ? quotedCharAt(text_, pos_) : "the end";
     fail(pos_, std::string("expected ") + what + ", found " + found);
   }
 }
@@ -173,7 +173,8 @@ QueryTerm QueryTextReader::term(Query& query) {
     word.remove_suffix(1);
     --pos_;
   }
-  if (word.empty()) fail(start, std::string("unexpected '") + c + "' where a term was expected");
+  if (word.empty())
+    fail(start, "unexpected " + quotedCharAt(text_, start) + " where a term was expected");
   if (word == "true" || word == "false")
     return constant(Term::literal(std::string(word), std::string(vocab::kXsdBoolean)));
   if (word == "a") return constant(Term::iri(std::string(vocab::kRdfType)));

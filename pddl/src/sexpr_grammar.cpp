@@ -64,7 +64,7 @@ SExprFile readSExpressions(std::string_view text, std::string_view file) {
       ++at;
     if (at < text.size())
       errors.push_back(
-          kb::diagnosticAt(file, text, at, std::string("unexpected character '") + text[at] + "'"));
+          kb::diagnosticAt(file, text, at, "unexpected character " + kb::quotedCharAt(text, at)));
   }
   for (auto i : open)
     errors.push_back(kb::diagnosticAt(file, text, nodes[i].offset, "'(' is never closed"));

@@ -178,6 +178,8 @@ TEST(PddlParser, EveryErrorKindWithItsPosition) {
   e = errorsOf("", "");
   EXPECT_EQ(
       e, std::vector<std::string>{"d.pddl:1:1: empty file: expected (define (domain NAME) ...)"});
+  e = errorsOf(std::string("(define (domain t)\x08)"));
+  EXPECT_EQ(e[0], "d.pddl:1:19: unexpected character byte 0x08");  // not the raw byte
   e = errorsOf("(define (domain t) (:predicates (p)) &)");
   EXPECT_EQ(e, (std::vector<std::string>{"d.pddl:1:38: unexpected character '&'",
                                          "d.pddl:1:1: '(' is never closed"}));

@@ -33,6 +33,10 @@ std::string readFile(const std::string& path);
 /// The 1-based column of byte `offset` within `line`, counting UTF-8 characters.
 unsigned columnOf(std::string_view line, std::size_t offset);
 
+/// The character at byte `at` of `text` as a message shows it: 'x' in quotes (a whole UTF-8
+/// sequence when it is one), or "byte 0x8F" for a control byte or an ill-formed sequence.
+std::string quotedCharAt(std::string_view text, std::size_t at);
+
 /// The lines of `text` without their '\n' (line k + 1 is element k); a final line without a
 /// newline counts, so "a\nb" and "a\nb\n" have 2 and 3 lines.
 std::vector<std::string_view> splitLines(std::string_view text);
