@@ -11,6 +11,7 @@ void addReasonCommand(CLI::App& app);
 void addReplCommand(CLI::App& app);
 void addValidateCommand(CLI::App& app);
 void addPddlCommand(CLI::App& app);
+void addPlanCommand(CLI::App& app);
 
 /// Thrown by a subcommand to exit with `code` after printing `message` (one line).
 struct CommandError {

@@ -16,6 +16,7 @@ int main(int argc, char** argv) {
   ontoplan::cli::addReplCommand(app);
   ontoplan::cli::addValidateCommand(app);
   ontoplan::cli::addPddlCommand(app);
+  ontoplan::cli::addPlanCommand(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

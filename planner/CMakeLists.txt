@@ -1,0 +1,15 @@
+# planner: grounding, forward search over snap actions with a partial-order schedule (STN),
+# temporal relaxed planning graph heuristic, anytime improvement. Works on the pddl/ AST alone.
+add_library(ontoplan_planner
+  src/task.cpp
+  src/normal_form.cpp
+  src/grounder.cpp
+  src/snap_transition.cpp
+  src/schedule.cpp
+  src/temporal_rpg.cpp
+  src/search.cpp
+  src/planner.cpp
+)
+target_include_directories(ontoplan_planner PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(ontoplan_planner PUBLIC ontoplan::pddl)
+add_library(ontoplan::planner ALIAS ontoplan_planner)

@@ -1,0 +1,22 @@
+#pragma once
+// Grounding: from a checked PDDL domain and problem to the numbered task the planner searches.
+#include "ontoplan/pddl/ast.hpp"
+#include "ontoplan/planner/task.hpp"
+
+namespace ontoplan::planner {
+
+/// Why a task cannot be solved, found while grounding (a goal no action can reach).
+struct GroundingResult {
+  Task task;
+  /// Non-empty when grounding already proved the problem unsolvable.
+  std::string unsolvableReason;
+};
+
+/// Instantiates the actions reachable from the initial state (relaxed: deletes and numbers
+/// ignored), folds static predicates and fluents into constants, expands quantifiers and
+/// splits disjunctive conditions into one ground action per disjunct. A feature the planner
+/// does not support (conditional effects, a duration that feeds a numeric effect, a
+/// disjunctive goal) is rejected by name with its position: throws kb::InputError.
+GroundingResult ground(const pddl::Domain& domain, const pddl::Problem& problem);
+
+}  // namespace ontoplan::planner

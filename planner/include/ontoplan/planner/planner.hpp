@@ -1,0 +1,73 @@
+#pragma once
+// The integrated temporal planner: forward search over snap actions with a partial-order
+// schedule (POPF family), a temporal relaxed planning graph heuristic, anytime improvement.
+#include <atomic>
+#include <cstddef>
+#include <functional>
+#include <optional>
+#include <string>
+
+#include "ontoplan/pddl/ast.hpp"
+#include "ontoplan/pddl/plan.hpp"
+
+namespace ontoplan::planner {
+
+/// When search stops; any of them may end it. Zero means no limit.
+struct StopConditions {
+  double timeLimitSeconds = 10;
+  std::size_t nodeBudget = 0;
+  std::size_t memoryLimitMB = 2048;
+  /// The caller sets it to stop the search (the executor does when knowledge changes).
+  const std::atomic<bool>* cancel = nullptr;
+};
+
+struct PlannerOptions {
+  StopConditions stop;
+  /// Return the first plan instead of improving it until a stop condition.
+  bool firstPlanOnly = false;
+  /// Separation between dependent happenings (VAL's tolerance; POPF uses 0.001).
+  double separation = 0.001;
+  /// Called with each better plan as soon as it is found (validated already), its makespan
+  /// and its metric value.
+  std::function<void(const pddl::Plan&, double makespan, double metric)> onPlan;
+};
+
+struct PlannerStats {
+  std::size_t facts = 0, fluents = 0, groundActions = 0;
+  std::size_t expanded = 0, generated = 0, evaluated = 0, plansFound = 0;
+  /// Plans the search produced that failed validation (a planner bug when not zero).
+  std::size_t invalidPlans = 0;
+  double groundingSeconds = 0, firstPlanSeconds = -1, totalSeconds = 0;
+  double initialHeuristic = 0;
+  std::size_t peakMemoryMB = 0;
+};
+
+enum class PlanStatus {
+  Solved,      // a plan was found (maybe not proved optimal)
+  Unsolvable,  // proved: no plan exists
+  TimeLimit,   // stopped with no plan
+  NodeBudget,
+  MemoryLimit,
+  Cancelled,
+};
+const char* toString(PlanStatus s);
+
+struct PlanResult {
+  PlanStatus status = PlanStatus::TimeLimit;
+  std::string reason;  // why there is no plan, or why search stopped
+  std::optional<pddl::Plan> plan;
+  double makespan = 0;
+  double metric = 0;
+  /// The search space was exhausted after the last plan: no better makespan exists (with the
+  /// planner's partial-order schedule).
+  bool exhausted = false;
+  PlannerStats stats;
+};
+
+/// Plans for a checked domain and problem. Every plan it returns or reports has passed
+/// pddl::validate; a plan that does not is a planner bug and throws std::logic_error.
+/// Throws kb::InputError for a feature the planner does not support, naming it.
+PlanResult plan(const pddl::Domain& domain, const pddl::Problem& problem,
+                const PlannerOptions& options = {});
+
+}  // namespace ontoplan::planner

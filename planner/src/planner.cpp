@@ -1,0 +1,54 @@
+#include "ontoplan/planner/planner.hpp"
+
+#include <chrono>
+
+#include "ontoplan/planner/grounder.hpp"
+#include "search.hpp"
+
+namespace ontoplan::planner {
+
+const char* toString(PlanStatus s) {
+  switch (s) {
+    case PlanStatus::Solved:
+      return "solved";
+    case PlanStatus::Unsolvable:
+      return "unsolvable";
+    case PlanStatus::TimeLimit:
+      return "time limit";
+    case PlanStatus::NodeBudget:
+      return "node budget";
+    case PlanStatus::MemoryLimit:
+      return "memory limit";
+    case PlanStatus::Cancelled:
+      return "cancelled";
+  }
+  return "?";
+}
+
+PlanResult plan(const pddl::Domain& domain, const pddl::Problem& problem,
+                const PlannerOptions& options) {
+  auto t0 = std::chrono::steady_clock::now();
+  GroundingResult g = ground(domain, problem);
+  double grounding = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  PlanResult r;
+  if (!g.unsolvableReason.empty()) {
+    r.status = PlanStatus::Unsolvable;
+    r.reason = g.unsolvableReason;
+  } else {
+    PlannerOptions o = options;
+    if (o.stop.timeLimitSeconds > 0)
+      o.stop.timeLimitSeconds = std::max(0.001, o.stop.timeLimitSeconds - grounding);
+    detail::Search search(g.task, domain, problem, o);
+    r = search.run();
+  }
+  r.stats.facts = g.task.facts.size();
+  r.stats.fluents = g.task.fluents.size();
+  r.stats.groundActions = g.task.actions.size();
+  r.stats.groundingSeconds = grounding;
+  if (r.stats.firstPlanSeconds >= 0) r.stats.firstPlanSeconds += grounding;
+  r.stats.totalSeconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return r;
+}
+
+}  // namespace ontoplan::planner

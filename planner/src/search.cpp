@@ -1,0 +1,385 @@
+#include "search.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <queue>
+
+#include "ontoplan/pddl/validator.hpp"
+
+namespace ontoplan::planner::detail {
+
+std::uint64_t State::hash() const {
+  std::uint64_t h = 1469598103934665603ull;
+  auto mix = [&](std::uint64_t x) { h ^= x + 0x9e3779b97f4a7c15ull + (h << 6) + (h >> 2); };
+  for (auto w : facts.words) mix(w);
+  for (double v : values) {
+    std::uint64_t bits;
+    std::memcpy(&bits, &v, sizeof bits);
+    mix(bits);
+  }
+  std::vector<std::uint32_t> ids;
+  for (const auto& o : open) ids.push_back(o.action);
+  std::sort(ids.begin(), ids.end());
+  for (auto a : ids) mix(a + 1);
+  mix(timedLiteralsDone);
+  return h;
+}
+
+bool State::sameAs(const State& o) const {
+  if (!(facts == o.facts) || timedLiteralsDone != o.timedLiteralsDone ||
+      open.size() != o.open.size() || values.size() != o.values.size())
+    return false;
+  if (!values.empty() && std::memcmp(values.data(), o.values.data(), values.size() * 8) != 0)
+    return false;
+  std::vector<std::uint32_t> a, b;
+  for (const auto& x : open) a.push_back(x.action);
+  for (const auto& x : o.open) b.push_back(x.action);
+  std::sort(a.begin(), a.end());
+  std::sort(b.begin(), b.end());
+  return a == b;
+}
+
+Search::Search(const Task& task, const pddl::Domain& domain, const pddl::Problem& problem,
+               const PlannerOptions& options)
+    : task_(task),
+      domain_(domain),
+      problem_(problem),
+      options_(options),
+      transition_(task),
+      scheduler_(task, options.separation),
+      rpg_(task, options.separation) {
+  std::vector<std::size_t> uses(task.facts.size(), 0);
+  for (const auto& a : task.actions)
+    for (auto f : a.atStart.positive) ++uses[f];
+  startsByAnchor_.resize(task.facts.size());
+  for (std::uint32_t a = 0; a < task.actions.size(); ++a) {
+    const auto& pre = task.actions[a].atStart.positive;
+    if (pre.empty()) {
+      unanchored_.push_back(a);
+      continue;
+    }
+    FactId anchor = *std::min_element(pre.begin(), pre.end(),
+                                      [&](FactId x, FactId y) { return uses[x] < uses[y]; });
+    startsByAnchor_[anchor].push_back(a);
+  }
+  factTimes_.assign(task.facts.size(), 0);
+  factStamp_.assign(task.facts.size(), 0);
+}
+
+bool Search::stop() {
+  const auto& s = options_.stop;
+  double elapsed =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - started_).count();
+  if (s.cancel && s.cancel->load(std::memory_order_relaxed)) {
+    stopStatus_ = PlanStatus::Cancelled;
+    stopReason_ = "cancelled by the caller";
+    return true;
+  }
+  if (s.timeLimitSeconds > 0 && elapsed > s.timeLimitSeconds) {
+    stopStatus_ = PlanStatus::TimeLimit;
+    stopReason_ = "time limit of " + std::to_string(s.timeLimitSeconds) + " s reached";
+    return true;
+  }
+  if (s.nodeBudget > 0 && result_.stats.generated >= s.nodeBudget) {
+    stopStatus_ = PlanStatus::NodeBudget;
+    stopReason_ = "node budget of " + std::to_string(s.nodeBudget) + " reached";
+    return true;
+  }
+  if (s.memoryLimitMB > 0 && bytes_ / (1024 * 1024) >= s.memoryLimitMB) {
+    stopStatus_ = PlanStatus::MemoryLimit;
+    stopReason_ = "memory limit of " + std::to_string(s.memoryLimitMB) + " MB reached";
+    return true;
+  }
+  return false;
+}
+
+std::int64_t Search::store(Node&& n) {
+  bytes_ += sizeof(Node) + n.state.facts.words.size() * 8 + n.state.values.size() * 8 +
+            n.state.open.size() * sizeof(OpenAction) + n.times.size() * 8 +
+            (n.step.reads.size() + n.step.changes.size() + n.step.after.size() * 2) * 4 + 64;
+  result_.stats.peakMemoryMB = std::max(result_.stats.peakMemoryMB, bytes_ / (1024 * 1024));
+  nodes_.push_back(std::move(n));
+  return static_cast<std::int64_t>(nodes_.size() - 1);
+}
+
+void Search::evaluate(std::int64_t i) {
+  Node& n = nodes_[i];
+  ++result_.stats.evaluated;
+  ++stamp_;
+  for (std::int64_t k = i; k >= 0 && nodes_[k].depth > 0; k = nodes_[k].parent) {
+    const Node& a = nodes_[k];
+    for (auto f : a.step.changes) {
+      if (factStamp_[f] == stamp_) continue;
+      factStamp_[f] = stamp_;
+      factTimes_[f] = n.times[a.depth - 1] + options_.separation;
+    }
+  }
+  for (FactId f = 0; f < task_.facts.size(); ++f)
+    if (factStamp_[f] != stamp_) factTimes_[f] = 0;
+  std::vector<double> openStarts;
+  for (const auto& o : n.state.open) openStarts.push_back(n.times[o.startStep]);
+  RpgResult r = rpg_.evaluate(n.state, factTimes_, openStarts);
+  std::size_t tilsLeft = task_.timedLiterals.size() - n.state.timedLiteralsDone;
+  n.h = r.h + static_cast<double>(tilsLeft);
+  n.estimate = std::max(n.makespan, r.estimate);
+  if (tilsLeft > 0) n.estimate = std::max(n.estimate, task_.timedLiterals.back().time);
+  n.helpful = std::move(r.helpful);
+}
+
+bool Search::makeChild(std::int64_t parent, StepKind kind, std::uint32_t id, Node& child) {
+  const Node& p = nodes_[parent];
+  child.parent = parent;
+  child.depth = p.depth + 1;
+  if (!transition_.apply(p.state, kind, id, p.depth, child.state, child.step)) return false;
+  return scheduler_.schedule(nodes_, parent, child);
+}
+
+std::vector<Node> Search::successors(std::int64_t i, bool helpfulOnly) {
+  ++result_.stats.expanded;
+  std::vector<Node> out;
+  auto tryAdd = [&](StepKind kind, std::uint32_t id) {
+    Node child;
+    if (makeChild(i, kind, id, child)) {
+      ++result_.stats.generated;
+      out.push_back(std::move(child));
+    }
+  };
+  const Node& n = nodes_[i];
+  for (std::uint32_t k = 0; k < n.state.open.size(); ++k) tryAdd(StepKind::End, k);
+  if (n.state.timedLiteralsDone < task_.timedLiterals.size())
+    tryAdd(StepKind::TimedLiteral, n.state.timedLiteralsDone);
+  auto start = [&](std::uint32_t a) {
+    tryAdd(task_.actions[a].durative ? StepKind::Start : StepKind::Instant, a);
+  };
+  if (helpfulOnly) {
+    std::vector<std::uint32_t> helpful;
+    for (const auto& h : nodes_[i].helpful)
+      if (!h.end) helpful.push_back(h.action);
+    for (auto a : helpful) start(a);
+    return out;
+  }
+  const auto& words = n.state.facts.words;
+  std::vector<std::uint32_t> candidates = unanchored_;
+  for (std::size_t w = 0; w < words.size(); ++w)
+    for (std::uint64_t bits = words[w]; bits; bits &= bits - 1) {
+      auto f = static_cast<FactId>(w * 64 + static_cast<std::size_t>(__builtin_ctzll(bits)));
+      candidates.insert(candidates.end(), startsByAnchor_[f].begin(), startsByAnchor_[f].end());
+    }
+  std::sort(candidates.begin(), candidates.end());
+  for (auto a : candidates) start(a);
+  return out;
+}
+
+bool Search::accept(std::int64_t goal) {
+  const Node& g = nodes_[goal];
+  std::vector<const Node*> chain(g.depth, nullptr);
+  for (std::int64_t k = goal; k >= 0 && nodes_[k].depth > 0; k = nodes_[k].parent)
+    chain[nodes_[k].depth - 1] = &nodes_[k];
+  pddl::Plan plan;
+  std::vector<std::size_t> stepOfDepth(g.depth, 0);
+  for (std::uint32_t d = 0; d < g.depth; ++d) {
+    const Step& s = chain[d]->step;
+    if (s.kind == StepKind::TimedLiteral) continue;
+    if (s.kind == StepKind::End) {
+      auto& ps = plan.steps[stepOfDepth[s.startStep]];
+      ps.duration = g.times[d] - g.times[s.startStep];
+      continue;
+    }
+    const auto& a = task_.actions[s.action];
+    pddl::PlanStep ps;
+    ps.time = g.times[d];
+    ps.action = a.name;
+    ps.args = a.args;
+    if (s.kind == StepKind::Start) ps.duration = 0;
+    stepOfDepth[d] = plan.steps.size();
+    plan.steps.push_back(std::move(ps));
+  }
+  std::stable_sort(plan.steps.begin(), plan.steps.end(),
+                   [](const auto& a, const auto& b) { return a.time < b.time; });
+  double metric = g.makespan;
+  if (task_.metric) {
+    auto values = g.state.values;
+    values.push_back(g.makespan);
+    metric = planner::evaluate(*task_.metric, values);
+  }
+  if (result_.plan && metric >= result_.metric - 1e-9) return false;
+  pddl::ValidationOptions vo;
+  vo.tolerance = options_.separation;
+  // Times to the microsecond read better than 13.001999999999999; keep them when the plan
+  // stays valid so (a duration with more decimals may not allow it).
+  pddl::Plan rounded = plan;
+  auto micro = [](double x) { return std::round(x * 1e6) / 1e6; };
+  for (auto& ps : rounded.steps) {
+    if (ps.duration) ps.duration = micro(micro(ps.time + *ps.duration) - micro(ps.time));
+    ps.time = micro(ps.time);
+  }
+  auto check = pddl::validate(domain_, problem_, rounded, vo);
+  if (check.valid) {
+    plan = std::move(rounded);
+  } else {
+    check = pddl::validate(domain_, problem_, plan, vo);
+  }
+  if (!check.valid) {
+    ++result_.stats.invalidPlans;
+    result_.reason =
+        "planner bug: a plan failed validation: " + check.error + "\n" + pddl::writePlan(plan);
+    return false;
+  }
+  result_.status = PlanStatus::Solved;
+  result_.plan = std::move(plan);
+  result_.makespan = g.makespan;
+  result_.metric = metric;
+  ++result_.stats.plansFound;
+  if (result_.stats.firstPlanSeconds < 0)
+    result_.stats.firstPlanSeconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - started_).count();
+  if (task_.metricIsTotalTime) bound_ = g.makespan;
+  if (options_.onPlan) options_.onPlan(*result_.plan, result_.makespan, result_.metric);
+  return true;
+}
+
+Search::Outcome Search::hillClimb() {
+  std::int64_t current = 0;
+  while (true) {
+    if (transition_.goalReached(nodes_[current].state)) {
+      accept(current);
+      return Outcome::Found;
+    }
+    std::deque<std::int64_t> queue{current};
+    std::unordered_multimap<std::uint64_t, std::int64_t> seen;
+    seen.emplace(nodes_[current].state.hash(), current);
+    std::int64_t better = -1;
+    while (!queue.empty() && better < 0) {
+      std::int64_t u = queue.front();
+      queue.pop_front();
+      for (auto& kid : successors(u, true)) {
+        if (stop()) return Outcome::Stopped;
+        auto h = kid.state.hash();
+        bool dup = false;
+        for (auto [it, end] = seen.equal_range(h); it != end; ++it)
+          if (nodes_[it->second].state.sameAs(kid.state)) dup = true;
+        if (dup) continue;
+        std::int64_t k = store(std::move(kid));
+        seen.emplace(h, k);
+        evaluate(k);
+        if (std::isinf(nodes_[k].h)) continue;
+        if (nodes_[k].h < nodes_[current].h || transition_.goalReached(nodes_[k].state)) {
+          better = k;
+          break;
+        }
+        queue.push_back(k);
+      }
+    }
+    if (better < 0) return Outcome::Exhausted;
+    current = better;
+  }
+}
+
+Search::Outcome Search::bestFirst(double weight, bool greedy) {
+  nodes_.resize(1);
+  bytes_ = 0;
+  struct Entry {
+    double key1, key2;
+    std::uint64_t seq;
+    std::int64_t node;
+    bool operator>(const Entry& o) const {
+      if (key1 != o.key1) return key1 > o.key1;
+      if (key2 != o.key2) return key2 > o.key2;
+      return seq > o.seq;
+    }
+  };
+  std::priority_queue<Entry, std::vector<Entry>, std::greater<>> open;
+  std::unordered_multimap<std::uint64_t, std::int64_t> best;
+  std::uint64_t seq = 0;
+  auto keyOf = [&](const Node& n) {
+    if (greedy) return Entry{n.h, n.makespan, seq++, 0};
+    double remaining = n.estimate - n.makespan;
+    return Entry{n.makespan + weight * remaining, n.h, seq++, 0};
+  };
+  auto prune = [&](const Node& n) { return n.estimate >= bound_ - 1e-6; };
+  {
+    Entry e = keyOf(nodes_[0]);
+    e.node = 0;
+    open.push(e);
+    best.emplace(nodes_[0].state.hash(), 0);
+  }
+  while (!open.empty()) {
+    Entry top = open.top();
+    open.pop();
+    const std::int64_t u = top.node;
+    if (prune(nodes_[u])) continue;
+    if (!greedy && transition_.goalReached(nodes_[u].state)) {
+      accept(u);
+      continue;
+    }
+    for (auto& kid : successors(u, false)) {
+      if (stop()) return Outcome::Stopped;
+      auto h = kid.state.hash();
+      bool dominated = false;
+      std::int64_t replace = -1;
+      for (auto [it, end] = best.equal_range(h); it != end; ++it)
+        if (nodes_[it->second].state.sameAs(kid.state)) {
+          if (nodes_[it->second].makespan <= kid.makespan + 1e-9) dominated = true;
+          replace = it->second;
+        }
+      if (dominated) continue;
+      std::int64_t k = store(std::move(kid));
+      if (replace >= 0) {
+        for (auto [it, end] = best.equal_range(h); it != end; ++it)
+          if (it->second == replace) it->second = k;
+      } else {
+        best.emplace(h, k);
+      }
+      evaluate(k);
+      const Node& n = nodes_[k];
+      if (std::isinf(n.h) || prune(n)) continue;
+      if (greedy && transition_.goalReached(n.state)) {
+        if (accept(k)) return Outcome::Found;
+        continue;
+      }
+      Entry e = keyOf(n);
+      e.node = k;
+      open.push(e);
+    }
+  }
+  return Outcome::Exhausted;
+}
+
+PlanResult Search::run() {
+  started_ = std::chrono::steady_clock::now();
+  Node root;
+  root.state.facts = FactSet(task_.facts.size());
+  for (auto f : task_.initialFacts) root.state.facts.set(f);
+  root.state.values = task_.initialValues;
+  store(std::move(root));
+  evaluate(0);
+  result_.stats.initialHeuristic = nodes_[0].h;
+  auto finish = [&](PlanStatus noPlan, std::string reason) {
+    if (!result_.plan) {
+      result_.status = noPlan;
+      if (result_.reason.empty() || noPlan != PlanStatus::Unsolvable) result_.reason = reason;
+    }
+    return result_;
+  };
+  if (std::isinf(nodes_[0].h))
+    return finish(PlanStatus::Unsolvable,
+                  "the goals cannot be reached even ignoring deletes (relaxed planning graph)");
+  Outcome o = hillClimb();
+  if (o == Outcome::Stopped) return finish(stopStatus_, stopReason_);
+  if (!result_.plan) {
+    o = bestFirst(1, true);
+    if (o == Outcome::Stopped) return finish(stopStatus_, stopReason_);
+    if (!result_.plan)
+      return finish(PlanStatus::Unsolvable, "search space exhausted: no plan exists");
+  }
+  if (options_.firstPlanOnly) return result_;
+  for (double w : {3.0, 2.0, 1.5, 1.0}) {
+    o = bestFirst(w, false);
+    if (o == Outcome::Stopped) return result_;
+  }
+  result_.exhausted = true;
+  return result_;
+}
+
+}  // namespace ontoplan::planner::detail

@@ -1,0 +1,58 @@
+#pragma once
+// The search: enforced hill-climbing on helpful snaps for a first plan, greedy best-first
+// search when it fails, then anytime weighted A* on makespan bounded by the best plan
+// (internal to planner/).
+#include <chrono>
+#include <deque>
+#include <unordered_map>
+
+#include "ontoplan/planner/planner.hpp"
+#include "schedule.hpp"
+#include "snap_transition.hpp"
+#include "temporal_rpg.hpp"
+
+namespace ontoplan::planner::detail {
+
+class Search {
+ public:
+  Search(const Task& task, const pddl::Domain& domain, const pddl::Problem& problem,
+         const PlannerOptions& options);
+  PlanResult run();
+
+ private:
+  enum class Outcome { Found, Exhausted, Stopped };
+
+  void evaluate(std::int64_t i);
+  /// Children of node `i`; only the helpful snaps of its relaxed plan when `helpfulOnly`.
+  std::vector<Node> successors(std::int64_t i, bool helpfulOnly);
+  bool makeChild(std::int64_t parent, StepKind kind, std::uint32_t id, Node& child);
+  std::int64_t store(Node&& n);
+  bool stop();
+
+  Outcome hillClimb();
+  Outcome bestFirst(double weight, bool greedy);
+  /// A goal node: extract, validate and report its plan; true when it is a better one.
+  bool accept(std::int64_t goal);
+
+  const Task& task_;
+  const pddl::Domain& domain_;
+  const pddl::Problem& problem_;
+  const PlannerOptions& options_;
+  SnapTransition transition_;
+  Scheduler scheduler_;
+  TemporalRpg rpg_;
+  std::deque<Node> nodes_;
+  std::vector<std::vector<std::uint32_t>> startsByAnchor_;
+  std::vector<std::uint32_t> unanchored_;
+  std::vector<double> factTimes_;
+  std::vector<std::uint32_t> factStamp_;
+  std::uint32_t stamp_ = 0;
+  std::chrono::steady_clock::time_point started_;
+  std::size_t bytes_ = 0;
+  PlanResult result_;
+  double bound_ = kInfinity;
+  std::string stopReason_;
+  PlanStatus stopStatus_ = PlanStatus::TimeLimit;
+};
+
+}  // namespace ontoplan::planner::detail

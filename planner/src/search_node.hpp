@@ -1,0 +1,82 @@
+#pragma once
+// Search states and plan steps of the forward partial-order search (internal to planner/).
+#include <cstdint>
+#include <limits>
+#include <vector>
+
+#include "ontoplan/planner/task.hpp"
+
+namespace ontoplan::planner::detail {
+
+constexpr double kInfinity = std::numeric_limits<double>::infinity();
+
+/// A set of facts as bits.
+struct FactSet {
+  std::vector<std::uint64_t> words;
+  explicit FactSet(std::size_t n = 0) : words((n + 63) / 64, 0) {}
+  bool test(FactId f) const { return (words[f >> 6] >> (f & 63)) & 1u; }
+  void set(FactId f) { words[f >> 6] |= std::uint64_t{1} << (f & 63); }
+  void reset(FactId f) { words[f >> 6] &= ~(std::uint64_t{1} << (f & 63)); }
+  bool operator==(const FactSet&) const = default;
+};
+
+/// A durative action that has started and not yet ended.
+struct OpenAction {
+  std::uint32_t action = 0;
+  std::uint32_t startStep = 0;  // depth of its start step
+  double minDuration = 0, maxDuration = kInfinity;
+  bool operator==(const OpenAction&) const = default;
+};
+
+/// The world after a sequence of snaps: facts, fluent values, open actions, timed literals
+/// already past.
+struct State {
+  FactSet facts;
+  std::vector<double> values;
+  std::vector<OpenAction> open;  // in start order
+  std::uint32_t timedLiteralsDone = 0;
+  std::uint64_t hash() const;
+  /// Equal as a planning state: same facts, values, set of open actions (by action) and
+  /// timed literals. Where actions started does not count.
+  bool sameAs(const State& o) const;
+};
+
+/// What a new step is: the start or end of a durative action, an instantaneous action, or a
+/// timed initial literal.
+enum class StepKind : std::uint8_t { Start, End, Instant, TimedLiteral };
+
+/// One step of a plan, with what later steps must be ordered after.
+struct Step {
+  StepKind kind = StepKind::Instant;
+  std::uint32_t action = 0;                         // or the timed literal's index
+  std::uint32_t startStep = 0;                      // End: the depth of its start
+  double minDuration = 0, maxDuration = kInfinity;  // End
+  /// Facts whose value this step reads (conditions, invariants, effects that change nothing)
+  /// and facts whose value it changes.
+  std::vector<FactId> reads, changes;
+  /// Fluents it reads; fluents it updates, additively (increase/decrease) or not.
+  std::vector<FluentId> fluentReads, additiveWrites, otherWrites;
+  /// Ordering: this step at least `gap` after step `from` (depth).
+  std::vector<std::pair<std::uint32_t, double>> after;
+};
+
+/// A snap the relaxed plan starts from a state: worth trying first.
+struct HelpfulSnap {
+  std::uint32_t action = 0;
+  bool end = false;
+};
+
+/// A node of the search: the state after its step, and the times of every step so far.
+struct Node {
+  std::int64_t parent = -1;
+  std::uint32_t depth = 0;  // number of steps
+  Step step;                // the last step (none at the root)
+  State state;
+  std::vector<double> times;  // earliest time of each step
+  double makespan = 0;
+  double h = kInfinity;  // relaxed plan size
+  double estimate = 0;   // lower bound on the makespan of a plan through here
+  std::vector<HelpfulSnap> helpful;
+};
+
+}  // namespace ontoplan::planner::detail

@@ -1,0 +1,163 @@
+#include "snap_transition.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace ontoplan::planner::detail {
+
+namespace {
+
+template <typename T>
+void addUnique(std::vector<T>& v, T x) {
+  if (std::find(v.begin(), v.end(), x) == v.end()) v.push_back(x);
+}
+
+}  // namespace
+
+bool SnapTransition::holds(const ConditionSet& c, const State& s) const {
+  for (auto f : c.positive)
+    if (!s.facts.test(f)) return false;
+  for (auto f : c.negative)
+    if (s.facts.test(f)) return false;
+  for (auto i : c.numeric) {
+    const auto& nc = task_.numConditions[i];
+    if (!compare(evaluate(nc.lhs, s.values), nc.op, evaluate(nc.rhs, s.values))) return false;
+  }
+  return true;
+}
+
+bool SnapTransition::goalReached(const State& s) const {
+  return s.open.empty() && s.timedLiteralsDone == task_.timedLiterals.size() &&
+         holds(task_.goal, s);
+}
+
+void SnapTransition::noteReads(const ConditionSet& c, Step& step) const {
+  for (auto f : c.positive) addUnique(step.reads, f);
+  for (auto f : c.negative) addUnique(step.reads, f);
+  for (auto i : c.numeric) {
+    for (auto f : task_.numConditions[i].lhs.fluents()) addUnique(step.fluentReads, f);
+    for (auto f : task_.numConditions[i].rhs.fluents()) addUnique(step.fluentReads, f);
+  }
+}
+
+void SnapTransition::applyEffects(const EffectSet& e, const State& before, State& after,
+                                  Step& step) const {
+  for (auto f : e.del) {
+    if (after.facts.test(f)) {
+      after.facts.reset(f);
+      addUnique(step.changes, f);
+    } else {
+      addUnique(step.reads, f);
+    }
+  }
+  for (auto f : e.add) {
+    if (!after.facts.test(f)) {
+      after.facts.set(f);
+      addUnique(step.changes, f);
+    } else {
+      addUnique(step.reads, f);
+    }
+  }
+  for (const auto& n : e.numeric) {
+    double v = evaluate(n.value, before.values);
+    for (auto f : n.value.fluents()) addUnique(step.fluentReads, f);
+    double& x = after.values[n.fluent];
+    switch (n.kind) {
+      case pddl::Effect::Kind::Assign:
+        x = v;
+        break;
+      case pddl::Effect::Kind::Increase:
+        x += v;
+        break;
+      case pddl::Effect::Kind::Decrease:
+        x -= v;
+        break;
+      case pddl::Effect::Kind::ScaleUp:
+        x *= v;
+        break;
+      case pddl::Effect::Kind::ScaleDown:
+        x = v == 0 ? std::nan("") : x / v;
+        break;
+      default:
+        break;
+    }
+    bool additive =
+        n.kind == pddl::Effect::Kind::Increase || n.kind == pddl::Effect::Kind::Decrease;
+    addUnique(additive ? step.additiveWrites : step.otherWrites, n.fluent);
+  }
+  // A fact both read and changed is changed.
+  std::erase_if(step.reads, [&](FactId f) {
+    return std::find(step.changes.begin(), step.changes.end(), f) != step.changes.end();
+  });
+}
+
+bool SnapTransition::apply(const State& state, StepKind kind, std::uint32_t id, std::uint32_t depth,
+                           State& out, Step& step) const {
+  step = Step{};
+  step.kind = kind;
+  out = state;
+  switch (kind) {
+    case StepKind::Start: {
+      const auto& a = task_.actions[id];
+      for (const auto& o : state.open)
+        if (o.action == id) return false;  // no self-overlap
+      if (!holds(a.atStart, state)) return false;
+      double lb = 0, ub = kInfinity;
+      for (const auto& [op, bound] : a.duration) {
+        double v = evaluate(bound, state.values);
+        if (std::isnan(v)) return false;
+        for (auto f : bound.fluents()) addUnique(step.fluentReads, f);
+        if (op == pddl::Comparison::Equal || op == pddl::Comparison::GreaterEqual ||
+            op == pddl::Comparison::Greater)
+          lb = std::max(lb, v);
+        if (op == pddl::Comparison::Equal || op == pddl::Comparison::LessEqual ||
+            op == pddl::Comparison::Less)
+          ub = std::min(ub, v);
+      }
+      if (lb > ub + 1e-9) return false;
+      step.action = id;
+      noteReads(a.atStart, step);
+      noteReads(a.overAll, step);
+      applyEffects(a.startEffects, state, out, step);
+      if (!holds(a.overAll, out)) return false;
+      out.open.push_back({id, depth, lb, ub});
+      break;
+    }
+    case StepKind::End: {
+      const OpenAction o = state.open[id];
+      const auto& a = task_.actions[o.action];
+      if (!holds(a.atEnd, state)) return false;
+      step.action = o.action;
+      step.startStep = o.startStep;
+      step.minDuration = o.minDuration;
+      step.maxDuration = o.maxDuration;
+      noteReads(a.atEnd, step);
+      noteReads(a.overAll, step);
+      out.open.erase(out.open.begin() + id);
+      applyEffects(a.endEffects, state, out, step);
+      break;
+    }
+    case StepKind::Instant: {
+      const auto& a = task_.actions[id];
+      if (!holds(a.atStart, state)) return false;
+      step.action = id;
+      noteReads(a.atStart, step);
+      applyEffects(a.startEffects, state, out, step);
+      break;
+    }
+    case StepKind::TimedLiteral: {
+      const auto& tl = task_.timedLiterals[id];
+      step.action = id;
+      EffectSet e;
+      (tl.add ? e.add : e.del).push_back(tl.fact);
+      applyEffects(e, state, out, step);
+      out.timedLiteralsDone = id + 1;
+      break;
+    }
+  }
+  for (const auto& o : out.open)
+    if (!holds(task_.actions[o.action].overAll, out)) return false;
+  return true;
+}
+
+}  // namespace ontoplan::planner::detail

@@ -1,0 +1,31 @@
+#pragma once
+// Applying one snap (a start, an end, an instantaneous action or a timed literal) to a state:
+// whether it may happen, the state after it, and the footprint later steps are ordered by
+// (internal to planner/).
+#include <cstdint>
+
+#include "ontoplan/planner/task.hpp"
+#include "search_node.hpp"
+
+namespace ontoplan::planner::detail {
+
+class SnapTransition {
+ public:
+  explicit SnapTransition(const Task& task) : task_(task) {}
+
+  /// Fills `out` and `step` and returns true when the snap may happen in `state`: its
+  /// conditions hold, its duration bounds are consistent (a start), and every invariant of the
+  /// actions left open holds afterwards. For an end, `id` is the index in state.open.
+  bool apply(const State& state, StepKind kind, std::uint32_t id, std::uint32_t depth, State& out,
+             Step& step) const;
+
+  bool holds(const ConditionSet& c, const State& s) const;
+  bool goalReached(const State& s) const;
+
+ private:
+  void applyEffects(const EffectSet& e, const State& before, State& after, Step& step) const;
+  void noteReads(const ConditionSet& c, Step& step) const;
+  const Task& task_;
+};
+
+}  // namespace ontoplan::planner::detail

@@ -1,0 +1,364 @@
+#include "temporal_rpg.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <functional>
+
+namespace ontoplan::planner::detail {
+
+namespace {
+
+using Op = NumExpr::Op;
+
+std::optional<Linear> linearAt(const NumExpr& e, std::uint32_t i) {
+  const auto& n = e.nodes[i];
+  switch (n.op) {
+    case Op::Const:
+      return Linear{n.value, {}};
+    case Op::Fluent:
+      return Linear{0, {{n.a, 1.0}}};
+    case Op::Duration:
+      return std::nullopt;
+    case Op::Neg: {
+      auto a = linearAt(e, n.a);
+      if (!a) return a;
+      a->constant = -a->constant;
+      for (auto& t : a->terms) t.second = -t.second;
+      return a;
+    }
+    case Op::Add:
+    case Op::Sub: {
+      auto a = linearAt(e, n.a), b = linearAt(e, n.b);
+      if (!a || !b) return std::nullopt;
+      double s = n.op == Op::Add ? 1 : -1;
+      a->constant += s * b->constant;
+      for (auto [f, c] : b->terms) a->terms.emplace_back(f, s * c);
+      return a;
+    }
+    case Op::Mul:
+    case Op::Div: {
+      auto a = linearAt(e, n.a), b = linearAt(e, n.b);
+      if (!a || !b) return std::nullopt;
+      if (n.op == Op::Div) {
+        if (!b->terms.empty() || b->constant == 0) return std::nullopt;
+        b->constant = 1 / b->constant;
+      }
+      if (!b->terms.empty()) std::swap(a, b);
+      if (!b->terms.empty()) return std::nullopt;
+      a->constant *= b->constant;
+      for (auto& t : a->terms) t.second *= b->constant;
+      return a;
+    }
+  }
+  return std::nullopt;
+}
+
+}  // namespace
+
+std::optional<Linear> linearize(const NumExpr& e) {
+  if (e.nodes.empty()) return Linear{};
+  auto l = linearAt(e, static_cast<std::uint32_t>(e.nodes.size() - 1));
+  if (!l) return l;
+  std::sort(l->terms.begin(), l->terms.end());
+  std::vector<std::pair<FluentId, double>> merged;
+  for (auto [f, c] : l->terms) {
+    if (!merged.empty() && merged.back().first == f)
+      merged.back().second += c;
+    else
+      merged.emplace_back(f, c);
+  }
+  l->terms = std::move(merged);
+  return l;
+}
+
+TemporalRpg::TemporalRpg(const Task& task, double separation) : task_(task), eps_(separation) {
+  const auto nActions = task.actions.size();
+  snaps_.resize(2 * nActions);
+  factUsers_.resize(task.facts.size());
+  conditionUsers_.resize(task.numConditions.size());
+  fluentConditions_.resize(task.fluents.size());
+  constantMinDuration_.assign(nActions, 0);
+  for (std::uint32_t a = 0; a < nActions; ++a) {
+    const auto& g = task.actions[a];
+    Snap& s = snaps_[2 * a];
+    s.pre = g.atStart.positive;
+    s.pre.insert(s.pre.end(), g.overAll.positive.begin(), g.overAll.positive.end());
+    s.numPre = g.atStart.numeric;
+    s.numPre.insert(s.numPre.end(), g.overAll.numeric.begin(), g.overAll.numeric.end());
+    s.add = g.startEffects.add;
+    s.numeric = &g.startEffects.numeric;
+    Snap& e = snaps_[2 * a + 1];
+    e.pre = g.atEnd.positive;
+    e.numPre = g.atEnd.numeric;
+    e.add = g.endEffects.add;
+    e.numeric = &g.endEffects.numeric;
+    for (std::uint32_t k = 2 * a; k <= 2 * a + 1; ++k) {
+      auto& p = snaps_[k].pre;
+      std::sort(p.begin(), p.end());
+      p.erase(std::unique(p.begin(), p.end()), p.end());
+      for (auto f : p) factUsers_[f].push_back(k);
+      for (auto c : snaps_[k].numPre) conditionUsers_[c].push_back(k);
+    }
+    bool constant = true;
+    for (const auto& [op, bound] : g.duration)
+      if (!bound.isConstant()) constant = false;
+    constantMinDuration_[a] = constant ? minDuration(a, {}) : std::nan("");
+  }
+  for (std::uint32_t c = 0; c < task.numConditions.size(); ++c) {
+    const auto& nc = task.numConditions[c];
+    NumExpr diff = nc.lhs;
+    auto offset = static_cast<std::uint32_t>(diff.nodes.size());
+    for (auto n : nc.rhs.nodes) {
+      if (n.op != Op::Const && n.op != Op::Fluent && n.op != Op::Duration) {
+        n.a += offset;
+        if (n.op != Op::Neg) n.b += offset;
+      }
+      diff.nodes.push_back(n);
+    }
+    diff.nodes.push_back(
+        {Op::Sub, offset - 1, static_cast<std::uint32_t>(diff.nodes.size() - 1), 0});
+    linear_.push_back(linearize(diff));
+    if (linear_.back())
+      for (auto [f, coef] : linear_.back()->terms)
+        if (f < fluentConditions_.size()) fluentConditions_[f].push_back(c);
+  }
+}
+
+double TemporalRpg::minDuration(std::uint32_t action, const std::vector<double>& values) const {
+  if (action < constantMinDuration_.size() && !std::isnan(constantMinDuration_[action]))
+    return constantMinDuration_[action];
+  double lb = 0;
+  for (const auto& [op, bound] : task_.actions[action].duration) {
+    if (op == pddl::Comparison::LessEqual || op == pddl::Comparison::Less) continue;
+    double v = planner::evaluate(bound, values);
+    if (!std::isnan(v)) lb = std::max(lb, v);
+  }
+  return lb;
+}
+
+bool TemporalRpg::satisfied(std::uint32_t c) const {
+  const auto& l = linear_[c];
+  if (!l) return true;  // not linear: assumed reachable
+  double mx = l->constant, mn = l->constant;
+  for (auto [f, coef] : l->terms) {
+    mx += coef > 0 ? coef * hi_[f] : coef * lo_[f];
+    mn += coef > 0 ? coef * lo_[f] : coef * hi_[f];
+  }
+  if (std::isnan(mx) || std::isnan(mn)) return false;
+  constexpr double tol = 1e-9;
+  switch (task_.numConditions[c].op) {
+    case pddl::Comparison::GreaterEqual:
+      return mx >= -tol;
+    case pddl::Comparison::Greater:
+      return mx > tol;
+    case pddl::Comparison::LessEqual:
+      return mn <= tol;
+    case pddl::Comparison::Less:
+      return mn < -tol;
+    case pddl::Comparison::Equal:
+      return mn <= tol && mx >= -tol;
+  }
+  return false;
+}
+
+void TemporalRpg::push(double t, std::uint32_t code) {
+  heap_.emplace_back(t, code);
+  std::push_heap(heap_.begin(), heap_.end(), std::greater<>());
+}
+
+void TemporalRpg::fire(std::uint32_t s, double t, const std::vector<double>& values) {
+  snapTime_[s] = t;
+  if (s % 2 == 1 && isOpen_[s / 2]) {
+    --openLeft_;
+    estimate_ = std::max(estimate_, t);
+  }
+  const auto F = static_cast<std::uint32_t>(task_.facts.size());
+  const auto C = static_cast<std::uint32_t>(task_.numConditions.size());
+  for (auto f : snaps_[s].add)
+    if (t + eps_ < factTime_[f]) {
+      factTime_[f] = t + eps_;
+      factAchiever_[f] = s;
+      push(t + eps_, f);
+    }
+  std::uint32_t a = s / 2;
+  if (s % 2 == 0 && task_.actions[a].durative && !isOpen_[a])
+    push(t + std::max(eps_, minDuration(a, values)), F + C + a);
+  for (const auto& e : *snaps_[s].numeric) {
+    double v = planner::evaluate(e.value, values);
+    if (std::isnan(v)) continue;
+    double& h = hi_[e.fluent];
+    double& l = lo_[e.fluent];
+    switch (e.kind) {
+      case pddl::Effect::Kind::Increase:
+        (v >= 0 ? h : l) += v;
+        break;
+      case pddl::Effect::Kind::Decrease:
+        (v >= 0 ? l : h) -= v;
+        break;
+      case pddl::Effect::Kind::Assign:
+        if (std::isnan(h)) h = l = v;
+        h = std::max(h, v);
+        l = std::min(l, v);
+        break;
+      default:
+        h = kInfinity;
+        l = -kInfinity;
+        break;
+    }
+    fluentContributors_[e.fluent].push_back(s);
+    for (auto c : fluentConditions_[e.fluent]) {
+      if (conditionDone_[c] || conditionTime_[c] <= t + eps_ || !satisfied(c)) continue;
+      conditionTime_[c] = t + eps_;
+      auto& who = conditionAchievers_[c];
+      who.clear();
+      for (auto [f, coef] : linear_[c]->terms)
+        who.insert(who.end(), fluentContributors_[f].begin(), fluentContributors_[f].end());
+      push(t + eps_, F + c);
+    }
+  }
+}
+
+void TemporalRpg::needFact(FactId f, const State& state) {
+  if (state.facts.test(f) || factAchiever_[f] < 0) return;
+  addToPlan(static_cast<std::uint32_t>(factAchiever_[f]), state);
+}
+
+void TemporalRpg::needCondition(std::uint32_t c, const State& state) {
+  const auto& nc = task_.numConditions[c];
+  if (compare(planner::evaluate(nc.lhs, state.values), nc.op,
+              planner::evaluate(nc.rhs, state.values)))
+    return;
+  for (auto s : conditionAchievers_[c]) addToPlan(s, state);
+}
+
+void TemporalRpg::addToPlan(std::uint32_t s, const State& state) {
+  if (inPlan_[s]) return;
+  inPlan_[s] = 1;
+  plan_.push_back(s);
+  for (auto f : snaps_[s].pre) needFact(f, state);
+  for (auto c : snaps_[s].numPre) needCondition(c, state);
+  std::uint32_t a = s / 2;
+  if (!task_.actions[a].durative) return;
+  if (s % 2 == 1 && !isOpen_[a]) addToPlan(s - 1, state);
+  if (s % 2 == 0) addToPlan(s + 1, state);
+}
+
+RpgResult TemporalRpg::evaluate(const State& state, const std::vector<double>& factTimes,
+                                const std::vector<double>& openStarts) {
+  const auto F = static_cast<std::uint32_t>(task_.facts.size());
+  const auto C = static_cast<std::uint32_t>(task_.numConditions.size());
+  const auto S = static_cast<std::uint32_t>(snaps_.size());
+  factTime_.assign(F, kInfinity);
+  factAchiever_.assign(F, -1);
+  factDone_.assign(F, 0);
+  conditionTime_.assign(C, kInfinity);
+  conditionDone_.assign(C, 0);
+  conditionAchievers_.resize(C);
+  for (auto& a : conditionAchievers_) a.clear();
+  snapTime_.assign(S, kInfinity);
+  inPlan_.assign(S, 0);
+  isOpen_.assign(task_.actions.size(), 0);
+  hi_ = state.values;
+  lo_ = state.values;
+  fluentContributors_.resize(task_.fluents.size());
+  for (auto& c : fluentContributors_) c.clear();
+  heap_.clear();
+  plan_.clear();
+
+  pending_.resize(S);
+  for (std::uint32_t s = 0; s < S; ++s)
+    pending_[s] = static_cast<std::uint32_t>(snaps_[s].pre.size() + snaps_[s].numPre.size()) +
+                  (s % 2 == 1 ? 1u : 0u);
+  for (FactId f = 0; f < F; ++f)
+    if (state.facts.test(f)) {
+      factTime_[f] = factTimes[f];
+      push(factTimes[f], f);
+    }
+  // Timed literals still to come add their facts at their times.
+  for (std::size_t i = state.timedLiteralsDone; i < task_.timedLiterals.size(); ++i) {
+    const auto& tl = task_.timedLiterals[i];
+    if (tl.add && tl.time < factTime_[tl.fact]) {
+      factTime_[tl.fact] = tl.time;
+      push(tl.time, tl.fact);
+    }
+  }
+  for (std::uint32_t c = 0; c < C; ++c)
+    if (satisfied(c)) {
+      conditionTime_[c] = 0;
+      push(0, F + c);
+    }
+  double openEnds = 0;
+  openLeft_ = state.open.size();
+  estimate_ = 0;
+  for (std::size_t i = 0; i < state.open.size(); ++i) {
+    const auto& o = state.open[i];
+    isOpen_[o.action] = 1;
+    double t = openStarts[i] + std::max(eps_, o.minDuration);
+    openEnds = std::max(openEnds, t);
+    push(t, F + C + o.action);
+  }
+  for (std::uint32_t s = 0; s < S; s += 2)
+    if (pending_[s] == 0) fire(s, 0, state.values);
+
+  std::size_t goalsLeft = task_.goal.positive.size() + task_.goal.numeric.size();
+  std::vector<char> isGoalFact(F, 0), isGoalCondition(C, 0);
+  for (auto f : task_.goal.positive) isGoalFact[f] = 1;
+  for (auto c : task_.goal.numeric) isGoalCondition[c] = 1;
+  auto release = [&](std::uint32_t s, double t) {
+    if (pending_[s] > 0 && --pending_[s] == 0) fire(s, t, state.values);
+  };
+  while (!heap_.empty() && (goalsLeft > 0 || openLeft_ > 0)) {
+    std::pop_heap(heap_.begin(), heap_.end(), std::greater<>());
+    auto [t, code] = heap_.back();
+    heap_.pop_back();
+    if (code < F) {
+      if (factDone_[code] || t > factTime_[code]) continue;
+      factDone_[code] = 1;
+      if (isGoalFact[code]) {
+        --goalsLeft;
+        estimate_ = std::max(estimate_, t - eps_);
+      }
+      for (auto s : factUsers_[code]) release(s, t);
+    } else if (code < F + C) {
+      std::uint32_t c = code - F;
+      if (conditionDone_[c] || t > conditionTime_[c]) continue;
+      conditionDone_[c] = 1;
+      if (isGoalCondition[c]) {
+        --goalsLeft;
+        estimate_ = std::max(estimate_, t - eps_);
+      }
+      for (auto s : conditionUsers_[c]) release(s, t);
+    } else {
+      std::uint32_t a = code - F - C;
+      std::uint32_t end = 2 * a + 1;
+      release(end, t);
+    }
+  }
+  RpgResult r;
+  if (goalsLeft > 0 || openLeft_ > 0) return r;
+  for (auto f : task_.goal.positive) needFact(f, state);
+  for (auto c : task_.goal.numeric) needCondition(c, state);
+  std::size_t count = plan_.size();
+  for (const auto& o : state.open)
+    if (!inPlan_[2 * o.action + 1]) ++count;
+  r.h = static_cast<double>(count);
+  r.estimate = std::max(estimate_, openEnds);
+  for (auto s : plan_) {
+    std::uint32_t a = s / 2;
+    bool end = s % 2 == 1;
+    if (end && !isOpen_[a]) continue;
+    bool now = true;
+    for (auto f : snaps_[s].pre)
+      if (!state.facts.test(f)) now = false;
+    for (auto c : snaps_[s].numPre)
+      if (now) {
+        const auto& nc = task_.numConditions[c];
+        now = compare(planner::evaluate(nc.lhs, state.values), nc.op,
+                      planner::evaluate(nc.rhs, state.values));
+      }
+    if (now) r.helpful.push_back({a, end});
+  }
+  return r;
+}
+
+}  // namespace ontoplan::planner::detail

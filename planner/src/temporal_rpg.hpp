@@ -1,0 +1,73 @@
+#pragma once
+// The temporal relaxed planning graph heuristic: deletes ignored, each snap at the earliest
+// time its conditions allow, ends a duration after their starts, numeric conditions met by
+// the relaxed sum of updates (internal to planner/).
+#include <cstdint>
+#include <optional>
+#include <vector>
+
+#include "ontoplan/planner/task.hpp"
+#include "search_node.hpp"
+
+namespace ontoplan::planner::detail {
+
+/// A linear form c0 + sum(c_i * f_i), for relaxed numeric reasoning.
+struct Linear {
+  double constant = 0;
+  std::vector<std::pair<FluentId, double>> terms;
+};
+std::optional<Linear> linearize(const NumExpr& e);
+
+struct RpgResult {
+  double h = kInfinity;  // snaps in the relaxed plan (infinite: goals unreachable)
+  double estimate = 0;   // earliest time the relaxed plan reaches the goals
+  std::vector<HelpfulSnap> helpful;
+};
+
+class TemporalRpg {
+ public:
+  TemporalRpg(const Task& task, double separation);
+
+  /// `factTimes[f]`: when true fact f became available (the time of the step that made it
+  /// true, plus the separation; 0 for initial facts). `openStarts[i]`: the start time of
+  /// state.open[i].
+  RpgResult evaluate(const State& state, const std::vector<double>& factTimes,
+                     const std::vector<double>& openStarts);
+
+  /// The shortest duration the action may take in a state with these values.
+  double minDuration(std::uint32_t action, const std::vector<double>& values) const;
+
+ private:
+  struct Snap {
+    std::vector<FactId> pre;
+    std::vector<std::uint32_t> numPre;
+    std::vector<FactId> add;
+    const std::vector<NumEffect>* numeric = nullptr;
+  };
+  bool satisfied(std::uint32_t condition) const;
+  void fire(std::uint32_t snap, double t, const std::vector<double>& values);
+  void push(double t, std::uint32_t code);
+  void addToPlan(std::uint32_t snap, const State& state);
+  void needFact(FactId f, const State& state);
+  void needCondition(std::uint32_t c, const State& state);
+
+  const Task& task_;
+  double eps_;
+  std::vector<Snap> snaps_;  // 2a: start (or the instantaneous action), 2a+1: end
+  std::vector<std::vector<std::uint32_t>> factUsers_, conditionUsers_, fluentConditions_;
+  std::vector<std::optional<Linear>> linear_;
+  std::vector<double> constantMinDuration_;  // NaN when it depends on the state
+
+  // Scratch of one evaluation.
+  std::vector<double> factTime_, conditionTime_, snapTime_, hi_, lo_;
+  std::vector<std::int64_t> factAchiever_;
+  std::vector<std::vector<std::uint32_t>> conditionAchievers_, fluentContributors_;
+  std::vector<std::uint32_t> pending_;
+  std::vector<char> factDone_, conditionDone_, inPlan_, isOpen_;
+  std::vector<std::pair<double, std::uint32_t>> heap_;
+  std::vector<std::uint32_t> plan_;
+  std::size_t openLeft_ = 0;
+  double estimate_ = 0;
+};
+
+}  // namespace ontoplan::planner::detail
