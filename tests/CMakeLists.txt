@@ -56,3 +56,12 @@ gtest_discover_tests(pddl_tests DISCOVERY_TIMEOUT 30)
 
 add_test(NAME cli_pddl COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/pddl_cli_test.sh
          $<TARGET_FILE:ontoplan> ${CMAKE_CURRENT_SOURCE_DIR}/data/pddl)
+
+add_executable(planner_tests
+  planner/planner_test.cpp
+)
+target_link_libraries(planner_tests PRIVATE ontoplan::planner ontoplan::pddl ontoplan::kb GTest::gtest_main)
+target_compile_definitions(planner_tests PRIVATE
+  ONTOPLAN_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
+  ONTOPLAN_SOURCE="${ONTOPLAN_SOURCE_DIR}")
+gtest_discover_tests(planner_tests DISCOVERY_TIMEOUT 30)

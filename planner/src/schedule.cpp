@@ -24,7 +24,8 @@ void Scheduler::orderAfterDependencies(const std::deque<Node>& nodes, std::int64
     for (auto f : *w)
       if (!contains(fluents, f)) fluents.push_back(f);
   std::vector<char> fluentDone(fluents.size(), 0);
-  std::size_t open = facts.size() + fluents.size();
+  std::size_t open = facts.size() + fluents.size() + (s.kind == StepKind::Start ? 1 : 0);
+  bool selfOrdered = false;
   auto edge = [&](std::uint32_t depth) {
     for (auto& [from, gap] : s.after)
       if (from == depth) return;
@@ -35,6 +36,13 @@ void Scheduler::orderAfterDependencies(const std::deque<Node>& nodes, std::int64
     if (node.depth == 0) break;
     const Step& j = node.step;
     const std::uint32_t depth = node.depth - 1;
+    // No self-overlap: a start follows the last end of the same action.
+    if (s.kind == StepKind::Start && j.kind == StepKind::End && j.action == s.action &&
+        !selfOrdered) {
+      edge(depth);
+      selfOrdered = true;
+      --open;
+    }
     for (auto f : j.changes)
       for (std::size_t i = 0; i < facts.size(); ++i)
         if (!factDone[i] && facts[i] == f) {
@@ -87,13 +95,13 @@ bool Scheduler::schedule(const std::deque<Node>& nodes, std::int64_t parent, Nod
     t = fixed;
   }
   child.times.push_back(t);
+  child.makespan = nodes[parent].makespan;
+  if (s.kind != StepKind::TimedLiteral) child.makespan = std::max(child.makespan, t);
   if (s.kind == StepKind::End && s.maxDuration < kInfinity &&
       child.times[s.startStep] < t - s.maxDuration - 1e-9) {
     child.times[s.startStep] = t - s.maxDuration;
     if (!propagate(nodes, parent, child, s.startStep)) return false;
   }
-  child.makespan = 0;
-  for (double x : child.times) child.makespan = std::max(child.makespan, x);
   return true;
 }
 
@@ -124,6 +132,9 @@ bool Scheduler::propagate(const std::deque<Node>& nodes, std::int64_t parent, No
       work.push_back(v);
     }
   }
+  for (std::uint32_t k = 0; k < n; ++k)
+    if (steps[k]->kind != StepKind::TimedLiteral)
+      child.makespan = std::max(child.makespan, times[k]);
   return true;
 }
 

@@ -226,9 +226,12 @@ bool Search::accept(std::int64_t goal) {
         "planner bug: a plan failed validation: " + check.error + "\n" + pddl::writePlan(plan);
     return false;
   }
+  double makespan = 0;
+  for (const auto& ps : plan.steps)
+    makespan = std::max(makespan, ps.time + ps.duration.value_or(0));
   result_.status = PlanStatus::Solved;
   result_.plan = std::move(plan);
-  result_.makespan = g.makespan;
+  result_.makespan = makespan;
   result_.metric = metric;
   ++result_.stats.plansFound;
   if (result_.stats.firstPlanSeconds < 0)

@@ -188,6 +188,11 @@ void TemporalRpg::fire(std::uint32_t s, double t, const std::vector<double>& val
     if (std::isnan(v)) continue;
     double& h = hi_[e.fluent];
     double& l = lo_[e.fluent];
+    double before = values[e.fluent];
+    double amount = e.kind == pddl::Effect::Kind::Increase   ? v
+                    : e.kind == pddl::Effect::Kind::Decrease ? -v
+                    : e.kind == pddl::Effect::Kind::Assign   ? v - before
+                                                             : std::nan("");
     switch (e.kind) {
       case pddl::Effect::Kind::Increase:
         (v >= 0 ? h : l) += v;
@@ -205,14 +210,14 @@ void TemporalRpg::fire(std::uint32_t s, double t, const std::vector<double>& val
         l = -kInfinity;
         break;
     }
-    fluentContributors_[e.fluent].push_back(s);
+    if (!std::isnan(amount)) fluentContributors_[e.fluent].emplace_back(s, amount);
     for (auto c : fluentConditions_[e.fluent]) {
       if (conditionDone_[c] || conditionTime_[c] <= t + eps_ || !satisfied(c)) continue;
       conditionTime_[c] = t + eps_;
       auto& who = conditionAchievers_[c];
       who.clear();
       for (auto [f, coef] : linear_[c]->terms)
-        who.insert(who.end(), fluentContributors_[f].begin(), fluentContributors_[f].end());
+        for (auto [snap, by] : fluentContributors_[f]) who.push_back(snap);
       push(t + eps_, F + c);
     }
   }
@@ -223,12 +228,80 @@ void TemporalRpg::needFact(FactId f, const State& state) {
   addToPlan(static_cast<std::uint32_t>(factAchiever_[f]), state);
 }
 
+double TemporalRpg::deficit(std::uint32_t c, const std::vector<double>& values) const {
+  const auto& l = *linear_[c];
+  double e = l.constant;
+  for (auto [f, coef] : l.terms) e += coef * values[f];
+  switch (task_.numConditions[c].op) {
+    case pddl::Comparison::GreaterEqual:
+    case pddl::Comparison::Greater:
+      return -e;
+    case pddl::Comparison::LessEqual:
+    case pddl::Comparison::Less:
+      return e;
+    case pddl::Comparison::Equal:
+      return std::abs(e);
+  }
+  return 0;
+}
+
+double TemporalRpg::benefit(std::uint32_t c, FluentId f, double amount) const {
+  double coef = 0;
+  for (auto [g, k] : linear_[c]->terms)
+    if (g == f) coef = k;
+  double change = coef * amount;
+  switch (task_.numConditions[c].op) {
+    case pddl::Comparison::GreaterEqual:
+    case pddl::Comparison::Greater:
+      return change;
+    case pddl::Comparison::LessEqual:
+    case pddl::Comparison::Less:
+      return -change;
+    case pddl::Comparison::Equal:
+      return std::abs(change);
+  }
+  return 0;
+}
+
+bool TemporalRpg::satisfiableByRepeating(std::uint32_t c) const {
+  if (!linear_[c]) return false;
+  for (auto [f, coef] : linear_[c]->terms)
+    for (auto [snap, amount] : fluentContributors_[f])
+      if (benefit(c, f, amount) > 1e-12) return true;
+  return false;
+}
+
 void TemporalRpg::needCondition(std::uint32_t c, const State& state) {
   const auto& nc = task_.numConditions[c];
   if (compare(planner::evaluate(nc.lhs, state.values), nc.op,
               planner::evaluate(nc.rhs, state.values)))
     return;
-  for (auto s : conditionAchievers_[c]) addToPlan(s, state);
+  if (!linear_[c]) {
+    for (auto s : conditionAchievers_[c]) addToPlan(s, state);
+    return;
+  }
+  // Contributions in the order the graph reached them, until the deficit is covered; then
+  // the best one repeated as often as still needed.
+  double missing = deficit(c, state.values);
+  double best = 0;
+  std::uint32_t bestSnap = 0;
+  for (auto [f, coef] : linear_[c]->terms)
+    for (auto [snap, amount] : fluentContributors_[f]) {
+      double b = benefit(c, f, amount);
+      if (b <= 1e-12) continue;
+      if (b > best) {
+        best = b;
+        bestSnap = snap;
+      }
+      if (missing > 1e-9) {
+        missing -= b;
+        addToPlan(snap, state);
+      }
+    }
+  if (missing > 1e-9 && best > 0) {
+    addToPlan(bestSnap, state);
+    repeats_ += static_cast<std::size_t>(std::ceil(missing / best - 1e-9));
+  }
 }
 
 void TemporalRpg::addToPlan(std::uint32_t s, const State& state) {
@@ -262,6 +335,7 @@ RpgResult TemporalRpg::evaluate(const State& state, const std::vector<double>& f
   lo_ = state.values;
   fluentContributors_.resize(task_.fluents.size());
   for (auto& c : fluentContributors_) c.clear();
+  repeats_ = 0;
   heap_.clear();
   plan_.clear();
 
@@ -307,7 +381,26 @@ RpgResult TemporalRpg::evaluate(const State& state, const std::vector<double>& f
   auto release = [&](std::uint32_t s, double t) {
     if (pending_[s] > 0 && --pending_[s] == 0) fire(s, t, state.values);
   };
-  while (!heap_.empty() && (goalsLeft > 0 || openLeft_ > 0)) {
+  while (goalsLeft > 0 || openLeft_ > 0) {
+    if (heap_.empty()) {
+      // Updates may be applied again and again: conditions they could meet that way hold
+      // once the last of their contributors has happened.
+      for (std::uint32_t c = 0; c < C; ++c) {
+        if (conditionDone_[c] || conditionTime_[c] < kInfinity || !satisfiableByRepeating(c))
+          continue;
+        double t = 0;
+        auto& who = conditionAchievers_[c];
+        who.clear();
+        for (auto [f, coef] : linear_[c]->terms)
+          for (auto [snap, amount] : fluentContributors_[f]) {
+            t = std::max(t, snapTime_[snap] + eps_);
+            who.push_back(snap);
+          }
+        conditionTime_[c] = t;
+        push(t, F + c);
+      }
+      if (heap_.empty()) break;
+    }
     std::pop_heap(heap_.begin(), heap_.end(), std::greater<>());
     auto [t, code] = heap_.back();
     heap_.pop_back();
@@ -338,7 +431,7 @@ RpgResult TemporalRpg::evaluate(const State& state, const std::vector<double>& f
   if (goalsLeft > 0 || openLeft_ > 0) return r;
   for (auto f : task_.goal.positive) needFact(f, state);
   for (auto c : task_.goal.numeric) needCondition(c, state);
-  std::size_t count = plan_.size();
+  std::size_t count = plan_.size() + repeats_;
   for (const auto& o : state.open)
     if (!inPlan_[2 * o.action + 1]) ++count;
   r.h = static_cast<double>(count);

@@ -50,6 +50,12 @@ class TemporalRpg {
   void addToPlan(std::uint32_t snap, const State& state);
   void needFact(FactId f, const State& state);
   void needCondition(std::uint32_t c, const State& state);
+  /// Whether applying the updates seen so far again and again could meet condition c.
+  bool satisfiableByRepeating(std::uint32_t c) const;
+  /// How far condition c is from holding in the state (positive: missing), and the help
+  /// one update of fluent f by `amount` gives.
+  double deficit(std::uint32_t c, const std::vector<double>& values) const;
+  double benefit(std::uint32_t c, FluentId f, double amount) const;
 
   const Task& task_;
   double eps_;
@@ -61,7 +67,10 @@ class TemporalRpg {
   // Scratch of one evaluation.
   std::vector<double> factTime_, conditionTime_, snapTime_, hi_, lo_;
   std::vector<std::int64_t> factAchiever_;
-  std::vector<std::vector<std::uint32_t>> conditionAchievers_, fluentContributors_;
+  /// Per fluent, the snaps that changed it in the relaxed graph and by how much.
+  std::vector<std::vector<std::pair<std::uint32_t, double>>> fluentContributors_;
+  std::vector<std::vector<std::uint32_t>> conditionAchievers_;
+  std::size_t repeats_ = 0;  // extra applications numeric conditions need
   std::vector<std::uint32_t> pending_;
   std::vector<char> factDone_, conditionDone_, inPlan_, isOpen_;
   std::vector<std::pair<double, std::uint32_t>> heap_;

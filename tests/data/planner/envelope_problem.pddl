@@ -1,0 +1,3 @@
+(define (problem envelope1) (:domain envelope)
+  (:init (free))
+  (:goal (done)))

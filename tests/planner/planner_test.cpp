@@ -1,0 +1,199 @@
+#include <gtest/gtest.h>
+
+#include <atomic>
+
+#include "ontoplan/kb/diagnostic.hpp"
+#include "ontoplan/pddl/parser.hpp"
+#include "ontoplan/pddl/validator.hpp"
+#include "ontoplan/planner/grounder.hpp"
+#include "ontoplan/planner/planner.hpp"
+
+using namespace ontoplan;
+
+namespace {
+
+const std::string kData = std::string(ONTOPLAN_TEST_DATA) + "/planner/";
+
+struct Files {
+  pddl::Domain domain;
+  pddl::Problem problem;
+};
+
+Files load(const std::string& domain, const std::string& problem) {
+  Files f;
+  f.domain = pddl::parseDomainFile(kData + domain);
+  f.problem = pddl::parseProblemFile(kData + problem, f.domain);
+  return f;
+}
+
+/// Plans until the search space is exhausted (small problems) and checks the plan
+/// independently with the validator.
+planner::PlanResult solve(const Files& f, planner::PlannerOptions o = {}) {
+  o.stop.timeLimitSeconds = 20;
+  auto r = planner::plan(f.domain, f.problem, o);
+  EXPECT_EQ(r.stats.invalidPlans, 0u) << r.reason;
+  if (r.plan) {
+    auto v = pddl::validate(f.domain, f.problem, *r.plan);
+    EXPECT_TRUE(v.valid) << v.error;
+    bool timedLiterals = false;
+    for (const auto& e : f.problem.init) timedLiterals |= e.kind == pddl::InitElement::Kind::Timed;
+    if (!timedLiterals) EXPECT_NEAR(v.makespan, r.makespan, 1e-6);
+  }
+  return r;
+}
+
+const pddl::PlanStep* find(const pddl::Plan& p, const std::string& action,
+                           const std::string& arg0 = "") {
+  for (const auto& s : p.steps)
+    if (s.action == action && (arg0.empty() || (!s.args.empty() && s.args[0] == arg0))) return &s;
+  return nullptr;
+}
+
+TEST(Planner, IndependentVehiclesDriveAtOnceAndTheShortestRouteIsFound) {
+  auto r = solve(load("rovers_domain.pddl", "rovers_two.pddl"));
+  ASSERT_EQ(r.status, planner::PlanStatus::Solved) << r.reason;
+  EXPECT_TRUE(r.exhausted);
+  // r1: a -> b (3), b -> c (4) after 0.001; r2: d -> e (5) from time 0 alongside.
+  EXPECT_NEAR(r.makespan, 7.001, 1e-6);
+  ASSERT_EQ(r.plan->steps.size(), 3u);
+  const auto* r2 = find(*r.plan, "drive", "r2");
+  ASSERT_TRUE(r2);
+  EXPECT_NEAR(r2->time, 0, 1e-9);
+}
+
+TEST(Planner, RequiredConcurrencyMendsEachFuseWhileAMatchBurns) {
+  auto r = solve(load("match_domain.pddl", "match_problem.pddl"));
+  ASSERT_EQ(r.status, planner::PlanStatus::Solved) << r.reason;
+  EXPECT_TRUE(r.exhausted);
+  // One light at a time, so: match 0-8 with a fuse 0.001-5.001, the second match from 8.001
+  // with the other fuse from 8.002 to 13.002; the second match burns until 16.001.
+  EXPECT_NEAR(r.makespan, 16.001, 1e-6);
+  for (const auto& s : r.plan->steps)
+    if (s.action == "mend_fuse") {
+      bool enclosed = false;
+      for (const auto& m : r.plan->steps)
+        if (m.action == "light_match" && m.time < s.time && m.time + *m.duration > s.time + 5)
+          enclosed = true;
+      EXPECT_TRUE(enclosed) << "fuse " << s.args[0] << " at " << s.time;
+    }
+}
+
+TEST(Planner, ChoosesADurationLongEnoughToEncloseTheWork) {
+  auto r = solve(load("envelope_domain.pddl", "envelope_problem.pddl"));
+  ASSERT_EQ(r.status, planner::PlanStatus::Solved) << r.reason;
+  const auto* cover = find(*r.plan, "cover");
+  const auto* work = find(*r.plan, "work");
+  ASSERT_TRUE(cover && work);
+  EXPECT_NEAR(cover->time, 0, 1e-9);
+  EXPECT_NEAR(work->time, 0.001, 1e-9);
+  EXPECT_NEAR(*cover->duration, 4.002, 1e-6);  // covers the work, ends 0.001 after it
+  EXPECT_NEAR(r.makespan, 4.002, 1e-6);
+}
+
+TEST(Planner, NumericGoalIsMetBySamplesOfTwoRoversInParallel) {
+  auto r = solve(load("rovers_domain.pddl", "rovers_samples.pddl"));
+  ASSERT_EQ(r.status, planner::PlanStatus::Solved) << r.reason;
+  EXPECT_TRUE(r.exhausted);
+  // Each rover samples twice in a row (no self-overlap); both rovers at once.
+  EXPECT_EQ(r.plan->steps.size(), 4u);
+  EXPECT_NEAR(r.makespan, 4.001, 1e-6);
+}
+
+TEST(Planner, TimedLiteralsOpenAWindowTheActionMustFitIn) {
+  auto r = solve(load("window_domain.pddl", "window_problem.pddl"));
+  ASSERT_EQ(r.status, planner::PlanStatus::Solved) << r.reason;
+  ASSERT_EQ(r.plan->steps.size(), 1u);
+  EXPECT_NEAR(r.plan->steps[0].time, 5.001, 1e-6);
+  EXPECT_NEAR(r.makespan, 8.001, 1e-6);
+}
+
+TEST(Planner, ProvesUnsolvableWhenTheWindowIsTooShort) {
+  auto r = solve(load("window_domain.pddl", "window_too_short.pddl"));
+  EXPECT_EQ(r.status, planner::PlanStatus::Unsolvable) << r.reason;
+  EXPECT_FALSE(r.plan);
+}
+
+TEST(Planner, ProvesUnsolvableWhenOnlyDeletesMakeTheGoalUnreachable) {
+  auto r = solve(load("rovers_domain.pddl", "rovers_one_key.pddl"));
+  EXPECT_EQ(r.status, planner::PlanStatus::Unsolvable);
+  EXPECT_NE(r.reason.find("exhausted"), std::string::npos) << r.reason;
+}
+
+TEST(Planner, ReportsAGoalNoActionReaches) {
+  auto r = solve(load("rovers_domain.pddl", "rovers_unreachable.pddl"));
+  EXPECT_EQ(r.status, planner::PlanStatus::Unsolvable);
+  EXPECT_NE(r.reason.find("(at r1 e)"), std::string::npos) << r.reason;
+  EXPECT_EQ(r.stats.expanded, 0u);
+}
+
+TEST(Planner, RejectsConditionalEffectsByNameWithTheirPosition) {
+  auto d = pddl::parseDomainFile(kData + "conditional_domain.pddl");
+  auto p = pddl::parseProblem("(define (problem c) (:domain conditional) (:init (p)) (:goal (q)))",
+                              d, "c.pddl");
+  try {
+    planner::plan(d, p);
+    FAIL() << "no error";
+  } catch (const kb::InputError& e) {
+    ASSERT_EQ(e.diagnostics().size(), 1u);
+    EXPECT_NE(e.diagnostics()[0].message.find("conditional effects (when)"), std::string::npos);
+    EXPECT_EQ(e.diagnostics()[0].line, 7u);
+  }
+}
+
+TEST(Planner, StopsAtTheNodeBudgetAndOnCancellation) {
+  auto f = load("match_domain.pddl", "match_problem.pddl");
+  planner::PlannerOptions o;
+  o.stop.nodeBudget = 1;
+  auto r = planner::plan(f.domain, f.problem, o);
+  EXPECT_EQ(r.status, planner::PlanStatus::NodeBudget);
+  std::atomic<bool> cancel{true};
+  planner::PlannerOptions c;
+  c.stop.cancel = &cancel;
+  r = planner::plan(f.domain, f.problem, c);
+  EXPECT_EQ(r.status, planner::PlanStatus::Cancelled);
+}
+
+TEST(Planner, FirstPlansAreDeterministic) {
+  auto f = load("match_domain.pddl", "match_problem.pddl");
+  planner::PlannerOptions o;
+  o.firstPlanOnly = true;
+  auto a = planner::plan(f.domain, f.problem, o);
+  auto b = planner::plan(f.domain, f.problem, o);
+  ASSERT_TRUE(a.plan && b.plan);
+  EXPECT_EQ(pddl::writePlan(*a.plan), pddl::writePlan(*b.plan));
+}
+
+TEST(Planner, ReportsEachBetterPlanAsItIsFound) {
+  auto f = load("rovers_domain.pddl", "rovers_two.pddl");
+  planner::PlannerOptions o;
+  std::vector<double> seen;
+  o.onPlan = [&](const pddl::Plan&, double makespan, double) { seen.push_back(makespan); };
+  auto r = solve(f, o);
+  ASSERT_FALSE(seen.empty());
+  for (std::size_t i = 1; i < seen.size(); ++i) EXPECT_LT(seen[i], seen[i - 1]);
+  EXPECT_DOUBLE_EQ(seen.back(), r.makespan);
+}
+
+TEST(Grounder, FoldsStaticFactsAndFluentsIntoConstants) {
+  auto f = load("rovers_domain.pddl", "rovers_two.pddl");
+  auto g = planner::ground(f.domain, f.problem);
+  // Only the drives along roads from reachable places; durations are numbers.
+  ASSERT_EQ(g.task.actions.size(), 4u) << planner::describe(g.task);
+  for (const auto& a : g.task.actions) {
+    ASSERT_EQ(a.duration.size(), 1u);
+    EXPECT_TRUE(a.duration[0].second.isConstant());
+    EXPECT_TRUE(a.overAll.negative.empty());  // (blocked ?b) never holds
+  }
+  for (const auto& fact : g.task.facts) EXPECT_EQ(fact.rfind("road", 0), std::string::npos);
+}
+
+TEST(Grounder, SplitsADisjunctivePreconditionIntoOneActionPerCase) {
+  auto f = load("rovers_domain.pddl", "rovers_samples.pddl");
+  auto g = planner::ground(f.domain, f.problem);
+  std::size_t samples = 0;
+  for (const auto& a : g.task.actions) samples += a.name == "sample";
+  // (or (lamp ?p) (sun)): lamp is static and true at a and b; sun never holds.
+  EXPECT_EQ(samples, 2u) << planner::describe(g.task);
+}
+
+}  // namespace
