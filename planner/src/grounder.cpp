@@ -507,11 +507,15 @@ class Grounder {
         if (isReachable(v, e.atom, b)) set.del.push_back(factId(groundText(v, e.atom, b)));
       } else {
         NumEffect n{e.kind, fluentId(groundText(v, e.atom, b)), expression(&v, e.value, b)};
-        if (n.value.readsDuration()) {
+        bool fixedDuration = !v.action->duration.empty();
+        for (const auto& dc : v.action->duration)
+          if (dc.op != Comparison::Equal) fixedDuration = false;
+        if (n.value.readsDuration() && !fixedDuration) {
           if (reportedDurationEffects_.insert(v.action->name).second)
             error(e.pos, d_.file,
                   "a numeric effect that depends on ?duration (action '" + v.action->name +
-                      "') is not supported by the planner");
+                      "') is supported only when the duration is fixed by (= ?duration ...); "
+                      "the planner does not choose durations that feed numeric effects");
           return abandon();
         }
         if (n.value.isConstant() && std::isnan(n.value.constantValue())) return abandon();

@@ -13,6 +13,67 @@ bool contains(const std::vector<T>& v, T x) {
 
 }  // namespace
 
+Scheduler::Scheduler(const Task& task, double separation) : task_(task), eps_(separation) {
+  ends_.resize(task.actions.size());
+  for (std::size_t a = 0; a < task.actions.size(); ++a) {
+    const auto& g = task.actions[a];
+    auto& e = ends_[a];
+    for (const auto* c : {&g.atEnd, &g.overAll}) {
+      e.reads.insert(e.reads.end(), c->positive.begin(), c->positive.end());
+      e.reads.insert(e.reads.end(), c->negative.begin(), c->negative.end());
+      for (auto i : c->numeric)
+        for (const auto* x : {&task.numConditions[i].lhs, &task.numConditions[i].rhs})
+          for (auto f : x->fluents()) e.fluentReads.push_back(f);
+    }
+    e.effects = g.endEffects.add;
+    e.effects.insert(e.effects.end(), g.endEffects.del.begin(), g.endEffects.del.end());
+    for (const auto& n : g.endEffects.numeric) {
+      e.fluentWrites.push_back(n.fluent);
+      for (auto f : n.value.fluents()) e.fluentReads.push_back(f);
+    }
+    e.adds = g.endEffects.add;
+    e.deletes = g.endEffects.del;
+    e.invariants = g.overAll.positive;
+    e.negativeInvariants = g.overAll.negative;
+    for (auto* v : {&e.reads, &e.effects, &e.adds, &e.deletes, &e.invariants,
+                    &e.negativeInvariants})
+      std::sort(v->begin(), v->end());
+    for (auto* v : {&e.fluentReads, &e.fluentWrites}) std::sort(v->begin(), v->end());
+  }
+}
+
+bool Scheduler::precedesEndOf(const Step& s, std::uint32_t action) const {
+  const auto& e = ends_[action];
+  auto in = [](const std::vector<std::uint32_t>& sorted, std::uint32_t x) {
+    return std::binary_search(sorted.begin(), sorted.end(), x);
+  };
+  for (auto f : s.changes)
+    if (in(e.reads, f) || in(e.effects, f)) return true;
+  for (auto f : s.reads)
+    if (in(e.effects, f)) return true;
+  for (auto* w : {&s.additiveWrites, &s.otherWrites})
+    for (auto f : *w)
+      if (in(e.fluentReads, f) || in(e.fluentWrites, f)) return true;
+  for (auto f : s.fluentReads)
+    if (in(e.fluentWrites, f)) return true;
+  return false;
+}
+
+bool Scheduler::mustEndBefore(std::uint32_t a, std::uint32_t o) const {
+  auto meet = [](const std::vector<FactId>& x, const std::vector<FactId>& y) {
+    for (auto i = x.begin(), j = y.begin(); i != x.end() && j != y.end();) {
+      if (*i == *j) return true;
+      if (*i < *j)
+        ++i;
+      else
+        ++j;
+    }
+    return false;
+  };
+  return meet(ends_[a].invariants, ends_[o].deletes) ||
+         meet(ends_[a].negativeInvariants, ends_[o].adds);
+}
+
 void Scheduler::orderAfterDependencies(const std::deque<Node>& nodes, std::int64_t parent,
                                        Step& s) const {
   // Facts whose last change s must follow; changes of s must also follow the reads since.
@@ -97,11 +158,38 @@ bool Scheduler::schedule(const std::deque<Node>& nodes, std::int64_t parent, Nod
   child.times.push_back(t);
   child.makespan = nodes[parent].makespan;
   if (s.kind != StepKind::TimedLiteral) child.makespan = std::max(child.makespan, t);
+  // Actions still open whose end must follow this step: their end is at most their longest
+  // duration after their start, so the start may have to move later (POPF keeps the future
+  // end in the network; this catches the same impossibilities as soon as they arise).
+  const std::uint32_t self = child.depth - 1;
+  for (const auto& o : child.state.open) {
+    if (o.startStep == self || o.maxDuration == kInfinity || !precedesEndOf(s, o.action)) continue;
+    s.beforeEndOf.emplace_back(o.startStep, eps_ - o.maxDuration);
+  }
+  // A start whose own end must come before the end of an open action: its shortest
+  // duration has to fit before that end.
+  if (s.kind == StepKind::Start) {
+    const OpenAction& mine = child.state.open.back();
+    for (const auto& o : child.state.open) {
+      if (o.startStep == self || o.maxDuration == kInfinity || !mustEndBefore(s.action, o.action))
+        continue;
+      s.beforeEndOf.emplace_back(o.startStep,
+                                 std::max(mine.minDuration, eps_) + eps_ - o.maxDuration);
+    }
+  }
+  std::vector<std::uint32_t> raisedStarts;
   if (s.kind == StepKind::End && s.maxDuration < kInfinity &&
       child.times[s.startStep] < t - s.maxDuration - 1e-9) {
     child.times[s.startStep] = t - s.maxDuration;
-    if (!propagate(nodes, parent, child, s.startStep)) return false;
+    raisedStarts.push_back(s.startStep);
   }
+  for (auto [start, weight] : s.beforeEndOf)
+    if (child.times[start] < t + weight - 1e-9) {
+      child.times[start] = t + weight;
+      raisedStarts.push_back(start);
+    }
+  for (auto start : raisedStarts)
+    if (!propagate(nodes, parent, child, start)) return false;
   return true;
 }
 
@@ -118,6 +206,7 @@ bool Scheduler::propagate(const std::deque<Node>& nodes, std::int64_t parent, No
     for (auto [j, gap] : steps[k]->after) out[j].emplace_back(k, gap);
     if (steps[k]->kind == StepKind::End && steps[k]->maxDuration < kInfinity)
       out[k].emplace_back(steps[k]->startStep, -steps[k]->maxDuration);
+    for (auto [start, weight] : steps[k]->beforeEndOf) out[k].emplace_back(start, weight);
   }
   std::vector<std::uint32_t> work{from}, raised(n, 0);
   auto& times = child.times;

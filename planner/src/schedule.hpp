@@ -12,7 +12,7 @@ namespace ontoplan::planner::detail {
 
 class Scheduler {
  public:
-  Scheduler(const Task& task, double separation) : task_(task), eps_(separation) {}
+  Scheduler(const Task& task, double separation);
 
   /// Orders child.step (to happen after the steps of node `parent`) and computes child.times
   /// and child.makespan. False when the network has no solution (a duration or a timed
@@ -23,8 +23,20 @@ class Scheduler {
   void orderAfterDependencies(const std::deque<Node>& nodes, std::int64_t parent, Step& step) const;
   bool propagate(const std::deque<Node>& nodes, std::int64_t parent, Node& child,
                  std::uint32_t from) const;
+  /// Whether step s must come before the end of action a (the end would be ordered after it).
+  bool precedesEndOf(const Step& s, std::uint32_t action) const;
+  /// Whether action a, open, must end before action o ends: o's end would break an invariant
+  /// of a.
+  bool mustEndBefore(std::uint32_t a, std::uint32_t o) const;
+
+  /// Per action, what its end snap reads and may change.
+  struct EndFootprint {
+    std::vector<FactId> reads, effects, adds, deletes, invariants, negativeInvariants;
+    std::vector<FluentId> fluentReads, fluentWrites;
+  };
   const Task& task_;
   double eps_;
+  std::vector<EndFootprint> ends_;
 };
 
 }  // namespace ontoplan::planner::detail

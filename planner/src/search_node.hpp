@@ -58,6 +58,9 @@ struct Step {
   std::vector<FluentId> fluentReads, additiveWrites, otherWrites;
   /// Ordering: this step at least `gap` after step `from` (depth).
   std::vector<std::pair<std::uint32_t, double>> after;
+  /// This step must precede the (future) end of an action open when it happened, so that
+  /// action's start is at least `weight` after it: (start depth, separation - max duration).
+  std::vector<std::pair<std::uint32_t, double>> beforeEndOf;
 };
 
 /// A snap the relaxed plan starts from a state: worth trying first.

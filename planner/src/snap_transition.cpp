@@ -41,7 +41,7 @@ void SnapTransition::noteReads(const ConditionSet& c, Step& step) const {
 }
 
 void SnapTransition::applyEffects(const EffectSet& e, const State& before, State& after,
-                                  Step& step) const {
+                                  Step& step, double duration) const {
   for (auto f : e.del) {
     if (after.facts.test(f)) {
       after.facts.reset(f);
@@ -59,7 +59,7 @@ void SnapTransition::applyEffects(const EffectSet& e, const State& before, State
     }
   }
   for (const auto& n : e.numeric) {
-    double v = evaluate(n.value, before.values);
+    double v = evaluate(n.value, before.values, duration);
     for (auto f : n.value.fluents()) addUnique(step.fluentReads, f);
     double& x = after.values[n.fluent];
     switch (n.kind) {
@@ -118,7 +118,7 @@ bool SnapTransition::apply(const State& state, StepKind kind, std::uint32_t id, 
       step.action = id;
       noteReads(a.atStart, step);
       noteReads(a.overAll, step);
-      applyEffects(a.startEffects, state, out, step);
+      applyEffects(a.startEffects, state, out, step, lb);
       if (!holds(a.overAll, out)) return false;
       out.open.push_back({id, depth, lb, ub});
       break;
@@ -134,7 +134,7 @@ bool SnapTransition::apply(const State& state, StepKind kind, std::uint32_t id, 
       noteReads(a.atEnd, step);
       noteReads(a.overAll, step);
       out.open.erase(out.open.begin() + id);
-      applyEffects(a.endEffects, state, out, step);
+      applyEffects(a.endEffects, state, out, step, o.minDuration);
       break;
     }
     case StepKind::Instant: {
@@ -142,7 +142,7 @@ bool SnapTransition::apply(const State& state, StepKind kind, std::uint32_t id, 
       if (!holds(a.atStart, state)) return false;
       step.action = id;
       noteReads(a.atStart, step);
-      applyEffects(a.startEffects, state, out, step);
+      applyEffects(a.startEffects, state, out, step, 0);
       break;
     }
     case StepKind::TimedLiteral: {
@@ -150,7 +150,7 @@ bool SnapTransition::apply(const State& state, StepKind kind, std::uint32_t id, 
       step.action = id;
       EffectSet e;
       (tl.add ? e.add : e.del).push_back(tl.fact);
-      applyEffects(e, state, out, step);
+      applyEffects(e, state, out, step, 0);
       out.timedLiteralsDone = id + 1;
       break;
     }

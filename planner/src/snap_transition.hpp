@@ -23,7 +23,8 @@ class SnapTransition {
   bool goalReached(const State& s) const;
 
  private:
-  void applyEffects(const EffectSet& e, const State& before, State& after, Step& step) const;
+  void applyEffects(const EffectSet& e, const State& before, State& after, Step& step,
+                    double duration) const;
   void noteReads(const ConditionSet& c, Step& step) const;
   const Task& task_;
 };

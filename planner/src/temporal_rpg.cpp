@@ -184,7 +184,7 @@ void TemporalRpg::fire(std::uint32_t s, double t, const std::vector<double>& val
   if (s % 2 == 0 && task_.actions[a].durative && !isOpen_[a])
     push(t + std::max(eps_, minDuration(a, values)), F + C + a);
   for (const auto& e : *snaps_[s].numeric) {
-    double v = planner::evaluate(e.value, values);
+    double v = planner::evaluate(e.value, values, minDuration(s / 2, values));
     if (std::isnan(v)) continue;
     double& h = hi_[e.fluent];
     double& l = lo_[e.fluent];
