@@ -28,17 +28,20 @@ Scheduler::Scheduler(const Task& task, double separation) : task_(task), eps_(se
     e.effects = g.endEffects.add;
     e.effects.insert(e.effects.end(), g.endEffects.del.begin(), g.endEffects.del.end());
     for (const auto& n : g.endEffects.numeric) {
-      e.fluentWrites.push_back(n.fluent);
+      bool additive =
+          n.kind == pddl::Effect::Kind::Increase || n.kind == pddl::Effect::Kind::Decrease;
+      (additive ? e.additiveWrites : e.fluentWrites).push_back(n.fluent);
       for (auto f : n.value.fluents()) e.fluentReads.push_back(f);
     }
     e.adds = g.endEffects.add;
     e.deletes = g.endEffects.del;
     e.invariants = g.overAll.positive;
     e.negativeInvariants = g.overAll.negative;
-    for (auto* v : {&e.reads, &e.effects, &e.adds, &e.deletes, &e.invariants,
-                    &e.negativeInvariants})
+    for (auto* v :
+         {&e.reads, &e.effects, &e.adds, &e.deletes, &e.invariants, &e.negativeInvariants})
       std::sort(v->begin(), v->end());
-    for (auto* v : {&e.fluentReads, &e.fluentWrites}) std::sort(v->begin(), v->end());
+    for (auto* v : {&e.fluentReads, &e.fluentWrites, &e.additiveWrites})
+      std::sort(v->begin(), v->end());
   }
 }
 
@@ -51,11 +54,13 @@ bool Scheduler::precedesEndOf(const Step& s, std::uint32_t action) const {
     if (in(e.reads, f) || in(e.effects, f)) return true;
   for (auto f : s.reads)
     if (in(e.effects, f)) return true;
-  for (auto* w : {&s.additiveWrites, &s.otherWrites})
-    for (auto f : *w)
-      if (in(e.fluentReads, f) || in(e.fluentWrites, f)) return true;
+  // Increases and decreases commute with each other; anything else on a fluent does not.
+  for (auto f : s.additiveWrites)
+    if (in(e.fluentReads, f) || in(e.fluentWrites, f)) return true;
+  for (auto f : s.otherWrites)
+    if (in(e.fluentReads, f) || in(e.fluentWrites, f) || in(e.additiveWrites, f)) return true;
   for (auto f : s.fluentReads)
-    if (in(e.fluentWrites, f)) return true;
+    if (in(e.fluentWrites, f) || in(e.additiveWrites, f)) return true;
   return false;
 }
 

@@ -32,7 +32,7 @@ class Scheduler {
   /// Per action, what its end snap reads and may change.
   struct EndFootprint {
     std::vector<FactId> reads, effects, adds, deletes, invariants, negativeInvariants;
-    std::vector<FluentId> fluentReads, fluentWrites;
+    std::vector<FluentId> fluentReads, fluentWrites, additiveWrites;
   };
   const Task& task_;
   double eps_;

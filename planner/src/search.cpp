@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <queue>
 
@@ -193,6 +195,11 @@ bool Search::accept(std::int64_t goal) {
     ps.args = a.args;
     if (s.kind == StepKind::Start) ps.duration = 0;
     stepOfDepth[d] = plan.steps.size();
+    if (std::getenv("ONTOPLAN_PLANNER_TRACE")) {
+      std::fprintf(stderr, "  step %u %s at %g after:", d, a.text().c_str(), g.times[d]);
+      for (auto [from, gap] : s.after) std::fprintf(stderr, " %u+%g", from, gap);
+      std::fprintf(stderr, "\n");
+    }
     plan.steps.push_back(std::move(ps));
   }
   std::stable_sort(plan.steps.begin(), plan.steps.end(),
@@ -279,71 +286,84 @@ Search::Outcome Search::hillClimb() {
   }
 }
 
-Search::Outcome Search::bestFirst(double weight, bool greedy) {
+Search::Outcome Search::lazyBestFirst(bool anytime) {
   nodes_.resize(1);
   bytes_ = 0;
+  // Two open lists as in Fast Downward's lazy greedy search: every child, and the children by
+  // the snaps the parent's relaxed plan starts with; children carry their parent's value and
+  // are evaluated when taken. The preferred list is taken more often while it makes progress.
   struct Entry {
-    double key1, key2;
+    double h, makespan;
     std::uint64_t seq;
     std::int64_t node;
     bool operator>(const Entry& o) const {
-      if (key1 != o.key1) return key1 > o.key1;
-      if (key2 != o.key2) return key2 > o.key2;
+      if (h != o.h) return h > o.h;
+      if (makespan != o.makespan) return makespan > o.makespan;
       return seq > o.seq;
     }
   };
-  std::priority_queue<Entry, std::vector<Entry>, std::greater<>> open;
+  using Queue = std::priority_queue<Entry, std::vector<Entry>, std::greater<>>;
+  Queue all, preferred;
   std::unordered_multimap<std::uint64_t, std::int64_t> best;
   std::uint64_t seq = 0;
-  auto keyOf = [&](const Node& n) {
-    if (greedy) return Entry{n.h, n.makespan, seq++, 0};
-    double remaining = n.estimate - n.makespan;
-    return Entry{n.makespan + weight * remaining, n.h, seq++, 0};
-  };
-  auto prune = [&](const Node& n) { return n.estimate >= bound_ - 1e-6; };
-  {
-    Entry e = keyOf(nodes_[0]);
-    e.node = 0;
-    open.push(e);
-    best.emplace(nodes_[0].state.hash(), 0);
-  }
-  while (!open.empty()) {
-    Entry top = open.top();
-    open.pop();
+  int boost = 0;
+  double bestH = kInfinity;
+  all.push({nodes_[0].h, 0, seq++, 0});
+  best.emplace(nodes_[0].state.hash(), 0);
+  std::uint64_t pops = 0;
+  while (!all.empty() || !preferred.empty()) {
+    ++pops;
+    bool fromPreferred = !preferred.empty() && (boost > 0 || all.empty() || pops % 2 == 0);
+    Queue& q = fromPreferred ? preferred : all;
+    Entry top = q.top();
+    q.pop();
+    if (fromPreferred && boost > 0) --boost;
     const std::int64_t u = top.node;
-    if (prune(nodes_[u])) continue;
-    if (!greedy && transition_.goalReached(nodes_[u].state)) {
-      accept(u);
+    if (nodes_[u].closed || nodes_[u].makespan >= bound_ - 1e-6) continue;
+    if (nodes_[u].h == kEvaluatePending) {
+      evaluate(u);
+      if (!std::isinf(nodes_[u].h) && nodes_[u].h < bestH) {
+        bestH = nodes_[u].h;
+        boost += 1000;
+      }
+    }
+    nodes_[u].closed = true;
+    if (std::isinf(nodes_[u].h) || nodes_[u].estimate >= bound_ - 1e-6) continue;
+    if (transition_.goalReached(nodes_[u].state)) {
+      if (accept(u) && !anytime) return Outcome::Found;
       continue;
     }
+    const double parentH = nodes_[u].h;
+    std::vector<HelpfulSnap> helpful = std::move(nodes_[u].helpful);
+    nodes_[u].helpful.clear();
+    nodes_[u].helpful.shrink_to_fit();
     for (auto& kid : successors(u, false)) {
       if (stop()) return Outcome::Stopped;
+      if (kid.makespan >= bound_ - 1e-6) continue;
       auto h = kid.state.hash();
       bool dominated = false;
-      std::int64_t replace = -1;
       for (auto [it, end] = best.equal_range(h); it != end; ++it)
-        if (nodes_[it->second].state.sameAs(kid.state)) {
-          if (nodes_[it->second].makespan <= kid.makespan + 1e-9) dominated = true;
-          replace = it->second;
-        }
+        if (nodes_[it->second].state.sameAs(kid.state) &&
+            nodes_[it->second].makespan <= kid.makespan + 1e-9)
+          dominated = true;
       if (dominated) continue;
+      bool isPreferred = kid.step.kind == StepKind::End;
+      for (const auto& hs : helpful)
+        if (!hs.end && hs.action == kid.step.action && kid.step.kind != StepKind::End &&
+            kid.step.kind != StepKind::TimedLiteral)
+          isPreferred = true;
+      kid.h = kEvaluatePending;
+      double makespan = kid.makespan;
       std::int64_t k = store(std::move(kid));
-      if (replace >= 0) {
-        for (auto [it, end] = best.equal_range(h); it != end; ++it)
-          if (it->second == replace) it->second = k;
-      } else {
-        best.emplace(h, k);
-      }
-      evaluate(k);
-      const Node& n = nodes_[k];
-      if (std::isinf(n.h) || prune(n)) continue;
-      if (greedy && transition_.goalReached(n.state)) {
-        if (accept(k)) return Outcome::Found;
-        continue;
-      }
-      Entry e = keyOf(n);
-      e.node = k;
-      open.push(e);
+      bool replaced = false;
+      for (auto [it, end] = best.equal_range(h); it != end; ++it)
+        if (nodes_[it->second].state.sameAs(nodes_[k].state)) {
+          it->second = k;
+          replaced = true;
+        }
+      if (!replaced) best.emplace(h, k);
+      all.push({parentH, makespan, seq++, k});
+      if (isPreferred) preferred.push({parentH, makespan, seq++, k});
     }
   }
   return Outcome::Exhausted;
@@ -368,19 +388,26 @@ PlanResult Search::run() {
   if (std::isinf(nodes_[0].h))
     return finish(PlanStatus::Unsolvable,
                   "the goals cannot be reached even ignoring deletes (relaxed planning graph)");
+  const bool trace = std::getenv("ONTOPLAN_PLANNER_TRACE") != nullptr;
+  auto phase = [&](const char* what) {
+    if (trace)
+      std::fprintf(
+          stderr, "[planner] %.3f s: %s (%zu expanded, %zu evaluated)\n",
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - started_).count(), what,
+          result_.stats.expanded, result_.stats.evaluated);
+  };
   Outcome o = hillClimb();
+  phase(o == Outcome::Found ? "hill-climbing found a plan" : "hill-climbing ended");
   if (o == Outcome::Stopped) return finish(stopStatus_, stopReason_);
-  if (!result_.plan) {
-    o = bestFirst(1, true);
+  if (!result_.plan || !options_.firstPlanOnly) {
+    o = lazyBestFirst(!options_.firstPlanOnly);
+    phase("greedy best-first ended");
     if (o == Outcome::Stopped) return finish(stopStatus_, stopReason_);
     if (!result_.plan)
       return finish(PlanStatus::Unsolvable, "search space exhausted: no plan exists");
+    if (o == Outcome::Found) return result_;
   }
   if (options_.firstPlanOnly) return result_;
-  for (double w : {3.0, 2.0, 1.5, 1.0}) {
-    o = bestFirst(w, false);
-    if (o == Outcome::Stopped) return result_;
-  }
   result_.exhausted = true;
   return result_;
 }

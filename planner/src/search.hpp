@@ -30,7 +30,10 @@ class Search {
   bool stop();
 
   Outcome hillClimb();
-  Outcome bestFirst(double weight, bool greedy);
+  /// Lazy greedy best-first search with preferred snaps; with `anytime`, after each plan it
+  /// goes on, pruning states that cannot beat the best makespan, until the space is exhausted.
+  Outcome lazyBestFirst(bool anytime);
+  static constexpr double kEvaluatePending = -1;
   /// A goal node: extract, validate and report its plan; true when it is a better one.
   bool accept(std::int64_t goal);
 

@@ -80,6 +80,7 @@ struct Node {
   double h = kInfinity;  // relaxed plan size
   double estimate = 0;   // lower bound on the makespan of a plan through here
   std::vector<HelpfulSnap> helpful;
+  bool closed = false;  // expanded (or found a dead end)
 };
 
 }  // namespace ontoplan::planner::detail

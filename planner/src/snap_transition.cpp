@@ -40,8 +40,8 @@ void SnapTransition::noteReads(const ConditionSet& c, Step& step) const {
   }
 }
 
-void SnapTransition::applyEffects(const EffectSet& e, const State& before, State& after,
-                                  Step& step, double duration) const {
+void SnapTransition::applyEffects(const EffectSet& e, const State& before, State& after, Step& step,
+                                  double duration) const {
   for (auto f : e.del) {
     if (after.facts.test(f)) {
       after.facts.reset(f);

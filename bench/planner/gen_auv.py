@@ -1,0 +1,196 @@
+#!/usr/bin/env python3
+"""Generates two-AUV inspection problems like the paper's: a site with pillars (cylinders) and
+a wall, inspection points on their surfaces, a roadmap of waypoints (random ones plus rings
+around each pillar) joined to their nearest neighbours where no pillar is in the way, and what
+each waypoint can see. Deterministic for a seed.
+
+Two flavours of the same scene:
+  --flavour ontoplan  for pddl/domains/auv_inspection.pddl (cansee ?v ?ip ?wp, invtime)
+  --flavour pandora   for ../shared/benchmarks/auv-pandora/domain_{fixed,flex}.pddl
+and two kinds of knowledge:
+  --knowledge points   every inspection point is a goal (pillars not recognised)
+  --knowledge pillars  a recognised pillar is one goal, observed with a second AUV lighting it;
+                       its inspection points are no longer goals (the paper's Table 1)
+
+Writes one problem file; `--set DIR` writes the whole benchmark set (0 to 6 pillars, both kinds
+of knowledge, both flavours) and a selection file of domain:problem lines for plan_bench.py.
+"""
+import argparse
+import math
+import os
+import random
+
+
+def segment_hits_circle(a, b, c, r):
+    (ax, ay), (bx, by), (cx, cy) = a, b, c
+    dx, dy = bx - ax, by - ay
+    L2 = dx * dx + dy * dy
+    t = 0 if L2 == 0 else max(0, min(1, ((cx - ax) * dx + (cy - ay) * dy) / L2))
+    px, py = ax + t * dx, ay + t * dy
+    return (px - cx) ** 2 + (py - cy) ** 2 < r * r
+
+
+def scene(pillars, extra_points, waypoints, seed):
+    rng = random.Random(seed)
+    size = 40 + 12 * pillars
+    ps = []
+    while len(ps) < pillars:
+        c = (rng.uniform(10, size - 10), rng.uniform(10, size - 10))
+        r = rng.uniform(0.8, 2.0)
+        if all(math.dist(c, q) > r + s + 8 for q, s in ps):
+            ps.append((c, r))
+    ips = []  # (name, position, outward normal, pillar index or None)
+    for k, (c, r) in enumerate(ps):
+        for j in range(8):
+            a = 2 * math.pi * j / 8
+            n = (math.cos(a), math.sin(a))
+            ips.append((f"ip{len(ips)}", (c[0] + r * n[0], c[1] + r * n[1]), n, k))
+    for j in range(extra_points):  # points on the wall along y = 0
+        x = size * (j + 0.5) / extra_points
+        ips.append((f"ip{len(ips)}", (x, 0.0), (0.0, 1.0), None))
+    wps = [(2.0, 2.0)]  # the dock
+    for c, r in ps:  # strategic waypoints: a ring at viewing distance
+        for j in range(8):
+            a = 2 * math.pi * (j + 0.5) / 8
+            wps.append((c[0] + (r + 4) * math.cos(a), c[1] + (r + 4) * math.sin(a)))
+    for j in range(extra_points):  # in front of the wall
+        wps.append((size * (j + 0.5) / extra_points, 4.0))
+    while len(wps) < waypoints:
+        p = (rng.uniform(1, size - 1), rng.uniform(1, size - 1))
+        if all(math.dist(p, c) > r + 1.5 for c, r in ps):
+            wps.append(p)
+    blocked = lambda a, b: any(segment_hits_circle(a, b, c, r + 0.5) for c, r in ps)
+    edges = set()
+    for i, p in enumerate(wps):
+        near = sorted(range(len(wps)), key=lambda j: math.dist(p, wps[j]))[1:7]
+        for j in near:
+            if not blocked(p, wps[j]):
+                edges.add((min(i, j), max(i, j)))
+    # Join the components through their closest free pairs.
+    parent = list(range(len(wps)))
+
+    def find(x):
+        while parent[x] != x:
+            parent[x] = parent[parent[x]]
+            x = parent[x]
+        return x
+
+    for i, j in edges:
+        parent[find(i)] = find(j)
+    pairs = sorted(((math.dist(wps[i], wps[j]), i, j) for i in range(len(wps))
+                    for j in range(i + 1, len(wps))))
+    for d, i, j in pairs:
+        if find(i) != find(j) and not blocked(wps[i], wps[j]):
+            edges.add((i, j))
+            parent[find(i)] = find(j)
+    views = []  # (ip, wp, quality)
+    for name, q, n, k in ips:
+        for w, p in enumerate(wps):
+            d = math.dist(p, q)
+            if not 1.0 <= d <= 10.0:
+                continue
+            v = ((p[0] - q[0]) / d, (p[1] - q[1]) / d)
+            facing = v[0] * n[0] + v[1] * n[1]
+            if facing < 0.3:
+                continue
+            others = [(c, r) for m, (c, r) in enumerate(ps) if m != k]
+            if any(segment_hits_circle(p, q, c, r) for c, r in others):
+                continue
+            views.append((name, w, round(max(0.3, facing * (1 - d / 14)), 3)))
+    pillar_views = []  # (pillar, wp)
+    for k, (c, r) in enumerate(ps):
+        for w, p in enumerate(wps):
+            if r + 2 <= math.dist(p, c) <= r + 8:
+                pillar_views.append((k, w))
+    return ps, ips, wps, sorted(edges), views, pillar_views
+
+
+def problem(pillars, extra_points, waypoints, seed, flavour, knowledge):
+    ps, ips, wps, edges, views, pillar_views = scene(pillars, extra_points, waypoints, seed)
+    # An inspection point nothing sees cannot be a goal.
+    seen = {}
+    for ip, w, q in views:
+        seen[ip] = seen.get(ip, 0) + q
+    name = f"auv_p{pillars}_i{len(ips)}_w{len(wps)}_{knowledge}"
+    vehicles = ["auv0", "auv1"]
+    out = [f"; generated by gen_auv.py: {pillars} pillars, {len(ips)} inspection points, "
+           f"{len(wps)} waypoints, seed {seed}, knowledge of {knowledge}"]
+    domain = "auv_inspection" if flavour == "ontoplan" else "pandora"
+    out.append(f"(define (problem {name}) (:domain {domain})")
+    objs = " ".join(vehicles) + " - vehicle " + " ".join(f"wp{i}" for i in range(len(wps)))
+    objs += " - waypoint " + " ".join(ip[0] for ip in ips) + " - inspectionpoint"
+    if ps and knowledge == "pillars":
+        objs += " " + " ".join(f"pillar{k}" for k in range(len(ps))) + " - pillar"
+    out.append(f"(:objects {objs})")
+    init = [f"(at {v} wp0)" for v in vehicles]
+    if flavour == "ontoplan":
+        init += ["(= (invtime auv0) 1)", "(= (invtime auv1) 1.25)"]
+    else:
+        init += [f"(not_illuminating {v})" for v in vehicles]
+    for i, j in edges:
+        d = round(math.dist(wps[i], wps[j]), 3)
+        for a, b in ((i, j), (j, i)):
+            init.append(f"(connected wp{a} wp{b}) (= (distance wp{a} wp{b}) {d})")
+    covered = {ip[0] for ip in ips if ip[3] is not None} if knowledge == "pillars" else set()
+    for ip, w, q in views:
+        for v in vehicles:
+            init.append(f"(cansee {v} {ip} wp{w})" if flavour == "ontoplan" else
+                        f"(cansee {v} wp{w} {ip})")
+        init.append(f"(= (obs {ip} wp{w}) {q})")
+    for ip in ips:
+        init.append(f"(= (observed {ip[0]}) 0)")
+    if knowledge == "pillars":
+        pred = "can_observe_pillar" if flavour == "ontoplan" else "cansee_pillar"
+        for k, w in pillar_views:
+            for v in vehicles:
+                init.append(f"({pred} {v} wp{w} pillar{k})")
+    out.append("(:init\n  " + "\n  ".join(init) + ")")
+    goals = [f"(>= (observed {ip[0]}) 1)" for ip in ips
+             if ip[0] not in covered and seen.get(ip[0], 0) >= 1]
+    if knowledge == "pillars":
+        goals += [f"(observed_pillar pillar{k})" for k in range(len(ps))]
+    out.append("(:goal (and\n  " + "\n  ".join(goals) + "))")
+    out.append("(:metric minimize (total-time)))")
+    return name, "\n".join(out) + "\n"
+
+
+def main():
+    ap = argparse.ArgumentParser()
+    ap.add_argument("--pillars", type=int, default=1)
+    ap.add_argument("--points", type=int, default=4, help="inspection points on the wall")
+    ap.add_argument("--waypoints", type=int, default=50)
+    ap.add_argument("--seed", type=int, default=1)
+    ap.add_argument("--flavour", choices=["ontoplan", "pandora"], default="ontoplan")
+    ap.add_argument("--knowledge", choices=["points", "pillars"], default="pillars")
+    ap.add_argument("-o", "--output")
+    ap.add_argument("--set", help="write the benchmark set into this folder")
+    ap.add_argument("--ontoplan-domain", default="")
+    ap.add_argument("--pandora-dir", default="")
+    args = ap.parse_args()
+    if not args.set:
+        name, text = problem(args.pillars, args.points, args.waypoints, args.seed, args.flavour,
+                             args.knowledge)
+        open(args.output or f"{name}.pddl", "w").write(text)
+        return
+    os.makedirs(args.set, exist_ok=True)
+    lines = []
+    for flavour in ("ontoplan", "pandora"):
+        domains = ([args.ontoplan_domain] if flavour == "ontoplan" else
+                   [os.path.join(args.pandora_dir, "domain_fixed.pddl"),
+                    os.path.join(args.pandora_dir, "domain_flex.pddl")])
+        for pillars in range(0, 7):
+            for knowledge in ("points", "pillars"):
+                if pillars == 0 and knowledge == "pillars":
+                    continue
+                extra = 10 if pillars < 4 else 12
+                wps = min(300, 50 + 40 * pillars)
+                name, text = problem(pillars, extra, wps, 100 + pillars, flavour, knowledge)
+                path = os.path.join(args.set, f"{flavour}_{name}.pddl")
+                open(path, "w").write(text)
+                for d in domains:
+                    lines.append(f"{os.path.abspath(d)}:{os.path.abspath(path)}")
+    open(os.path.join(args.set, "selection.txt"), "w").write("\n".join(lines) + "\n")
+
+
+if __name__ == "__main__":
+    main()
