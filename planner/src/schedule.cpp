@@ -138,7 +138,8 @@ void Scheduler::orderAfterDependencies(const std::deque<Node>& nodes, std::int64
   }
 }
 
-bool Scheduler::schedule(const std::deque<Node>& nodes, std::int64_t parent, Node& child) const {
+bool Scheduler::schedule(const std::deque<Node>& nodes, const std::vector<double>& parentTimes,
+                         std::int64_t parent, Node& child) const {
   Step& s = child.step;
   orderAfterDependencies(nodes, parent, s);
   if (s.kind == StepKind::End) {
@@ -152,7 +153,7 @@ bool Scheduler::schedule(const std::deque<Node>& nodes, std::int64_t parent, Nod
       }
     if (!found) s.after.emplace_back(s.startStep, gap);
   }
-  child.times = nodes[parent].times;
+  child.times = parentTimes;
   double t = 0;
   for (auto [from, gap] : s.after) t = std::max(t, child.times[from] + gap);
   if (s.kind == StepKind::TimedLiteral) {

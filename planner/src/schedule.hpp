@@ -17,7 +17,8 @@ class Scheduler {
   /// Orders child.step (to happen after the steps of node `parent`) and computes child.times
   /// and child.makespan. False when the network has no solution (a duration or a timed
   /// literal cannot be met): the child is temporally impossible.
-  bool schedule(const std::deque<Node>& nodes, std::int64_t parent, Node& child) const;
+  bool schedule(const std::deque<Node>& nodes, const std::vector<double>& parentTimes,
+                std::int64_t parent, Node& child) const;
 
  private:
   void orderAfterDependencies(const std::deque<Node>& nodes, std::int64_t parent, Step& step) const;

@@ -96,9 +96,36 @@ bool Search::stop() {
   return false;
 }
 
+void Search::timesOf(std::int64_t i, std::vector<double>& out) const {
+  const Node& n = nodes_[i];
+  if (i == expandedNode_) {
+    out = expandedTimes_;
+    return;
+  }
+  if (n.parent >= 0 && n.parent == expandedNode_) {
+    out = expandedTimes_;
+  } else {
+    std::vector<std::int64_t> chain;
+    for (std::int64_t k = n.parent; k >= 0 && nodes_[k].depth > 0; k = nodes_[k].parent)
+      chain.push_back(k);
+    out.assign(n.depth, 0);
+    for (auto it = chain.rbegin(); it != chain.rend(); ++it)
+      for (auto [step, t] : nodes_[*it].timeChanges) out[step] = t;
+  }
+  out.resize(n.depth);
+  for (auto [step, t] : n.timeChanges) out[step] = t;
+}
+
 std::int64_t Search::store(Node&& n) {
+  if (n.depth > 0) {
+    n.timeChanges.clear();
+    for (std::uint32_t k = 0; k + 1 < n.depth; ++k)
+      if (n.times[k] != expandedTimes_[k]) n.timeChanges.emplace_back(k, n.times[k]);
+    n.timeChanges.emplace_back(n.depth - 1, n.times.back());
+    std::vector<double>().swap(n.times);
+  }
   bytes_ += sizeof(Node) + n.state.facts.words.size() * 8 + n.state.values.size() * 8 +
-            n.state.open.size() * sizeof(OpenAction) + n.times.size() * 8 +
+            n.state.open.size() * sizeof(OpenAction) + n.timeChanges.size() * 16 +
             (n.step.reads.size() + n.step.changes.size() + n.step.after.size() * 2) * 4 + 64;
   result_.stats.peakMemoryMB = std::max(result_.stats.peakMemoryMB, bytes_ / (1024 * 1024));
   nodes_.push_back(std::move(n));
@@ -108,19 +135,21 @@ std::int64_t Search::store(Node&& n) {
 void Search::evaluate(std::int64_t i) {
   Node& n = nodes_[i];
   ++result_.stats.evaluated;
+  timesOf(i, evalTimes_);
+  const auto& times = evalTimes_;
   ++stamp_;
   for (std::int64_t k = i; k >= 0 && nodes_[k].depth > 0; k = nodes_[k].parent) {
     const Node& a = nodes_[k];
     for (auto f : a.step.changes) {
       if (factStamp_[f] == stamp_) continue;
       factStamp_[f] = stamp_;
-      factTimes_[f] = n.times[a.depth - 1] + options_.separation;
+      factTimes_[f] = times[a.depth - 1] + options_.separation;
     }
   }
   for (FactId f = 0; f < task_.facts.size(); ++f)
     if (factStamp_[f] != stamp_) factTimes_[f] = 0;
   std::vector<double> openStarts;
-  for (const auto& o : n.state.open) openStarts.push_back(n.times[o.startStep]);
+  for (const auto& o : n.state.open) openStarts.push_back(times[o.startStep]);
   RpgResult r = rpg_.evaluate(n.state, factTimes_, openStarts);
   std::size_t tilsLeft = task_.timedLiterals.size() - n.state.timedLiteralsDone;
   n.h = r.h + static_cast<double>(tilsLeft);
@@ -134,47 +163,61 @@ bool Search::makeChild(std::int64_t parent, StepKind kind, std::uint32_t id, Nod
   child.parent = parent;
   child.depth = p.depth + 1;
   if (!transition_.apply(p.state, kind, id, p.depth, child.state, child.step)) return false;
-  return scheduler_.schedule(nodes_, parent, child);
+  return scheduler_.schedule(nodes_, expandedTimes_, parent, child);
+}
+
+std::vector<Search::Candidate> Search::candidates(std::int64_t i, bool helpfulOnly) const {
+  std::vector<Candidate> out;
+  const Node& n = nodes_[i];
+  for (std::uint32_t k = 0; k < n.state.open.size(); ++k) out.push_back({StepKind::End, k});
+  if (n.state.timedLiteralsDone < task_.timedLiterals.size())
+    out.push_back({StepKind::TimedLiteral, n.state.timedLiteralsDone});
+  auto start = [&](std::uint32_t a) {
+    out.push_back({task_.actions[a].durative ? StepKind::Start : StepKind::Instant, a});
+  };
+  if (helpfulOnly) {
+    for (const auto& h : n.helpful)
+      if (!h.end) start(h.action);
+    return out;
+  }
+  const auto& words = n.state.facts.words;
+  std::vector<std::uint32_t> actions = unanchored_;
+  for (std::size_t w = 0; w < words.size(); ++w)
+    for (std::uint64_t bits = words[w]; bits; bits &= bits - 1) {
+      auto f = static_cast<FactId>(w * 64 + static_cast<std::size_t>(__builtin_ctzll(bits)));
+      actions.insert(actions.end(), startsByAnchor_[f].begin(), startsByAnchor_[f].end());
+    }
+  std::sort(actions.begin(), actions.end());
+  for (auto a : actions) start(a);
+  return out;
+}
+
+void Search::prepareExpansion(std::int64_t i) {
+  if (expandedNode_ == i) return;
+  std::vector<double> t;
+  timesOf(i, t);
+  expandedTimes_ = std::move(t);
+  expandedNode_ = i;
 }
 
 std::vector<Node> Search::successors(std::int64_t i, bool helpfulOnly) {
   ++result_.stats.expanded;
+  prepareExpansion(i);
   std::vector<Node> out;
-  auto tryAdd = [&](StepKind kind, std::uint32_t id) {
+  for (auto c : candidates(i, helpfulOnly)) {
     Node child;
-    if (makeChild(i, kind, id, child)) {
+    if (makeChild(i, c.kind, c.id, child)) {
       ++result_.stats.generated;
       out.push_back(std::move(child));
     }
-  };
-  const Node& n = nodes_[i];
-  for (std::uint32_t k = 0; k < n.state.open.size(); ++k) tryAdd(StepKind::End, k);
-  if (n.state.timedLiteralsDone < task_.timedLiterals.size())
-    tryAdd(StepKind::TimedLiteral, n.state.timedLiteralsDone);
-  auto start = [&](std::uint32_t a) {
-    tryAdd(task_.actions[a].durative ? StepKind::Start : StepKind::Instant, a);
-  };
-  if (helpfulOnly) {
-    std::vector<std::uint32_t> helpful;
-    for (const auto& h : nodes_[i].helpful)
-      if (!h.end) helpful.push_back(h.action);
-    for (auto a : helpful) start(a);
-    return out;
   }
-  const auto& words = n.state.facts.words;
-  std::vector<std::uint32_t> candidates = unanchored_;
-  for (std::size_t w = 0; w < words.size(); ++w)
-    for (std::uint64_t bits = words[w]; bits; bits &= bits - 1) {
-      auto f = static_cast<FactId>(w * 64 + static_cast<std::size_t>(__builtin_ctzll(bits)));
-      candidates.insert(candidates.end(), startsByAnchor_[f].begin(), startsByAnchor_[f].end());
-    }
-  std::sort(candidates.begin(), candidates.end());
-  for (auto a : candidates) start(a);
   return out;
 }
 
 bool Search::accept(std::int64_t goal) {
   const Node& g = nodes_[goal];
+  std::vector<double> times;
+  timesOf(goal, times);
   std::vector<const Node*> chain(g.depth, nullptr);
   for (std::int64_t k = goal; k >= 0 && nodes_[k].depth > 0; k = nodes_[k].parent)
     chain[nodes_[k].depth - 1] = &nodes_[k];
@@ -185,18 +228,18 @@ bool Search::accept(std::int64_t goal) {
     if (s.kind == StepKind::TimedLiteral) continue;
     if (s.kind == StepKind::End) {
       auto& ps = plan.steps[stepOfDepth[s.startStep]];
-      ps.duration = g.times[d] - g.times[s.startStep];
+      ps.duration = times[d] - times[s.startStep];
       continue;
     }
     const auto& a = task_.actions[s.action];
     pddl::PlanStep ps;
-    ps.time = g.times[d];
+    ps.time = times[d];
     ps.action = a.name;
     ps.args = a.args;
     if (s.kind == StepKind::Start) ps.duration = 0;
     stepOfDepth[d] = plan.steps.size();
     if (std::getenv("ONTOPLAN_PLANNER_TRACE")) {
-      std::fprintf(stderr, "  step %u %s at %g after:", d, a.text().c_str(), g.times[d]);
+      std::fprintf(stderr, "  step %u %s at %g after:", d, a.text().c_str(), times[d]);
       for (auto [from, gap] : s.after) std::fprintf(stderr, " %u+%g", from, gap);
       std::fprintf(stderr, "\n");
     }
@@ -288,14 +331,17 @@ Search::Outcome Search::hillClimb() {
 
 Search::Outcome Search::lazyBestFirst(bool anytime) {
   nodes_.resize(1);
+  expandedNode_ = -1;
   bytes_ = 0;
-  // Two open lists as in Fast Downward's lazy greedy search: every child, and the children by
-  // the snaps the parent's relaxed plan starts with; children carry their parent's value and
-  // are evaluated when taken. The preferred list is taken more often while it makes progress.
+  // Lazy greedy search as in Fast Downward: an open entry is a parent and a snap, valued by the
+  // parent's heuristic; the child is made and evaluated only when taken. Two open lists: every
+  // snap, and the snaps the parent's relaxed plan starts with (preferred), taken more often
+  // while they make progress.
   struct Entry {
     double h, makespan;
     std::uint64_t seq;
-    std::int64_t node;
+    std::int64_t parent;
+    Candidate snap;
     bool operator>(const Entry& o) const {
       if (h != o.h) return h > o.h;
       if (makespan != o.makespan) return makespan > o.makespan;
@@ -305,66 +351,67 @@ Search::Outcome Search::lazyBestFirst(bool anytime) {
   using Queue = std::priority_queue<Entry, std::vector<Entry>, std::greater<>>;
   Queue all, preferred;
   std::unordered_multimap<std::uint64_t, std::int64_t> best;
-  std::uint64_t seq = 0;
+  std::uint64_t seq = 0, pops = 0;
   int boost = 0;
-  double bestH = kInfinity;
-  all.push({nodes_[0].h, 0, seq++, 0});
+  double bestH = nodes_[0].h;
   best.emplace(nodes_[0].state.hash(), 0);
-  std::uint64_t pops = 0;
+  auto expand = [&](std::int64_t u) {
+    ++result_.stats.expanded;
+    const Node& n = nodes_[u];
+    for (auto c : candidates(u, false)) {
+      bool isPreferred = c.kind == StepKind::End;
+      if (c.kind == StepKind::Start || c.kind == StepKind::Instant)
+        for (const auto& hs : n.helpful)
+          if (!hs.end && hs.action == c.id) isPreferred = true;
+      all.push({n.h, n.makespan, seq++, u, c});
+      if (isPreferred) preferred.push({n.h, n.makespan, seq++, u, c});
+    }
+    nodes_[u].helpful.clear();
+    nodes_[u].helpful.shrink_to_fit();
+  };
+  expand(0);
   while (!all.empty() || !preferred.empty()) {
+    if (stop()) return Outcome::Stopped;
     ++pops;
     bool fromPreferred = !preferred.empty() && (boost > 0 || all.empty() || pops % 2 == 0);
     Queue& q = fromPreferred ? preferred : all;
     Entry top = q.top();
     q.pop();
     if (fromPreferred && boost > 0) --boost;
-    const std::int64_t u = top.node;
-    if (nodes_[u].closed || nodes_[u].makespan >= bound_ - 1e-6) continue;
-    if (nodes_[u].h == kEvaluatePending) {
-      evaluate(u);
-      if (!std::isinf(nodes_[u].h) && nodes_[u].h < bestH) {
-        bestH = nodes_[u].h;
-        boost += 1000;
+    if (nodes_[top.parent].makespan >= bound_ - 1e-6) continue;
+    prepareExpansion(top.parent);
+    Node kid;
+    if (!makeChild(top.parent, top.snap.kind, top.snap.id, kid)) continue;
+    ++result_.stats.generated;
+    if (kid.makespan >= bound_ - 1e-6) continue;
+    auto h = kid.state.hash();
+    std::int64_t same = -1;
+    bool dominated = false;
+    for (auto [it, end] = best.equal_range(h); it != end; ++it)
+      if (nodes_[it->second].state.sameAs(kid.state)) {
+        same = it->second;
+        dominated = nodes_[same].makespan <= kid.makespan + 1e-9;
       }
+    if (dominated) continue;
+    std::int64_t k = store(std::move(kid));
+    if (same >= 0) {
+      for (auto [it, end] = best.equal_range(h); it != end; ++it)
+        if (it->second == same) it->second = k;
+    } else {
+      best.emplace(h, k);
     }
-    nodes_[u].closed = true;
-    if (std::isinf(nodes_[u].h) || nodes_[u].estimate >= bound_ - 1e-6) continue;
-    if (transition_.goalReached(nodes_[u].state)) {
-      if (accept(u) && !anytime) return Outcome::Found;
+    evaluate(k);
+    const Node& n = nodes_[k];
+    if (std::isinf(n.h) || n.estimate >= bound_ - 1e-6) continue;
+    if (n.h < bestH) {
+      bestH = n.h;
+      boost += 1000;
+    }
+    if (transition_.goalReached(n.state)) {
+      if (accept(k) && !anytime) return Outcome::Found;
       continue;
     }
-    const double parentH = nodes_[u].h;
-    std::vector<HelpfulSnap> helpful = std::move(nodes_[u].helpful);
-    nodes_[u].helpful.clear();
-    nodes_[u].helpful.shrink_to_fit();
-    for (auto& kid : successors(u, false)) {
-      if (stop()) return Outcome::Stopped;
-      if (kid.makespan >= bound_ - 1e-6) continue;
-      auto h = kid.state.hash();
-      bool dominated = false;
-      for (auto [it, end] = best.equal_range(h); it != end; ++it)
-        if (nodes_[it->second].state.sameAs(kid.state) &&
-            nodes_[it->second].makespan <= kid.makespan + 1e-9)
-          dominated = true;
-      if (dominated) continue;
-      bool isPreferred = kid.step.kind == StepKind::End;
-      for (const auto& hs : helpful)
-        if (!hs.end && hs.action == kid.step.action && kid.step.kind != StepKind::End &&
-            kid.step.kind != StepKind::TimedLiteral)
-          isPreferred = true;
-      kid.h = kEvaluatePending;
-      double makespan = kid.makespan;
-      std::int64_t k = store(std::move(kid));
-      bool replaced = false;
-      for (auto [it, end] = best.equal_range(h); it != end; ++it)
-        if (nodes_[it->second].state.sameAs(nodes_[k].state)) {
-          it->second = k;
-          replaced = true;
-        }
-      if (!replaced) best.emplace(h, k);
-      all.push({parentH, makespan, seq++, k});
-      if (isPreferred) preferred.push({parentH, makespan, seq++, k});
-    }
+    expand(k);
   }
   return Outcome::Exhausted;
 }

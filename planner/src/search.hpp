@@ -23,10 +23,21 @@ class Search {
   enum class Outcome { Found, Exhausted, Stopped };
 
   void evaluate(std::int64_t i);
+  /// A snap that may be applicable in a node: an end (id = index in open), a timed literal,
+  /// or an action's start (or the instantaneous action).
+  struct Candidate {
+    StepKind kind;
+    std::uint32_t id;
+  };
+  std::vector<Candidate> candidates(std::int64_t i, bool helpfulOnly) const;
+  /// Makes node i the parent of the children made next (its schedule at hand).
+  void prepareExpansion(std::int64_t i);
   /// Children of node `i`; only the helpful snaps of its relaxed plan when `helpfulOnly`.
   std::vector<Node> successors(std::int64_t i, bool helpfulOnly);
   bool makeChild(std::int64_t parent, StepKind kind, std::uint32_t id, Node& child);
   std::int64_t store(Node&& n);
+  /// The schedule of node i (every step's time), rebuilt from the changes along its chain.
+  void timesOf(std::int64_t i, std::vector<double>& out) const;
   bool stop();
 
   Outcome hillClimb();
@@ -48,6 +59,8 @@ class Search {
   std::vector<std::vector<std::uint32_t>> startsByAnchor_;
   std::vector<std::uint32_t> unanchored_;
   std::vector<double> factTimes_;
+  std::int64_t expandedNode_ = -1;  // the node whose children are being made
+  std::vector<double> expandedTimes_, evalTimes_;
   std::vector<std::uint32_t> factStamp_;
   std::uint32_t stamp_ = 0;
   std::chrono::steady_clock::time_point started_;

@@ -75,7 +75,10 @@ struct Node {
   std::uint32_t depth = 0;  // number of steps
   Step step;                // the last step (none at the root)
   State state;
-  std::vector<double> times;  // earliest time of each step
+  /// Earliest times of the steps that differ from the parent's (always the new step's):
+  /// times are rebuilt along the chain, so a node does not copy the whole schedule.
+  std::vector<std::pair<std::uint32_t, double>> timeChanges;
+  std::vector<double> times;  // the whole schedule, only while a child is being made
   double makespan = 0;
   double h = kInfinity;  // relaxed plan size
   double estimate = 0;   // lower bound on the makespan of a plan through here

@@ -104,6 +104,28 @@ TemporalRpg::TemporalRpg(const Task& task, double separation) : task_(task), eps
       if (!bound.isConstant()) constant = false;
     constantMinDuration_[a] = constant ? minDuration(a, {}) : std::nan("");
   }
+  // Envelopes: actions whose start adds a fact that another action needs over all and whose
+  // own end deletes it (a light kept on while something is observed). In the relaxation the
+  // end's other effects would be available at once, so the enclosed action would seem to be
+  // done by the same object that must stay busy enveloping it; the end is delayed instead,
+  // so that the relaxed plan prefers other objects where they exist.
+  envelopeDelay_.assign(nActions, 0);
+  {
+    std::vector<char> invariant(task.facts.size(), 0);
+    for (const auto& g : task.actions)
+      for (auto f : g.overAll.positive) invariant[f] = 1;
+    for (std::uint32_t a = 0; a < nActions; ++a) {
+      const auto& g = task.actions[a];
+      bool flexible = false;
+      for (const auto& [op, bound] : g.duration)
+        if (op != pddl::Comparison::Equal) flexible = true;
+      if (!g.durative || !flexible) continue;
+      for (auto f : g.startEffects.add)
+        if (invariant[f] && std::find(g.endEffects.del.begin(), g.endEffects.del.end(), f) !=
+                                g.endEffects.del.end())
+          envelopeDelay_[a] = kEnvelopeDelay;
+    }
+  }
   for (std::uint32_t c = 0; c < task.numConditions.size(); ++c) {
     const auto& nc = task.numConditions[c];
     NumExpr diff = nc.lhs;
@@ -170,7 +192,7 @@ void TemporalRpg::fire(std::uint32_t s, double t, const std::vector<double>& val
   snapTime_[s] = t;
   if (s % 2 == 1 && isOpen_[s / 2]) {
     --openLeft_;
-    estimate_ = std::max(estimate_, t);
+    estimate_ = std::max(estimate_, std::fmod(t, kEnvelopeDelay));
   }
   const auto F = static_cast<std::uint32_t>(task_.facts.size());
   const auto C = static_cast<std::uint32_t>(task_.numConditions.size());
@@ -182,7 +204,7 @@ void TemporalRpg::fire(std::uint32_t s, double t, const std::vector<double>& val
     }
   std::uint32_t a = s / 2;
   if (s % 2 == 0 && task_.actions[a].durative && !isOpen_[a])
-    push(t + std::max(eps_, minDuration(a, values)), F + C + a);
+    push(t + std::max(eps_, minDuration(a, values)) + envelopeDelay_[a], F + C + a);
   for (const auto& e : *snaps_[s].numeric) {
     double v = planner::evaluate(e.value, values, minDuration(s / 2, values));
     if (std::isnan(v)) continue;
@@ -369,7 +391,7 @@ RpgResult TemporalRpg::evaluate(const State& state, const std::vector<double>& f
     isOpen_[o.action] = 1;
     double t = openStarts[i] + std::max(eps_, o.minDuration);
     openEnds = std::max(openEnds, t);
-    push(t, F + C + o.action);
+    push(t + envelopeDelay_[o.action], F + C + o.action);
   }
   for (std::uint32_t s = 0; s < S; s += 2)
     if (pending_[s] == 0) fire(s, 0, state.values);
@@ -409,7 +431,7 @@ RpgResult TemporalRpg::evaluate(const State& state, const std::vector<double>& f
       factDone_[code] = 1;
       if (isGoalFact[code]) {
         --goalsLeft;
-        estimate_ = std::max(estimate_, t - eps_);
+        estimate_ = std::max(estimate_, std::fmod(t, kEnvelopeDelay) - eps_);
       }
       for (auto s : factUsers_[code]) release(s, t);
     } else if (code < F + C) {
@@ -418,7 +440,7 @@ RpgResult TemporalRpg::evaluate(const State& state, const std::vector<double>& f
       conditionDone_[c] = 1;
       if (isGoalCondition[c]) {
         --goalsLeft;
-        estimate_ = std::max(estimate_, t - eps_);
+        estimate_ = std::max(estimate_, std::fmod(t, kEnvelopeDelay) - eps_);
       }
       for (auto s : conditionUsers_[c]) release(s, t);
     } else {

@@ -62,7 +62,10 @@ class TemporalRpg {
   std::vector<Snap> snaps_;  // 2a: start (or the instantaneous action), 2a+1: end
   std::vector<std::vector<std::uint32_t>> factUsers_, conditionUsers_, fluentConditions_;
   std::vector<std::optional<Linear>> linear_;
-  std::vector<double> constantMinDuration_;  // NaN when it depends on the state
+  std::vector<double> constantMinDuration_;
+  std::vector<double> envelopeDelay_;
+  /// Large enough that real times (under ~115 days) are the remainder: real = fmod(t, delay).
+  static constexpr double kEnvelopeDelay = 1e7;  // NaN when it depends on the state
 
   // Scratch of one evaluation.
   std::vector<double> factTime_, conditionTime_, snapTime_, hi_, lo_;
