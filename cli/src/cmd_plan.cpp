@@ -93,7 +93,11 @@ void addPlanCommand(CLI::App& app) {
                 << " plan(s) failed validation and were discarded: " << r.reason << '\n';
     if (r.status == planner::PlanStatus::Solved) {
       std::cerr << "best makespan " << pddl::formatTime(r.makespan)
-                << (r.exhausted ? " (search space exhausted: no shorter plan found)" : "") << '\n';
+                << (r.exhausted
+                        ? " (search space exhausted under the planner's pruning: no shorter plan "
+                          "found)"
+                        : "")
+                << '\n';
       return;
     }
     if (r.status == planner::PlanStatus::Unsolvable)

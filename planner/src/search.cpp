@@ -265,6 +265,7 @@ bool Search::accept(std::int64_t goal) {
     ps.time = micro(ps.time);
   }
   auto check = pddl::validate(domain_, problem_, rounded, vo);
+  const bool isRounded = check.valid;
   if (check.valid) {
     plan = std::move(rounded);
   } else {
@@ -279,6 +280,8 @@ bool Search::accept(std::int64_t goal) {
   double makespan = 0;
   for (const auto& ps : plan.steps)
     makespan = std::max(makespan, ps.time + ps.duration.value_or(0));
+  if (isRounded) makespan = micro(makespan);
+  if (task_.metricIsTotalTime) metric = makespan;
   result_.status = PlanStatus::Solved;
   result_.plan = std::move(plan);
   result_.makespan = makespan;
