@@ -65,3 +65,6 @@ target_compile_definitions(planner_tests PRIVATE
   ONTOPLAN_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
   ONTOPLAN_SOURCE="${ONTOPLAN_SOURCE_DIR}")
 gtest_discover_tests(planner_tests DISCOVERY_TIMEOUT 30)
+
+add_test(NAME cli_plan COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/plan_cli_test.sh
+         $<TARGET_FILE:ontoplan> ${CMAKE_CURRENT_SOURCE_DIR}/data/planner)

@@ -156,6 +156,7 @@ void Search::evaluate(std::int64_t i) {
   n.estimate = std::max(n.makespan, r.estimate);
   if (tilsLeft > 0) n.estimate = std::max(n.estimate, task_.timedLiterals.back().time);
   n.helpful = std::move(r.helpful);
+  if (keepRelaxedPlans_) n.relaxedPlan = std::move(r.relaxedPlan);
 }
 
 bool Search::makeChild(std::int64_t parent, StepKind kind, std::uint32_t id, Node& child) {
@@ -169,17 +170,30 @@ bool Search::makeChild(std::int64_t parent, StepKind kind, std::uint32_t id, Nod
 std::vector<Search::Candidate> Search::candidates(std::int64_t i, bool helpfulOnly) const {
   std::vector<Candidate> out;
   const Node& n = nodes_[i];
-  for (std::uint32_t k = 0; k < n.state.open.size(); ++k) out.push_back({StepKind::End, k});
-  if (n.state.timedLiteralsDone < task_.timedLiterals.size())
-    out.push_back({StepKind::TimedLiteral, n.state.timedLiteralsDone});
   auto start = [&](std::uint32_t a) {
     out.push_back({task_.actions[a].durative ? StepKind::Start : StepKind::Instant, a});
   };
+  std::vector<char> endListed(n.state.open.size(), 0);
   if (helpfulOnly) {
-    for (const auto& h : n.helpful)
-      if (!h.end) start(h.action);
-    return out;
+    // In the order of the relaxed plan: the snap it needs first is tried first.
+    for (const auto& h : n.helpful) {
+      if (!h.end) {
+        start(h.action);
+        continue;
+      }
+      for (std::uint32_t k = 0; k < n.state.open.size(); ++k)
+        if (n.state.open[k].action == h.action && !endListed[k]) {
+          out.push_back({StepKind::End, k});
+          endListed[k] = 1;
+          break;
+        }
+    }
   }
+  for (std::uint32_t k = 0; k < n.state.open.size(); ++k)
+    if (!endListed[k]) out.push_back({StepKind::End, k});
+  if (n.state.timedLiteralsDone < task_.timedLiterals.size())
+    out.push_back({StepKind::TimedLiteral, n.state.timedLiteralsDone});
+  if (helpfulOnly) return out;
   const auto& words = n.state.facts.words;
   std::vector<std::uint32_t> actions = unanchored_;
   for (std::size_t w = 0; w < words.size(); ++w)
@@ -295,17 +309,73 @@ bool Search::accept(std::int64_t goal) {
   return true;
 }
 
+std::int64_t Search::lookahead(std::int64_t from) {
+  const auto plan = nodes_[from].relaxedPlan;
+  std::vector<char> used(plan.size(), 0);
+  std::int64_t cur = from;
+  for (bool progress = true; progress;) {
+    progress = false;
+    for (std::size_t i = 0; i < plan.size(); ++i) {
+      if (used[i]) continue;
+      const auto& s = plan[i];
+      StepKind kind;
+      std::uint32_t id = s.action;
+      if (s.end) {
+        const auto& open = nodes_[cur].state.open;
+        auto it = std::find_if(open.begin(), open.end(),
+                               [&](const OpenAction& o) { return o.action == s.action; });
+        if (it == open.end()) continue;
+        kind = StepKind::End;
+        id = static_cast<std::uint32_t>(it - open.begin());
+      } else {
+        kind = task_.actions[s.action].durative ? StepKind::Start : StepKind::Instant;
+      }
+      prepareExpansion(cur);
+      Node child;
+      if (!makeChild(cur, kind, id, child)) continue;
+      ++result_.stats.generated;
+      used[i] = 1;
+      cur = store(std::move(child));
+      progress = true;
+    }
+  }
+  return cur == from ? -1 : cur;
+}
+
 Search::Outcome Search::hillClimb() {
   std::int64_t current = 0;
+  keepRelaxedPlans_ = true;
+  struct Reset {
+    bool& flag;
+    ~Reset() { flag = false; }
+  } reset{keepRelaxedPlans_};
+  evaluate(0);
+  std::size_t improvements = 0;
+  const bool trace = std::getenv("ONTOPLAN_PLANNER_TRACE") != nullptr;
   while (true) {
     if (transition_.goalReached(nodes_[current].state)) {
       accept(current);
       return Outcome::Found;
     }
+    if (stop()) return Outcome::Stopped;
+    // Lookahead first: jump along the relaxed plan when that improves the heuristic.
+    if (std::int64_t la = lookahead(current); la >= 0) {
+      evaluate(la);
+      if (!std::isinf(nodes_[la].h) &&
+          (nodes_[la].h < nodes_[current].h || transition_.goalReached(nodes_[la].state))) {
+        nodes_[current].relaxedPlan.clear();
+        if (std::getenv("ONTOPLAN_PLANNER_TRACE"))
+          std::fprintf(stderr, "[planner] lookahead: h %g -> %g, depth %u -> %u\n",
+                       nodes_[current].h, nodes_[la].h, nodes_[current].depth, nodes_[la].depth);
+        current = la;
+        continue;
+      }
+    }
     std::deque<std::int64_t> queue{current};
     std::unordered_multimap<std::uint64_t, std::int64_t> seen;
     seen.emplace(nodes_[current].state.hash(), current);
     std::int64_t better = -1;
+    ++improvements;
     while (!queue.empty() && better < 0) {
       std::int64_t u = queue.front();
       queue.pop_front();
@@ -328,6 +398,9 @@ Search::Outcome Search::hillClimb() {
       }
     }
     if (better < 0) return Outcome::Exhausted;
+    if (trace && improvements % 50 == 0)
+      std::fprintf(stderr, "[planner] hill-climbing: h %g, depth %u, %zu evaluated\n",
+                   nodes_[better].h, nodes_[better].depth, result_.stats.evaluated);
     current = better;
   }
 }
@@ -446,7 +519,7 @@ PlanResult Search::run() {
           std::chrono::duration<double>(std::chrono::steady_clock::now() - started_).count(), what,
           result_.stats.expanded, result_.stats.evaluated);
   };
-  Outcome o = hillClimb();
+  Outcome o = std::getenv("ONTOPLAN_PLANNER_NO_EHC") ? Outcome::Exhausted : hillClimb();
   phase(o == Outcome::Found ? "hill-climbing found a plan" : "hill-climbing ended");
   if (o == Outcome::Stopped) return finish(stopStatus_, stopReason_);
   if (!result_.plan || !options_.firstPlanOnly) {

@@ -41,6 +41,10 @@ class Search {
   bool stop();
 
   Outcome hillClimb();
+  /// Applies as much of node i's relaxed plan as can be applied, in its order (a lookahead
+  /// as in YAHSP); the last node reached, or -1 when nothing applied.
+  std::int64_t lookahead(std::int64_t i);
+  bool keepRelaxedPlans_ = false;
   /// Lazy greedy best-first search with preferred snaps; with `anytime`, after each plan it
   /// goes on, pruning states that cannot beat the best makespan, until the space is exhausted.
   Outcome lazyBestFirst(bool anytime);

@@ -83,7 +83,8 @@ struct Node {
   double h = kInfinity;  // relaxed plan size
   double estimate = 0;   // lower bound on the makespan of a plan through here
   std::vector<HelpfulSnap> helpful;
-  bool closed = false;  // expanded (or found a dead end)
+  std::vector<HelpfulSnap> relaxedPlan;  // kept only while hill-climbing
+  bool closed = false;                   // expanded (or found a dead end)
 };
 
 }  // namespace ontoplan::planner::detail

@@ -126,6 +126,21 @@ TemporalRpg::TemporalRpg(const Task& task, double separation) : task_(task), eps
           envelopeDelay_[a] = kEnvelopeDelay;
     }
   }
+  for (std::uint32_t s = 0; s < snaps_.size(); ++s) {
+    addBegin_.push_back(static_cast<std::uint32_t>(addList_.size()));
+    addList_.insert(addList_.end(), snaps_[s].add.begin(), snaps_[s].add.end());
+    hasNumeric_.push_back(!snaps_[s].numeric->empty());
+    initialPending_.push_back(
+        static_cast<std::uint32_t>(snaps_[s].pre.size() + snaps_[s].numPre.size()) +
+        (s % 2 == 1 ? 1u : 0u));
+  }
+  addBegin_.push_back(static_cast<std::uint32_t>(addList_.size()));
+  for (const auto& g : task.actions) durative_.push_back(g.durative);
+  for (const auto& users : factUsers_) {
+    factUserBegin_.push_back(static_cast<std::uint32_t>(factUserList_.size()));
+    factUserList_.insert(factUserList_.end(), users.begin(), users.end());
+  }
+  factUserBegin_.push_back(static_cast<std::uint32_t>(factUserList_.size()));
   for (std::uint32_t c = 0; c < task.numConditions.size(); ++c) {
     const auto& nc = task.numConditions[c];
     NumExpr diff = nc.lhs;
@@ -196,15 +211,18 @@ void TemporalRpg::fire(std::uint32_t s, double t, const std::vector<double>& val
   }
   const auto F = static_cast<std::uint32_t>(task_.facts.size());
   const auto C = static_cast<std::uint32_t>(task_.numConditions.size());
-  for (auto f : snaps_[s].add)
+  for (std::uint32_t i = addBegin_[s], e = addBegin_[s + 1]; i < e; ++i) {
+    const auto f = addList_[i];
     if (t + eps_ < factTime_[f]) {
       factTime_[f] = t + eps_;
       factAchiever_[f] = s;
       push(t + eps_, f);
     }
+  }
   std::uint32_t a = s / 2;
-  if (s % 2 == 0 && task_.actions[a].durative && !isOpen_[a])
+  if (s % 2 == 0 && durative_[a] && !isOpen_[a])
     push(t + std::max(eps_, minDuration(a, values)) + envelopeDelay_[a], F + C + a);
+  if (!hasNumeric_[s]) return;
   for (const auto& e : *snaps_[s].numeric) {
     double v = planner::evaluate(e.value, values, minDuration(s / 2, values));
     if (std::isnan(v)) continue;
@@ -361,10 +379,7 @@ RpgResult TemporalRpg::evaluate(const State& state, const std::vector<double>& f
   heap_.clear();
   plan_.clear();
 
-  pending_.resize(S);
-  for (std::uint32_t s = 0; s < S; ++s)
-    pending_[s] = static_cast<std::uint32_t>(snaps_[s].pre.size() + snaps_[s].numPre.size()) +
-                  (s % 2 == 1 ? 1u : 0u);
+  pending_ = initialPending_;
   for (FactId f = 0; f < F; ++f)
     if (state.facts.test(f)) {
       factTime_[f] = factTimes[f];
@@ -433,7 +448,8 @@ RpgResult TemporalRpg::evaluate(const State& state, const std::vector<double>& f
         --goalsLeft;
         estimate_ = std::max(estimate_, std::fmod(t, kEnvelopeDelay) - eps_);
       }
-      for (auto s : factUsers_[code]) release(s, t);
+      for (std::uint32_t i = factUserBegin_[code], e = factUserBegin_[code + 1]; i < e; ++i)
+        release(factUserList_[i], t);
     } else if (code < F + C) {
       std::uint32_t c = code - F;
       if (conditionDone_[c] || t > conditionTime_[c]) continue;
@@ -458,7 +474,10 @@ RpgResult TemporalRpg::evaluate(const State& state, const std::vector<double>& f
     if (!inPlan_[2 * o.action + 1]) ++count;
   r.h = static_cast<double>(count);
   r.estimate = std::max(estimate_, openEnds);
-  for (auto s : plan_) {
+  std::vector<std::uint32_t> order = plan_;
+  std::stable_sort(order.begin(), order.end(),
+                   [&](std::uint32_t x, std::uint32_t y) { return snapTime_[x] < snapTime_[y]; });
+  for (auto s : order) {
     std::uint32_t a = s / 2;
     bool end = s % 2 == 1;
     if (end && !isOpen_[a]) continue;
@@ -473,6 +492,7 @@ RpgResult TemporalRpg::evaluate(const State& state, const std::vector<double>& f
       }
     if (now) r.helpful.push_back({a, end});
   }
+  for (auto s : order) r.relaxedPlan.push_back({s / 2, s % 2 == 1});
   return r;
 }
 

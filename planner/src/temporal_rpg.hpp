@@ -22,6 +22,8 @@ struct RpgResult {
   double h = kInfinity;  // snaps in the relaxed plan (infinite: goals unreachable)
   double estimate = 0;   // earliest time the relaxed plan reaches the goals
   std::vector<HelpfulSnap> helpful;
+  /// The relaxed plan's snaps in the order of their relaxed times.
+  std::vector<HelpfulSnap> relaxedPlan;
 };
 
 class TemporalRpg {
@@ -60,6 +62,11 @@ class TemporalRpg {
   const Task& task_;
   double eps_;
   std::vector<Snap> snaps_;  // 2a: start (or the instantaneous action), 2a+1: end
+  // The parts of snaps_ the inner loop reads, laid out flat: adds of snap s are
+  // addList_[addBegin_[s] .. addBegin_[s + 1]).
+  std::vector<std::uint32_t> addBegin_, addList_, initialPending_;
+  std::vector<char> durative_, hasNumeric_;
+  std::vector<std::uint32_t> factUserBegin_, factUserList_;
   std::vector<std::vector<std::uint32_t>> factUsers_, conditionUsers_, fluentConditions_;
   std::vector<std::optional<Linear>> linear_;
   std::vector<double> constantMinDuration_;

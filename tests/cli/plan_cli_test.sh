@@ -1,0 +1,52 @@
+#!/usr/bin/env bash
+# `ontoplan plan` end to end: a plan that needs concurrency (checked again by `ontoplan
+# validate`), an unsolvable problem, a node budget, an unsupported feature, bad input.
+set -uo pipefail
+ontoplan=$1
+data=$2
+source "$(dirname "$0")/check.sh"
+
+out=$("$ontoplan" plan "$data/envelope_domain.pddl" "$data/envelope_problem.pddl" \
+      -o "$tmp/envelope.plan" --time-limit 5 2>"$tmp/err"); rc=$?
+check "envelope solved" 0 "$rc"
+check "envelope plan" "0.000: (cover) [4.002]
+0.001: (work) [4.000]" "$(cat "$tmp/envelope.plan")"
+check "printed plan equals the written one" "$(cat "$tmp/envelope.plan")" "$(grep -v '^;' <<<"$out")"
+check "statistics on stderr" "1" "$(grep -c '^search: ' "$tmp/err")"
+out=$("$ontoplan" validate "$data/envelope_domain.pddl" "$data/envelope_problem.pddl" \
+      "$tmp/envelope.plan" 2>&1); rc=$?
+check "written plan validates" 0 "$rc"
+
+out=$("$ontoplan" plan "$data/match_domain.pddl" "$data/match_problem.pddl" --first \
+      -o "$tmp/match.plan" 2>/dev/null); rc=$?
+check "match solved (first plan)" 0 "$rc"
+out=$("$ontoplan" validate "$data/match_domain.pddl" "$data/match_problem.pddl" \
+      "$tmp/match.plan" 2>&1); rc=$?
+check "match plan validates" 0 "$rc"
+
+out=$("$ontoplan" plan "$data/rovers_domain.pddl" "$data/rovers_unreachable.pddl" 2>&1 >/dev/null); rc=$?
+check "unreachable goal exit" 2 "$rc"
+check "unreachable goal reason" "ontoplan: unsolvable: goal (at r1 e) is unreachable: no reachable action adds it" "$(tail -1 <<<"$out")"
+
+out=$("$ontoplan" plan "$data/rovers_domain.pddl" "$data/rovers_one_key.pddl" 2>&1 >/dev/null); rc=$?
+check "exhausted search exit" 2 "$rc"
+check "exhausted search reason" "ontoplan: unsolvable: search space exhausted: no plan exists" "$(tail -1 <<<"$out")"
+
+out=$("$ontoplan" plan "$data/match_domain.pddl" "$data/match_problem.pddl" --nodes 1 2>&1 >/dev/null); rc=$?
+check "node budget exit" 3 "$rc"
+check "node budget reason" "ontoplan: no plan found: node budget of 1 reached" "$(tail -1 <<<"$out")"
+
+printf '(define (problem c) (:domain conditional) (:init (p)) (:goal (q)))\n' > "$tmp/c.pddl"
+out=$("$ontoplan" plan "$data/conditional_domain.pddl" "$tmp/c.pddl" 2>&1); rc=$?
+check "conditional effects exit" 1 "$rc"
+check "conditional effects named" "$data/conditional_domain.pddl:7:13: conditional effects (when) are not supported by the planner" "$out"
+
+printf '(define (problem e) (:domain envelope) (:init (free)) (:goal (donne)))\n' > "$tmp/e.pddl"
+out=$("$ontoplan" plan "$data/envelope_domain.pddl" "$tmp/e.pddl" 2>&1); rc=$?
+check "undefined predicate exit" 1 "$rc"
+check "undefined predicate position" "$tmp/e.pddl:1:62: undefined predicate 'donne'" "$out"
+
+out=$("$ontoplan" plan "$data/envelope_domain.pddl" "$data/envelope_problem.pddl" --print-task 2>&1); rc=$?
+check "print task" "0 facts 3, fluents 0, actions 2" "$rc $(head -1 <<<"$out")"
+
+finish
