@@ -5,26 +5,29 @@ actions of the best plan, peak memory (RSS of the planner process).
 
 Problem sets: a file of `domain:problem` lines (paths relative to the file's folder, as in
 ../shared/benchmarks/ipc/selection.txt), or --pairs DOMAIN PROBLEM... .
-Optionally --reference FILE with lines `problem-label best-makespan` to compare against.
 """
 import argparse
 import os
 import re
 import subprocess
 import sys
+import tempfile
 import time
 
 
 def run(ontoplan, domain, problem, limit, extra):
     cmd = [ontoplan, "plan", domain, problem, "--time-limit", str(limit)] + extra
     start = time.monotonic()
-    proc = subprocess.Popen(cmd, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
-    out, err = proc.communicate(timeout=limit * 3 + 60)
-    _, status, usage = os.wait4(proc.pid, 0) if False else (None, proc.returncode, None)
+    with tempfile.TemporaryFile("w+") as fo, tempfile.TemporaryFile("w+") as fe:
+        proc = subprocess.Popen(cmd, stdout=fo, stderr=fe, text=True)
+        _, status, usage = os.wait4(proc.pid, 0)
+        proc.returncode = os.waitstatus_to_exitcode(status)
+        fo.seek(0)
+        fe.seek(0)
+        out, err = fo.read(), fe.read()
     wall = time.monotonic() - start
     plans = re.findall(r"^; plan: makespan ([0-9.e+-]+), metric ([^,]+), (\d+) actions", out, re.M)
     first = re.search(r"first plan at ([0-9.e+-]+) s", err)
-    peak = re.search(r"peak (\d+) MB", err)
     bug = "PLANNER BUG" in err
     return {
         "status": proc.returncode,
@@ -33,7 +36,7 @@ def run(ontoplan, domain, problem, limit, extra):
         "first": float(plans[0][0]) if plans else None,
         "best": float(plans[-1][0]) if plans else None,
         "actions": int(plans[-1][2]) if plans else None,
-        "peak": int(peak.group(1)) if peak else None,
+        "peak": usage.ru_maxrss // 1024,
         "bug": bug,
         "reason": err.strip().splitlines()[-1] if err.strip() else "",
     }
@@ -54,7 +57,10 @@ def main():
             line = line.strip()
             if line and not line.startswith("#"):
                 d, p = line.split(":")
-                pairs.append((os.path.join(base, d), os.path.join(base, p), p))
+                label = os.path.basename(os.path.dirname(d)) if os.path.basename(d) == "domain.pddl" \
+                    else os.path.basename(d).replace(".pddl", "")
+                pairs.append((os.path.join(base, d), os.path.join(base, p),
+                              label + " " + os.path.basename(p)))
     for i in range(0, len(args.pairs) - 1, 2):
         pairs.append((args.pairs[i], args.pairs[i + 1], args.pairs[i + 1]))
     extra = ["--first"] if args.first else []

@@ -435,6 +435,12 @@ Search::Outcome Search::lazyBestFirst(bool anytime) {
     ++result_.stats.expanded;
     const Node& n = nodes_[u];
     for (auto c : candidates(u, false)) {
+      // Only snaps whose conditions hold now go into the lists (the rest would only cost
+      // memory); the schedule is checked when the entry is taken.
+      if ((c.kind == StepKind::Start || c.kind == StepKind::Instant) &&
+          !transition_.holds(task_.actions[c.id].atStart, n.state))
+        continue;
+      bytes_ += 2 * sizeof(Entry);
       bool isPreferred = c.kind == StepKind::End;
       if (c.kind == StepKind::Start || c.kind == StepKind::Instant)
         for (const auto& hs : n.helpful)
