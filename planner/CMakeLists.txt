@@ -6,6 +6,7 @@ add_library(ontoplan_planner
   src/grounder.cpp
   src/snap_transition.cpp
   src/schedule.cpp
+  src/mutex_groups.cpp
   src/temporal_rpg.cpp
   src/search.cpp
   src/planner.cpp

@@ -54,8 +54,7 @@
     :duration (>= ?duration 0)
     :condition (and (over all (at ?v ?wp)) (at start (can_observe_pillar ?v ?wp ?p)))
     :effect (and (at start (pillar_illuminated ?p)) (at start (not (can_observe_pillar ?v ?wp ?p)))
-                 (at end (not (pillar_illuminated ?p))) (at end (can_observe_pillar ?v ?wp ?p))
-                 (at end (near ?v ?wp))))
+                 (at end (not (pillar_illuminated ?p))) (at end (can_observe_pillar ?v ?wp ?p))))
 
   ; Observing a pillar from afar needs the other vehicle's light over the whole observation.
   (:durative-action observe_pillar

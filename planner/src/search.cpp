@@ -376,6 +376,14 @@ Search::Outcome Search::hillClimb() {
     seen.emplace(nodes_[current].state.hash(), current);
     std::int64_t better = -1;
     ++improvements;
+    if (trace && std::getenv("ONTOPLAN_PLANNER_TRACE")[0] == '2') {
+      std::fprintf(stderr,
+                   "[planner] plateau search from h %g, depth %u; relaxed plan:", nodes_[current].h,
+                   nodes_[current].depth);
+      for (const auto& r : nodes_[current].relaxedPlan)
+        std::fprintf(stderr, " %s%s", r.end ? "end " : "", task_.actions[r.action].text().c_str());
+      std::fprintf(stderr, "\n");
+    }
     while (!queue.empty() && better < 0) {
       std::int64_t u = queue.front();
       queue.pop_front();
@@ -389,8 +397,17 @@ Search::Outcome Search::hillClimb() {
         std::int64_t k = store(std::move(kid));
         seen.emplace(h, k);
         evaluate(k);
+        if (trace && std::getenv("ONTOPLAN_PLANNER_TRACE")[0] == '3')  // every child
+          std::fprintf(stderr, "[planner]   from depth %u: %s%s h %g\n", nodes_[u].depth,
+                       nodes_[k].step.kind == StepKind::End ? "end " : "",
+                       nodes_[k].step.kind == StepKind::TimedLiteral
+                           ? "timed literal"
+                           : task_.actions[nodes_[k].step.action].text().c_str(),
+                       nodes_[k].h);
         if (std::isinf(nodes_[k].h)) continue;
-        if (nodes_[k].h < nodes_[current].h || transition_.goalReached(nodes_[k].state)) {
+        const Node& kn = nodes_[k];
+        const Node& cn = nodes_[current];
+        if (kn.h < cn.h || transition_.goalReached(kn.state)) {
           better = k;
           break;
         }

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <functional>
 
+#include "mutex_groups.hpp"
+
 namespace ontoplan::planner::detail {
 
 namespace {
@@ -109,11 +111,18 @@ TemporalRpg::TemporalRpg(const Task& task, double separation) : task_(task), eps
   // end's other effects would be available at once, so the enclosed action would seem to be
   // done by the same object that must stay busy enveloping it; the end is delayed instead,
   // so that the relaxed plan prefers other objects where they exist.
+  isGoal_.assign(task.facts.size(), 0);
+  for (auto f : task.goal.positive) isGoal_[f] = 1;
   envelopeDelay_.assign(nActions, 0);
+  envelopeProducts_.resize(nActions);
   {
     std::vector<char> invariant(task.facts.size(), 0);
-    for (const auto& g : task.actions)
-      for (auto f : g.overAll.positive) invariant[f] = 1;
+    std::vector<std::vector<std::uint32_t>> enclosedBy(task.facts.size());
+    for (std::uint32_t b = 0; b < nActions; ++b)
+      for (auto f : task.actions[b].overAll.positive) {
+        invariant[f] = 1;
+        enclosedBy[f].push_back(b);
+      }
     for (std::uint32_t a = 0; a < nActions; ++a) {
       const auto& g = task.actions[a];
       bool flexible = false;
@@ -122,9 +131,60 @@ TemporalRpg::TemporalRpg(const Task& task, double separation) : task_(task), eps
       if (!g.durative || !flexible) continue;
       for (auto f : g.startEffects.add)
         if (invariant[f] && std::find(g.endEffects.del.begin(), g.endEffects.del.end(), f) !=
-                                g.endEffects.del.end())
+                                g.endEffects.del.end()) {
           envelopeDelay_[a] = kEnvelopeDelay;
+          for (auto b : enclosedBy[f])
+            for (auto x : task.actions[b].endEffects.add) envelopeProducts_[a].push_back(x);
+        }
+      std::sort(envelopeProducts_[a].begin(), envelopeProducts_[a].end());
+      envelopeProducts_[a].erase(
+          std::unique(envelopeProducts_[a].begin(), envelopeProducts_[a].end()),
+          envelopeProducts_[a].end());
     }
+  }
+  {
+    std::vector<std::vector<std::uint32_t>> startAdders(task.facts.size());
+    for (std::uint32_t a = 0; a < nActions; ++a)
+      for (auto f : task.actions[a].startEffects.add) startAdders[f].push_back(a);
+    incompatible_.resize(snaps_.size());
+    watchedOf_.resize(snaps_.size());
+    watched_.assign(task.facts.size(), 0);
+    const auto group = atMostOneGroups(task);
+    auto mutex = [&](FactId x, FactId y) {
+      return x != y && group[x] >= 0 && group[x] == group[y];
+    };
+    for (std::uint32_t b = 0; b < nActions; ++b) {
+      const auto& B = task.actions[b];
+      if (!B.durative) continue;
+      std::vector<FactId> deleted = B.startEffects.del;
+      deleted.insert(deleted.end(), B.endEffects.del.begin(), B.endEffects.del.end());
+      std::sort(deleted.begin(), deleted.end());
+      std::vector<FactId> needs = B.atStart.positive;
+      needs.insert(needs.end(), B.overAll.positive.begin(), B.overAll.positive.end());
+      for (auto p : B.overAll.positive)
+        for (auto a : startAdders[p]) {
+          const auto& A = task.actions[a];
+          // B cannot run inside A when it deletes an invariant of A, or needs a fact that
+          // cannot hold together with one.
+          bool clash = false;
+          for (auto i : A.overAll.positive) {
+            if (std::binary_search(deleted.begin(), deleted.end(), i)) clash = true;
+            for (auto q : needs)
+              if (mutex(i, q)) clash = true;
+          }
+          if (!clash || a == b) continue;
+          incompatible_[2 * b].push_back(a);
+          if (std::find(watchedOf_[2 * b].begin(), watchedOf_[2 * b].end(), p) ==
+              watchedOf_[2 * b].end())
+            watchedOf_[2 * b].push_back(p);
+          watched_[p] = 1;
+        }
+      std::sort(incompatible_[2 * b].begin(), incompatible_[2 * b].end());
+    }
+    achievers_.resize(task.facts.size());
+    waiting_.resize(task.facts.size());
+    support_.resize(snaps_.size());
+    unresolved_.assign(snaps_.size(), 0);
   }
   for (std::uint32_t s = 0; s < snaps_.size(); ++s) {
     addBegin_.push_back(static_cast<std::uint32_t>(addList_.size()));
@@ -213,6 +273,24 @@ void TemporalRpg::fire(std::uint32_t s, double t, const std::vector<double>& val
   const auto C = static_cast<std::uint32_t>(task_.numConditions.size());
   for (std::uint32_t i = addBegin_[s], e = addBegin_[s + 1]; i < e; ++i) {
     const auto f = addList_[i];
+    if (watched_[f]) {
+      auto& list = achievers_[f];
+      if (list.empty()) touchedFacts_.push_back(f);
+      if (list.size() < 16) list.push_back(s);
+      // Starts waiting for an achiever of f they can run inside.
+      auto& w = waiting_[f];
+      for (std::size_t k = 0; k < w.size();) {
+        std::uint32_t b = w[k];
+        if (std::binary_search(incompatible_[b].begin(), incompatible_[b].end(), s / 2)) {
+          ++k;
+          continue;
+        }
+        support_[b].emplace_back(f, s);
+        w[k] = w.back();
+        w.pop_back();
+        if (--unresolved_[b] == 0) fire(b, t + eps_, values);
+      }
+    }
     if (t + eps_ < factTime_[f]) {
       factTime_[f] = t + eps_;
       factAchiever_[f] = s;
@@ -221,7 +299,7 @@ void TemporalRpg::fire(std::uint32_t s, double t, const std::vector<double>& val
   }
   std::uint32_t a = s / 2;
   if (s % 2 == 0 && durative_[a] && !isOpen_[a])
-    push(t + std::max(eps_, minDuration(a, values)) + envelopeDelay_[a], F + C + a);
+    push(t + std::max(eps_, minDuration(a, values)) + delay_[a], F + C + a);
   if (!hasNumeric_[s]) return;
   for (const auto& e : *snaps_[s].numeric) {
     double v = planner::evaluate(e.value, values, minDuration(s / 2, values));
@@ -344,11 +422,41 @@ void TemporalRpg::needCondition(std::uint32_t c, const State& state) {
   }
 }
 
+void TemporalRpg::ready(std::uint32_t s, double t, const State& state) {
+  if (incompatible_[s].empty()) return fire(s, t, state.values);
+  std::uint32_t unresolved = 0;
+  for (auto p : watchedOf_[s]) {
+    if (state.facts.test(p)) continue;
+    bool found = false;
+    for (auto a : achievers_[p])
+      if (!std::binary_search(incompatible_[s].begin(), incompatible_[s].end(), a / 2)) {
+        support_[s].emplace_back(p, a);
+        found = true;
+        break;
+      }
+    if (!found) {
+      ++unresolved;
+      if (waiting_[p].empty()) touchedFacts_.push_back(p);
+      waiting_[p].push_back(s);
+    }
+  }
+  if (!support_[s].empty() || unresolved > 0) touchedSnaps_.push_back(s);
+  unresolved_[s] = unresolved;
+  if (unresolved == 0) fire(s, t, state.values);
+}
+
 void TemporalRpg::addToPlan(std::uint32_t s, const State& state) {
   if (inPlan_[s]) return;
   inPlan_[s] = 1;
   plan_.push_back(s);
-  for (auto f : snaps_[s].pre) needFact(f, state);
+  for (auto f : snaps_[s].pre) {
+    auto it = std::find_if(support_[s].begin(), support_[s].end(),
+                           [&](const auto& x) { return x.first == f; });
+    if (it != support_[s].end() && !state.facts.test(f))
+      addToPlan(it->second, state);
+    else
+      needFact(f, state);
+  }
   for (auto c : snaps_[s].numPre) needCondition(c, state);
   std::uint32_t a = s / 2;
   if (!task_.actions[a].durative) return;
@@ -361,6 +469,26 @@ RpgResult TemporalRpg::evaluate(const State& state, const std::vector<double>& f
   const auto F = static_cast<std::uint32_t>(task_.facts.size());
   const auto C = static_cast<std::uint32_t>(task_.numConditions.size());
   const auto S = static_cast<std::uint32_t>(snaps_.size());
+  for (auto f : touchedFacts_) {
+    achievers_[f].clear();
+    waiting_[f].clear();
+  }
+  for (auto s : touchedSnaps_) {
+    support_[s].clear();
+    unresolved_[s] = 0;
+  }
+  touchedFacts_.clear();
+  touchedSnaps_.clear();
+  // An envelope's end is delayed only while what it encloses still has goals to serve.
+  delay_.assign(task_.actions.size(), 0);
+  for (std::uint32_t a = 0; a < task_.actions.size(); ++a) {
+    if (envelopeDelay_[a] == 0) continue;
+    for (auto f : envelopeProducts_[a])
+      if (isGoal_[f] && !state.facts.test(f)) {
+        delay_[a] = envelopeDelay_[a];
+        break;
+      }
+  }
   factTime_.assign(F, kInfinity);
   factAchiever_.assign(F, -1);
   factDone_.assign(F, 0);
@@ -406,17 +534,17 @@ RpgResult TemporalRpg::evaluate(const State& state, const std::vector<double>& f
     isOpen_[o.action] = 1;
     double t = openStarts[i] + std::max(eps_, o.minDuration);
     openEnds = std::max(openEnds, t);
-    push(t + envelopeDelay_[o.action], F + C + o.action);
+    push(t + delay_[o.action], F + C + o.action);
   }
   for (std::uint32_t s = 0; s < S; s += 2)
-    if (pending_[s] == 0) fire(s, 0, state.values);
+    if (pending_[s] == 0) ready(s, 0, state);
 
   std::size_t goalsLeft = task_.goal.positive.size() + task_.goal.numeric.size();
   std::vector<char> isGoalFact(F, 0), isGoalCondition(C, 0);
   for (auto f : task_.goal.positive) isGoalFact[f] = 1;
   for (auto c : task_.goal.numeric) isGoalCondition[c] = 1;
   auto release = [&](std::uint32_t s, double t) {
-    if (pending_[s] > 0 && --pending_[s] == 0) fire(s, t, state.values);
+    if (pending_[s] > 0 && --pending_[s] == 0) ready(s, t, state);
   };
   while (goalsLeft > 0 || openLeft_ > 0) {
     if (heap_.empty()) {

@@ -48,6 +48,9 @@ class TemporalRpg {
   };
   bool satisfied(std::uint32_t condition) const;
   void fire(std::uint32_t snap, double t, const std::vector<double>& values);
+  /// A start whose conditions are all reached: fires it, unless an invariant it needs has
+  /// so far only achievers it cannot run inside (see incompatible_); then it waits.
+  void ready(std::uint32_t snap, double t, const State& state);
   void push(double t, std::uint32_t code);
   void addToPlan(std::uint32_t snap, const State& state);
   void needFact(FactId f, const State& state);
@@ -67,10 +70,23 @@ class TemporalRpg {
   std::vector<std::uint32_t> addBegin_, addList_, initialPending_;
   std::vector<char> durative_, hasNumeric_;
   std::vector<std::uint32_t> factUserBegin_, factUserList_;
+  // Enclosures the relaxation must not use: start snap of B -> actions A whose start adds
+  // an over-all condition of B but whose invariant B's own effects delete (the vehicle that
+  // keeps a light on by staying at a waypoint cannot also observe from it, since observing
+  // moves it). For B's watched invariants (watchedOf_), achievers are recorded per fact
+  // and B takes the first one it can run inside.
+  std::vector<std::vector<std::uint32_t>> incompatible_, watchedOf_;
+  std::vector<char> watched_;
+  std::vector<std::vector<std::uint32_t>> achievers_, waiting_;
+  std::vector<std::vector<std::pair<FactId, std::uint32_t>>> support_;
+  std::vector<std::uint32_t> unresolved_, touchedFacts_, touchedSnaps_;
+  const State* state_ = nullptr;
   std::vector<std::vector<std::uint32_t>> factUsers_, conditionUsers_, fluentConditions_;
   std::vector<std::optional<Linear>> linear_;
   std::vector<double> constantMinDuration_;
-  std::vector<double> envelopeDelay_;
+  std::vector<double> envelopeDelay_, delay_;
+  std::vector<std::vector<FactId>> envelopeProducts_;  // what the enclosed actions achieve
+  std::vector<char> isGoal_;
   /// Large enough that real times (under ~115 days) are the remainder: real = fmod(t, delay).
   static constexpr double kEnvelopeDelay = 1e7;  // NaN when it depends on the state
 
