@@ -7,6 +7,8 @@
 #include <cstring>
 #include <queue>
 
+#include <unistd.h>
+
 #include "ontoplan/pddl/validator.hpp"
 
 namespace ontoplan::planner::detail {
@@ -88,7 +90,16 @@ bool Search::stop() {
     stopReason_ = "node budget of " + std::to_string(s.nodeBudget) + " reached";
     return true;
   }
-  if (s.memoryLimitMB > 0 && bytes_ / (1024 * 1024) >= s.memoryLimitMB) {
+  // What the process really holds, read now and then (Linux), or else the search's own count.
+  if (s.memoryLimitMB > 0 && ++memoryChecks_ % 1024 == 0) {
+    if (std::FILE* f = std::fopen("/proc/self/statm", "r")) {
+      unsigned long pages = 0, resident = 0;
+      if (std::fscanf(f, "%lu %lu", &pages, &resident) == 2)
+        residentBytes_ = resident * static_cast<std::size_t>(sysconf(_SC_PAGESIZE));
+      std::fclose(f);
+    }
+  }
+  if (s.memoryLimitMB > 0 && std::max(bytes_, residentBytes_) / (1024 * 1024) >= s.memoryLimitMB) {
     stopStatus_ = PlanStatus::MemoryLimit;
     stopReason_ = "memory limit of " + std::to_string(s.memoryLimitMB) + " MB reached";
     return true;
@@ -127,7 +138,8 @@ std::int64_t Search::store(Node&& n) {
   bytes_ += sizeof(Node) + n.state.facts.words.size() * 8 + n.state.values.size() * 8 +
             n.state.open.size() * sizeof(OpenAction) + n.timeChanges.size() * 16 +
             (n.step.reads.size() + n.step.changes.size() + n.step.after.size() * 2) * 4 + 64;
-  result_.stats.peakMemoryMB = std::max(result_.stats.peakMemoryMB, bytes_ / (1024 * 1024));
+  result_.stats.peakMemoryMB =
+      std::max(result_.stats.peakMemoryMB, std::max(bytes_, residentBytes_) / (1024 * 1024));
   nodes_.push_back(std::move(n));
   return static_cast<std::int64_t>(nodes_.size() - 1);
 }
@@ -450,20 +462,22 @@ Search::Outcome Search::lazyBestFirst(bool anytime) {
   best.emplace(nodes_[0].state.hash(), 0);
   auto expand = [&](std::int64_t u) {
     ++result_.stats.expanded;
+    prepareExpansion(u);
     const Node& n = nodes_[u];
     for (auto c : candidates(u, false)) {
-      // Only snaps whose conditions hold now go into the lists (the rest would only cost
-      // memory); the schedule is checked when the entry is taken.
-      if ((c.kind == StepKind::Start || c.kind == StepKind::Instant) &&
-          !transition_.holds(task_.actions[c.id].atStart, n.state))
-        continue;
+      // The child is made to know whether it is possible and its makespan (the tie-break),
+      // then dropped: it is made again if its entry is taken.
+      Node kid;
+      if (!makeChild(u, c.kind, c.id, kid)) continue;
+      ++result_.stats.generated;
+      if (kid.makespan >= bound_ - 1e-6) continue;
       bytes_ += 2 * sizeof(Entry);
       bool isPreferred = c.kind == StepKind::End;
       if (c.kind == StepKind::Start || c.kind == StepKind::Instant)
         for (const auto& hs : n.helpful)
           if (!hs.end && hs.action == c.id) isPreferred = true;
-      all.push({n.h, n.makespan, seq++, u, c});
-      if (isPreferred) preferred.push({n.h, n.makespan, seq++, u, c});
+      all.push({n.h, kid.makespan, seq++, u, c});
+      if (isPreferred) preferred.push({n.h, kid.makespan, seq++, u, c});
     }
     nodes_[u].helpful.clear();
     nodes_[u].helpful.shrink_to_fit();
@@ -478,11 +492,10 @@ Search::Outcome Search::lazyBestFirst(bool anytime) {
     q.pop();
     if (fromPreferred && boost > 0) --boost;
     if (nodes_[top.parent].makespan >= bound_ - 1e-6) continue;
+    if (top.makespan >= bound_ - 1e-6) continue;
     prepareExpansion(top.parent);
     Node kid;
     if (!makeChild(top.parent, top.snap.kind, top.snap.id, kid)) continue;
-    ++result_.stats.generated;
-    if (kid.makespan >= bound_ - 1e-6) continue;
     auto h = kid.state.hash();
     std::int64_t same = -1;
     bool dominated = false;

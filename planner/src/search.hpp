@@ -68,7 +68,7 @@ class Search {
   std::vector<std::uint32_t> factStamp_;
   std::uint32_t stamp_ = 0;
   std::chrono::steady_clock::time_point started_;
-  std::size_t bytes_ = 0;
+  std::size_t bytes_ = 0, residentBytes_ = 0, memoryChecks_ = 0;
   PlanResult result_;
   double bound_ = kInfinity;
   std::string stopReason_;

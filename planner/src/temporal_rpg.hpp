@@ -80,7 +80,6 @@ class TemporalRpg {
   std::vector<std::vector<std::uint32_t>> achievers_, waiting_;
   std::vector<std::vector<std::pair<FactId, std::uint32_t>>> support_;
   std::vector<std::uint32_t> unresolved_, touchedFacts_, touchedSnaps_;
-  const State* state_ = nullptr;
   std::vector<std::vector<std::uint32_t>> factUsers_, conditionUsers_, fluentConditions_;
   std::vector<std::optional<Linear>> linear_;
   std::vector<double> constantMinDuration_;

@@ -16,7 +16,7 @@ namespace ontoplan::planner {
 struct StopConditions {
   double timeLimitSeconds = 10;
   std::size_t nodeBudget = 0;
-  std::size_t memoryLimitMB = 2048;
+  std::size_t memoryLimitMB = 2048;  // resident memory of the process (Linux), else estimated
   /// The caller sets it to stop the search (the executor does when knowledge changes).
   const std::atomic<bool>* cancel = nullptr;
 };
