@@ -197,3 +197,21 @@ TEST(Grounder, SplitsADisjunctivePreconditionIntoOneActionPerCase) {
 }
 
 }  // namespace
+
+namespace {
+
+// Found by fuzz_planner: an action fixed to last 0 s was scheduled, and its plan failed
+// validation (a durative action must last a positive time).
+TEST(Planner, NeverSchedulesADurativeActionOfZeroDuration) {
+  std::string text =
+      kb::readFile(std::string(ONTOPLAN_TEST_DATA) + "/fuzz/planner_zero_duration.txt");
+  auto cut = text.find("\n----\n");
+  ASSERT_NE(cut, std::string::npos);
+  auto d = pddl::parseDomain(text.substr(0, cut), "d.pddl");
+  auto p = pddl::parseProblem(text.substr(cut + 6), d, "p.pddl");
+  auto r = planner::plan(d, p);
+  EXPECT_EQ(r.stats.invalidPlans, 0u) << r.reason;
+  EXPECT_EQ(r.status, planner::PlanStatus::Unsolvable);
+}
+
+}  // namespace
