@@ -172,6 +172,11 @@ TemporalRpg::TemporalRpg(const Task& task, double separation) : task_(task), eps
             for (auto q : needs)
               if (mutex(i, q)) clash = true;
           }
+          // Nor when A's end takes p away and A cannot last as long as B must.
+          if (std::find(A.endEffects.del.begin(), A.endEffects.del.end(), p) !=
+                  A.endEffects.del.end() &&
+              maxDuration(A) < constantMinDuration_[b] + 2 * eps_)
+            clash = true;
           if (!clash || a == b) continue;
           incompatible_[2 * b].push_back(a);
           if (std::find(watchedOf_[2 * b].begin(), watchedOf_[2 * b].end(), p) ==
@@ -219,6 +224,18 @@ TemporalRpg::TemporalRpg(const Task& task, double separation) : task_(task), eps
       for (auto [f, coef] : linear_.back()->terms)
         if (f < fluentConditions_.size()) fluentConditions_[f].push_back(c);
   }
+}
+
+double TemporalRpg::maxDuration(const GroundAction& a) {
+  double ub = kInfinity;
+  for (const auto& [op, bound] : a.duration) {
+    if (op != pddl::Comparison::LessEqual && op != pddl::Comparison::Less &&
+        op != pddl::Comparison::Equal)
+      continue;
+    if (!bound.isConstant()) return kInfinity;
+    ub = std::min(ub, bound.constantValue());
+  }
+  return ub;
 }
 
 double TemporalRpg::minDuration(std::uint32_t action, const std::vector<double>& values) const {

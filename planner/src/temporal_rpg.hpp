@@ -38,6 +38,8 @@ class TemporalRpg {
 
   /// The shortest duration the action may take in a state with these values.
   double minDuration(std::uint32_t action, const std::vector<double>& values) const;
+  /// The longest duration the action may take when it does not depend on the state.
+  static double maxDuration(const GroundAction& a);
 
  private:
   struct Snap {
