@@ -100,6 +100,14 @@ std::vector<Clause> NormalForm::dnf(const Condition& c, TimeSpec time, bool nega
       }
     return out;
   };
+  auto literal = [&](Literal::Kind kind) {
+    Literal l;
+    l.kind = kind;
+    l.positive = !negated;
+    l.time = time;
+    l.pos = c.pos;
+    return l;
+  };
   auto combine = [&](bool conjunctive, std::vector<std::vector<Clause>> parts) {
     return conjunctive ? conjunction(std::move(parts), c.pos) : disjunction(std::move(parts));
   };
@@ -129,29 +137,19 @@ std::vector<Clause> NormalForm::dnf(const Condition& c, TimeSpec time, bool nega
     case Condition::Kind::Timed:
       return dnf(c.children.at(0), c.time, negated, s);
     case Condition::Kind::Atom: {
-      Literal l;
-      l.kind = Literal::Kind::Atom;
-      l.positive = !negated;
-      l.time = time;
+      Literal l = literal(Literal::Kind::Atom);
       l.atom = substitute(c.atom, s);
-      l.pos = c.pos;
       return {{l}};
     }
     case Condition::Kind::Equal: {
-      Literal l;
-      l.kind = Literal::Kind::Equal;
-      l.positive = !negated;
-      l.time = time;
+      Literal l = literal(Literal::Kind::Equal);
       l.left = substitute(c.left, s);
       l.right = substitute(c.right, s);
-      l.pos = c.pos;
       return {{l}};
     }
     case Condition::Kind::Compare: {
-      Literal l;
-      l.kind = Literal::Kind::Compare;
-      l.time = time;
-      l.pos = c.pos;
+      Literal l = literal(Literal::Kind::Compare);
+      l.positive = true;  // a negated comparison is the opposite comparison
       for (const auto& e : c.operands) l.operands.push_back(substitute(e, s));
       if (!negated || c.op != Comparison::Equal) {
         l.op = negated ? negate(c.op) : c.op;
