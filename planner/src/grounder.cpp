@@ -85,7 +85,8 @@ class Grounder {
     std::sort(task_.initialFacts.begin(), task_.initialFacts.end());
     task_.initialFacts.erase(std::unique(task_.initialFacts.begin(), task_.initialFacts.end()),
                              task_.initialFacts.end());
-    return {std::move(task_), unsolvable_};
+    GroundingResult result{std::move(task_), unsolvable_, undefinedDrops_, undefinedExample_};
+    return result;
   }
 
  private:
@@ -423,7 +424,11 @@ class Grounder {
         std::string text = v ? groundText(*v, e.fluent, b) : atomText(e.fluent);
         if (dynamicFunctions_.count(e.fluent.name)) return push({Op::Fluent, fluentId(text), 0, 0});
         auto it = initValues_.find(text);
-        return push({Op::Const, 0, 0, it == initValues_.end() ? kNaN : it->second});
+        if (it == initValues_.end()) {
+          if (undefinedSeen_.empty()) undefinedSeen_ = text;
+          return push({Op::Const, 0, 0, kNaN});
+        }
+        return push({Op::Const, 0, 0, it->second});
       }
       case Expr::Kind::Negate: {
         auto a = convert(v, e.args.at(0), b, out);
@@ -489,7 +494,13 @@ class Grounder {
     g.durative = v.action->durative;
     for (auto o : b) g.args.push_back(objects_[o]);
     std::size_t conditionsBefore = task_.numConditions.size();
-    auto abandon = [&] { task_.numConditions.resize(conditionsBefore); };
+    undefinedSeen_.clear();
+    auto abandon = [&] {
+      task_.numConditions.resize(conditionsBefore);
+      if (undefinedSeen_.empty()) return;
+      if (undefinedDrops_++ == 0)
+        undefinedExample_ = g.text() + " reads (" + undefinedSeen_ + "), which has no value";
+    };
     for (const auto& l : v.literals) {
       auto& part = partFor(g, l.time);
       if (l.kind == Literal::Kind::Atom && dynamicPredicates_.count(l.atom.name)) {
@@ -532,6 +543,7 @@ class Grounder {
         std::sort(list->begin(), list->end());
         list->erase(std::unique(list->begin(), list->end()), list->end());
       }
+    if (!undefinedSeen_.empty()) return abandon();  // it could never be applied
     task_.actions.push_back(std::move(g));
   }
 
@@ -628,6 +640,8 @@ class Grounder {
   std::unordered_map<std::string, FluentId> fluentIndex_;
   Task task_;
   std::string unsolvable_;
+  std::string undefinedSeen_, undefinedExample_;
+  std::size_t undefinedDrops_ = 0;
 };
 
 }  // namespace

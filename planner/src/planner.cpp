@@ -41,6 +41,13 @@ PlanResult plan(const pddl::Domain& domain, const pddl::Problem& problem,
     detail::Search search(g.task, domain, problem, o);
     r = search.run();
   }
+  if (g.actionsWithUndefinedFluents > 0) {
+    r.warnings.push_back(std::to_string(g.actionsWithUndefinedFluents) +
+                         " ground action(s) left out because they read fluents with no value, "
+                         "e.g. " +
+                         g.undefinedExample);
+    if (r.status == PlanStatus::Unsolvable) r.reason += " (" + r.warnings.back() + ")";
+  }
   r.stats.facts = g.task.facts.size();
   r.stats.fluents = g.task.fluents.size();
   r.stats.groundActions = g.task.actions.size();

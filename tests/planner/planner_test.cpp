@@ -215,3 +215,22 @@ TEST(Planner, NeverSchedulesADurativeActionOfZeroDuration) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST(Planner, SaysWhichActionsItLeftOutForFluentsWithNoValue) {
+  auto d = pddl::parseDomainFile(kData + "rovers_domain.pddl");
+  auto p = pddl::parseProblem(R"((define (problem nolength) (:domain rovers)
+    (:objects r1 - rover a b - place)
+    (:init (at r1 a) (road a b) (= (speed r1) 1) (= (samples) 0))
+    (:goal (at r1 b))))",
+                              d, "nolength.pddl");
+  auto r = planner::plan(d, p);
+  EXPECT_EQ(r.status, planner::PlanStatus::Unsolvable);
+  ASSERT_EQ(r.warnings.size(), 1u);
+  EXPECT_NE(r.warnings[0].find("(drive r1 a b) reads (length a b), which has no value"),
+            std::string::npos)
+      << r.warnings[0];
+}
+
+}  // namespace

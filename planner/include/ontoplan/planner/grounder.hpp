@@ -10,6 +10,10 @@ struct GroundingResult {
   Task task;
   /// Non-empty when grounding already proved the problem unsolvable.
   std::string unsolvableReason;
+  /// Ground actions left out because they read a fluent that has no value (they could never
+  /// be applied: PDDL leaves such a fluent undefined), and one of them as an example.
+  std::size_t actionsWithUndefinedFluents = 0;
+  std::string undefinedExample;
 };
 
 /// Instantiates the actions reachable from the initial state (relaxed: deletes and numbers

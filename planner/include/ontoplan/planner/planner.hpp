@@ -6,6 +6,7 @@
 #include <functional>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "ontoplan/pddl/ast.hpp"
 #include "ontoplan/pddl/plan.hpp"
@@ -61,6 +62,8 @@ struct PlanResult {
   /// The search space was exhausted after the last plan: no better makespan exists (with the
   /// planner's partial-order schedule).
   bool exhausted = false;
+  /// What the user should know about the input (actions left out, and why).
+  std::vector<std::string> warnings;
   PlannerStats stats;
 };
 
