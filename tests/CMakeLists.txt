@@ -68,3 +68,6 @@ gtest_discover_tests(planner_tests DISCOVERY_TIMEOUT 30)
 
 add_test(NAME cli_plan COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/plan_cli_test.sh
          $<TARGET_FILE:ontoplan> ${CMAKE_CURRENT_SOURCE_DIR}/data/planner)
+
+add_test(NAME cli_bad_input COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/bad_input_test.sh
+         $<TARGET_FILE:ontoplan> ${CMAKE_CURRENT_SOURCE_DIR}/data)

@@ -1,0 +1,86 @@
+#!/usr/bin/env bash
+# Bad input end to end (the README's table): every case exits non-zero with a message that
+# names the file and position where there is one, and a failed load leaves the store as it was.
+set -uo pipefail
+ontoplan=$(realpath "$1")
+data=$(realpath "$2")   # tests/data
+source "$(dirname "$0")/check.sh"
+cd "$tmp"
+run() {  # command...: sets out (first line of stderr+stdout) and rc
+  out=$("$@" 2>&1 | head -1)
+  rc=${PIPESTATUS[0]}
+  : "${rc:=0}"
+}
+rc_of() { "$@" > /dev/null 2>&1; echo $?; }
+
+printf '<http://a> <http://b> <http://c> .\n' > ok.nt
+"$ontoplan" load ok.nt --db s.db > /dev/null
+cp s.db before.db
+: > empty.ttl
+printf '@prefix ex: <http://ex.org/> .\nex:a ex:b "unterminated' > truncated.ttl
+printf '\xc0\xff\x00\x01binary' > binary.ttl
+printf 'ex:a ex:b ex:c .\n' > noprefix.ttl
+python3 -c "
+with open('huge.nt', 'w') as f:
+    for i in range(100000): f.write(f'<http://ex.org/s{i}> <http://ex.org/p> \"v{i}\" .\n')
+    f.write('<http://broken\n')"
+
+out=$("$ontoplan" load empty.ttl --db s.db 2>&1); rc=$?
+check "load: empty file is no error and adds nothing" "0 loaded 0 triples from 1 file (0 new); s.db holds 1 triples at revision 1" "$rc $out"
+out=$("$ontoplan" load truncated.ttl --db s.db 2>&1); rc=$?
+check "load: truncated file" "1 truncated.ttl:2:24: end of file in short string" "$rc $out"
+out=$("$ontoplan" load binary.ttl --db s.db 2>&1); rc=$?
+check "load: binary file" "1 binary.ttl:1:1: invalid UTF-8" "$rc $out"
+out=$("$ontoplan" load noprefix.ttl --db s.db 2>&1 | head -1); rc=$(rc_of "$ontoplan" load noprefix.ttl --db s.db)
+check "load: unknown prefix" "1 noprefix.ttl:1:1: unknown prefix 'ex:' in ex:a" "$rc $out"
+out=$("$ontoplan" load ok.nt huge.nt --db s.db 2>&1); rc=$?
+check "load: huge file with an error on its last line" "1 huge.nt:100001:1: unterminated IRI (missing '>')" "$rc $out"
+cmp -s before.db s.db; check "load: the store is unchanged after every failed load" 0 "$?"
+
+: > empty.rules
+printf '[r1: (?a ?b ?c) -> (?a ?b' > truncated.rules
+printf '@include <cycle2.rules>.\n' > cycle1.rules
+printf '@include <cycle1.rules>.\n' > cycle2.rules
+printf '[r: (?a ?b ?c) lessThan(?a) -> (?a ?b ?c)]\n' > arity.rules
+printf '@prefix ex: <http://ex.org/>.\n[r: (?x ex:next ?y) makeSkolem(?z, ?y) -> (?y ex:next ?z)]\n' > chain.rules
+printf '@prefix ex: <http://ex.org/>.\nex:a ex:next ex:b .\n' > chain.ttl
+out=$("$ontoplan" reason --rules empty.rules --data ok.nt 2>/dev/null | tail -1); rc=$?
+check "reason: empty rule file derives nothing" "0 <http://a> <http://b> <http://c> ." "$rc $out"
+out=$("$ontoplan" reason --rules truncated.rules --data ok.nt 2>&1); rc=$?
+check "reason: truncated rule" "1 truncated.rules:1:26: syntax error" "$rc $out"
+out=$("$ontoplan" reason --rules cycle1.rules --data ok.nt 2>&1); rc=$?
+check "reason: cyclic @include" "1 ./cycle2.rules:1:10: cyclic @include of cycle1.rules" "$rc $out"
+out=$("$ontoplan" reason --rules arity.rules --data ok.nt 2>&1); rc=$?
+check "reason: builtin arity" "1 arity.rules:1:16: lessThan takes 2 arguments, got 1" "$rc $out"
+out=$("$ontoplan" reason --rules chain.rules --data chain.ttl --max-derived 1000 2>&1); rc=$?
+check "reason: a makeSkolem chain stops at the derivation limit" "3" "$rc"
+check "reason: the limit is named" "1" "$(grep -c 'derivation limit reached: more than 1000 derived triples' <<<"$out")"
+
+d="$data/planner/rovers_domain.pddl"
+p="$data/planner/rovers_two.pddl"
+: > empty.pddl
+head -c 200 "$d" > truncated.pddl
+printf '\xc0\xff(define' > binary.pddl
+sed 's/(at r1 c)/(at r1)/' "$p" > arity.pddl
+sed 's/(at r1 c)/(at r1 r2)/' "$p" > type.pddl
+out=$("$ontoplan" plan empty.pddl "$p" 2>&1); rc=$?
+check "plan: empty domain" "1 empty.pddl:1:1: empty file: expected (define (domain NAME) ...)" "$rc $out"
+out=$("$ontoplan" plan truncated.pddl "$p" 2>&1 | head -1); rc=$(rc_of "$ontoplan" plan truncated.pddl "$p")
+check "plan: truncated domain" "1 truncated.pddl:2:1: '(' is never closed" "$rc $out"
+out=$("$ontoplan" plan binary.pddl "$p" 2>&1); rc=$?
+check "plan: binary domain" "1 binary.pddl:1:1: unexpected character byte 0xC0" "$rc $out"
+out=$("$ontoplan" plan "$d" arity.pddl 2>&1); rc=$?
+check "plan: wrong arity" "1 arity.pddl:7:15: predicate 'at' takes 2 arguments, got 1" "$rc $out"
+out=$("$ontoplan" plan "$d" type.pddl 2>&1); rc=$?
+check "plan: wrong type" "1 type.pddl:7:22: argument 2 of 'at' must be of type place, not rover" "$rc $out"
+out=$("$ontoplan" plan "$d" "$data/planner/rovers_one_key.pddl" 2>&1 | tail -1); rc=$(rc_of "$ontoplan" plan "$d" "$data/planner/rovers_one_key.pddl")
+check "plan: a problem with no solution" "2 ontoplan: unsolvable: search space exhausted: no plan exists" "$rc $out"
+
+printf '0.000: (drive r1 a c) [1.000]\n' > wrong.plan
+out=$("$ontoplan" validate "$d" "$p" wrong.plan 2>&1); rc=$?
+check "validate: a plan that does not validate" "2 ontoplan: plan invalid: plan line 1, (drive r1 a c), time 0.000: the duration 1.000 breaks (= ?duration (/ (length ?a ?b) (speed ?r))), which is 20 here" "$rc $out"
+head -c 100 /dev/urandom > binary.plan
+rc=$(rc_of "$ontoplan" validate "$d" "$p" binary.plan)
+check "validate: a binary plan file" 1 "$rc"
+
+finish
