@@ -8,7 +8,10 @@ add_library(ontoplan_planner
   src/schedule.cpp
   src/mutex_groups.cpp
   src/temporal_rpg.cpp
+  src/relaxed_numeric.cpp
   src/search.cpp
+  src/hill_climbing.cpp
+  src/lazy_best_first.cpp
   src/planner.cpp
 )
 target_include_directories(ontoplan_planner PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

@@ -1,0 +1,126 @@
+// Enforced hill-climbing on helpful snaps, with a lookahead along the relaxed plan.
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <deque>
+#include <unordered_map>
+
+#include "search.hpp"
+
+namespace ontoplan::planner::detail {
+
+std::int64_t Search::lookahead(std::int64_t from) {
+  const auto plan = nodes_[from].relaxedPlan;
+  std::vector<char> used(plan.size(), 0);
+  std::int64_t cur = from;
+  for (bool progress = true; progress;) {
+    progress = false;
+    for (std::size_t i = 0; i < plan.size(); ++i) {
+      if (used[i]) continue;
+      const auto& s = plan[i];
+      StepKind kind;
+      std::uint32_t id = s.action;
+      if (s.end) {
+        const auto& open = nodes_[cur].state.open;
+        auto it = std::find_if(open.begin(), open.end(),
+                               [&](const OpenAction& o) { return o.action == s.action; });
+        if (it == open.end()) continue;
+        kind = StepKind::End;
+        id = static_cast<std::uint32_t>(it - open.begin());
+      } else {
+        kind = task_.actions[s.action].durative ? StepKind::Start : StepKind::Instant;
+      }
+      prepareExpansion(cur);
+      Node child;
+      if (!makeChild(cur, kind, id, child)) continue;
+      ++result_.stats.generated;
+      used[i] = 1;
+      cur = store(std::move(child));
+      progress = true;
+    }
+  }
+  return cur == from ? -1 : cur;
+}
+
+Search::Outcome Search::hillClimb() {
+  std::int64_t current = 0;
+  keepRelaxedPlans_ = true;
+  struct Reset {
+    bool& flag;
+    ~Reset() { flag = false; }
+  } reset{keepRelaxedPlans_};
+  evaluate(0);
+  std::size_t improvements = 0;
+  const bool trace = std::getenv("ONTOPLAN_PLANNER_TRACE") != nullptr;
+  while (true) {
+    if (transition_.goalReached(nodes_[current].state)) {
+      accept(current);
+      return Outcome::Found;
+    }
+    if (stop()) return Outcome::Stopped;
+    // Lookahead first: jump along the relaxed plan when that improves the heuristic.
+    if (std::int64_t la = lookahead(current); la >= 0) {
+      evaluate(la);
+      if (!std::isinf(nodes_[la].h) &&
+          (nodes_[la].h < nodes_[current].h || transition_.goalReached(nodes_[la].state))) {
+        nodes_[current].relaxedPlan.clear();
+        if (std::getenv("ONTOPLAN_PLANNER_TRACE"))
+          std::fprintf(stderr, "[planner] lookahead: h %g -> %g, depth %u -> %u\n",
+                       nodes_[current].h, nodes_[la].h, nodes_[current].depth, nodes_[la].depth);
+        current = la;
+        continue;
+      }
+    }
+    std::deque<std::int64_t> queue{current};
+    std::unordered_multimap<std::uint64_t, std::int64_t> seen;
+    seen.emplace(nodes_[current].state.hash(), current);
+    std::int64_t better = -1;
+    ++improvements;
+    if (trace && std::getenv("ONTOPLAN_PLANNER_TRACE")[0] == '2') {
+      std::fprintf(stderr,
+                   "[planner] plateau search from h %g, depth %u; relaxed plan:", nodes_[current].h,
+                   nodes_[current].depth);
+      for (const auto& r : nodes_[current].relaxedPlan)
+        std::fprintf(stderr, " %s%s", r.end ? "end " : "", task_.actions[r.action].text().c_str());
+      std::fprintf(stderr, "\n");
+    }
+    while (!queue.empty() && better < 0) {
+      std::int64_t u = queue.front();
+      queue.pop_front();
+      for (auto& kid : successors(u, true)) {
+        if (stop()) return Outcome::Stopped;
+        auto h = kid.state.hash();
+        bool dup = false;
+        for (auto [it, end] = seen.equal_range(h); it != end; ++it)
+          if (nodes_[it->second].state.sameAs(kid.state)) dup = true;
+        if (dup) continue;
+        std::int64_t k = store(std::move(kid));
+        seen.emplace(h, k);
+        evaluate(k);
+        if (trace && std::getenv("ONTOPLAN_PLANNER_TRACE")[0] == '3')  // every child
+          std::fprintf(stderr, "[planner]   from depth %u: %s%s h %g\n", nodes_[u].depth,
+                       nodes_[k].step.kind == StepKind::End ? "end " : "",
+                       nodes_[k].step.kind == StepKind::TimedLiteral
+                           ? "timed literal"
+                           : task_.actions[nodes_[k].step.action].text().c_str(),
+                       nodes_[k].h);
+        if (std::isinf(nodes_[k].h)) continue;
+        const Node& kn = nodes_[k];
+        const Node& cn = nodes_[current];
+        if (kn.h < cn.h || transition_.goalReached(kn.state)) {
+          better = k;
+          break;
+        }
+        queue.push_back(k);
+      }
+    }
+    if (better < 0) return Outcome::Exhausted;
+    if (trace && improvements % 50 == 0)
+      std::fprintf(stderr, "[planner] hill-climbing: h %g, depth %u, %zu evaluated\n",
+                   nodes_[better].h, nodes_[better].depth, result_.stats.evaluated);
+    current = better;
+  }
+}
+
+}  // namespace ontoplan::planner::detail
