@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 
 #include <atomic>
+#include <filesystem>
 
 #include "ontoplan/kb/diagnostic.hpp"
 #include "ontoplan/pddl/parser.hpp"
@@ -231,6 +232,43 @@ TEST(Planner, SaysWhichActionsItLeftOutForFluentsWithNoValue) {
   EXPECT_NE(r.warnings[0].find("(drive r1 a b) reads (length a b), which has no value"),
             std::string::npos)
       << r.warnings[0];
+}
+
+}  // namespace
+
+namespace {
+
+// Conformance on real benchmarks of ../shared (skipped without it): IPC and
+// required-concurrency problems that the reference planners solve quickly, each solved with
+// a first plan that the validator accepts.
+TEST(PlannerConformance, SolvesRealTemporalBenchmarks) {
+  namespace fs = std::filesystem;
+  fs::path root = fs::path(ONTOPLAN_SOURCE) / ".." / "shared" / "benchmarks";
+  if (!fs::exists(root / "ipc")) GTEST_SKIP() << "no ../shared/benchmarks";
+  const std::pair<const char*, const char*> cases[] = {
+      {"ipc/ipc-2011/match-cellar-temporal-satisficing/domain.pddl",
+       "ipc/ipc-2011/match-cellar-temporal-satisficing/instances/instance-5.pddl"},
+      {"ipc/required-concurrency/Cushing/domain/domain.pddl",
+       "ipc/required-concurrency/Cushing/problems/pfile5.pddl"},
+      {"ipc/required-concurrency/DriverlogShift/domain/domain.pddl",
+       "ipc/required-concurrency/DriverlogShift/problems/pfile3.pddl"},
+      {"ipc/ipc-2002/rovers-time-automatic/domain.pddl",
+       "ipc/ipc-2002/rovers-time-automatic/instances/instance-1.pddl"},
+      {"ipc/ipc-2011/crew-planning-temporal-satisficing/domain.pddl",
+       "ipc/ipc-2011/crew-planning-temporal-satisficing/instances/instance-1.pddl"},
+  };
+  for (auto [domain, problem] : cases) {
+    auto d = pddl::parseDomainFile((root / domain).string());
+    auto p = pddl::parseProblemFile((root / problem).string(), d);
+    planner::PlannerOptions o;
+    o.firstPlanOnly = true;
+    o.stop.timeLimitSeconds = 30;
+    auto r = planner::plan(d, p, o);
+    ASSERT_EQ(r.status, planner::PlanStatus::Solved) << problem << ": " << r.reason;
+    EXPECT_EQ(r.stats.invalidPlans, 0u) << problem;
+    auto v = pddl::validate(d, p, *r.plan);
+    EXPECT_TRUE(v.valid) << problem << ": " << v.error;
+  }
 }
 
 }  // namespace
