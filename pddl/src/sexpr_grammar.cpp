@@ -41,10 +41,16 @@ SExprFile readSExpressions(std::string_view text, std::string_view file) {
     };
   };
 
-  auto nameChar = x3::alnum | x3::char_("_-");
+  // ASCII classes as explicit sets: Spirit's standard classifiers (x3::space, x3::alpha...)
+  // assert on bytes >= 0x80, which any file may hold.
+  const auto space = x3::char_(" \t\n\r\f\v");
+  const auto alpha = x3::char_("a-zA-Z");
+  const auto digit = x3::char_("0-9");
+  const auto alnum = x3::char_("a-zA-Z0-9");
+  auto nameChar = alnum | x3::char_("_-");
   // lexeme[]: no skipping inside a token.
-  auto name = x3::lexeme[x3::alpha >> *nameChar];
-  auto number = x3::lexeme[-x3::lit('-') >> +x3::digit >> -('.' >> *x3::digit) >> !nameChar];
+  auto name = x3::lexeme[alpha >> *nameChar];
+  auto number = x3::lexeme[-x3::lit('-') >> +digit >> -('.' >> *digit) >> !nameChar];
   auto op = x3::lit("<=") | x3::lit(">=") | x3::char_("<>=+*/-");
   auto token = x3::raw[x3::lit('(')][onOpen] | x3::raw[x3::lit(')')][onClose] |
                x3::raw[number][atom(SNode::Kind::Number)] |
@@ -52,7 +58,7 @@ SExprFile readSExpressions(std::string_view text, std::string_view file) {
                x3::raw[x3::lexeme[':' >> name]][atom(SNode::Kind::Keyword)] |
                x3::raw[name][atom(SNode::Kind::Symbol)] | x3::raw[op][atom(SNode::Kind::Symbol)];
   auto comment = ';' >> *(x3::char_ - x3::eol);
-  auto skipper = x3::space | comment;
+  auto skipper = space | comment;
 
   const char* first = text.data();
   const char* last = first + text.size();

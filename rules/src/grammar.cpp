@@ -24,24 +24,30 @@ Token tokenOf(const Range& r) {
 }
 
 // Comments and white space between tokens.
-const auto skipper = x3::space | (x3::lit('#') >> *(x3::char_ - x3::eol)) |
-                     (x3::lit("//") >> *(x3::char_ - x3::eol));
+// ASCII classes as explicit sets: Spirit's standard classifiers (x3::space, x3::alpha...)
+// assert on bytes >= 0x80, which any file may hold.
+const auto space = x3::char_(" \t\n\r\f\v");
+const auto alpha = x3::char_("a-zA-Z");
+const auto digit = x3::char_("0-9");
+const auto alnum = x3::char_("a-zA-Z0-9");
+const auto skipper =
+    space | (x3::lit('#') >> *(x3::char_ - x3::eol)) | (x3::lit("//") >> *(x3::char_ - x3::eol));
 
 // Tokens (lexemes: no skipping inside). Note that char_("a-z") is a range in X3, so sets of
 // punctuation are spelled out as alternatives.
-const auto nameChar = x3::alnum | x3::char_('_') | x3::char_('-') | x3::char_('.');
-const auto varTok = x3::lexeme['?' >> +(x3::alnum | x3::char_("_"))];
+const auto nameChar = alnum | x3::char_('_') | x3::char_('-') | x3::char_('.');
+const auto varTok = x3::lexeme['?' >> +(alnum | x3::char_("_"))];
 const auto iriTok = x3::lexeme['<' >> *(x3::char_ - x3::char_(">\n")) >> '>'];
-const auto pnameTok = x3::lexeme[-(x3::alpha >> *nameChar) >> ':' >> *nameChar];
+const auto pnameTok = x3::lexeme[-(alpha >> *nameChar) >> ':' >> *nameChar];
 const auto sqTok = x3::lexeme['\'' >> *(('\\' >> x3::char_) | ~x3::char_("'\\\n")) >> '\''];
 const auto dqTok = x3::lexeme['"' >> *(('\\' >> x3::char_) | ~x3::char_("\"\\\n")) >> '"'];
-const auto langTok = x3::lexeme['@' >> +(x3::alnum | x3::char_('-'))];
+const auto langTok = x3::lexeme['@' >> +(alnum | x3::char_('-'))];
 const auto literalTok = x3::lexeme[(sqTok | dqTok) >> -(("^^" >> (iriTok | pnameTok)) | langTok)];
 const auto sign = x3::char_('+') | x3::char_('-');
-const auto numberTok = x3::lexeme[-sign >> +x3::digit >> -('.' >> +x3::digit) >>
-                                  -((x3::char_('e') | x3::char_('E')) >> -sign >> +x3::digit)];
+const auto numberTok = x3::lexeme[-sign >> +digit >> -('.' >> +digit) >>
+                                  -((x3::char_('e') | x3::char_('E')) >> -sign >> +digit)];
 const auto blankTok = x3::lexeme["_:" >> +nameChar];
-const auto nameTok = x3::lexeme[x3::alpha >> *(x3::alnum | x3::char_('_'))];
+const auto nameTok = x3::lexeme[alpha >> *(alnum | x3::char_('_'))];
 const auto ruleNameTok = x3::lexeme[+nameChar];
 
 const auto termTok = x3::raw[varTok | iriTok | literalTok | numberTok | blankTok | pnameTok];
@@ -108,9 +114,9 @@ const auto setIri = [](auto& ctx) { x3::_val(ctx).iri = tokenOf(x3::_attr(ctx));
 const auto prefixNameTok = x3::lexeme[*nameChar >> ':'];
 
 const auto directive_def =
-    (x3::raw[x3::lexeme["@prefix" >> !x3::alnum]][setPrefixKind] >
+    (x3::raw[x3::lexeme["@prefix" >> !alnum]][setPrefixKind] >
      x3::raw[prefixNameTok][setPrefixName] > x3::raw[iriTok][setIri] > '.') |
-    (x3::raw[x3::lexeme["@include" >> !x3::alnum]][setIncludeKind] > x3::raw[iriTok][setIri] > '.');
+    (x3::raw[x3::lexeme["@include" >> !alnum]][setIncludeKind] > x3::raw[iriTok][setIri] > '.');
 BOOST_SPIRIT_DEFINE(bracketRule, bareRule, directive)
 
 std::string describe(const std::string& which) {

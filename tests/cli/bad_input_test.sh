@@ -48,6 +48,9 @@ out=$("$ontoplan" reason --rules empty.rules --data ok.nt 2>/dev/null | tail -1)
 check "reason: empty rule file derives nothing" "0 <http://a> <http://b> <http://c> ." "$rc $out"
 out=$("$ontoplan" reason --rules truncated.rules --data ok.nt 2>&1); rc=$?
 check "reason: truncated rule" "1 truncated.rules:1:26: syntax error" "$rc $out"
+printf '\xc0\xff\x00\x01binary' > binary.rules
+out=$("$ontoplan" reason --rules binary.rules --data ok.nt 2>&1); rc=$?
+check "reason: binary rule file" "1 binary.rules:1:1: expected a rule, @prefix or @include" "$rc $out"
 out=$("$ontoplan" reason --rules cycle1.rules --data ok.nt 2>&1); rc=$?
 check "reason: cyclic @include" "1 ./cycle2.rules:1:10: cyclic @include of cycle1.rules" "$rc $out"
 out=$("$ontoplan" reason --rules arity.rules --data ok.nt 2>&1); rc=$?
