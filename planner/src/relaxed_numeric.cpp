@@ -51,9 +51,7 @@ bool TemporalRpg::satisfiableByRepeating(std::uint32_t c) const {
 
 void TemporalRpg::needCondition(std::uint32_t c, const State& state) {
   const auto& nc = task_.numConditions[c];
-  if (compare(planner::evaluate(nc.lhs, state.values), nc.op,
-              planner::evaluate(nc.rhs, state.values)))
-    return;
+  if (holds(nc, state.values)) return;
   if (!linear_[c]) {
     for (auto s : conditionAchievers_[c]) addToPlan(s, state);
     return;

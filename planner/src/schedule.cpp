@@ -28,9 +28,7 @@ Scheduler::Scheduler(const Task& task, double separation) : task_(task), eps_(se
     e.effects = g.endEffects.add;
     e.effects.insert(e.effects.end(), g.endEffects.del.begin(), g.endEffects.del.end());
     for (const auto& n : g.endEffects.numeric) {
-      bool additive =
-          n.kind == pddl::Effect::Kind::Increase || n.kind == pddl::Effect::Kind::Decrease;
-      (additive ? e.additiveWrites : e.fluentWrites).push_back(n.fluent);
+      (n.isAdditive() ? e.additiveWrites : e.fluentWrites).push_back(n.fluent);
       for (auto f : n.value.fluents()) e.fluentReads.push_back(f);
     }
     e.adds = g.endEffects.add;

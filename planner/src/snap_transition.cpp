@@ -19,10 +19,8 @@ bool SnapTransition::holds(const ConditionSet& c, const State& s) const {
     if (!s.facts.test(f)) return false;
   for (auto f : c.negative)
     if (s.facts.test(f)) return false;
-  for (auto i : c.numeric) {
-    const auto& nc = task_.numConditions[i];
-    if (!compare(evaluate(nc.lhs, s.values), nc.op, evaluate(nc.rhs, s.values))) return false;
-  }
+  for (auto i : c.numeric)
+    if (!planner::holds(task_.numConditions[i], s.values)) return false;
   return true;
 }
 
@@ -81,9 +79,7 @@ void SnapTransition::applyEffects(const EffectSet& e, const State& before, State
       default:
         break;
     }
-    bool additive =
-        n.kind == pddl::Effect::Kind::Increase || n.kind == pddl::Effect::Kind::Decrease;
-    addUnique(additive ? step.additiveWrites : step.otherWrites, n.fluent);
+    addUnique(n.isAdditive() ? step.additiveWrites : step.otherWrites, n.fluent);
   }
   // A fact both read and changed is changed.
   std::erase_if(step.reads, [&](FactId f) {

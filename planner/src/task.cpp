@@ -75,6 +75,10 @@ bool compare(double lhs, pddl::Comparison op, double rhs) {
   return false;
 }
 
+bool holds(const NumCondition& c, const std::vector<double>& values) {
+  return compare(evaluate(c.lhs, values), c.op, evaluate(c.rhs, values));
+}
+
 std::string GroundAction::text() const {
   std::string s = "(" + name;
   for (const auto& a : args) s += ' ' + a;

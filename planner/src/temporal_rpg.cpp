@@ -554,11 +554,7 @@ RpgResult TemporalRpg::evaluate(const State& state, const std::vector<double>& f
     for (auto f : snaps_[s].pre)
       if (!state.facts.test(f)) now = false;
     for (auto c : snaps_[s].numPre)
-      if (now) {
-        const auto& nc = task_.numConditions[c];
-        now = compare(planner::evaluate(nc.lhs, state.values), nc.op,
-                      planner::evaluate(nc.rhs, state.values));
-      }
+      if (now) now = holds(task_.numConditions[c], state.values);
     if (now) r.helpful.push_back({a, end});
   }
   for (auto s : order) r.relaxedPlan.push_back({s / 2, s % 2 == 1});

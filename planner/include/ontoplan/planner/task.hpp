@@ -45,6 +45,8 @@ struct NumCondition {
 
 /// Whether a comparison holds (false when either side is undefined).
 bool compare(double lhs, pddl::Comparison op, double rhs);
+/// Whether the condition holds with these fluent values.
+bool holds(const NumCondition& c, const std::vector<double>& values);
 
 /// A conjunction of literals and numeric conditions (ids into Task::numConditions).
 struct ConditionSet {
@@ -58,6 +60,11 @@ struct NumEffect {
   pddl::Effect::Kind kind = pddl::Effect::Kind::Increase;  // Assign, Increase, ..., ScaleDown
   FluentId fluent = 0;
   NumExpr value;
+  /// Increases and decreases of one fluent commute with each other (VAL does not call them
+  /// interfering); assignments and scalings do not.
+  bool isAdditive() const {
+    return kind == pddl::Effect::Kind::Increase || kind == pddl::Effect::Kind::Decrease;
+  }
 };
 
 /// What one snap (start, end, or an instantaneous action) does.
