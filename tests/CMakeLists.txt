@@ -71,3 +71,14 @@ add_test(NAME cli_plan COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/plan_cli_tes
 
 add_test(NAME cli_bad_input COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/bad_input_test.sh
          $<TARGET_FILE:ontoplan> ${CMAKE_CURRENT_SOURCE_DIR}/data)
+
+add_executable(geometry_tests
+  geometry/circle_fit_test.cpp
+  geometry/segmentation_test.cpp
+  geometry/merger_test.cpp
+  geometry/world_model_test.cpp
+  geometry/roadmap_test.cpp
+  geometry/visibility_test.cpp
+)
+target_link_libraries(geometry_tests PRIVATE ontoplan::geometry GTest::gtest_main)
+gtest_discover_tests(geometry_tests DISCOVERY_TIMEOUT 30)
