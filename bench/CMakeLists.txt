@@ -8,3 +8,11 @@ target_compile_definitions(reasoner_bench PRIVATE ONTOPLAN_SOURCE="${ONTOPLAN_SO
 
 add_executable(pddl_bench pddl_bench.cpp)
 target_link_libraries(pddl_bench PRIVATE ontoplan::pddl ontoplan::kb)
+
+add_executable(circle_accuracy geometry/circle_accuracy.cpp)
+target_link_libraries(circle_accuracy PRIVATE ontoplan::geometry)
+target_include_directories(circle_accuracy PRIVATE ${ONTOPLAN_SOURCE_DIR}/tests/geometry)
+
+add_executable(geometry_bench geometry/geometry_bench.cpp)
+target_link_libraries(geometry_bench PRIVATE ontoplan::geometry)
+target_include_directories(geometry_bench PRIVATE ${ONTOPLAN_SOURCE_DIR}/tests/geometry)

@@ -18,6 +18,7 @@ add_library(ontoplan_geometry
   src/circle_merger.cpp
   src/world_model.cpp
   src/voxel_index.cpp
+  src/segment_buckets.cpp
   src/roadmap.cpp
   src/visibility.cpp
   $<TARGET_OBJECTS:ontoplan_geometry_cgal>

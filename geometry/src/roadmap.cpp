@@ -12,6 +12,8 @@
 #include <cmath>
 #include <numbers>
 
+#include "segment_buckets.hpp"
+
 namespace ontoplan::geometry {
 namespace ob = ompl::base;
 namespace og = ompl::geometric;
@@ -82,11 +84,16 @@ struct Roadmap::Prm {
   std::shared_ptr<ob::RealVectorStateSpace> space;
   ob::SpaceInformationPtr si;
   std::shared_ptr<WaypointPrm> planner;
+  /// Where each waypoint and edge is, by 2 m cubes, for re-validation.
+  detail::SegmentBuckets waypointBuckets{2.0, 0}, edgeBuckets{2.0, 0};
 };
 
 Roadmap::Roadmap(const WorldModel& world, RoadmapOptions options)
     : world_(world), options_(options), prm_(std::make_unique<Prm>()) {
   ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
+  const double reach = options_.vehicleRadius + 0.5 * std::sqrt(3.0) * world_.resolution();
+  prm_->waypointBuckets = detail::SegmentBuckets(2.0, reach);
+  prm_->edgeBuckets = detail::SegmentBuckets(2.0, reach);
   prm_->space = std::make_shared<ob::RealVectorStateSpace>(3);
   ob::RealVectorBounds bounds(3);
   for (int i = 0; i < 3; ++i) {
@@ -163,6 +170,7 @@ void Roadmap::sync() {
   for (auto v = waypoints_.size(); v < boost::num_vertices(graph); ++v) {
     Waypoint w;
     w.position = position(states[v]);
+    prm_->waypointBuckets.add(v, w.position, w.position);
     waypoints_.push_back(w);
     incidence_.emplace_back();
   }
@@ -175,6 +183,7 @@ void Roadmap::sync() {
     e.length = (waypoints_[e.b].position - waypoints_[e.a].position).norm();
     incidence_[e.a].push_back(edges_.size());
     incidence_[e.b].push_back(edges_.size());
+    prm_->edgeBuckets.add(edges_.size(), waypoints_[e.a].position, waypoints_[e.b].position);
     edges_.push_back(e);
   }
   syncedEdges_ = index;
@@ -201,12 +210,14 @@ void Roadmap::checkEdge(std::size_t edge, RevalidationReport& report) {
 RevalidationReport Roadmap::revalidate(const MapChanges& changes) {
   RevalidationReport report;
   if (changes.empty()) return report;
+  // Candidates from the coarse cubes the changed cells fall in, then the exact test against
+  // the changed cells; only those within reach are re-checked against the map.
   VoxelIndex changed(changes.cellSize > 0 ? changes.cellSize : world_.resolution(), 1.0);
   for (const auto& c : changes.cells) changed.insert(c);
   const double reach = options_.vehicleRadius + 0.5 * std::sqrt(3.0) * world_.resolution();
-  for (std::size_t i = 0; i < waypoints_.size(); ++i)
+  for (auto i : prm_->waypointBuckets.near(changes.cells))
     if (changed.anyWithin(waypoints_[i].position, reach)) check(i, report);
-  for (std::size_t i = 0; i < edges_.size(); ++i) {
+  for (auto i : prm_->edgeBuckets.near(changes.cells)) {
     const auto& e = edges_[i];
     if (changed.anyNearSegment(waypoints_[e.a].position, waypoints_[e.b].position, reach))
       checkEdge(i, report);

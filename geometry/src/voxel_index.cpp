@@ -4,22 +4,12 @@
 #include <algorithm>
 #include <cmath>
 
-namespace ontoplan::geometry {
-namespace {
-// Voxel coordinates are packed as three 21-bit signed fields: +-2^20 voxels per axis
-// (+-104 km at 0.1 m).
-constexpr std::int64_t fieldBits = 21;
-constexpr std::int64_t fieldMask = (std::int64_t{1} << fieldBits) - 1;
-constexpr std::int64_t fieldOffset = std::int64_t{1} << (fieldBits - 1);
+#include "grid_key.hpp"
 
-std::int64_t pack(std::int64_t x, std::int64_t y, std::int64_t z) {
-  return ((x + fieldOffset) & fieldMask) | (((y + fieldOffset) & fieldMask) << fieldBits) |
-         (((z + fieldOffset) & fieldMask) << (2 * fieldBits));
-}
-std::int64_t field(std::int64_t key, int i) {
-  return ((key >> (i * fieldBits)) & fieldMask) - fieldOffset;
-}
-}  // namespace
+namespace ontoplan::geometry {
+using detail::gridCell;
+using detail::gridField;
+using detail::packGrid;
 
 double distanceToSegment(const Eigen::Vector3d& p, const Eigen::Vector3d& a,
                          const Eigen::Vector3d& b) {
@@ -33,26 +23,22 @@ VoxelIndex::VoxelIndex(double voxelSize, double bucketSize)
     : voxel_(voxelSize), bucket_(std::max(bucketSize, voxelSize)) {}
 
 VoxelIndex::Key VoxelIndex::voxelKey(const Eigen::Vector3d& p) const {
-  return pack(static_cast<std::int64_t>(std::floor(p.x() / voxel_)),
-              static_cast<std::int64_t>(std::floor(p.y() / voxel_)),
-              static_cast<std::int64_t>(std::floor(p.z() / voxel_)));
+  return packGrid(gridCell(p.x(), voxel_), gridCell(p.y(), voxel_), gridCell(p.z(), voxel_));
 }
 
 Eigen::Vector3d VoxelIndex::voxelCentre(Key k) const {
-  return Eigen::Vector3d((static_cast<double>(field(k, 0)) + 0.5) * voxel_,
-                         (static_cast<double>(field(k, 1)) + 0.5) * voxel_,
-                         (static_cast<double>(field(k, 2)) + 0.5) * voxel_);
+  return Eigen::Vector3d((static_cast<double>(gridField(k, 0)) + 0.5) * voxel_,
+                         (static_cast<double>(gridField(k, 1)) + 0.5) * voxel_,
+                         (static_cast<double>(gridField(k, 2)) + 0.5) * voxel_);
 }
 
 VoxelIndex::Key VoxelIndex::bucketKey(std::int64_t bx, std::int64_t by, std::int64_t bz) const {
-  return pack(bx, by, bz);
+  return packGrid(bx, by, bz);
 }
 
 VoxelIndex::Key VoxelIndex::bucketOf(Key voxel) const {
   const Eigen::Vector3d c = voxelCentre(voxel);
-  return bucketKey(static_cast<std::int64_t>(std::floor(c.x() / bucket_)),
-                   static_cast<std::int64_t>(std::floor(c.y() / bucket_)),
-                   static_cast<std::int64_t>(std::floor(c.z() / bucket_)));
+  return bucketKey(gridCell(c.x(), bucket_), gridCell(c.y(), bucket_), gridCell(c.z(), bucket_));
 }
 
 void VoxelIndex::insert(const Eigen::Vector3d& point) {
@@ -102,7 +88,7 @@ void VoxelIndex::forEachNearSegment(const Eigen::Vector3d& a, const Eigen::Vecto
   const Eigen::Vector3d lo = a.cwiseMin(b).array() - r;
   const Eigen::Vector3d hi = a.cwiseMax(b).array() + r;
   const double halfDiagonal = 0.5 * std::sqrt(3.0) * bucket_;
-  const auto first = [&](double v) { return static_cast<std::int64_t>(std::floor(v / bucket_)); };
+  const auto first = [&](double v) { return gridCell(v, bucket_); };
   for (std::int64_t bx = first(lo.x()); bx <= first(hi.x()); ++bx)
     for (std::int64_t by = first(lo.y()); by <= first(hi.y()); ++by)
       for (std::int64_t bz = first(lo.z()); bz <= first(hi.z()); ++bz) {

@@ -37,7 +37,7 @@ bool segmentMeetsCube(const Eigen::Vector3d& a, const Eigen::Vector3d& b,
 }  // namespace
 
 struct WorldModel::Tree {
-  explicit Tree(double resolution) : octree(resolution) { octree.enableChangeDetection(true); }
+  explicit Tree(double resolution) : octree(resolution) {}
   octomap::OcTree octree;
 };
 
@@ -51,45 +51,57 @@ WorldModel& WorldModel::operator=(WorldModel&&) noexcept = default;
 
 void WorldModel::insertScan(const Eigen::Vector3d& origin, std::span<const Eigen::Vector3d> hits,
                             std::span<const Eigen::Vector3d> misses) {
+  if (!origin.allFinite()) return;
   octomap::Pointcloud cloud;
   cloud.reserve(hits.size() + misses.size());
-  for (const auto& h : hits)
-    if (h.allFinite()) cloud.push_back(toOcto(h));
+  std::vector<Eigen::Vector3d> ends;  // where each ray's free part ends
+  ends.reserve(hits.size() + misses.size());
+  const double range = options_.maxRange;
+  for (const auto& h : hits) {
+    if (!h.allFinite()) continue;
+    cloud.push_back(toOcto(h));
+    const Eigen::Vector3d d = h - origin;
+    ends.push_back(d.norm() > range ? Eigen::Vector3d(origin + d * (range / d.norm())) : h);
+  }
   // A miss ends beyond the range so that only its free part is inserted.
-  const double beyond = options_.maxRange + 2 * options_.resolution;
-  for (const auto& m : misses)
-    if (m.allFinite() && m.norm() > 0) cloud.push_back(toOcto(origin + beyond * m.normalized()));
-  tree_->octree.insertPointCloud(cloud, toOcto(origin), options_.maxRange, /*lazy_eval=*/true);
-  tree_->octree.updateInnerOccupancy();
-  absorbChanges(hits);
+  const double beyond = range + 2 * options_.resolution;
+  for (const auto& m : misses) {
+    if (!m.allFinite() || !(m.norm() > 0)) continue;
+    cloud.push_back(toOcto(origin + beyond * m.normalized()));
+    ends.push_back(origin + range * m.normalized());
+  }
+  // Inner nodes are not kept up to date (no query reads them); writeBinary() updates them.
+  tree_->octree.insertPointCloud(cloud, toOcto(origin), range, /*lazy_eval=*/true,
+                                 /*discretize=*/true);
+  // Cells whose blocking may have changed: the hits, and the occupied cells the rays crossed.
+  std::vector<Eigen::Vector3d> candidates(hits.begin(), hits.end());
+  const double reach = 0.5 * std::sqrt(3.0) * options_.resolution;
+  for (const auto& end : ends)
+    occupied_.forEachNearSegment(origin, end, reach, [&](const Eigen::Vector3d& c) {
+      candidates.push_back(c);
+      return true;
+    });
+  refresh(candidates);
 }
 
-void WorldModel::absorbChanges(std::span<const Eigen::Vector3d> maybeOccupied) {
+void WorldModel::refresh(std::span<const Eigen::Vector3d> cells) {
   auto& tree = tree_->octree;
-  const auto update = [&](const octomap::OcTreeKey& key) {
+  for (const auto& p : cells) {
+    octomap::OcTreeKey key;
+    if (!p.allFinite() || !tree.coordToKeyChecked(toOcto(p), key)) continue;
     const octomap::point3d c = tree.keyToCoord(key);
     const Eigen::Vector3d centre(c.x(), c.y(), c.z());
     // Only a change of blocking matters to the queries: unknown and free both let a vehicle
     // pass, so a cell that became known free is not a change unless it was occupied.
     const octomap::OcTreeNode* node = tree.search(key);
     const bool occupied = node && tree.isNodeOccupied(node);
-    if (occupied == occupied_.contains(centre)) return;
+    if (occupied == occupied_.contains(centre)) continue;
     if (occupied)
       occupied_.insert(centre);
     else
       occupied_.erase(centre);
     pendingChanges_.push_back(centre);
-  };
-  // Cells that existed and flipped state; the cells created by this update (flagged true) are
-  // mostly free space along the rays, and the only ones of them that can be occupied are the
-  // caller's candidates (the hits), so they are not looked up one by one.
-  for (auto it = tree.changedKeysBegin(); it != tree.changedKeysEnd(); ++it)
-    if (!it->second) update(it->first);
-  for (const auto& p : maybeOccupied) {
-    octomap::OcTreeKey key;
-    if (tree.coordToKeyChecked(toOcto(p), key)) update(key);
   }
-  tree.resetChangeDetection();
 }
 
 Occupancy WorldModel::at(const Eigen::Vector3d& p) const {
@@ -164,7 +176,7 @@ void WorldModel::confirmPillar(const Eigen::Vector2d& centre, double radius, dou
   const float freeValue = tree.getClampingThresMinLog();
   const double reach = radius + std::max(margin, 0.0);
   const auto cell = [&](double v) { return (std::floor(v / res) + 0.5) * res; };
-  std::vector<Eigen::Vector3d> filled;
+  std::vector<Eigen::Vector3d> touched;
   for (double x = cell(centre.x() - reach); x <= centre.x() + reach; x += res)
     for (double y = cell(centre.y() - reach); y <= centre.y() + reach; y += res) {
       const double d = std::hypot(x - centre.x(), y - centre.y());
@@ -173,15 +185,14 @@ void WorldModel::confirmPillar(const Eigen::Vector2d& centre, double radius, dou
         const Eigen::Vector3d p(x, y, z);
         if (d <= radius) {
           tree.setNodeValue(toOcto(p), occupiedValue, /*lazy_eval=*/true);
-          filled.push_back(p);
+          touched.push_back(p);
         } else if (d > radius + res && occupied_.contains(p)) {
           tree.setNodeValue(toOcto(p), freeValue, /*lazy_eval=*/true);
+          touched.push_back(p);
         }
       }
     }
-  tree.updateInnerOccupancy();
-  absorbChanges(filled);
-  tree.prune();
+  refresh(touched);
 }
 
 std::size_t WorldModel::removeSpeckles() {
@@ -196,8 +207,7 @@ std::size_t WorldModel::removeSpeckles() {
   });
   auto& tree = tree_->octree;
   for (const auto& c : lonely) tree.setNodeValue(toOcto(c), tree.getClampingThresMinLog(), true);
-  tree.updateInnerOccupancy();
-  absorbChanges({});
+  refresh(lonely);
   return lonely.size();
 }
 
@@ -231,6 +241,7 @@ void WorldModel::forEachOccupied(const std::function<void(const Eigen::Vector3d&
 }
 
 bool WorldModel::writeBinary(const std::string& path) const {
+  tree_->octree.updateInnerOccupancy();
   return tree_->octree.writeBinaryConst(path);
 }
 

@@ -81,9 +81,9 @@ class WorldModel {
 
  private:
   struct Tree;
-  /// Brings the occupied index up to date with the octree's changed cells; `maybeOccupied` are
-  /// the points whose cells the update may have created occupied.
-  void absorbChanges(std::span<const Eigen::Vector3d> maybeOccupied);
+  /// Brings the occupied index up to date for these cells (the only ones an update touched
+  /// that can have changed state) and records those that did.
+  void refresh(std::span<const Eigen::Vector3d> cells);
   double blockingRadius(double radius) const;
 
   WorldModelOptions options_;
