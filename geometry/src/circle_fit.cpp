@@ -135,12 +135,23 @@ std::optional<CircleFit> fitCircle(std::span<const Eigen::Vector2d> points,
   }
 
   CircleResiduals residuals(points, fixedRadius);
-  if (points.size() >= parameters) {
+  Eigen::VectorXd f(static_cast<Eigen::Index>(points.size()));
+  const auto refine = [&](Eigen::VectorXd& at) {
     Eigen::LevenbergMarquardt<CircleResiduals> lm(residuals);
     lm.setMaxfev(options.maxIterations);
-    const Eigen::VectorXd before = x;
-    lm.minimize(x);
-    if (!std::isfinite(x.norm())) x = before;
+    const Eigen::VectorXd before = at;
+    lm.minimize(at);
+    if (!std::isfinite(at.norm())) at = before;
+    residuals(at, f);
+    return f.squaredNorm();
+  };
+  const double cost = refine(x);
+  if (fixedRadius) {
+    // On a short arc the side of the centre is ambiguous for the start: try the mirror image
+    // of the start through the points' mean too and keep the better fit.
+    Eigen::VectorXd mirrored = x;
+    mirrored.head<2>() = 2 * mean - Eigen::Vector2d(x.head<2>());
+    if (refine(mirrored) < cost) x = mirrored;
   }
 
   CircleFit fit;
@@ -148,7 +159,6 @@ std::optional<CircleFit> fitCircle(std::span<const Eigen::Vector2d> points,
   fit.radius = fixedRadius ? *fixedRadius : std::abs(x(2));
   fit.radiusFixed = fixedRadius.has_value();
   fit.pointCount = points.size();
-  Eigen::VectorXd f(static_cast<Eigen::Index>(points.size()));
   residuals(x, f);
   fit.rmsResidual = std::sqrt(f.squaredNorm() / static_cast<double>(points.size()));
   fit.arcAngle = arcCoverage(points, fit.centre);
