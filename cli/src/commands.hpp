@@ -12,6 +12,8 @@ void addReplCommand(CLI::App& app);
 void addValidateCommand(CLI::App& app);
 void addPddlCommand(CLI::App& app);
 void addPlanCommand(CLI::App& app);
+void addMissionCommand(CLI::App& app);
+void addExperimentCommand(CLI::App& app);
 
 /// Thrown by a subcommand to exit with `code` after printing `message` (one line).
 struct CommandError {

@@ -17,6 +17,8 @@ int main(int argc, char** argv) {
   ontoplan::cli::addValidateCommand(app);
   ontoplan::cli::addPddlCommand(app);
   ontoplan::cli::addPlanCommand(app);
+  ontoplan::cli::addMissionCommand(app);
+  ontoplan::cli::addExperimentCommand(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

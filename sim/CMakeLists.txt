@@ -1,0 +1,21 @@
+# sim: the simulated mission (true scene, vehicles, sonar), the perception bridge from geometry
+# to the knowledge base, and the executor that plans, dispatches and replans.
+find_package(SQLite3 REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(TOMLPP REQUIRED IMPORTED_TARGET tomlplusplus)
+
+add_library(ontoplan_sim
+  src/scenario.cpp
+  src/true_scene.cpp
+  src/kb_access.cpp
+  src/perception.cpp
+  src/mission_log.cpp
+  src/mission.cpp
+  src/svg_report.cpp
+)
+target_include_directories(ontoplan_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(ontoplan_sim
+  PUBLIC ontoplan::geometry ontoplan::planner ontoplan::pddl ontoplan::reasoner ontoplan::rules
+         ontoplan::kb
+  PRIVATE PkgConfig::TOMLPP SQLite::SQLite3)
+add_library(ontoplan::sim ALIAS ontoplan_sim)

@@ -1,0 +1,66 @@
+#pragma once
+// The closed-loop mission: perception updates the knowledge base, the executor compiles it to
+// a problem, plans, dispatches both vehicles concurrently and replans on failure or on a
+// knowledge change that breaks the plan or opens goals.
+#include <Eigen/Core>
+#include <cstdint>
+#include <functional>
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "ontoplan/sim/scenario.hpp"
+
+namespace ontoplan::sim {
+
+struct MissionOptions {
+  /// With pillar knowledge the ontology recognises pillars (observe_pillar, illuminate_pillar);
+  /// without it every circle is inspected point by point.
+  bool pillarKnowledge = true;
+  /// Overrides the scenario's seed.
+  std::optional<std::uint64_t> seed;
+  double planTimeLimit = 5;
+  double maxMissionTime = 3600;
+  /// The folder holding rules/auv/ and pddl/domains/.
+  std::string dataDir;
+  /// SQLite mission log; empty: none.
+  std::string logPath;
+  /// Called with each line of progress.
+  std::function<void(const std::string&)> progress;
+};
+
+/// One action as it was executed.
+struct ExecutedAction {
+  std::string vehicle, action;
+  std::vector<std::string> args;
+  double start = 0, end = 0;
+  bool success = true;
+};
+
+struct MissionResult {
+  double missionTime = 0;
+  std::size_t actions = 0;
+  std::size_t goalsTotal = 0, goalsAchieved = 0;
+  /// Replans by reason ("failure", "plan invalidated", "new goals", ...).
+  std::map<std::string, std::size_t> replans;
+  std::size_t plans = 0;
+  double planningSeconds = 0;
+  std::vector<ExecutedAction> executed;
+  /// Goals left unachieved, each with the reason.
+  std::vector<std::string> unachieved;
+  /// Each vehicle's positions over time (x, y, z, t).
+  std::map<std::string, std::vector<Eigen::Vector4d>> tracks;
+  /// Estimated circles at the end: centre x, y and radius; and whether each is a pillar.
+  std::vector<Eigen::Vector3d> circles;
+  std::vector<bool> circleIsPillar;
+  /// The roadmap at the end: waypoint positions and valid edges.
+  std::vector<Eigen::Vector3d> waypoints;
+  std::vector<std::pair<std::size_t, std::size_t>> edges;
+  std::vector<Eigen::Vector3d> inspectionPoints;
+  bool complete = false;
+};
+
+MissionResult runMission(const Scenario& scenario, const MissionOptions& options);
+
+}  // namespace ontoplan::sim

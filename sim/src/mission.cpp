@@ -1,0 +1,485 @@
+// The mission loop: discrete-event simulation of two vehicles executing a temporal plan.
+#include "ontoplan/sim/mission.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <random>
+#include <sstream>
+
+#include "kb_access.hpp"
+#include "mission_log.hpp"
+#include "ontoplan/pddl/kb_compiler.hpp"
+#include "ontoplan/pddl/parser.hpp"
+#include "ontoplan/pddl/validator.hpp"
+#include "ontoplan/planner/planner.hpp"
+#include "ontoplan/reasoner/reasoner.hpp"
+#include "ontoplan/rules/parser.hpp"
+#include "ontoplan/sim/perception.hpp"
+#include "ontoplan/sim/true_scene.hpp"
+
+namespace ontoplan::sim {
+namespace {
+
+constexpr double kInfinity = std::numeric_limits<double>::infinity();
+
+/// A simulated vehicle: where it really is, and which waypoint the knowledge base says.
+struct Vehicle {
+  std::string name;
+  kb::TermId node = 0;
+  Eigen::Vector3d position;
+  double speed = 0.5, drift = 0.3;
+};
+
+/// One step of the plan being executed, with its predecessors.
+struct Step {
+  pddl::PlanStep planned;
+  std::size_t vehicle = 0;
+  enum class State { Pending, Running, Done, Failed } state = State::Pending;
+  double start = 0, end = kInfinity;
+  std::vector<std::size_t> afterEnd;    // steps that must have ended before this starts
+  std::vector<std::size_t> afterStart;  // steps that must be running (a light) before it starts
+  std::vector<std::size_t> holdsFor;    // a flexible step lasts until these have ended
+  bool flexible = false;
+  bool success = true;
+  Eigen::Vector3d endPosition;
+};
+
+std::string describe(const pddl::PlanStep& s) {
+  std::string text = "(" + s.action;
+  for (const auto& a : s.args) text += " " + a;
+  return text + ")";
+}
+
+std::string fmt(double v, int decimals = 1) {
+  std::ostringstream out;
+  out.setf(std::ios::fixed);
+  out.precision(decimals);
+  out << v;
+  return out.str();
+}
+
+class Mission {
+ public:
+  Mission(const Scenario& scenario, const MissionOptions& options)
+      : scenario_(scenario),
+        options_(options),
+        scene_(scenario),
+        rng_(options.seed.value_or(scenario.seed)),
+        perception_(scenario, store_, static_cast<unsigned>(options.seed.value_or(scenario.seed))),
+        log_(options.logPath),
+        kb_(store_) {}
+
+  MissionResult run();
+
+ private:
+  void setUp();
+  void say(const std::string& line) {
+    if (options_.progress) options_.progress(line);
+  }
+  void pingFrom(std::size_t vehicle);
+  pddl::CompiledProblem compile() {
+    return pddl::compileProblem(store_, domain_, mapping_, "mission");
+  }
+  bool replan(const std::string& reason);
+  void dependencies();
+  bool startable(const Step& s) const;
+  void start(Step& s);
+  void complete(Step& s);
+  std::optional<std::string> planStillGood();
+  void countGoals(std::size_t& total, std::size_t& achieved, std::vector<std::string>* left);
+  void placeVehicle(Vehicle& v, const std::string& relation, const std::string& waypoint);
+
+  const Scenario& scenario_;
+  const MissionOptions& options_;
+  TrueScene scene_;
+  std::mt19937_64 rng_;
+  kb::Store store_;
+  Perception perception_;
+  detail::MissionLog log_;
+  detail::KbAccess kb_;
+  std::unique_ptr<reasoner::Reasoner> reasoner_;
+  pddl::Domain domain_;
+  pddl::KbMapping mapping_;
+  std::vector<Vehicle> vehicles_;
+  std::vector<Step> steps_;
+  double now_ = 0;
+  std::optional<std::string> replanReason_;
+  MissionResult result_;
+};
+
+void Mission::setUp() {
+  auto rules = rules::parseRuleFile(options_.dataDir + "/rules/auv/mission.rules");
+  if (!options_.pillarKnowledge)
+    std::erase_if(rules.rules, [](const rules::Rule& r) { return r.name == "pillar"; });
+  reasoner_ = std::make_unique<reasoner::Reasoner>(store_, std::move(rules));
+  reasoner_->materialize();
+  reasoner_->attach();
+  domain_ = pddl::parseDomainFile(options_.dataDir + "/pddl/domains/auv_inspection.pddl");
+  mapping_ = pddl::parseMappingFile(options_.dataDir + "/pddl/domains/auv_inspection.map", domain_);
+  for (const auto& spec : scenario_.vehicles) {
+    Vehicle v;
+    v.name = spec.name;
+    v.node = kb_.mission(spec.name);
+    v.position = Eigen::Vector3d(spec.start.x(), spec.start.y(), scenario_.travelDepth);
+    v.speed = spec.speed;
+    v.drift = spec.drift;
+    perception_.addStartWaypoint(spec.name + "_start", v.position);
+    auto tx = store_.begin();
+    tx.add({v.node, kb_.type(), kb_.auv("Vehicle")});
+    tx.add({v.node, kb_.label(), kb_.text(spec.name)});
+    tx.add({v.node, kb_.auv("inverseSpeed"), kb_.number(1.0 / spec.speed)});
+    tx.commit();
+    vehicles_.push_back(v);
+    placeVehicle(vehicles_.back(), "at", spec.name + "_start");
+    result_.tracks[v.name].emplace_back(v.position.x(), v.position.y(), v.position.z(), 0);
+  }
+  perception_.buildRoadmap();
+  for (std::size_t i = 0; i < vehicles_.size(); ++i) pingFrom(i);
+}
+
+void Mission::placeVehicle(Vehicle& v, const std::string& relation, const std::string& waypoint) {
+  auto tx = store_.begin();
+  for (const char* r : {"at", "near"})
+    for (const auto& t : kb_.asserted(v.node, kb_.auv(r))) tx.remove(t);
+  tx.add({v.node, kb_.auv(relation),
+          perception_.waypointNode(waypoint).value_or(kb_.mission(waypoint))});
+  tx.commit();
+}
+
+void Mission::pingFrom(std::size_t i) {
+  const auto slices = scene_.ping(vehicles_[i].position, now_, rng_);
+  const auto summary = perception_.ingest(slices);
+  log_.event(now_, "ping", vehicles_[i].name,
+             std::to_string(summary.returns) + " returns, " + std::to_string(summary.circles) +
+                 " circles, " + std::to_string(summary.waypoints) + " waypoints, " +
+                 std::to_string(summary.edges) + " edges (" +
+                 std::to_string(summary.edgesInvalidated) + " invalidated), " +
+                 std::to_string(summary.blockedViews) + " blocked views, kb revision " +
+                 std::to_string(summary.revision));
+}
+
+void Mission::countGoals(std::size_t& total, std::size_t& achieved,
+                         std::vector<std::string>* left) {
+  total = achieved = 0;
+  for (auto ip : kb_.subjects(kb_.type(), kb_.auv("InspectionGoal"))) {
+    ++total;
+    const double seen = kb_.numberOf(ip, kb_.auv("observedFraction")).value_or(0);
+    if (seen >= 1 - 1e-9)
+      ++achieved;
+    else if (left)
+      left->push_back(kb_.labelOf(ip) + " observed " + fmt(seen, 2));
+  }
+  for (auto p : kb_.subjects(kb_.type(), kb_.auv("PillarGoal"))) {
+    ++total;
+    if (kb_.has(p, kb_.type(), kb_.auv("ObservedPillar")))
+      ++achieved;
+    else if (left)
+      left->push_back("pillar " + kb_.labelOf(p) + " not observed");
+  }
+}
+
+bool Mission::replan(const std::string& reason) {
+  if (!reason.empty()) {
+    ++result_.replans[reason.substr(0, reason.find(':'))];
+    log_.event(now_, "replan", "", reason);
+    say("[" + fmt(now_) + " s] replan: " + reason);
+  }
+  std::size_t total = 0, achieved = 0;
+  countGoals(total, achieved, nullptr);
+  if (achieved == total) {  // every goal achieved, or nothing found to inspect
+    if (total == 0) say("[" + fmt(now_) + " s] nothing to inspect: no structure was detected");
+    return false;
+  }
+  const auto compiled = compile();
+  planner::PlannerOptions po;
+  po.stop.timeLimitSeconds = options_.planTimeLimit;
+  const auto begin = std::chrono::steady_clock::now();
+  const auto planned = planner::plan(domain_, compiled.problem, po);
+  const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
+  result_.planningSeconds += seconds;
+  ++result_.plans;
+  if (!planned.plan) {
+    log_.event(now_, "plan", "", "no plan: " + planned.reason);
+    say("[" + fmt(now_) + " s] no plan (" + planned.reason + ")");
+    std::vector<std::string> left;
+    countGoals(total, achieved, &left);
+    for (auto& g : left)
+      result_.unachieved.push_back(g + ": no plan reaches it (" + planned.reason + ")");
+    return false;
+  }
+  std::ostringstream text;
+  for (const auto& s : planned.plan->steps)
+    text << fmt(s.time, 3) << ": " << describe(s) << " [" << fmt(s.duration.value_or(0), 3)
+         << "]\n";
+  log_.event(now_, "plan", "",
+             std::to_string(planned.plan->steps.size()) + " actions, makespan " +
+                 fmt(planned.makespan, 3) + ", planned in " + fmt(seconds, 2) + " s\n" +
+                 text.str());
+  say("[" + fmt(now_) + " s] plan: " + std::to_string(planned.plan->steps.size()) +
+      " actions, makespan " + fmt(planned.makespan) + " s, goals left " +
+      std::to_string(total - achieved) + ", planned in " + fmt(seconds, 2) + " s");
+  steps_.clear();
+  for (const auto& s : planned.plan->steps) {
+    Step step;
+    step.planned = s;
+    step.flexible = s.action == "illuminate_pillar";
+    for (std::size_t v = 0; v < vehicles_.size(); ++v)
+      if (!s.args.empty() && s.args[0] == vehicles_[v].name) step.vehicle = v;
+    steps_.push_back(step);
+  }
+  dependencies();
+  replanReason_.reset();
+  return true;
+}
+
+void Mission::dependencies() {
+  const auto shares = [](const pddl::PlanStep& a, const pddl::PlanStep& b) {
+    if (!a.args.empty() && !b.args.empty() && a.args[0] == b.args[0]) return true;  // vehicle
+    for (std::size_t i = 1; i < a.args.size(); ++i)
+      for (std::size_t j = 1; j < b.args.size(); ++j)
+        if (a.args[i] == b.args[j]) return true;
+    return false;
+  };
+  for (std::size_t j = 0; j < steps_.size(); ++j)
+    for (std::size_t i = 0; i < steps_.size(); ++i) {
+      if (i == j) continue;
+      const auto& a = steps_[i].planned;
+      const auto& b = steps_[j].planned;
+      const double aEnd = a.time + a.duration.value_or(0);
+      if (!shares(a, b)) continue;
+      if (aEnd <= b.time + 1e-6) {
+        steps_[j].afterEnd.push_back(i);
+      } else if (a.time <= b.time && b.time < aEnd && a.args[0] != b.args[0]) {
+        // b runs inside a on another vehicle (observing under a's light).
+        steps_[j].afterStart.push_back(i);
+        if (steps_[i].flexible) steps_[i].holdsFor.push_back(j);
+      }
+    }
+}
+
+bool Mission::startable(const Step& s) const {
+  if (s.state != Step::State::Pending) return false;
+  for (const auto& other : steps_)
+    if (other.state == Step::State::Running && other.vehicle == s.vehicle) return false;
+  for (auto i : s.afterEnd)
+    if (steps_[i].state != Step::State::Done) return false;
+  for (auto i : s.afterStart)
+    if (steps_[i].state != Step::State::Running && steps_[i].state != Step::State::Done)
+      return false;
+  return true;
+}
+
+void Mission::start(Step& s) {
+  Vehicle& v = vehicles_[s.vehicle];
+  s.state = Step::State::Running;
+  s.start = now_;
+  const auto& a = s.planned;
+  std::bernoulli_distribution fails(scenario_.actionFailureRate);
+  const bool moving = a.action == "do_hover_fast" || a.action == "do_hover_controlled" ||
+                      a.action == "correct_position";
+  s.success = !(fails(rng_) && a.action != "illuminate_pillar");
+  s.endPosition = v.position;
+  const std::string& target = moving ? a.args.back() : a.args.size() > 1 ? a.args[1] : "";
+  const auto goal = perception_.waypointPosition(target).value_or(v.position);
+  const double distance = (goal - v.position).norm();
+  double duration = 10;
+  if (a.action == "do_hover_fast") {
+    duration = distance / v.speed;
+    std::normal_distribution<double> drift(0, v.drift);
+    s.endPosition =
+        goal + Eigen::Vector3d(drift(rng_), drift(rng_), 0) +
+        0.5 * duration * Eigen::Vector3d(scenario_.current.x(), scenario_.current.y(), 0);
+  } else if (a.action == "do_hover_controlled") {
+    duration = 2 * distance / v.speed;
+    s.endPosition = goal;
+  } else if (a.action == "correct_position") {
+    duration = 3 + distance / (0.5 * v.speed);
+    s.endPosition = goal;
+  }
+  if (!s.success && moving) {  // aborted half way: back near where it came from
+    duration *= 0.5;
+    s.endPosition = v.position;
+  }
+  s.end = s.flexible ? kInfinity : now_ + std::max(duration, 0.1);
+  log_.event(now_, "dispatch", v.name, describe(a) + " planned at " + fmt(a.time, 3));
+}
+
+std::optional<std::string> Mission::planStillGood() {
+  // The rest of the plan (running and pending steps, at their planned times) must still be
+  // valid from what the knowledge base now says, and reach its goals.
+  pddl::Plan rest;
+  double first = kInfinity;
+  for (const auto& s : steps_)
+    if (s.state == Step::State::Pending || s.state == Step::State::Running)
+      first = std::min(first, s.planned.time);
+  if (first == kInfinity) return std::nullopt;
+  for (const auto& s : steps_)
+    if (s.state == Step::State::Pending || s.state == Step::State::Running) {
+      pddl::PlanStep step = s.planned;
+      step.time -= first;
+      rest.steps.push_back(step);
+    }
+  const auto compiled = compile();
+  const auto verdict = pddl::validate(domain_, compiled.problem, rest);
+  if (verdict.valid) return std::nullopt;
+  if (verdict.error.find("goal") != std::string::npos) return "new goals: " + verdict.error;
+  return "plan invalidated: " + verdict.error;
+}
+
+void Mission::complete(Step& s) {
+  Vehicle& v = vehicles_[s.vehicle];
+  const auto& a = s.planned;
+  s.end = now_;
+  v.position = s.endPosition;
+  result_.tracks[v.name].emplace_back(v.position.x(), v.position.y(), v.position.z(), now_);
+  if (a.action == "observe_pillar" && s.success) {
+    // Only under another vehicle's light for the whole observation.
+    bool lit = false;
+    for (const auto& other : steps_)
+      if (other.planned.action == "illuminate_pillar" && other.vehicle != s.vehicle &&
+          other.planned.args.back() == a.args.back() && other.start <= s.start &&
+          other.state == Step::State::Running)
+        lit = true;
+    s.success = lit;
+  }
+  if (a.action == "observe_inspection_point" && s.success) {
+    const kb::TermId wp = perception_.waypointNode(a.args[1]).value_or(kb_.mission(a.args[1]));
+    kb::TermId ip = 0;
+    for (auto n : kb_.subjects(kb_.type(), kb_.auv("InspectionPoint")))
+      if (kb_.labelOf(n) == a.args[2]) ip = n;
+    double quality = 0;
+    for (auto view : kb_.subjects(kb_.auv("from"), wp))
+      if (kb_.has(view, kb_.auv("target"), ip))
+        quality = kb_.numberOf(view, kb_.auv("quality")).value_or(0);
+    // The sonar must see the point: nothing solid between the vehicle and it.
+    auto px = kb_.numberOf(ip, kb_.auv("x")), py = kb_.numberOf(ip, kb_.auv("y")),
+         pz = kb_.numberOf(ip, kb_.auv("z"));
+    if (ip == 0 || !px || !scene_.lineOfSight(v.position, {*px, *py, *pz}, now_)) {
+      s.success = false;
+    } else {
+      const double before = kb_.numberOf(ip, kb_.auv("observedFraction")).value_or(0);
+      auto tx = store_.begin();
+      for (const auto& t : kb_.asserted(ip, kb_.auv("observedFraction"))) tx.remove(t);
+      tx.add({ip, kb_.auv("observedFraction"), kb_.number(before + quality)});
+      tx.commit();
+    }
+  }
+  if (a.action == "observe_pillar" && s.success) {
+    auto tx = store_.begin();
+    for (auto n : kb_.subjects(kb_.type(), kb_.auv("Pillar")))
+      if (kb_.labelOf(n) == a.args.back()) tx.add({n, kb_.type(), kb_.auv("ObservedPillar")});
+    tx.commit();
+  }
+  // Where the knowledge base now says the vehicle is.
+  if (a.action == "do_hover_fast")
+    placeVehicle(v, "near", s.success ? a.args[2] : a.args[1]);
+  else if (a.action == "do_hover_controlled")
+    placeVehicle(v, s.success ? "at" : "near", s.success ? a.args[2] : a.args[1]);
+  else if (a.action == "correct_position")
+    placeVehicle(v, s.success ? "at" : "near", a.args[1]);
+  else if (a.action == "observe_inspection_point" || a.action == "observe_pillar")
+    placeVehicle(v, "near", a.args[1]);
+  s.state = s.success ? Step::State::Done : Step::State::Failed;
+  result_.executed.push_back({v.name, a.action, a.args, s.start, s.end, s.success});
+  log_.event(now_, s.success ? "success" : "failure", v.name, describe(a));
+  std::size_t total = 0, achieved = 0;
+  pingFrom(s.vehicle);
+  countGoals(total, achieved, nullptr);
+  say("[" + fmt(now_) + " s] " + v.name + " " + (s.success ? "done " : "FAILED ") + describe(a) +
+      " | goals " + std::to_string(achieved) + "/" + std::to_string(total));
+  if (!s.success) {
+    if (!replanReason_) replanReason_ = "failure: " + describe(a) + " by " + v.name;
+  } else if (!replanReason_) {
+    replanReason_ = planStillGood();
+  }
+}
+
+MissionResult Mission::run() {
+  setUp();
+  if (!replan("")) {
+    countGoals(result_.goalsTotal, result_.goalsAchieved, nullptr);
+    result_.complete = result_.goalsTotal == result_.goalsAchieved;
+    return result_;
+  }
+  while (now_ < options_.maxMissionTime) {
+    bool running = false;
+    for (const auto& s : steps_) running = running || s.state == Step::State::Running;
+    if (replanReason_ && !running) {
+      if (!replan(*replanReason_)) break;
+      continue;
+    }
+    if (!replanReason_)
+      for (auto& s : steps_)
+        if (startable(s)) start(s);
+    // A light lasts until what it lights has ended (and at least its planned duration).
+    for (auto& s : steps_) {
+      if (!s.flexible || s.state != Step::State::Running) continue;
+      bool held = false;
+      for (auto j : s.holdsFor)
+        held = held || steps_[j].state == Step::State::Pending ||
+               steps_[j].state == Step::State::Running;
+      // Once what it lights has ended the light goes off; a light nothing needs keeps its
+      // planned duration.
+      s.end = held                 ? kInfinity
+              : s.holdsFor.empty() ? std::max(now_, s.start + s.planned.duration.value_or(0))
+                                   : now_;
+    }
+    Step* next = nullptr;
+    for (auto& s : steps_)
+      if (s.state == Step::State::Running && (!next || s.end < next->end)) next = &s;
+    if (!next) {
+      bool pending = false;
+      for (const auto& s : steps_) pending = pending || s.state == Step::State::Pending;
+      std::size_t total = 0, achieved = 0;
+      countGoals(total, achieved, nullptr);
+      if (total > 0 && achieved == total) break;
+      if (!replan(pending ? "stuck: no step can start" : "plan done, goals remain")) break;
+      continue;
+    }
+    if (next->end == kInfinity) {  // a light waiting for steps that can never start
+      next->end = now_;
+    }
+    now_ = std::max(now_, next->end);
+    complete(*next);
+  }
+  countGoals(result_.goalsTotal, result_.goalsAchieved, nullptr);
+  std::vector<std::string> left;
+  countGoals(result_.goalsTotal, result_.goalsAchieved, &left);
+  if (now_ >= options_.maxMissionTime)
+    for (auto& g : left) result_.unachieved.push_back(g + ": mission time limit reached");
+  result_.complete = result_.goalsTotal > 0 && result_.goalsAchieved == result_.goalsTotal;
+  for (const auto& e : result_.executed) result_.missionTime = std::max(result_.missionTime, e.end);
+  result_.actions = result_.executed.size();
+  // What the picture shows.
+  for (const auto& track : perception_.circles().tracks()) {
+    result_.circles.emplace_back(track.estimate.centre.x(), track.estimate.centre.y(),
+                                 track.estimate.radius);
+    result_.circleIsPillar.push_back(
+        kb_.has(kb_.mission("c" + std::to_string(track.id)), kb_.type(), kb_.auv("Pillar")));
+  }
+  const auto& roadmap = perception_.roadmap();
+  for (const auto& w : roadmap.waypoints()) result_.waypoints.push_back(w.position);
+  for (const auto& e : roadmap.edges())
+    if (e.valid) result_.edges.emplace_back(e.a, e.b);
+  for (auto ip : kb_.subjects(kb_.type(), kb_.auv("InspectionPoint"))) {
+    auto x = kb_.numberOf(ip, kb_.auv("x")), y = kb_.numberOf(ip, kb_.auv("y"));
+    if (x && y) result_.inspectionPoints.emplace_back(*x, *y, scenario_.travelDepth);
+  }
+  log_.event(now_, "end", "",
+             "mission time " + fmt(result_.missionTime) + " s, " + std::to_string(result_.actions) +
+                 " actions, goals " + std::to_string(result_.goalsAchieved) + "/" +
+                 std::to_string(result_.goalsTotal));
+  return result_;
+}
+
+}  // namespace
+
+MissionResult runMission(const Scenario& scenario, const MissionOptions& options) {
+  Mission mission(scenario, options);
+  return mission.run();
+}
+
+}  // namespace ontoplan::sim

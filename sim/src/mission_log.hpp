@@ -1,0 +1,28 @@
+#pragma once
+// The mission log: every ping summary, plan, dispatch, feedback and replan with its reason, in
+// a SQLite file (one committed transaction per record), for replay and inspection.
+#include <sqlite3.h>
+
+#include <string>
+
+namespace ontoplan::sim::detail {
+
+class MissionLog {
+ public:
+  /// An empty path keeps no log. Throws std::runtime_error when the file cannot be opened.
+  explicit MissionLog(const std::string& path);
+  ~MissionLog();
+  MissionLog(const MissionLog&) = delete;
+  MissionLog& operator=(const MissionLog&) = delete;
+
+  /// kind: ping, plan, dispatch, success, failure, replan, goal, end.
+  void event(double time, const std::string& kind, const std::string& vehicle,
+             const std::string& detail);
+
+ private:
+  void exec(const char* sql);
+  sqlite3* db_ = nullptr;
+  sqlite3_stmt* insert_ = nullptr;
+};
+
+}  // namespace ontoplan::sim::detail

@@ -1,0 +1,277 @@
+// The perception bridge from geometry to the knowledge base.
+#include "ontoplan/sim/perception.hpp"
+
+#include <cmath>
+#include <numbers>
+
+#include "kb_access.hpp"
+#include "ontoplan/geometry/slice_segmentation.hpp"
+
+namespace ontoplan::sim {
+namespace {
+constexpr double kVehicleRadius = 0.5;
+/// A derived waypoint that moved this far (its circle's estimate moved) gets a new vertex.
+constexpr double kMoveTolerance = 0.3;
+double round2(double v) {
+  return std::round(v * 100) / 100;
+}
+}  // namespace
+
+Perception::Perception(const Scenario& scenario, kb::Store& store, unsigned seed)
+    : scenario_(scenario), store_(store), world_({0.1, scenario.sonarRange}) {
+  geometry::RoadmapOptions options;
+  // The vehicles travel in the horizontal layer of the travel depth.
+  options.bounds.min =
+      Eigen::Vector3d(scenario.siteMin.x(), scenario.siteMin.y(), scenario.travelDepth);
+  options.bounds.max =
+      Eigen::Vector3d(scenario.siteMax.x(), scenario.siteMax.y(), scenario.travelDepth);
+  options.vehicleRadius = kVehicleRadius;
+  options.neighbours = 8;
+  options.maxEdgeLength = 15;
+  options.seed = seed;
+  roadmap_ = std::make_unique<geometry::Roadmap>(world_, options);
+}
+
+Perception::~Perception() = default;
+
+void Perception::addStartWaypoint(const std::string& name, const Eigen::Vector3d& position) {
+  detail::KbAccess kb(store_);
+  const auto added = roadmap_->addStrategicWaypoints(std::vector<Eigen::Vector3d>{position});
+  if (added.empty()) return;
+  const kb::TermId node = kb.mission(name);
+  auto tx = store_.begin();
+  tx.add({node, kb.type(), kb.auv("Waypoint")});
+  tx.add({node, kb.label(), kb.text(name)});
+  tx.add({node, kb.auv("x"), kb.number(position.x())});
+  tx.add({node, kb.auv("y"), kb.number(position.y())});
+  tx.add({node, kb.auv("z"), kb.number(position.z())});
+  tx.commit();
+  byName_[name] = added.front();
+  nodeOf_[added.front()] = node;
+}
+
+void Perception::buildRoadmap() {
+  detail::KbAccess kb(store_);
+  roadmap_->grow(roadmap_->waypoints().size() + scenario_.roadmapVertices, 10);
+  auto tx = store_.begin();
+  for (std::size_t i = 0; i < roadmap_->waypoints().size(); ++i) {
+    if (nodeOf_.count(i) || roadmap_->waypoints()[i].strategic) continue;
+    const std::string name = "wp" + std::to_string(i);
+    const kb::TermId node = kb.mission(name);
+    const auto& p = roadmap_->waypoints()[i].position;
+    tx.add({node, kb.type(), kb.auv("Waypoint")});
+    tx.add({node, kb.label(), kb.text(name)});
+    tx.add({node, kb.auv("x"), kb.number(round2(p.x()))});
+    tx.add({node, kb.auv("y"), kb.number(round2(p.y()))});
+    tx.add({node, kb.auv("z"), kb.number(round2(p.z()))});
+    byName_[name] = i;
+    nodeOf_[i] = node;
+  }
+  syncEdges(tx);
+  tx.commit();
+}
+
+void Perception::replaceNumber(kb::Transaction& tx, kb::TermId s, kb::TermId p, double v) {
+  detail::KbAccess kb(store_);
+  const kb::TermId value = kb.number(v);
+  bool present = false;
+  for (const auto& t : kb.asserted(s, p)) {
+    if (t.o == value)
+      present = true;
+    else
+      tx.remove(t);
+  }
+  if (!present) tx.add({s, p, value});
+}
+
+PingSummary Perception::ingest(const std::vector<SonarSlice>& slices) {
+  PingSummary summary;
+  geometry::SegmentationOptions segmentation;
+  segmentation.maxRadius = 5;
+  for (const auto& slice : slices) {
+    summary.returns += slice.hits.size();
+    // The map takes every return, and the free space of one ray in eight (OctoMap's cost is
+    // in the long empty rays).
+    std::vector<Eigen::Vector3d> misses;
+    for (std::size_t i = 0; i < slice.misses.size(); i += 8) misses.push_back(slice.misses[i]);
+    world_.insertScan(slice.origin, slice.hits, misses);
+    for (const auto& candidate : geometry::segmentCircles(slice.points, segmentation)) {
+      std::vector<Eigen::Vector2d> points;
+      for (auto i : candidate.indices) points.push_back(slice.points[i]);
+      const auto track = merger_.add(candidate.fit, points, slice.origin.z());
+      sliceDepths_[track].insert(std::lround(slice.origin.z() * 100));
+    }
+  }
+  // Circles first: the reasoner derives their inspection points and strategic waypoints.
+  {
+    auto tx = store_.begin();
+    syncCircles(tx);
+    tx.commit();
+  }
+  syncWaypoints();
+  const auto report = roadmap_->revalidate(world_.takeChanges());
+  summary.edgesInvalidated = report.invalidatedEdges.size();
+  {
+    auto tx = store_.begin();
+    syncEdges(tx);
+    tx.commit();
+  }
+  summary.blockedViews = syncViews();
+  summary.circles = merger_.tracks().size();
+  summary.waypoints = byName_.size();
+  summary.edges = edges_.size();
+  summary.revision = store_.revision();
+  return summary;
+}
+
+void Perception::syncCircles(kb::Transaction& tx) {
+  detail::KbAccess kb(store_);
+  for (const auto& track : merger_.tracks()) {
+    const auto& e = track.estimate;
+    if (e.radius < 0.1 || e.radius > 5 || e.arcAngle < 20 * std::numbers::pi / 180) continue;
+    const std::string name = "c" + std::to_string(track.id);
+    const kb::TermId node = kb.mission(name);
+    tx.add({node, kb.type(), kb.auv("Circle")});
+    tx.add({node, kb.label(), kb.text(name)});
+    replaceNumber(tx, node, kb.auv("x"), round2(e.centre.x()));
+    replaceNumber(tx, node, kb.auv("y"), round2(e.centre.y()));
+    replaceNumber(tx, node, kb.auv("z"), scenario_.travelDepth);
+    replaceNumber(tx, node, kb.auv("radius"), round2(e.radius));
+    replaceNumber(tx, node, kb.auv("arcSeen"), std::round(e.arcAngle * 180 / std::numbers::pi));
+    replaceNumber(tx, node, kb.auv("slicesSeen"),
+                  static_cast<double>(sliceDepths_[track.id].size()));
+  }
+}
+
+void Perception::syncWaypoints() {
+  detail::KbAccess kb(store_);
+  // Derived places to be: strategic waypoints (the ontology's), and a viewing waypoint at each
+  // inspection point (where observing it sees all of it).
+  struct Wanted {
+    std::string name;
+    kb::TermId node;
+    Eigen::Vector3d position;
+    bool create;
+  };
+  std::vector<Wanted> wanted;
+  const auto position = [&](kb::TermId n) -> std::optional<Eigen::Vector3d> {
+    auto x = kb.numberOf(n, kb.auv("x")), y = kb.numberOf(n, kb.auv("y")),
+         z = kb.numberOf(n, kb.auv("z"));
+    if (!x || !y || !z) return std::nullopt;
+    return Eigen::Vector3d(*x, *y, *z);
+  };
+  for (auto n : kb.subjects(kb.type(), kb.auv("StrategicWaypoint")))
+    if (auto p = position(n)) wanted.push_back({kb.labelOf(n), n, *p, false});
+  for (auto n : kb.subjects(kb.type(), kb.auv("InspectionPoint")))
+    if (auto p = position(n)) {
+      const std::string name = kb.labelOf(n) + "_v";
+      wanted.push_back({name, kb.mission(name), *p, true});
+    }
+  auto tx = store_.begin();
+  for (const auto& w : wanted) {
+    auto it = byName_.find(w.name);
+    if (it != byName_.end() &&
+        (roadmap_->waypoints()[it->second].position - w.position).norm() < kMoveTolerance)
+      continue;
+    const auto added = roadmap_->addStrategicWaypoints(std::vector<Eigen::Vector3d>{w.position});
+    if (it != byName_.end()) nodeOf_.erase(it->second);
+    if (added.empty()) {  // not a free place (yet): no vertex
+      if (it != byName_.end()) byName_.erase(it);
+      continue;
+    }
+    byName_[w.name] = added.front();
+    nodeOf_[added.front()] = w.node;
+    if (w.create) {
+      tx.add({w.node, kb.type(), kb.auv("Waypoint")});
+      tx.add({w.node, kb.label(), kb.text(w.name)});
+      replaceNumber(tx, w.node, kb.auv("x"), round2(w.position.x()));
+      replaceNumber(tx, w.node, kb.auv("y"), round2(w.position.y()));
+      replaceNumber(tx, w.node, kb.auv("z"), round2(w.position.z()));
+    }
+  }
+  tx.commit();
+}
+
+void Perception::syncEdges(kb::Transaction& tx) {
+  detail::KbAccess kb(store_);
+  std::set<std::pair<kb::TermId, kb::TermId>> now;
+  for (const auto& e : roadmap_->edges()) {
+    if (!e.valid) continue;
+    auto a = nodeOf_.find(e.a), b = nodeOf_.find(e.b);
+    if (a == nodeOf_.end() || b == nodeOf_.end() || a->second == b->second) continue;
+    now.insert({a->second, b->second});
+    if (edges_.count({a->second, b->second})) continue;
+    const kb::TermId edge = kb.mission("e_" + kb.labelOf(a->second) + "_" + kb.labelOf(b->second));
+    tx.add({edge, kb.type(), kb.auv("Edge")});
+    tx.add({edge, kb.auv("edgeFrom"), a->second});
+    tx.add({edge, kb.auv("edgeTo"), b->second});
+    tx.add({edge, kb.auv("length"), kb.number(std::max(0.01, round2(e.length)))});
+  }
+  for (const auto& [a, b] : edges_) {
+    if (now.count({a, b})) continue;
+    const kb::TermId edge = kb.mission("e_" + kb.labelOf(a) + "_" + kb.labelOf(b));
+    tx.remove({edge, kb.type(), kb.auv("Edge")});
+    tx.remove({edge, kb.auv("edgeFrom"), a});
+    tx.remove({edge, kb.auv("edgeTo"), b});
+    for (const auto& t : kb.asserted(edge, kb.auv("length"))) tx.remove(t);
+  }
+  edges_ = std::move(now);
+}
+
+std::size_t Perception::syncViews() {
+  detail::KbAccess kb(store_);
+  // The ontology proposes views by distance; the world model says which are occluded.
+  std::set<std::pair<kb::TermId, kb::TermId>> blocked;
+  const auto check = [&](kb::TermId w, kb::TermId target, double tolerance) {
+    auto wx = kb.numberOf(w, kb.auv("x")), wy = kb.numberOf(w, kb.auv("y")),
+         wz = kb.numberOf(w, kb.auv("z"));
+    auto tx = kb.numberOf(target, kb.auv("x")), ty = kb.numberOf(target, kb.auv("y")),
+         tz = kb.numberOf(target, kb.auv("z"));
+    if (!wx || !wy || !wz || !tx || !ty || !tz) return;
+    if (!world_.isVisible({*wx, *wy, *wz}, {*tx, *ty, *tz}, tolerance)) blocked.insert({w, target});
+  };
+  auto cursor = store_.match({kb::kAny, kb.auv("canInspect"), kb::kAny});
+  std::vector<kb::Triple> views;
+  for (kb::Triple t; cursor.next(t);) views.push_back(t);
+  for (const auto& t : views) check(t.s, t.o, 0.3);
+  auto pillarCursor = store_.match({kb::kAny, kb.auv("canObservePillar"), kb::kAny});
+  std::vector<kb::Triple> pillarViews;
+  for (kb::Triple t; pillarCursor.next(t);) pillarViews.push_back(t);
+  for (const auto& t : pillarViews) {
+    const double r = kb.numberOf(t.o, kb.auv("radius")).value_or(0.5);
+    check(t.s, t.o, r + 0.3);
+  }
+  // Blocked pairs stay blocked until seen clear: a retracted view is not re-proposed here, so
+  // re-check the ones asserted before.
+  for (const auto& pair : blocked_)
+    if (!blocked.count(pair)) check(pair.first, pair.second, 0.3);
+  auto tx = store_.begin();
+  const kb::TermId property = kb.auv("blockedView");
+  for (const auto& pair : blocked)
+    if (!blocked_.count(pair)) tx.add({pair.first, property, pair.second});
+  for (const auto& pair : blocked_)
+    if (!blocked.count(pair)) tx.remove({pair.first, property, pair.second});
+  tx.commit();
+  blocked_ = std::move(blocked);
+  return blocked_.size();
+}
+
+std::optional<Eigen::Vector3d> Perception::waypointPosition(const std::string& name) const {
+  auto it = byName_.find(name);
+  if (it == byName_.end()) return std::nullopt;
+  return roadmap_->waypoints()[it->second].position;
+}
+
+}  // namespace ontoplan::sim
+
+namespace ontoplan::sim {
+
+std::optional<kb::TermId> Perception::waypointNode(const std::string& name) const {
+  auto it = byName_.find(name);
+  if (it == byName_.end()) return std::nullopt;
+  auto node = nodeOf_.find(it->second);
+  if (node == nodeOf_.end()) return std::nullopt;
+  return node->second;
+}
+
+}  // namespace ontoplan::sim
