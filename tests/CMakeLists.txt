@@ -82,3 +82,13 @@ add_executable(geometry_tests
 )
 target_link_libraries(geometry_tests PRIVATE ontoplan::geometry GTest::gtest_main)
 gtest_discover_tests(geometry_tests DISCOVERY_TIMEOUT 30)
+
+find_package(SQLite3 REQUIRED)
+add_executable(sim_tests
+  sim/scenario_test.cpp
+  sim/true_scene_test.cpp
+  sim/mission_test.cpp
+)
+target_link_libraries(sim_tests PRIVATE ontoplan::sim ontoplan::kb SQLite::SQLite3 GTest::gtest_main)
+target_compile_definitions(sim_tests PRIVATE ONTOPLAN_SOURCE="${ONTOPLAN_SOURCE_DIR}")
+gtest_discover_tests(sim_tests DISCOVERY_TIMEOUT 30 PROPERTIES TIMEOUT 600)

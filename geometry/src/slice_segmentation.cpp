@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <cmath>
 #include <iterator>
+#include <numbers>
 #include <utility>
 
 namespace ontoplan::geometry {
@@ -109,6 +110,18 @@ std::vector<CircleCandidate> segmentCircles(std::span<const Eigen::Vector2d> sli
     if (!fit || fit->radius < options.minRadius || fit->radius > options.maxRadius) continue;
     if (fit->arcAngle < options.minArcAngle) continue;
     if (lineResidual(members) < options.lineLikeFactor * fit->rmsResidual) continue;
+    // A cylinder's outline faces its centre everywhere; a wall's end or corner does not: most
+    // points' normals must lie along the radius through them.
+    const double cosLimit = std::cos(options.angleThreshold * std::numbers::pi / 180);
+    std::size_t radial = 0;
+    for (auto i : widened) {
+      const Eigen::Vector2d ray = (points[i] - fit->centre).normalized();
+      const Eigen::Vector2d normal(input[i].second.x(), input[i].second.y());
+      if (std::abs(ray.dot(normal)) >= cosLimit) ++radial;
+    }
+    if (static_cast<double>(radial) <
+        options.minRadialFraction * static_cast<double>(widened.size()))
+      continue;
     CircleCandidate candidate;
     for (auto i : widened) {
       taken[i] = true;

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdlib>
 #include <limits>
 #include <random>
 #include <sstream>
@@ -106,6 +107,7 @@ class Mission {
   std::vector<Step> steps_;
   double now_ = 0;
   std::optional<std::string> replanReason_;
+  std::size_t stalled_ = 0, executedAtLastPlan_ = 0;
   MissionResult result_;
 };
 
@@ -181,6 +183,19 @@ void Mission::countGoals(std::size_t& total, std::size_t& achieved,
 }
 
 bool Mission::replan(const std::string& reason) {
+  // Replanning again and again without executing anything in between is a stall: stop and say.
+  stalled_ = executedAtLastPlan_ == result_.executed.size() && result_.plans > 0 ? stalled_ + 1 : 0;
+  executedAtLastPlan_ = result_.executed.size();
+  if (stalled_ >= 3) {
+    std::vector<std::string> left;
+    std::size_t total = 0, achieved = 0;
+    countGoals(total, achieved, &left);
+    for (auto& g : left)
+      result_.unachieved.push_back(g + ": the executor stalled (" + reason + ")");
+    log_.event(now_, "end", "", "stalled: " + reason);
+    say("[" + fmt(now_) + " s] stalled: three plans in a row executed nothing (" + reason + ")");
+    return false;
+  }
   if (!reason.empty()) {
     ++result_.replans[reason.substr(0, reason.find(':'))];
     log_.event(now_, "replan", "", reason);
@@ -231,6 +246,17 @@ bool Mission::replan(const std::string& reason) {
     steps_.push_back(step);
   }
   dependencies();
+  if (std::getenv("ONTOPLAN_MISSION_TRACE"))
+    for (std::size_t i = 0; i < steps_.size(); ++i) {
+      std::string line = "  step " + std::to_string(i) + " " + fmt(steps_[i].planned.time, 3) +
+                         " " + describe(steps_[i].planned) + " after-end";
+      for (auto j : steps_[i].afterEnd) line += " " + std::to_string(j);
+      line += " after-start";
+      for (auto j : steps_[i].afterStart) line += " " + std::to_string(j);
+      line += " holds";
+      for (auto j : steps_[i].holdsFor) line += " " + std::to_string(j);
+      say(line);
+    }
   replanReason_.reset();
   return true;
 }
@@ -249,10 +275,12 @@ void Mission::dependencies() {
       const auto& a = steps_[i].planned;
       const auto& b = steps_[j].planned;
       const double aEnd = a.time + a.duration.value_or(0);
-      if (!shares(a, b)) continue;
+      // Plan order with ties broken by position, so that no two steps wait for each other.
+      const bool before = a.time < b.time || (a.time == b.time && i < j);
+      if (!shares(a, b) || !before) continue;
       if (aEnd <= b.time + 1e-6) {
         steps_[j].afterEnd.push_back(i);
-      } else if (a.time <= b.time && b.time < aEnd && a.args[0] != b.args[0]) {
+      } else if (b.time < aEnd && a.args[0] != b.args[0]) {
         // b runs inside a on another vehicle (observing under a's light).
         steps_[j].afterStart.push_back(i);
         if (steps_[i].flexible) steps_[i].holdsFor.push_back(j);
@@ -261,9 +289,9 @@ void Mission::dependencies() {
 }
 
 bool Mission::startable(const Step& s) const {
+  // The plan's own order, not a vehicle's being busy: a vehicle may hold several lights at
+  // once (steps the plan runs concurrently on one vehicle share no ordering).
   if (s.state != Step::State::Pending) return false;
-  for (const auto& other : steps_)
-    if (other.state == Step::State::Running && other.vehicle == s.vehicle) return false;
   for (auto i : s.afterEnd)
     if (steps_[i].state != Step::State::Done) return false;
   for (auto i : s.afterStart)

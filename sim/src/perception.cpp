@@ -88,12 +88,15 @@ PingSummary Perception::ingest(const std::vector<SonarSlice>& slices) {
   PingSummary summary;
   geometry::SegmentationOptions segmentation;
   segmentation.maxRadius = 5;
-  for (const auto& slice : slices) {
+  for (std::size_t k = 0; k < slices.size(); ++k) {
+    const auto& slice = slices[k];
     summary.returns += slice.hits.size();
-    // The map takes every return, and the free space of one ray in eight (OctoMap's cost is
-    // in the long empty rays).
+    // The map takes every return, and the free space of one empty ray in 32 of the middle
+    // slice only: OctoMap's cost is in the long empty rays, and unknown space already counts
+    // as free for motion.
     std::vector<Eigen::Vector3d> misses;
-    for (std::size_t i = 0; i < slice.misses.size(); i += 8) misses.push_back(slice.misses[i]);
+    if (k == slices.size() / 2)
+      for (std::size_t i = 0; i < slice.misses.size(); i += 32) misses.push_back(slice.misses[i]);
     world_.insertScan(slice.origin, slice.hits, misses);
     for (const auto& candidate : geometry::segmentCircles(slice.points, segmentation)) {
       std::vector<Eigen::Vector2d> points;

@@ -4,6 +4,7 @@
 #include <toml++/toml.h>
 #include <cmath>
 #include <set>
+#include <sstream>
 
 #include "ontoplan/kb/diagnostic.hpp"
 
@@ -33,8 +34,9 @@ struct Checker {
     if (!n) return false;
     if (auto v = n->value<double>()) {
       if (!std::isfinite(*v) || *v < lo || *v > hi) {
-        error(*n, std::string(key) + " must be between " + std::to_string(lo) + " and " +
-                      std::to_string(hi));
+        std::ostringstream range;
+        range << key << " must be between " << lo << " and " << hi;
+        error(*n, range.str());
         return false;
       }
       out = *v;
@@ -159,8 +161,9 @@ Scenario parseScenario(std::string_view text, std::string_view file) {
       c.allowOnly(t, {"x", "y", "radius", "top"}, "[[pillar]]");
       PillarSpec p;
       p.top = s.siteMax.z() - 2;
-      if (!c.number(t, "x", p.centre.x()) || !c.number(t, "y", p.centre.y()))
-        c.error(node, "a pillar needs x and y");
+      if (!t.get("x") || !t.get("y")) c.error(node, "a pillar needs x and y");
+      c.number(t, "x", p.centre.x());
+      c.number(t, "y", p.centre.y());
       c.number(t, "radius", p.radius, 0.05, 50);
       c.number(t, "top", p.top);
       s.pillars.push_back(p);
@@ -171,8 +174,9 @@ Scenario parseScenario(std::string_view text, std::string_view file) {
       c.allowOnly(t, {"from", "to", "thickness", "top", "appears_at"}, "[[wall]]");
       WallSpec w;
       w.top = s.siteMax.z() - 2;
-      if (!c.vector<2>(t, "from", w.from) || !c.vector<2>(t, "to", w.to))
-        c.error(node, "a wall needs from and to");
+      if (!t.get("from") || !t.get("to")) c.error(node, "a wall needs from and to");
+      c.vector<2>(t, "from", w.from);
+      c.vector<2>(t, "to", w.to);
       c.number(t, "thickness", w.thickness, 0.01, 50);
       c.number(t, "top", w.top);
       c.number(t, "appears_at", w.appearsAt, 0, 1e7);
@@ -191,7 +195,8 @@ Scenario parseScenario(std::string_view text, std::string_view file) {
         else
           c.error(*n, "a vehicle name must be a non-empty word");
       }
-      if (!c.vector<2>(t, "start", v.start)) c.error(node, "a vehicle needs start = [x, y]");
+      if (!t.get("start")) c.error(node, "a vehicle needs start = [x, y]");
+      c.vector<2>(t, "start", v.start);
       c.number(t, "speed", v.speed, 0.01, 20);
       c.number(t, "drift", v.drift, 0, 10);
       s.vehicles.push_back(v);

@@ -27,6 +27,9 @@ struct SegmentationOptions {
   /// A candidate is line-like when a straight line fits its points with an RMS residual less
   /// than this factor times the circle's.
   double lineLikeFactor = 1.5;
+  /// Fraction of a candidate's points whose normal must lie within the angle threshold of the
+  /// radius through them (a wall's end or corner fails this).
+  double minRadialFraction = 0.8;
 };
 
 /// A circle candidate: the indices of its points in the slice and the fit to them.

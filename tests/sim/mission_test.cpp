@@ -1,0 +1,126 @@
+// Short full missions on a tiny site: every goal achieved, each replanning trigger, and the case
+// that must not replan.
+#include "ontoplan/sim/mission.hpp"
+
+#include <gtest/gtest.h>
+
+#include <sqlite3.h>
+
+namespace ontoplan::sim {
+namespace {
+
+Scenario tiny() {
+  Scenario s = parseScenario(R"(
+name = "tiny"
+[site]
+min = [-10.0, -10.0, -10.0]
+max = [10.0, 10.0, 0.0]
+travel_depth = -5.0
+roadmap_vertices = 15
+[sonar]
+range = 20.0
+rays = 2400
+[[pillar]]
+x = 0.0
+y = 0.0
+radius = 0.6
+[[vehicle]]
+name = "auv0"
+start = [-7.0, -7.0]
+[[vehicle]]
+name = "auv1"
+start = [7.0, 7.0]
+)");
+  return s;
+}
+
+MissionOptions options(bool pillars) {
+  MissionOptions o;
+  o.pillarKnowledge = pillars;
+  o.dataDir = ONTOPLAN_SOURCE;
+  o.planTimeLimit = 1;
+  o.maxMissionTime = 2000;
+  return o;
+}
+
+std::size_t count(const MissionResult& r, const std::string& action) {
+  std::size_t n = 0;
+  for (const auto& e : r.executed) n += e.action == action && e.success;
+  return n;
+}
+
+TEST(Mission, PillarKnowledgeObservesThePillarUnderLight) {
+  const Scenario s = tiny();
+  const auto r = runMission(s, options(true));
+  EXPECT_TRUE(r.complete) << (r.unachieved.empty() ? "" : r.unachieved[0]);
+  EXPECT_EQ(r.goalsTotal, 1u);  // the pillar goal subsumes its inspection points
+  ASSERT_EQ(count(r, "observe_pillar"), 1u);
+  // The observation happened while the other vehicle's light was on.
+  const ExecutedAction* observe = nullptr;
+  const ExecutedAction* light = nullptr;
+  for (const auto& e : r.executed) {
+    if (e.action == "observe_pillar" && e.success) observe = &e;
+    if (e.action == "illuminate_pillar") light = &e;
+  }
+  ASSERT_TRUE(observe && light);
+  EXPECT_NE(observe->vehicle, light->vehicle);
+  EXPECT_LE(light->start, observe->start);
+  EXPECT_GE(light->end, observe->end);
+  // Nothing changed that the plan needed: no replan.
+  EXPECT_TRUE(r.replans.empty());
+  EXPECT_GT(r.missionTime, 0);
+}
+
+TEST(Mission, WithoutPillarKnowledgeEveryInspectionPointIsObserved) {
+  const Scenario s = tiny();
+  const auto r = runMission(s, options(false));
+  EXPECT_TRUE(r.complete) << (r.unachieved.empty() ? "" : r.unachieved[0]);
+  EXPECT_EQ(r.goalsTotal, 4u);  // four sides of the circle
+  EXPECT_GE(count(r, "observe_inspection_point"), 4u);
+  EXPECT_EQ(count(r, "observe_pillar"), 0u);
+}
+
+TEST(Mission, FailuresAreReplannedAndLogged) {
+  Scenario s = tiny();
+  s.actionFailureRate = 0.3;
+  MissionOptions o = options(true);
+  o.logPath = ::testing::TempDir() + "/mission_failures.db";
+  std::remove(o.logPath.c_str());
+  const auto r = runMission(s, o);
+  EXPECT_TRUE(r.complete) << (r.unachieved.empty() ? "" : r.unachieved[0]);
+  std::size_t failed = 0;
+  for (const auto& e : r.executed) failed += !e.success;
+  ASSERT_GT(failed, 0u);
+  EXPECT_GE(r.replans.at("failure"), 1u);
+  // The log holds each failure and each replan with its reason.
+  sqlite3* db = nullptr;
+  ASSERT_EQ(sqlite3_open(o.logPath.c_str(), &db), SQLITE_OK);
+  sqlite3_stmt* q = nullptr;
+  sqlite3_prepare_v2(db,
+                     "SELECT count(*) FROM events WHERE kind='replan' AND detail LIKE 'failure%'",
+                     -1, &q, nullptr);
+  ASSERT_EQ(sqlite3_step(q), SQLITE_ROW);
+  EXPECT_EQ(static_cast<std::size_t>(sqlite3_column_int(q, 0)), r.replans.at("failure"));
+  sqlite3_finalize(q);
+  sqlite3_close(db);
+}
+
+TEST(Mission, AWallOnTheRouteInvalidatesThePlan) {
+  Scenario s = tiny();
+  // A wall appears early between the vehicles and the pillar's west side.
+  s.walls.push_back({{-4, -8}, {-4, 4}, 0.3, -1, 5});
+  const auto r = runMission(s, options(true));
+  EXPECT_TRUE(r.complete) << (r.unachieved.empty() ? "" : r.unachieved[0]);
+  EXPECT_GE(r.replans.count("plan invalidated") + r.replans.count("new goals"), 1u);
+}
+
+TEST(Mission, AnEmptySiteHasNothingToDo) {
+  Scenario s = tiny();
+  s.pillars.clear();
+  const auto r = runMission(s, options(true));
+  EXPECT_EQ(r.goalsTotal, 0u);
+  EXPECT_EQ(r.actions, 0u);
+}
+
+}  // namespace
+}  // namespace ontoplan::sim
