@@ -19,6 +19,7 @@ std::size_t CircleMerger::add(const CircleFit& fit, std::span<const Eigen::Vecto
   std::size_t best = tracks_.size();
   double bestDistance = std::numeric_limits<double>::infinity();
   for (std::size_t t = 0; t < tracks_.size(); ++t) {
+    if (!tracks_[t].alive) continue;
     const auto& track = tracks_[t].estimate;
     const double distance = (track.centre - fit.centre).norm();
     if (distance < options_.gate * (track.radius + fit.radius) && distance < bestDistance) {
@@ -41,7 +42,38 @@ std::size_t CircleMerger::add(const CircleFit& fit, std::span<const Eigen::Vecto
   ++track.observations;
   retain(best, points);
   refit(best);
+  absorbOverlaps(best);
+  // The fit's points now belong to whichever track survived.
+  for (std::size_t t = 0; t < tracks_.size(); ++t)
+    if (tracks_[t].alive && (t == best || !tracks_[best].alive) &&
+        (tracks_[t].estimate.centre - tracks_[best].estimate.centre).norm() <
+            options_.gate * (tracks_[t].estimate.radius + tracks_[best].estimate.radius))
+      return t;
   return best;
+}
+
+void CircleMerger::absorbOverlaps(std::size_t track) {
+  for (bool merged = true; merged;) {
+    merged = false;
+    for (std::size_t t = 0; t < tracks_.size(); ++t) {
+      if (t == track || !tracks_[t].alive || !tracks_[track].alive) continue;
+      const auto& a = tracks_[track].estimate;
+      const auto& b = tracks_[t].estimate;
+      if ((a.centre - b.centre).norm() >= options_.gate * (a.radius + b.radius)) continue;
+      // Keep the better-established track.
+      std::size_t keep = tracks_[t].observations > tracks_[track].observations ? t : track;
+      std::size_t drop = keep == t ? track : t;
+      for (const auto& sector : sectors_[drop]) retain(keep, sector.points);
+      tracks_[keep].observations += tracks_[drop].observations;
+      tracks_[keep].minDepth = std::min(tracks_[keep].minDepth, tracks_[drop].minDepth);
+      tracks_[keep].maxDepth = std::max(tracks_[keep].maxDepth, tracks_[drop].maxDepth);
+      tracks_[drop].alive = false;
+      sectors_[drop].assign(sectorCount, Sector{});
+      refit(keep);
+      track = keep;
+      merged = true;
+    }
+  }
 }
 
 void CircleMerger::retain(std::size_t track, std::span<const Eigen::Vector2d> points) {

@@ -5,6 +5,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdlib>
+#include <fstream>
 #include <limits>
 #include <random>
 #include <sstream>
@@ -208,10 +209,24 @@ bool Mission::replan(const std::string& reason) {
     return false;
   }
   const auto compiled = compile();
+  if (const char* dump = std::getenv("ONTOPLAN_MISSION_DUMP")) {
+    std::ofstream out(std::string(dump) + "/problem" + std::to_string(result_.plans) + ".pddl");
+    out << compiled.text;
+  }
   planner::PlannerOptions po;
   po.stop.timeLimitSeconds = options_.planTimeLimit;
   const auto begin = std::chrono::steady_clock::now();
-  const auto planned = planner::plan(domain_, compiled.problem, po);
+  auto planned = planner::plan(domain_, compiled.problem, po);
+  // No plan in the time given is not a proof that there is none: try twice more, each time
+  // with twice as long.
+  for (int attempt = 0;
+       attempt < 2 && !planned.plan && planned.status == planner::PlanStatus::TimeLimit;
+       ++attempt) {
+    po.stop.timeLimitSeconds *= 2;
+    say("[" + fmt(now_) + " s] no plan within " + fmt(po.stop.timeLimitSeconds / 2) +
+        " s; planning again for " + fmt(po.stop.timeLimitSeconds) + " s");
+    planned = planner::plan(domain_, compiled.problem, po);
+  }
   const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
   result_.planningSeconds += seconds;
@@ -483,6 +498,7 @@ MissionResult Mission::run() {
   result_.actions = result_.executed.size();
   // What the picture shows.
   for (const auto& track : perception_.circles().tracks()) {
+    if (!track.alive) continue;
     result_.circles.emplace_back(track.estimate.centre.x(), track.estimate.centre.y(),
                                  track.estimate.radius);
     result_.circleIsPillar.push_back(

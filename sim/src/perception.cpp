@@ -103,6 +103,11 @@ PingSummary Perception::ingest(const std::vector<SonarSlice>& slices) {
       for (auto i : candidate.indices) points.push_back(slice.points[i]);
       const auto track = merger_.add(candidate.fit, points, slice.origin.z());
       sliceDepths_[track].insert(std::lround(slice.origin.z() * 100));
+      for (const auto& other : merger_.tracks())  // a merged track's depths join the survivor
+        if (!other.alive && sliceDepths_.count(other.id)) {
+          sliceDepths_[track].insert(sliceDepths_[other.id].begin(), sliceDepths_[other.id].end());
+          sliceDepths_.erase(other.id);
+        }
     }
   }
   // Circles first: the reasoner derives their inspection points and strategic waypoints.
@@ -131,6 +136,12 @@ void Perception::syncCircles(kb::Transaction& tx) {
   detail::KbAccess kb(store_);
   for (const auto& track : merger_.tracks()) {
     const auto& e = track.estimate;
+    if (!track.alive) {  // merged into another track: its circle is gone
+      const kb::TermId node = kb.mission("c" + std::to_string(track.id));
+      auto cursor = store_.graph(kb::Graph::Asserted).match({node, kb::kAny, kb::kAny});
+      for (kb::Triple t; cursor.next(t);) tx.remove(t);
+      continue;
+    }
     if (e.radius < 0.1 || e.radius > 5 || e.arcAngle < 20 * std::numbers::pi / 180) continue;
     const std::string name = "c" + std::to_string(track.id);
     const kb::TermId node = kb.mission(name);

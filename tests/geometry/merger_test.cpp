@@ -61,6 +61,29 @@ TEST(CircleMerger, DistinctPillarsKeepDistinctTracks) {
   EXPECT_EQ(merger.find(2), nullptr);
 }
 
+TEST(CircleMerger, TracksThatTurnOutToBeOneStructureMerge) {
+  std::mt19937 rng(24);
+  CircleMerger merger;
+  const Eigen::Vector2d centre(2, 2);
+  // A poor fit (its estimate off by more than the gate) opens a second track; once that
+  // track's own refit lands on the first structure, the two merge into one.
+  const auto good = arc(centre, 0.8, 0, std::numbers::pi, 40, 0.005, rng);
+  merger.add(*fitCircle(good), good, -5);
+  CircleFit poor;
+  poor.centre = centre + Eigen::Vector2d(0, -0.75);
+  poor.radius = 0.2;
+  const auto few = arc(centre, 0.8, -std::numbers::pi / 2 - 0.05, 0.1, 6, 0, rng);
+  ASSERT_EQ(merger.add(poor, few, -5), 1u);
+  const auto rest = arc(centre, 0.8, -std::numbers::pi, std::numbers::pi, 40, 0.005, rng);
+  const auto joined = merger.add(*fitCircle(rest), rest, -4);
+  std::size_t alive = 0;
+  for (const auto& t : merger.tracks()) alive += t.alive;
+  EXPECT_EQ(alive, 1u);
+  EXPECT_TRUE(merger.tracks()[joined].alive);
+  EXPECT_LT((merger.tracks()[joined].estimate.centre - centre).norm(), 0.01);
+  EXPECT_GT(merger.tracks()[joined].estimate.arcAngle, 1.9 * std::numbers::pi);
+}
+
 TEST(CircleMerger, MemoryIsBoundedPerSector) {
   std::mt19937 rng(23);
   CircleMergerOptions options;

@@ -27,6 +27,8 @@ struct MergedCircle {
   CircleFit estimate;
   double minDepth = 0, maxDepth = 0;
   std::size_t observations = 0;
+  /// False once the track was found to be another track's structure and merged into it.
+  bool alive = true;
 };
 
 /// Keeps one track per structure; add() associates a new fit with the nearest compatible
@@ -35,7 +37,8 @@ class CircleMerger {
  public:
   explicit CircleMerger(CircleMergerOptions options = {}) : options_(options) {}
 
-  /// Returns the id of the track the fit joined or opened.
+  /// Returns the id of the track the fit joined or opened (after which tracks that turn out to
+  /// overlap are merged: the survivor is the one with more observations).
   std::size_t add(const CircleFit& fit, std::span<const Eigen::Vector2d> points, double depth);
 
   const std::vector<MergedCircle>& tracks() const { return tracks_; }
@@ -48,6 +51,8 @@ class CircleMerger {
   };
   void retain(std::size_t track, std::span<const Eigen::Vector2d> points);
   void refit(std::size_t track);
+  /// Merges into `track` every live track whose estimate now overlaps it.
+  void absorbOverlaps(std::size_t track);
 
   CircleMergerOptions options_;
   std::vector<MergedCircle> tracks_;
