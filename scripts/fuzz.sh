@@ -7,7 +7,7 @@ cd "$(dirname "$0")/.."
 seconds=${1:-600}
 shift || true
 targets=("$@")
-[ ${#targets[@]} -gt 0 ] || targets=(fuzz_rules fuzz_pddl fuzz_query fuzz_rdf fuzz_plan fuzz_planner)
+[ ${#targets[@]} -gt 0 ] || targets=(fuzz_rules fuzz_pddl fuzz_query fuzz_rdf fuzz_plan fuzz_planner fuzz_scenario)
 command -v clang++ > /dev/null || apt-get install -y clang
 cmake --preset fuzz > /dev/null
 cmake --build --preset fuzz --target "${targets[@]}"
