@@ -28,6 +28,10 @@ endif()
 if(ONTOPLAN_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
+  # Under ASan, Eigen switches to its own offset-aligned malloc; libompl (not sanitised) frees
+  # Eigen matrices with plain free, and the inline Eigen functions both sides share resolve to
+  # one copy, so the two must agree: keep the system allocator (16-byte aligned on x86_64).
+  add_compile_definitions(EIGEN_MALLOC_ALREADY_ALIGNED=1)
 endif()
 
 # Shared across the project: where the shipped data files live, for tests and the demo.
