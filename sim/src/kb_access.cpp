@@ -32,6 +32,12 @@ std::optional<double> KbAccess::numberOf(kb::TermId s, kb::TermId p) const {
   return std::nullopt;
 }
 
+std::optional<Eigen::Vector3d> KbAccess::position(kb::TermId s) {
+  auto x = numberOf(s, auv("x")), y = numberOf(s, auv("y")), z = numberOf(s, auv("z"));
+  if (!x || !y || !z) return std::nullopt;
+  return Eigen::Vector3d(*x, *y, *z);
+}
+
 std::string KbAccess::labelOf(kb::TermId s) {
   for (auto o : objects(s, label())) return store_.dictionary().term(o).value;
   return store_.dictionary().term(s).value;

@@ -1,6 +1,7 @@
 #pragma once
 // Small read and write helpers over the knowledge base for the mission's vocabulary (auv: for
 // the ontology, mission: for the instances the simulation creates).
+#include <Eigen/Core>
 #include <optional>
 #include <string>
 #include <vector>
@@ -30,6 +31,8 @@ class KbAccess {
   /// Objects o with (s p o).
   std::vector<kb::TermId> objects(kb::TermId s, kb::TermId p) const;
   std::optional<double> numberOf(kb::TermId s, kb::TermId p) const;
+  /// (auv:x, auv:y, auv:z) of s, when it has all three.
+  std::optional<Eigen::Vector3d> position(kb::TermId s);
   std::string labelOf(kb::TermId s);
   bool has(kb::TermId s, kb::TermId p, kb::TermId o) const {
     return store_.contains(kb::Triple{s, p, o});

@@ -398,9 +398,8 @@ void Mission::complete(Step& s) {
       if (kb_.has(view, kb_.auv("target"), ip))
         quality = kb_.numberOf(view, kb_.auv("quality")).value_or(0);
     // The sonar must see the point: nothing solid between the vehicle and it.
-    auto px = kb_.numberOf(ip, kb_.auv("x")), py = kb_.numberOf(ip, kb_.auv("y")),
-         pz = kb_.numberOf(ip, kb_.auv("z"));
-    if (ip == 0 || !px || !scene_.lineOfSight(v.position, {*px, *py, *pz}, now_)) {
+    const auto target = ip ? kb_.position(ip) : std::nullopt;
+    if (!target || !scene_.lineOfSight(v.position, *target, now_)) {
       s.success = false;
     } else {
       const double before = kb_.numberOf(ip, kb_.auv("observedFraction")).value_or(0);
@@ -488,7 +487,6 @@ MissionResult Mission::run() {
     now_ = std::max(now_, next->end);
     complete(*next);
   }
-  countGoals(result_.goalsTotal, result_.goalsAchieved, nullptr);
   std::vector<std::string> left;
   countGoals(result_.goalsTotal, result_.goalsAchieved, &left);
   if (now_ >= options_.maxMissionTime)

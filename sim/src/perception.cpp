@@ -42,9 +42,7 @@ void Perception::addStartWaypoint(const std::string& name, const Eigen::Vector3d
   auto tx = store_.begin();
   tx.add({node, kb.type(), kb.auv("Waypoint")});
   tx.add({node, kb.label(), kb.text(name)});
-  tx.add({node, kb.auv("x"), kb.number(position.x())});
-  tx.add({node, kb.auv("y"), kb.number(position.y())});
-  tx.add({node, kb.auv("z"), kb.number(position.z())});
+  assertPosition(tx, node, position);
   tx.commit();
   byName_[name] = added.front();
   nodeOf_[added.front()] = node;
@@ -61,14 +59,19 @@ void Perception::buildRoadmap() {
     const auto& p = roadmap_->waypoints()[i].position;
     tx.add({node, kb.type(), kb.auv("Waypoint")});
     tx.add({node, kb.label(), kb.text(name)});
-    tx.add({node, kb.auv("x"), kb.number(round2(p.x()))});
-    tx.add({node, kb.auv("y"), kb.number(round2(p.y()))});
-    tx.add({node, kb.auv("z"), kb.number(round2(p.z()))});
+    assertPosition(tx, node, p.unaryExpr(&round2));
     byName_[name] = i;
     nodeOf_[i] = node;
   }
   syncEdges(tx);
   tx.commit();
+}
+
+void Perception::assertPosition(kb::Transaction& tx, kb::TermId node, const Eigen::Vector3d& p) {
+  detail::KbAccess kb(store_);
+  replaceNumber(tx, node, kb.auv("x"), p.x());
+  replaceNumber(tx, node, kb.auv("y"), p.y());
+  replaceNumber(tx, node, kb.auv("z"), p.z());
 }
 
 void Perception::replaceNumber(kb::Transaction& tx, kb::TermId s, kb::TermId p, double v) {
@@ -168,16 +171,10 @@ void Perception::syncWaypoints() {
     bool create;
   };
   std::vector<Wanted> wanted;
-  const auto position = [&](kb::TermId n) -> std::optional<Eigen::Vector3d> {
-    auto x = kb.numberOf(n, kb.auv("x")), y = kb.numberOf(n, kb.auv("y")),
-         z = kb.numberOf(n, kb.auv("z"));
-    if (!x || !y || !z) return std::nullopt;
-    return Eigen::Vector3d(*x, *y, *z);
-  };
   for (auto n : kb.subjects(kb.type(), kb.auv("StrategicWaypoint")))
-    if (auto p = position(n)) wanted.push_back({kb.labelOf(n), n, *p, false});
+    if (auto p = kb.position(n)) wanted.push_back({kb.labelOf(n), n, *p, false});
   for (auto n : kb.subjects(kb.type(), kb.auv("InspectionPoint")))
-    if (auto p = position(n)) {
+    if (auto p = kb.position(n)) {
       const std::string name = kb.labelOf(n) + "_v";
       wanted.push_back({name, kb.mission(name), *p, true});
     }
@@ -198,9 +195,7 @@ void Perception::syncWaypoints() {
     if (w.create) {
       tx.add({w.node, kb.type(), kb.auv("Waypoint")});
       tx.add({w.node, kb.label(), kb.text(w.name)});
-      replaceNumber(tx, w.node, kb.auv("x"), round2(w.position.x()));
-      replaceNumber(tx, w.node, kb.auv("y"), round2(w.position.y()));
-      replaceNumber(tx, w.node, kb.auv("z"), round2(w.position.z()));
+      assertPosition(tx, w.node, w.position.unaryExpr(&round2));
     }
   }
   tx.commit();
@@ -237,12 +232,8 @@ std::size_t Perception::syncViews() {
   // The ontology proposes views by distance; the world model says which are occluded.
   std::set<std::pair<kb::TermId, kb::TermId>> blocked;
   const auto check = [&](kb::TermId w, kb::TermId target, double tolerance) {
-    auto wx = kb.numberOf(w, kb.auv("x")), wy = kb.numberOf(w, kb.auv("y")),
-         wz = kb.numberOf(w, kb.auv("z"));
-    auto tx = kb.numberOf(target, kb.auv("x")), ty = kb.numberOf(target, kb.auv("y")),
-         tz = kb.numberOf(target, kb.auv("z"));
-    if (!wx || !wy || !wz || !tx || !ty || !tz) return;
-    if (!world_.isVisible({*wx, *wy, *wz}, {*tx, *ty, *tz}, tolerance)) blocked.insert({w, target});
+    auto from = kb.position(w), to = kb.position(target);
+    if (from && to && !world_.isVisible(*from, *to, tolerance)) blocked.insert({w, target});
   };
   auto cursor = store_.match({kb::kAny, kb.auv("canInspect"), kb::kAny});
   std::vector<kb::Triple> views;

@@ -54,6 +54,8 @@ class Perception {
   void syncEdges(kb::Transaction& tx);
   std::size_t syncViews();
   void replaceNumber(kb::Transaction& tx, kb::TermId s, kb::TermId p, double v);
+  /// Sets (auv:x, auv:y, auv:z) of a node, replacing earlier values.
+  void assertPosition(kb::Transaction& tx, kb::TermId node, const Eigen::Vector3d& p);
 
   const Scenario& scenario_;
   kb::Store& store_;
