@@ -15,6 +15,7 @@ set_target_properties(ontoplan_geometry_cgal PROPERTIES POSITION_INDEPENDENT_COD
 add_library(ontoplan_geometry
   src/circle_fit.cpp
   src/arc_coverage.cpp
+  src/outline_checks.cpp
   src/circle_merger.cpp
   src/world_model.cpp
   src/voxel_index.cpp

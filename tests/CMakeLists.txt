@@ -79,6 +79,7 @@ add_executable(geometry_tests
   geometry/world_model_test.cpp
   geometry/roadmap_test.cpp
   geometry/visibility_test.cpp
+  geometry/outline_checks_test.cpp
 )
 target_link_libraries(geometry_tests PRIVATE ontoplan::geometry GTest::gtest_main)
 gtest_discover_tests(geometry_tests DISCOVERY_TIMEOUT 30)
@@ -88,6 +89,7 @@ add_executable(sim_tests
   sim/scenario_test.cpp
   sim/true_scene_test.cpp
   sim/mission_test.cpp
+  sim/wall_segmentation_test.cpp
 )
 target_link_libraries(sim_tests PRIVATE ontoplan::sim ontoplan::kb SQLite::SQLite3 GTest::gtest_main)
 target_compile_definitions(sim_tests PRIVATE ONTOPLAN_SOURCE="${ONTOPLAN_SOURCE_DIR}")

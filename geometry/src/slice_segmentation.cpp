@@ -2,6 +2,8 @@
 // includes CGAL.
 #include "ontoplan/geometry/slice_segmentation.hpp"
 
+#include "outline_checks.hpp"
+
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Shape_detection/Region_growing/Region_growing.h>
 #include <CGAL/Shape_detection/Region_growing/Region_growing_on_point_set.h>
@@ -30,17 +32,6 @@ using CircleSorting =
     sd::Least_squares_circle_fit_sorting<Kernel, Input, SphereNeighbours, PointMap>;
 using RegionGrowing = CGAL::Shape_detection::Region_growing<Input, SphereNeighbours, CircleRegion,
                                                             typename CircleSorting::Seed_map>;
-
-/// RMS distance of the points to their total-least-squares line.
-double lineResidual(std::span<const Eigen::Vector2d> pts) {
-  Eigen::Vector2d mean = Eigen::Vector2d::Zero();
-  for (const auto& p : pts) mean += p;
-  mean /= static_cast<double>(pts.size());
-  Eigen::Matrix2d scatter = Eigen::Matrix2d::Zero();
-  for (const auto& p : pts) scatter += (p - mean) * (p - mean).transpose();
-  Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> eigen(scatter);
-  return std::sqrt(std::max(0.0, eigen.eigenvalues()(0)) / static_cast<double>(pts.size()));
-}
 
 /// Each point with the normal of the line through its nearest neighbours.
 Input withNormals(std::span<const Eigen::Vector2d> slice, std::size_t k) {
@@ -109,18 +100,23 @@ std::vector<CircleCandidate> segmentCircles(std::span<const Eigen::Vector2d> sli
     fit = fitCircle(members);
     if (!fit || fit->radius < options.minRadius || fit->radius > options.maxRadius) continue;
     if (fit->arcAngle < options.minArcAngle) continue;
-    if (lineResidual(members) < options.lineLikeFactor * fit->rmsResidual) continue;
-    // A cylinder's outline faces its centre everywhere; a wall's end or corner does not: most
-    // points' normals must lie along the radius through them.
-    const double cosLimit = std::cos(options.angleThreshold * std::numbers::pi / 180);
-    std::size_t radial = 0;
-    for (auto i : widened) {
-      const Eigen::Vector2d ray = (points[i] - fit->centre).normalized();
-      const Eigen::Vector2d normal(input[i].second.x(), input[i].second.y());
-      if (std::abs(ray.dot(normal)) >= cosLimit) ++radial;
+    if (detail::lineResidual(members) < options.lineLikeFactor * fit->rmsResidual) continue;
+    // Two straight runs that fit better than the circle: a corner (a wall's end and side).
+    if (detail::cornerResidual(members, fit->centre) < options.cornerFactor * fit->rmsResidual)
+      continue;
+    // Free-standing: few returns just outside the circle (a wall's face goes on from its end).
+    std::size_t surrounding = 0;
+    const double inner = fit->radius + 3 * options.distanceThreshold;
+    const double outer = fit->radius + options.isolationMargin;
+    for (const auto& p : points) {
+      const double d = (p - fit->centre).norm();
+      if (d > inner && d < outer) ++surrounding;
     }
-    if (static_cast<double>(radial) <
-        options.minRadialFraction * static_cast<double>(widened.size()))
+    if (static_cast<double>(surrounding) >
+        options.maxSurroundingFraction * static_cast<double>(widened.size()))
+      continue;
+    if (options.origin &&
+        !detail::consistentWithView(*fit, members, *options.origin, options.minSilhouetteFraction))
       continue;
     CircleCandidate candidate;
     for (auto i : widened) {

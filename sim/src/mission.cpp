@@ -10,6 +10,7 @@
 #include <random>
 #include <sstream>
 
+#include "goal_triage.hpp"
 #include "kb_access.hpp"
 #include "mission_log.hpp"
 #include "ontoplan/pddl/kb_compiler.hpp"
@@ -81,16 +82,31 @@ class Mission {
     if (options_.progress) options_.progress(line);
   }
   void pingFrom(std::size_t vehicle);
+  /// The problem of the knowledge base now, without the goals found unreachable.
   pddl::CompiledProblem compile() {
-    return pddl::compileProblem(store_, domain_, mapping_, "mission");
+    auto compiled = pddl::compileProblem(store_, domain_, mapping_, "mission");
+    std::vector<std::string> excluded;
+    for (const auto& [goal, reason] : unreachable_) excluded.push_back(goal);
+    compiled.problem = detail::withoutGoals(std::move(compiled.problem), excluded);
+    return compiled;
   }
   bool replan(const std::string& reason);
+  planner::PlanResult planWithRetries(const pddl::Problem& problem);
+  bool dropUnreachableGoals(const pddl::Problem& problem);
   void dependencies();
   bool startable(const Step& s) const;
   void start(Step& s);
   void complete(Step& s);
   std::optional<std::string> planStillGood();
-  void countGoals(std::size_t& total, std::size_t& achieved, std::vector<std::string>* left);
+  /// The goals the knowledge base holds now.
+  struct GoalCount {
+    std::size_t total = 0, achieved = 0;
+    std::vector<std::string> open;         // unachieved and not known unreachable, described
+    std::vector<std::string> unreachable;  // described, with the reason
+  };
+  GoalCount goals();
+  /// Why the goal on this object was left out, if it was.
+  std::optional<std::string> unreachableReason(const std::string& object) const;
   void placeVehicle(Vehicle& v, const std::string& relation, const std::string& waypoint);
 
   const Scenario& scenario_;
@@ -109,6 +125,8 @@ class Mission {
   double now_ = 0;
   std::optional<std::string> replanReason_;
   std::size_t stalled_ = 0, executedAtLastPlan_ = 0;
+  /// Goals (PDDL text) no plan reaches even alone, with the reason; left out of every problem.
+  std::vector<std::pair<std::string, std::string>> unreachable_;
   MissionResult result_;
 };
 
@@ -163,24 +181,69 @@ void Mission::pingFrom(std::size_t i) {
                  std::to_string(summary.revision));
 }
 
-void Mission::countGoals(std::size_t& total, std::size_t& achieved,
-                         std::vector<std::string>* left) {
-  total = achieved = 0;
+std::optional<std::string> Mission::unreachableReason(const std::string& object) const {
+  for (const auto& [goal, reason] : unreachable_)
+    if (goal.find(" " + object + ")") != std::string::npos) return reason;
+  return std::nullopt;
+}
+
+Mission::GoalCount Mission::goals() {
+  GoalCount count;
+  const auto unachieved = [&](const std::string& object, const std::string& what) {
+    if (auto reason = unreachableReason(object))
+      count.unreachable.push_back(what + ": " + *reason);
+    else
+      count.open.push_back(what);
+  };
   for (auto ip : kb_.subjects(kb_.type(), kb_.auv("InspectionGoal"))) {
-    ++total;
+    ++count.total;
     const double seen = kb_.numberOf(ip, kb_.auv("observedFraction")).value_or(0);
     if (seen >= 1 - 1e-9)
-      ++achieved;
-    else if (left)
-      left->push_back(kb_.labelOf(ip) + " observed " + fmt(seen, 2));
+      ++count.achieved;
+    else
+      unachieved(kb_.labelOf(ip), kb_.labelOf(ip) + " observed " + fmt(seen, 2));
   }
   for (auto p : kb_.subjects(kb_.type(), kb_.auv("PillarGoal"))) {
-    ++total;
+    ++count.total;
     if (kb_.has(p, kb_.type(), kb_.auv("ObservedPillar")))
-      ++achieved;
-    else if (left)
-      left->push_back("pillar " + kb_.labelOf(p) + " not observed");
+      ++count.achieved;
+    else
+      unachieved(kb_.labelOf(p), "pillar " + kb_.labelOf(p) + " not observed");
   }
+  return count;
+}
+
+planner::PlanResult Mission::planWithRetries(const pddl::Problem& problem) {
+  planner::PlannerOptions po;
+  po.stop.timeLimitSeconds = options_.planTimeLimit;
+  auto planned = planner::plan(domain_, problem, po);
+  // No plan in the time given is not a proof that there is none: try twice more, each time
+  // with twice as long.
+  for (int attempt = 0;
+       attempt < 2 && !planned.plan && planned.status == planner::PlanStatus::TimeLimit;
+       ++attempt) {
+    po.stop.timeLimitSeconds *= 2;
+    say("[" + fmt(now_) + " s] no plan within " + fmt(po.stop.timeLimitSeconds / 2) +
+        " s; planning again for " + fmt(po.stop.timeLimitSeconds) + " s");
+    planned = planner::plan(domain_, problem, po);
+  }
+  return planned;
+}
+
+bool Mission::dropUnreachableGoals(const pddl::Problem& problem) {
+  planner::StopConditions limits;
+  limits.timeLimitSeconds = options_.planTimeLimit / 2;
+  const auto verdicts = detail::triageGoals(domain_, problem, limits);
+  std::size_t reachable = 0;
+  for (const auto& v : verdicts) reachable += v.reachable;
+  if (reachable == 0 || reachable == verdicts.size()) return false;
+  for (const auto& v : verdicts) {
+    if (v.reachable) continue;
+    unreachable_.emplace_back(v.goal, v.reason);
+    log_.event(now_, "goal unreachable", "", v.goal + ": " + v.reason);
+    say("[" + fmt(now_) + " s] goal " + v.goal + " left out: " + v.reason);
+  }
+  return true;
 }
 
 bool Mission::replan(const std::string& reason) {
@@ -188,10 +251,7 @@ bool Mission::replan(const std::string& reason) {
   stalled_ = executedAtLastPlan_ == result_.executed.size() && result_.plans > 0 ? stalled_ + 1 : 0;
   executedAtLastPlan_ = result_.executed.size();
   if (stalled_ >= 3) {
-    std::vector<std::string> left;
-    std::size_t total = 0, achieved = 0;
-    countGoals(total, achieved, &left);
-    for (auto& g : left)
+    for (auto& g : goals().open)
       result_.unachieved.push_back(g + ": the executor stalled (" + reason + ")");
     log_.event(now_, "end", "", "stalled: " + reason);
     say("[" + fmt(now_) + " s] stalled: three plans in a row executed nothing (" + reason + ")");
@@ -202,10 +262,10 @@ bool Mission::replan(const std::string& reason) {
     log_.event(now_, "replan", "", reason);
     say("[" + fmt(now_) + " s] replan: " + reason);
   }
-  std::size_t total = 0, achieved = 0;
-  countGoals(total, achieved, nullptr);
-  if (achieved == total) {  // every goal achieved, or nothing found to inspect
-    if (total == 0) say("[" + fmt(now_) + " s] nothing to inspect: no structure was detected");
+  const auto before = goals();
+  if (before.open.empty()) {  // every reachable goal achieved, or nothing found to inspect
+    if (before.total == 0)
+      say("[" + fmt(now_) + " s] nothing to inspect: no structure was detected");
     return false;
   }
   const auto compiled = compile();
@@ -213,20 +273,12 @@ bool Mission::replan(const std::string& reason) {
     std::ofstream out(std::string(dump) + "/problem" + std::to_string(result_.plans) + ".pddl");
     out << compiled.text;
   }
-  planner::PlannerOptions po;
-  po.stop.timeLimitSeconds = options_.planTimeLimit;
   const auto begin = std::chrono::steady_clock::now();
-  auto planned = planner::plan(domain_, compiled.problem, po);
-  // No plan in the time given is not a proof that there is none: try twice more, each time
-  // with twice as long.
-  for (int attempt = 0;
-       attempt < 2 && !planned.plan && planned.status == planner::PlanStatus::TimeLimit;
-       ++attempt) {
-    po.stop.timeLimitSeconds *= 2;
-    say("[" + fmt(now_) + " s] no plan within " + fmt(po.stop.timeLimitSeconds / 2) +
-        " s; planning again for " + fmt(po.stop.timeLimitSeconds) + " s");
-    planned = planner::plan(domain_, compiled.problem, po);
-  }
+  auto planned = planWithRetries(compiled.problem);
+  // No plan for all goals: find the ones no plan reaches even alone, report and leave them out,
+  // and plan for the rest.
+  if (!planned.plan && dropUnreachableGoals(compiled.problem))
+    planned = planWithRetries(compile().problem);
   const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
   result_.planningSeconds += seconds;
@@ -234,9 +286,7 @@ bool Mission::replan(const std::string& reason) {
   if (!planned.plan) {
     log_.event(now_, "plan", "", "no plan: " + planned.reason);
     say("[" + fmt(now_) + " s] no plan (" + planned.reason + ")");
-    std::vector<std::string> left;
-    countGoals(total, achieved, &left);
-    for (auto& g : left)
+    for (auto& g : goals().open)
       result_.unachieved.push_back(g + ": no plan reaches it (" + planned.reason + ")");
     return false;
   }
@@ -250,7 +300,7 @@ bool Mission::replan(const std::string& reason) {
                  text.str());
   say("[" + fmt(now_) + " s] plan: " + std::to_string(planned.plan->steps.size()) +
       " actions, makespan " + fmt(planned.makespan) + " s, goals left " +
-      std::to_string(total - achieved) + ", planned in " + fmt(seconds, 2) + " s");
+      std::to_string(goals().open.size()) + ", planned in " + fmt(seconds, 2) + " s");
   steps_.clear();
   for (const auto& s : planned.plan->steps) {
     Step step;
@@ -427,11 +477,10 @@ void Mission::complete(Step& s) {
   s.state = s.success ? Step::State::Done : Step::State::Failed;
   result_.executed.push_back({v.name, a.action, a.args, s.start, s.end, s.success});
   log_.event(now_, s.success ? "success" : "failure", v.name, describe(a));
-  std::size_t total = 0, achieved = 0;
   pingFrom(s.vehicle);
-  countGoals(total, achieved, nullptr);
+  const auto count = goals();
   say("[" + fmt(now_) + " s] " + v.name + " " + (s.success ? "done " : "FAILED ") + describe(a) +
-      " | goals " + std::to_string(achieved) + "/" + std::to_string(total));
+      " | goals " + std::to_string(count.achieved) + "/" + std::to_string(count.total));
   if (!s.success) {
     if (!replanReason_) replanReason_ = "failure: " + describe(a) + " by " + v.name;
   } else if (!replanReason_) {
@@ -441,12 +490,8 @@ void Mission::complete(Step& s) {
 
 MissionResult Mission::run() {
   setUp();
-  if (!replan("")) {
-    countGoals(result_.goalsTotal, result_.goalsAchieved, nullptr);
-    result_.complete = result_.goalsTotal == result_.goalsAchieved;
-    return result_;
-  }
-  while (now_ < options_.maxMissionTime) {
+  bool planned = replan("");
+  while (planned && now_ < options_.maxMissionTime) {
     bool running = false;
     for (const auto& s : steps_) running = running || s.state == Step::State::Running;
     if (replanReason_ && !running) {
@@ -475,9 +520,7 @@ MissionResult Mission::run() {
     if (!next) {
       bool pending = false;
       for (const auto& s : steps_) pending = pending || s.state == Step::State::Pending;
-      std::size_t total = 0, achieved = 0;
-      countGoals(total, achieved, nullptr);
-      if (total > 0 && achieved == total) break;
+      if (goals().open.empty()) break;
       if (!replan(pending ? "stuck: no step can start" : "plan done, goals remain")) break;
       continue;
     }
@@ -487,10 +530,13 @@ MissionResult Mission::run() {
     now_ = std::max(now_, next->end);
     complete(*next);
   }
-  std::vector<std::string> left;
-  countGoals(result_.goalsTotal, result_.goalsAchieved, &left);
+  const auto count = goals();
+  result_.goalsTotal = count.total;
+  result_.goalsAchieved = count.achieved;
+  result_.goalsUnreachable = count.unreachable.size();
   if (now_ >= options_.maxMissionTime)
-    for (auto& g : left) result_.unachieved.push_back(g + ": mission time limit reached");
+    for (auto& g : count.open) result_.unachieved.push_back(g + ": mission time limit reached");
+  for (auto& g : count.unreachable) result_.unachieved.push_back(g);
   result_.complete = result_.goalsTotal > 0 && result_.goalsAchieved == result_.goalsTotal;
   for (const auto& e : result_.executed) result_.missionTime = std::max(result_.missionTime, e.end);
   result_.actions = result_.executed.size();

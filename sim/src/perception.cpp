@@ -101,6 +101,7 @@ PingSummary Perception::ingest(const std::vector<SonarSlice>& slices) {
     if (k == slices.size() / 2)
       for (std::size_t i = 0; i < slice.misses.size(); i += 32) misses.push_back(slice.misses[i]);
     world_.insertScan(slice.origin, slice.hits, misses);
+    segmentation.origin = slice.origin.head<2>();
     for (const auto& candidate : geometry::segmentCircles(slice.points, segmentation)) {
       std::vector<Eigen::Vector2d> points;
       for (auto i : candidate.indices) points.push_back(slice.points[i]);
@@ -238,18 +239,19 @@ std::size_t Perception::syncViews() {
   auto cursor = store_.match({kb::kAny, kb.auv("canInspect"), kb::kAny});
   std::vector<kb::Triple> views;
   for (kb::Triple t; cursor.next(t);) views.push_back(t);
-  for (const auto& t : views) check(t.s, t.o, 0.3);
+  // A pillar is seen when its outline is (its radius short of the centre); a point, at itself.
+  const auto tolerance = [&](kb::TermId target) {
+    return kb.numberOf(target, kb.auv("radius")).value_or(0) + 0.3;
+  };
+  for (const auto& t : views) check(t.s, t.o, tolerance(t.o));
   auto pillarCursor = store_.match({kb::kAny, kb.auv("canObservePillar"), kb::kAny});
   std::vector<kb::Triple> pillarViews;
   for (kb::Triple t; pillarCursor.next(t);) pillarViews.push_back(t);
-  for (const auto& t : pillarViews) {
-    const double r = kb.numberOf(t.o, kb.auv("radius")).value_or(0.5);
-    check(t.s, t.o, r + 0.3);
-  }
+  for (const auto& t : pillarViews) check(t.s, t.o, tolerance(t.o));
   // Blocked pairs stay blocked until seen clear: a retracted view is not re-proposed here, so
   // re-check the ones asserted before.
   for (const auto& pair : blocked_)
-    if (!blocked.count(pair)) check(pair.first, pair.second, 0.3);
+    if (!blocked.count(pair)) check(pair.first, pair.second, tolerance(pair.second));
   auto tx = store_.begin();
   const kb::TermId property = kb.auv("blockedView");
   for (const auto& pair : blocked)

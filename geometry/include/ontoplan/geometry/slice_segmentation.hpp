@@ -2,6 +2,7 @@
 // Segmentation of a horizontal sonar slice (2D points: arcs of pillars, runs of walls, noise)
 // into circle candidates, each refitted with fitCircle.
 #include <cstddef>
+#include <optional>
 #include <span>
 #include <vector>
 
@@ -27,9 +28,19 @@ struct SegmentationOptions {
   /// A candidate is line-like when a straight line fits its points with an RMS residual less
   /// than this factor times the circle's.
   double lineLikeFactor = 1.5;
-  /// Fraction of a candidate's points whose normal must lie within the angle threshold of the
-  /// radius through them (a wall's end or corner fails this).
-  double minRadialFraction = 0.8;
+  /// A candidate is a corner when two straight runs fit it with an RMS residual less than this
+  /// factor times the circle's.
+  double cornerFactor = 0.9;
+  /// A pillar stands free: slice returns between 3 distance thresholds and this far (m) outside
+  /// its circle are the rest of a larger structure (a wall's face running on from its end).
+  double isolationMargin = 0.6;
+  /// At most this many such returns, as a fraction of the candidate's own points.
+  double maxSurroundingFraction = 0.15;
+  /// Where the sensor was. Given, a candidate must look as wide from there as its circle would:
+  /// the bearings of its points must span this fraction of the circle's tangent cone (a wall's
+  /// end seen end-on fits a circle wider than the end).
+  std::optional<Eigen::Vector2d> origin;
+  double minSilhouetteFraction = 0.85;
 };
 
 /// A circle candidate: the indices of its points in the slice and the fit to them.
@@ -40,8 +51,9 @@ struct CircleCandidate {
 
 /// Region growing (CGAL Shape_detection, least-squares circle regions) separates the points;
 /// each region is refitted (hyper + geometric), widened to the slice points within the distance
-/// threshold of the refitted circle, and kept unless it is line-like, too small or out of the
-/// radius range. Deterministic for a given input order.
+/// threshold of the refitted circle, and kept unless it is line-like, too small, out of the
+/// radius range, not facing its centre or not free-standing. Deterministic for a given input
+/// order.
 std::vector<CircleCandidate> segmentCircles(std::span<const Eigen::Vector2d> slice,
                                             const SegmentationOptions& options = {});
 

@@ -42,6 +42,8 @@ struct MissionResult {
   double missionTime = 0;
   std::size_t actions = 0;
   std::size_t goalsTotal = 0, goalsAchieved = 0;
+  /// Goals no plan reached even alone (each is in `unachieved` with the reason).
+  std::size_t goalsUnreachable = 0;
   /// Replans by reason ("failure", "plan invalidated", "new goals", ...).
   std::map<std::string, std::size_t> replans;
   std::size_t plans = 0;

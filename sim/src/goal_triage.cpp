@@ -1,0 +1,50 @@
+// Goal triage by planning for each goal alone.
+#include "goal_triage.hpp"
+
+#include <algorithm>
+
+#include "ontoplan/pddl/writer.hpp"
+
+namespace ontoplan::sim::detail {
+
+std::vector<pddl::Condition> goalConjuncts(const pddl::Problem& problem) {
+  if (!problem.goal) return {};
+  if (problem.goal->kind == pddl::Condition::Kind::And) return problem.goal->children;
+  return {*problem.goal};
+}
+
+std::vector<GoalVerdict> triageGoals(const pddl::Domain& domain, const pddl::Problem& problem,
+                                     const planner::StopConditions& limits) {
+  std::vector<GoalVerdict> verdicts;
+  planner::PlannerOptions options;
+  options.stop = limits;
+  options.firstPlanOnly = true;
+  for (const auto& goal : goalConjuncts(problem)) {
+    pddl::Problem alone = problem;
+    alone.goal = goal;
+    GoalVerdict verdict;
+    verdict.goal = pddl::toString(goal);
+    const auto result = planner::plan(domain, alone, options);
+    verdict.reachable = result.plan.has_value();
+    if (!verdict.reachable)
+      verdict.reason = result.status == planner::PlanStatus::Unsolvable
+                           ? "no plan reaches it (proved: " + result.reason + ")"
+                           : "no plan reaches it even alone (" + result.reason + ")";
+    verdicts.push_back(std::move(verdict));
+  }
+  return verdicts;
+}
+
+pddl::Problem withoutGoals(pddl::Problem problem, const std::vector<std::string>& excluded) {
+  if (!problem.goal || excluded.empty()) return problem;
+  const auto out = [&](const pddl::Condition& c) {
+    return std::find(excluded.begin(), excluded.end(), pddl::toString(c)) != excluded.end();
+  };
+  if (problem.goal->kind == pddl::Condition::Kind::And)
+    std::erase_if(problem.goal->children, out);
+  else if (out(*problem.goal))
+    problem.goal = pddl::Condition{};  // an empty conjunction: nothing left to achieve
+  return problem;
+}
+
+}  // namespace ontoplan::sim::detail

@@ -1,0 +1,29 @@
+#pragma once
+// Goal triage: when no plan reaches all of a problem's goals, which of them a plan can reach
+// one at a time (the rest are reported as unreachable, with the reason, and left out).
+#include <string>
+#include <vector>
+
+#include "ontoplan/pddl/ast.hpp"
+#include "ontoplan/planner/planner.hpp"
+
+namespace ontoplan::sim::detail {
+
+/// One conjunct of the goal, as PDDL text, and whether a plan reaches it on its own.
+struct GoalVerdict {
+  std::string goal;
+  bool reachable = false;
+  std::string reason;  // why not, when not
+};
+
+/// The conjuncts of a problem's goal (one element for a goal that is not a conjunction).
+std::vector<pddl::Condition> goalConjuncts(const pddl::Problem& problem);
+
+/// Plans for each conjunct alone (first plan, within `limits`) and says which are reachable.
+std::vector<GoalVerdict> triageGoals(const pddl::Domain& domain, const pddl::Problem& problem,
+                                     const planner::StopConditions& limits);
+
+/// The problem without the goal conjuncts whose text is in `excluded`.
+pddl::Problem withoutGoals(pddl::Problem problem, const std::vector<std::string>& excluded);
+
+}  // namespace ontoplan::sim::detail

@@ -1,0 +1,93 @@
+// Sonar slices of a site with a thick wall and pillars, seen from many places: the ends and
+// corners of the wall must never come out as circles, and the pillars must.
+#include <gtest/gtest.h>
+
+#include "ontoplan/geometry/slice_segmentation.hpp"
+#include "ontoplan/sim/true_scene.hpp"
+
+namespace ontoplan::sim {
+namespace {
+
+Scenario site() {
+  Scenario s;
+  s.pillars.push_back({{-5, 4}, 0.6, -2});
+  s.pillars.push_back({{6, -3}, 0.8, -2});
+  s.walls.push_back({{-2, -12}, {-2, -2}, 0.4, -2, 0});  // as in sim/scenarios/wall.toml
+  s.walls.push_back({{8, 6}, {14, 6}, 0.6, -2, 0});
+  s.walls.push_back({{14, 6}, {14, 12}, 0.6, -2, 0});  // with a corner
+  s.sonarRange = 30;
+  return s;
+}
+
+double distanceToPillar(const Scenario& s, const Eigen::Vector2d& c) {
+  double best = 1e9;
+  for (const auto& p : s.pillars) best = std::min(best, (p.centre - c).norm());
+  return best;
+}
+
+TEST(WallSegmentation, WallEndsAndCornersAreNeverCircles) {
+  const Scenario s = site();
+  TrueScene world(s);
+  std::mt19937_64 rng(7);
+  geometry::SegmentationOptions options;
+  options.maxRadius = 5;
+  std::size_t wallCircles = 0, vantagePoints = 0;
+  std::string where;
+  for (double x = -18; x <= 18; x += 3)
+    for (double y = -18; y <= 18; y += 3) {
+      const Eigen::Vector3d origin(x, y, -6);
+      if (world.clearance(origin, 0) < 1.5) continue;
+      ++vantagePoints;
+      options.origin = origin.head<2>();
+      for (const auto& slice : world.ping(origin, 0, rng))
+        for (const auto& c : geometry::segmentCircles(slice.points, options))
+          if (distanceToPillar(s, c.fit.centre) > 0.5) {
+            ++wallCircles;
+            where += " (" + std::to_string(c.fit.centre.x()) + ", " +
+                     std::to_string(c.fit.centre.y()) + ") r " + std::to_string(c.fit.radius) +
+                     " from (" + std::to_string(x) + ", " + std::to_string(y) + ");";
+          }
+    }
+  EXPECT_GT(vantagePoints, 100u);
+  EXPECT_EQ(wallCircles, 0u) << where;
+}
+
+TEST(WallSegmentation, PillarsInClearViewAreFound) {
+  const Scenario s = site();
+  TrueScene world(s);
+  std::mt19937_64 rng(8);
+  geometry::SegmentationOptions options;
+  options.maxRadius = 5;
+  std::size_t views = 0, found = 0;
+  for (double x = -18; x <= 18; x += 3)
+    for (double y = -18; y <= 18; y += 3) {
+      const Eigen::Vector3d origin(x, y, -6);
+      if (world.clearance(origin, 0) < 1.5) continue;
+      const auto slices = world.ping(origin, 0, rng);
+      for (const auto& p : s.pillars) {
+        const Eigen::Vector3d centre(p.centre.x(), p.centre.y(), -6);
+        const double range = (centre - origin).norm();
+        // In range and in the open: nothing within 2 m of the line of sight but the pillar.
+        if (range > 12) continue;
+        bool open = true;
+        for (double t = 0; t < range - p.radius - 0.1; t += 0.1) {
+          const Eigen::Vector3d q = origin + (centre - origin) * (t / range);
+          open = open && world.clearance(q, 0) >= std::min(2.0, range - t - p.radius) - 1e-6;
+        }
+        if (!open) continue;
+        ++views;
+        bool seen = false;
+        options.origin = origin.head<2>();
+        for (const auto& slice : slices)
+          for (const auto& c : geometry::segmentCircles(slice.points, options))
+            seen = seen || (c.fit.centre - p.centre).norm() < 0.5;
+        found += seen;
+      }
+    }
+  EXPECT_GT(views, 20u);
+  EXPECT_GE(static_cast<double>(found), 0.95 * static_cast<double>(views))
+      << found << " of " << views;
+}
+
+}  // namespace
+}  // namespace ontoplan::sim
