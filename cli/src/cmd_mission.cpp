@@ -35,6 +35,14 @@ void printSummary(const sim::MissionResult& r) {
   for (const auto& g : r.unachieved) std::printf("unachieved: %s\n", g.c_str());
 }
 
+void addPlanningOptions(CLI::App* cmd, std::size_t& nodes, double& seconds) {
+  cmd->add_option("--plan-nodes", nodes,
+                  "search nodes per planning episode (default 200000; 0: no budget); a budget "
+                  "makes a mission the same for a seed on any machine");
+  cmd->add_option("--plan-time", seconds, "seconds per planning episode, a safety cap (default 60)")
+      ->check(CLI::PositiveNumber);
+}
+
 }  // namespace
 
 void addMissionCommand(CLI::App& app) {
@@ -44,7 +52,8 @@ void addMissionCommand(CLI::App& app) {
     std::string scenario, data, log, svg;
     bool noPillars = false, quiet = false;
     std::uint64_t seed = 0;
-    double planTime = 5;
+    double planTime = 60;
+    std::size_t planNodes = 200000;
   };
   auto a = std::make_shared<Args>();
   cmd->add_option("scenario", a->scenario, "scenario file (TOML); default: the built-in one")
@@ -54,8 +63,7 @@ void addMissionCommand(CLI::App& app) {
   auto* seed = cmd->add_option("--seed", a->seed, "random seed (default: the scenario's)");
   cmd->add_option("--log", a->log, "write the mission log to this SQLite file");
   cmd->add_option("--svg", a->svg, "write a top view and a Gantt chart to this SVG file");
-  cmd->add_option("--plan-time", a->planTime, "seconds per planning episode (default 5)")
-      ->check(CLI::PositiveNumber);
+  addPlanningOptions(cmd, a->planNodes, a->planTime);
   cmd->add_option("--data-dir", a->data, "folder with rules/auv and pddl/domains");
   cmd->add_flag("-q,--quiet", a->quiet, "print the summary only");
   cmd->footer("Exit status: 0 every goal achieved, 2 some goal not achieved, 1 bad input.");
@@ -67,6 +75,7 @@ void addMissionCommand(CLI::App& app) {
     options.dataDir = dataDir(a->data);
     options.logPath = a->log;
     options.planTimeLimit = a->planTime;
+    options.planNodes = a->planNodes;
     if (!a->quiet) options.progress = [](const std::string& line) { std::puts(line.c_str()); };
     std::printf("scenario '%s': %zu pillars, %zu walls, %s\n", scenario.name.c_str(),
                 scenario.pillars.size(), scenario.walls.size(),
@@ -91,13 +100,14 @@ void addExperimentCommand(CLI::App& app) {
   struct Args {
     std::string csv, data;
     unsigned seeds = 2;
-    double planTime = 5;
+    double planTime = 60;
+    std::size_t planNodes = 200000;
   };
   auto a = std::make_shared<Args>();
   cmd->add_option("--seeds", a->seeds, "seeds per scenario (default 2)")
       ->check(CLI::PositiveNumber);
   cmd->add_option("--csv", a->csv, "write one row per run to this file");
-  cmd->add_option("--plan-time", a->planTime, "seconds per planning episode (default 5)");
+  addPlanningOptions(cmd, a->planNodes, a->planTime);
   cmd->add_option("--data-dir", a->data, "folder with rules/auv, pddl/domains and sim/scenarios");
   cmd->callback([a] {
     const std::string dir = dataDir(a->data);
@@ -125,6 +135,8 @@ void addExperimentCommand(CLI::App& app) {
           options.seed = seed;
           options.dataDir = dir;
           options.planTimeLimit = a->planTime;
+          options.planNodes = a->planNodes;
+          options.planNodes = a->planNodes;
           const auto r = sim::runMission(scenario, options);
           std::size_t replans = 0;
           for (const auto& [reason, n] : r.replans) replans += n;

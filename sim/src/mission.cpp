@@ -216,23 +216,29 @@ Mission::GoalCount Mission::goals() {
 planner::PlanResult Mission::planWithRetries(const pddl::Problem& problem) {
   planner::PlannerOptions po;
   po.stop.timeLimitSeconds = options_.planTimeLimit;
+  po.stop.nodeBudget = options_.planNodes;
   auto planned = planner::plan(domain_, problem, po);
-  // No plan in the time given is not a proof that there is none: try twice more, each time
-  // with twice as long.
-  for (int attempt = 0;
-       attempt < 2 && !planned.plan && planned.status == planner::PlanStatus::TimeLimit;
+  // No plan within the budget is not a proof that there is none: try twice more, each time
+  // with twice as much.
+  for (int attempt = 0; attempt < 2 && !planned.plan &&
+                        (planned.status == planner::PlanStatus::TimeLimit ||
+                         planned.status == planner::PlanStatus::NodeBudget);
        ++attempt) {
+    say("[" + fmt(now_) + " s] no plan (" + planned.reason +
+        "); planning again with twice as much");
     po.stop.timeLimitSeconds *= 2;
-    say("[" + fmt(now_) + " s] no plan within " + fmt(po.stop.timeLimitSeconds / 2) +
-        " s; planning again for " + fmt(po.stop.timeLimitSeconds) + " s");
+    po.stop.nodeBudget *= 2;
     planned = planner::plan(domain_, problem, po);
   }
+  if (planned.status == planner::PlanStatus::TimeLimit && options_.planNodes > 0)
+    say("[" + fmt(now_) + " s] note: the time cap, not the node budget, ended this search");
   return planned;
 }
 
 bool Mission::dropUnreachableGoals(const pddl::Problem& problem) {
   planner::StopConditions limits;
   limits.timeLimitSeconds = options_.planTimeLimit / 2;
+  limits.nodeBudget = options_.planNodes / 2;
   const auto verdicts = detail::triageGoals(domain_, problem, limits);
   std::size_t reachable = 0;
   for (const auto& v : verdicts) reachable += v.reachable;
@@ -296,11 +302,12 @@ bool Mission::replan(const std::string& reason) {
          << "]\n";
   log_.event(now_, "plan", "",
              std::to_string(planned.plan->steps.size()) + " actions, makespan " +
-                 fmt(planned.makespan, 3) + ", planned in " + fmt(seconds, 2) + " s\n" +
-                 text.str());
+                 fmt(planned.makespan, 3) + ", planned in " + fmt(seconds, 2) + " s, " +
+                 std::to_string(planned.stats.generated) + " nodes generated\n" + text.str());
   say("[" + fmt(now_) + " s] plan: " + std::to_string(planned.plan->steps.size()) +
       " actions, makespan " + fmt(planned.makespan) + " s, goals left " +
-      std::to_string(goals().open.size()) + ", planned in " + fmt(seconds, 2) + " s");
+      std::to_string(goals().open.size()) + ", planned in " + fmt(seconds, 2) + " s (" +
+      std::to_string(planned.stats.generated) + " nodes)");
   steps_.clear();
   for (const auto& s : planned.plan->steps) {
     Step step;

@@ -38,7 +38,8 @@ MissionOptions options(bool pillars) {
   MissionOptions o;
   o.pillarKnowledge = pillars;
   o.dataDir = ONTOPLAN_SOURCE;
-  o.planTimeLimit = 1;
+  o.planNodes = 20000;  // a budget, not a clock: the same mission on any machine
+  o.planTimeLimit = 30;
   o.maxMissionTime = 2000;
   return o;
 }
@@ -112,6 +113,31 @@ TEST(Mission, AWallOnTheRouteInvalidatesThePlan) {
   const auto r = runMission(s, options(true));
   EXPECT_TRUE(r.complete) << (r.unachieved.empty() ? "" : r.unachieved[0]);
   EXPECT_GE(r.replans.count("plan invalidated") + r.replans.count("new goals"), 1u);
+}
+
+TEST(Mission, TheSameSeedGivesTheSameMission) {
+  Scenario s = tiny();
+  s.actionFailureRate = 0.2;
+  s.current = {0.05, 0.02};
+  const auto a = runMission(s, options(true));
+  const auto b = runMission(s, options(true));
+  ASSERT_EQ(a.executed.size(), b.executed.size());
+  for (std::size_t i = 0; i < a.executed.size(); ++i) {
+    EXPECT_EQ(a.executed[i].action, b.executed[i].action) << i;
+    EXPECT_EQ(a.executed[i].args, b.executed[i].args) << i;
+    EXPECT_EQ(a.executed[i].start, b.executed[i].start) << i;
+    EXPECT_EQ(a.executed[i].success, b.executed[i].success) << i;
+  }
+  EXPECT_EQ(a.missionTime, b.missionTime);
+  // Another seed is another mission (the failures fall elsewhere).
+  MissionOptions other = options(true);
+  other.seed = 99;
+  const auto c = runMission(s, other);
+  bool differs = c.executed.size() != a.executed.size();
+  for (std::size_t i = 0; !differs && i < a.executed.size(); ++i)
+    differs = a.executed[i].start != c.executed[i].start ||
+              a.executed[i].success != c.executed[i].success;
+  EXPECT_TRUE(differs);
 }
 
 TEST(Mission, AnEmptySiteHasNothingToDo) {

@@ -20,7 +20,12 @@ struct MissionOptions {
   bool pillarKnowledge = true;
   /// Overrides the scenario's seed.
   std::optional<std::uint64_t> seed;
-  double planTimeLimit = 5;
+  /// Search nodes per planning episode (0: no budget). A budget, not a clock, bounds the
+  /// search, so that a mission is the same for a seed on any machine.
+  std::size_t planNodes = 200000;
+  /// Seconds per planning episode: a safety cap (when it stops a search first, the mission
+  /// depends on the machine's speed).
+  double planTimeLimit = 60;
   double maxMissionTime = 3600;
   /// The folder holding rules/auv/ and pddl/domains/.
   std::string dataDir;
