@@ -11,6 +11,7 @@ add_library(ontoplan_sim
   src/perception.cpp
   src/mission_log.cpp
   src/goal_triage.cpp
+  src/vehicle_model.cpp
   src/mission.cpp
   src/svg_report.cpp
 )

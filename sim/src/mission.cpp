@@ -21,11 +21,15 @@
 #include "ontoplan/rules/parser.hpp"
 #include "ontoplan/sim/perception.hpp"
 #include "ontoplan/sim/true_scene.hpp"
+#include "vehicle_model.hpp"
 
 namespace ontoplan::sim {
 namespace {
 
 constexpr double kInfinity = std::numeric_limits<double>::infinity();
+/// Seconds an action may run past one and a half times its planned duration before the
+/// executor cancels it.
+constexpr double kTimeoutSlack = 10;
 
 /// A simulated vehicle: where it really is, and which waypoint the knowledge base says.
 struct Vehicle {
@@ -46,7 +50,12 @@ struct Step {
   std::vector<std::size_t> holdsFor;    // a flexible step lasts until these have ended
   bool flexible = false;
   bool success = true;
-  Eigen::Vector3d endPosition;
+  /// What the simulated vehicle really does, and where it started.
+  detail::ActionOutcome outcome;
+  Eigen::Vector3d startPosition;
+  /// When the executor cancels it if it has not ended (a timeout); lights have none.
+  double deadline = kInfinity;
+  double eventTime() const { return std::min(end, deadline); }
 };
 
 std::string describe(const pddl::PlanStep& s) {
@@ -97,6 +106,10 @@ class Mission {
   bool startable(const Step& s) const;
   void start(Step& s);
   void complete(Step& s);
+  /// The executor's timeout: stops a step that has run past its deadline.
+  void cancel(Step& s);
+  /// After a step ended (done, failed or cancelled): ping, progress, and whether to replan.
+  void afterAction(const Step& s, const std::optional<std::string>& failure);
   std::optional<std::string> planStillGood();
   /// The goals the knowledge base holds now.
   struct GoalCount {
@@ -377,34 +390,56 @@ void Mission::start(Step& s) {
   s.state = Step::State::Running;
   s.start = now_;
   const auto& a = s.planned;
-  std::bernoulli_distribution fails(scenario_.actionFailureRate);
-  const bool moving = a.action == "do_hover_fast" || a.action == "do_hover_controlled" ||
-                      a.action == "correct_position";
-  s.success = !(fails(rng_) && a.action != "illuminate_pillar");
-  s.endPosition = v.position;
-  const std::string& target = moving ? a.args.back() : a.args.size() > 1 ? a.args[1] : "";
+  const std::string& target = detail::isMove(a.action) ? a.args.back()
+                              : a.args.size() > 1      ? a.args[1]
+                                                       : "";
   const auto goal = perception_.waypointPosition(target).value_or(v.position);
-  const double distance = (goal - v.position).norm();
-  double duration = 10;
-  if (a.action == "do_hover_fast") {
-    duration = distance / v.speed;
-    std::normal_distribution<double> drift(0, v.drift);
-    s.endPosition =
-        goal + Eigen::Vector3d(drift(rng_), drift(rng_), 0) +
-        0.5 * duration * Eigen::Vector3d(scenario_.current.x(), scenario_.current.y(), 0);
-  } else if (a.action == "do_hover_controlled") {
-    duration = 2 * distance / v.speed;
-    s.endPosition = goal;
-  } else if (a.action == "correct_position") {
-    duration = 3 + distance / (0.5 * v.speed);
-    s.endPosition = goal;
-  }
-  if (!s.success && moving) {  // aborted half way: back near where it came from
-    duration *= 0.5;
-    s.endPosition = v.position;
-  }
-  s.end = s.flexible ? kInfinity : now_ + std::max(duration, 0.1);
+  s.outcome = detail::simulateAction(a.action, v.position, goal, v.speed, v.drift, scenario_, rng_);
+  s.success = s.outcome.success;
+  s.startPosition = v.position;
+  s.end = s.flexible || s.outcome.stalls ? kInfinity : now_ + s.outcome.duration;
+  // Every action but a light (which the executor ends itself) has a deadline: half as long
+  // again as planned, and 10 s more.
+  if (!s.flexible) s.deadline = now_ + 1.5 * a.duration.value_or(0) + kTimeoutSlack;
   log_.event(now_, "dispatch", v.name, describe(a) + " planned at " + fmt(a.time, 3));
+}
+
+void Mission::cancel(Step& s) {
+  Vehicle& v = vehicles_[s.vehicle];
+  const auto& a = s.planned;
+  s.end = now_;
+  s.success = false;
+  s.state = Step::State::Failed;
+  v.position = detail::positionDuring(s.outcome, s.startPosition, now_ - s.start);
+  result_.tracks[v.name].emplace_back(v.position.x(), v.position.y(), v.position.z(), now_);
+  // Stopped on the way: near whichever end of the move is closer.
+  std::string nearest = a.args.size() > 1 ? a.args[1] : "";
+  if (detail::isMove(a.action) && a.args.size() > 2) {
+    const auto from = perception_.waypointPosition(a.args[1]);
+    const auto to = perception_.waypointPosition(a.args[2]);
+    if (from && to && (*to - v.position).norm() < (*from - v.position).norm()) nearest = a.args[2];
+  }
+  if (!nearest.empty()) placeVehicle(v, "near", nearest);
+  result_.executed.push_back({v.name, a.action, a.args, s.start, s.end, false});
+  const std::string what = describe(a) + " by " + v.name + " cancelled after " +
+                           fmt(now_ - s.start) + " s (planned " + fmt(a.duration.value_or(0)) +
+                           " s)";
+  log_.event(now_, "timeout", v.name, what);
+  afterAction(s, "timeout: " + what);
+}
+
+void Mission::afterAction(const Step& s, const std::optional<std::string>& failure) {
+  const Vehicle& v = vehicles_[s.vehicle];
+  pingFrom(s.vehicle);
+  const auto count = goals();
+  say("[" + fmt(now_) + " s] " + v.name + " " +
+      (s.success                                    ? "done "
+       : failure && failure->starts_with("timeout") ? "TIMED OUT "
+                                                    : "FAILED ") +
+      describe(s.planned) + " | goals " + std::to_string(count.achieved) + "/" +
+      std::to_string(count.total));
+  if (replanReason_) return;
+  replanReason_ = failure ? failure : planStillGood();
 }
 
 std::optional<std::string> Mission::planStillGood() {
@@ -433,7 +468,7 @@ void Mission::complete(Step& s) {
   Vehicle& v = vehicles_[s.vehicle];
   const auto& a = s.planned;
   s.end = now_;
-  v.position = s.endPosition;
+  v.position = s.outcome.endPosition;
   result_.tracks[v.name].emplace_back(v.position.x(), v.position.y(), v.position.z(), now_);
   if (a.action == "observe_pillar" && s.success) {
     // Only under another vehicle's light for the whole observation.
@@ -484,15 +519,9 @@ void Mission::complete(Step& s) {
   s.state = s.success ? Step::State::Done : Step::State::Failed;
   result_.executed.push_back({v.name, a.action, a.args, s.start, s.end, s.success});
   log_.event(now_, s.success ? "success" : "failure", v.name, describe(a));
-  pingFrom(s.vehicle);
-  const auto count = goals();
-  say("[" + fmt(now_) + " s] " + v.name + " " + (s.success ? "done " : "FAILED ") + describe(a) +
-      " | goals " + std::to_string(count.achieved) + "/" + std::to_string(count.total));
-  if (!s.success) {
-    if (!replanReason_) replanReason_ = "failure: " + describe(a) + " by " + v.name;
-  } else if (!replanReason_) {
-    replanReason_ = planStillGood();
-  }
+  afterAction(s, s.success
+                     ? std::nullopt
+                     : std::optional<std::string>("failure: " + describe(a) + " by " + v.name));
 }
 
 MissionResult Mission::run() {
@@ -523,7 +552,8 @@ MissionResult Mission::run() {
     }
     Step* next = nullptr;
     for (auto& s : steps_)
-      if (s.state == Step::State::Running && (!next || s.end < next->end)) next = &s;
+      if (s.state == Step::State::Running && (!next || s.eventTime() < next->eventTime()))
+        next = &s;
     if (!next) {
       bool pending = false;
       for (const auto& s : steps_) pending = pending || s.state == Step::State::Pending;
@@ -531,11 +561,14 @@ MissionResult Mission::run() {
       if (!replan(pending ? "stuck: no step can start" : "plan done, goals remain")) break;
       continue;
     }
-    if (next->end == kInfinity) {  // a light waiting for steps that can never start
+    if (next->eventTime() == kInfinity) {  // a light waiting for steps that can never start
       next->end = now_;
     }
-    now_ = std::max(now_, next->end);
-    complete(*next);
+    now_ = std::max(now_, next->eventTime());
+    if (next->deadline < next->end)
+      cancel(*next);
+    else
+      complete(*next);
   }
   const auto count = goals();
   result_.goalsTotal = count.total;

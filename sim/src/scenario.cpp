@@ -152,8 +152,9 @@ Scenario parseScenario(std::string_view text, std::string_view file) {
     c.vector<2>(*current, "velocity", s.current);
   }
   if (const auto* faults = c.table(root, "faults")) {
-    c.allowOnly(*faults, {"action_failure_rate"}, "[faults]");
+    c.allowOnly(*faults, {"action_failure_rate", "action_stall_rate"}, "[faults]");
     c.number(*faults, "action_failure_rate", s.actionFailureRate, 0, 0.9);
+    c.number(*faults, "action_stall_rate", s.actionStallRate, 0, 0.9);
   }
   if (const auto* pillars = c.tables(root, "pillar"))
     for (const auto& node : *pillars) {

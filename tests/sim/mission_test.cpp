@@ -106,6 +106,39 @@ TEST(Mission, FailuresAreReplannedAndLogged) {
   sqlite3_close(db);
 }
 
+TEST(Mission, StalledActionsTimeOutAndAreReplanned) {
+  Scenario s = tiny();
+  s.actionStallRate = 0.25;
+  MissionOptions o = options(true);
+  o.logPath = ::testing::TempDir() + "/mission_stalls.db";
+  std::remove(o.logPath.c_str());
+  const auto r = runMission(s, o);
+  EXPECT_TRUE(r.complete) << (r.unachieved.empty() ? "" : r.unachieved[0]);
+  ASSERT_GE(r.replans.count("timeout"), 1u);
+  // Each cancelled action ran exactly to its deadline, which the log records.
+  sqlite3* db = nullptr;
+  ASSERT_EQ(sqlite3_open(o.logPath.c_str(), &db), SQLITE_OK);
+  sqlite3_stmt* q = nullptr;
+  sqlite3_prepare_v2(db, "SELECT count(*) FROM events WHERE kind='timeout'", -1, &q, nullptr);
+  ASSERT_EQ(sqlite3_step(q), SQLITE_ROW);
+  EXPECT_EQ(static_cast<std::size_t>(sqlite3_column_int(q, 0)), r.replans.at("timeout"));
+  sqlite3_finalize(q);
+  sqlite3_close(db);
+  std::size_t cancelled = 0;
+  for (const auto& e : r.executed)
+    if (!e.success && e.end - e.start > 10) ++cancelled;  // failures end sooner than a deadline
+  EXPECT_GE(cancelled, r.replans.at("timeout"));
+}
+
+TEST(Mission, AStrongCurrentSlowsTheMovesButEveryGoalIsAchieved) {
+  Scenario s = tiny();
+  const auto calm = runMission(s, options(true));
+  s.current = {0.25, 0.1};  // half the vehicles' speed
+  const auto r = runMission(s, options(true));
+  EXPECT_TRUE(r.complete) << (r.unachieved.empty() ? "" : r.unachieved[0]);
+  EXPECT_NE(r.missionTime, calm.missionTime);
+}
+
 TEST(Mission, AWallOnTheRouteInvalidatesThePlan) {
   Scenario s = tiny();
   // A wall appears early between the vehicles and the pillar's west side.

@@ -47,6 +47,7 @@ slices = [0.0]
 velocity = [0.1, -0.2]
 [faults]
 action_failure_rate = 0.25
+action_stall_rate = 0.05
 [[wall]]
 from = [0.0, 0.0]
 to = [1.0, 0.0]
@@ -67,6 +68,7 @@ start = [0.0, 0.0]
   EXPECT_EQ(s.sonarRange, 9);
   EXPECT_EQ(s.current, Eigen::Vector2d(0.1, -0.2));
   EXPECT_EQ(s.actionFailureRate, 0.25);
+  EXPECT_EQ(s.actionStallRate, 0.05);
   ASSERT_EQ(s.walls.size(), 1u);
   EXPECT_EQ(s.walls[0].appearsAt, 30);
   EXPECT_EQ(s.vehicles[0].speed, 0.7);

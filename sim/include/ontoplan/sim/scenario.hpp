@@ -46,7 +46,11 @@ struct Scenario {
   std::size_t sonarRays = 3600;
   std::vector<double> sliceOffsets = {-1.5, 0, 1.5};
   Eigen::Vector2d current = Eigen::Vector2d::Zero();
+  /// Fraction of actions that fail (a move aborts half way back, an observation sees nothing).
   double actionFailureRate = 0;
+  /// Fraction of actions that stall (a thruster or sensor hangs): they never end by themselves,
+  /// only when the executor's timeout cancels them.
+  double actionStallRate = 0;
   std::vector<PillarSpec> pillars;
   std::vector<WallSpec> walls;
   std::vector<VehicleSpec> vehicles;
