@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include <Eigen/Core>
+
 #include <sqlite3.h>
 
 namespace ontoplan::sim {
@@ -171,6 +173,22 @@ TEST(Mission, TheSameSeedGivesTheSameMission) {
     differs = a.executed[i].start != c.executed[i].start ||
               a.executed[i].success != c.executed[i].success;
   EXPECT_TRUE(differs);
+}
+
+TEST(Mission, APillarFoundOnTheWayOpensNewGoals) {
+  Scenario s = tiny();
+  s.sonarRange = 10.5;  // the first pillar is in reach of both starts, the second is not
+  s.pillars.push_back({{4, -4}, 0.5, -1});
+  ASSERT_GT((Eigen::Vector2d(4, -4) - s.vehicles[0].start).norm(), 11);
+  ASSERT_GT((Eigen::Vector2d(4, -4) - s.vehicles[1].start).norm(), 11);
+  MissionOptions o = options(true);
+  o.logPath = ::testing::TempDir() + "/mission_new_goals.db";
+  std::remove(o.logPath.c_str());
+  const auto r = runMission(s, o);
+  EXPECT_TRUE(r.complete) << (r.unachieved.empty() ? "" : r.unachieved[0]);
+  EXPECT_EQ(r.goalsTotal, 2u);
+  EXPECT_GE(r.replans.count("new goals"), 1u);
+  EXPECT_EQ(count(r, "observe_pillar"), 2u);
 }
 
 TEST(Mission, AnEmptySiteHasNothingToDo) {
