@@ -88,7 +88,9 @@ void addMissionCommand(CLI::App& app) {
       if (!out) throw CommandError{"cannot write " + a->svg};
       std::printf("wrote %s\n", a->svg.c_str());
     }
-    if (!result.complete) throw CommandError{"some goals were not achieved", 2};
+    // A site surveyed without finding anything to inspect is not a failure.
+    if (!result.complete && (result.goalsTotal > 0 || !result.unachieved.empty()))
+      throw CommandError{"some goals were not achieved", 2};
   });
 }
 

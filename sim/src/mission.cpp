@@ -8,6 +8,7 @@
 #include <fstream>
 #include <limits>
 #include <random>
+#include <set>
 #include <sstream>
 
 #include "goal_triage.hpp"
@@ -16,6 +17,7 @@
 #include "ontoplan/pddl/kb_compiler.hpp"
 #include "ontoplan/pddl/parser.hpp"
 #include "ontoplan/pddl/validator.hpp"
+#include "ontoplan/pddl/writer.hpp"
 #include "ontoplan/planner/planner.hpp"
 #include "ontoplan/reasoner/reasoner.hpp"
 #include "ontoplan/rules/parser.hpp"
@@ -101,6 +103,9 @@ class Mission {
   }
   bool replan(const std::string& reason);
   planner::PlanResult planWithRetries(const pddl::Problem& problem);
+  /// Nothing found to inspect yet: a problem that sends each vehicle to the waypoint furthest
+  /// from every place a ping was taken, while one is more than 70% of the sonar range away.
+  std::optional<pddl::Problem> surveyProblem();
   bool dropUnreachableGoals(const pddl::Problem& problem);
   void dependencies();
   bool startable(const Step& s) const;
@@ -138,6 +143,7 @@ class Mission {
   double now_ = 0;
   std::optional<std::string> replanReason_;
   std::size_t stalled_ = 0, executedAtLastPlan_ = 0;
+  std::vector<Eigen::Vector3d> pingOrigins_;
   /// Goals (PDDL text) no plan reaches even alone, with the reason; left out of every problem.
   std::vector<std::pair<std::string, std::string>> unreachable_;
   MissionResult result_;
@@ -183,6 +189,7 @@ void Mission::placeVehicle(Vehicle& v, const std::string& relation, const std::s
 }
 
 void Mission::pingFrom(std::size_t i) {
+  pingOrigins_.push_back(vehicles_[i].position);
   const auto slices = scene_.ping(vehicles_[i].position, now_, rng_);
   const auto summary = perception_.ingest(slices);
   log_.event(now_, "ping", vehicles_[i].name,
@@ -248,6 +255,36 @@ planner::PlanResult Mission::planWithRetries(const pddl::Problem& problem) {
   return planned;
 }
 
+std::optional<pddl::Problem> Mission::surveyProblem() {
+  pddl::Condition goal;  // a conjunction
+  std::set<std::string> chosen;
+  for (const auto& v : vehicles_) {
+    std::string best;
+    double furthest = 0.7 * scenario_.sonarRange;
+    for (const auto& [name, vertex] : perception_.namedWaypoints()) {
+      if (chosen.count(name)) continue;
+      const auto& p = perception_.roadmap().waypoints()[vertex].position;
+      double nearest = kInfinity;
+      for (const auto& o : pingOrigins_) nearest = std::min(nearest, (p - o).norm());
+      if (nearest > furthest) {
+        furthest = nearest;
+        best = name;
+      }
+    }
+    if (best.empty()) continue;
+    chosen.insert(best);
+    pddl::Condition at;
+    at.kind = pddl::Condition::Kind::Atom;
+    at.atom.name = "at";
+    at.atom.args = {pddl::Term{false, v.name, {}}, pddl::Term{false, best, {}}};
+    goal.children.push_back(std::move(at));
+  }
+  if (goal.children.empty()) return std::nullopt;
+  auto problem = compile().problem;
+  problem.goal = std::move(goal);
+  return problem;
+}
+
 bool Mission::dropUnreachableGoals(const pddl::Problem& problem) {
   planner::StopConditions limits;
   limits.timeLimitSeconds = options_.planTimeLimit / 2;
@@ -282,10 +319,17 @@ bool Mission::replan(const std::string& reason) {
     say("[" + fmt(now_) + " s] replan: " + reason);
   }
   const auto before = goals();
+  std::optional<pddl::Problem> survey;
   if (before.open.empty()) {  // every reachable goal achieved, or nothing found to inspect
-    if (before.total == 0)
-      say("[" + fmt(now_) + " s] nothing to inspect: no structure was detected");
-    return false;
+    if (before.total > 0) return false;
+    survey = surveyProblem();
+    if (!survey) {
+      say("[" + fmt(now_) + " s] nothing to inspect: the site is surveyed and no structure was " +
+          "detected");
+      return false;
+    }
+    log_.event(now_, "survey", "", "nothing found yet: " + pddl::toString(*survey->goal));
+    say("[" + fmt(now_) + " s] nothing found yet: surveying " + pddl::toString(*survey->goal));
   }
   const auto compiled = compile();
   if (const char* dump = std::getenv("ONTOPLAN_MISSION_DUMP")) {
@@ -293,10 +337,10 @@ bool Mission::replan(const std::string& reason) {
     out << compiled.text;
   }
   const auto begin = std::chrono::steady_clock::now();
-  auto planned = planWithRetries(compiled.problem);
+  auto planned = planWithRetries(survey ? *survey : compiled.problem);
   // No plan for all goals: find the ones no plan reaches even alone, report and leave them out,
   // and plan for the rest.
-  if (!planned.plan && dropUnreachableGoals(compiled.problem))
+  if (!planned.plan && !survey && dropUnreachableGoals(compiled.problem))
     planned = planWithRetries(compile().problem);
   const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
@@ -307,6 +351,9 @@ bool Mission::replan(const std::string& reason) {
     say("[" + fmt(now_) + " s] no plan (" + planned.reason + ")");
     for (auto& g : goals().open)
       result_.unachieved.push_back(g + ": no plan reaches it (" + planned.reason + ")");
+    if (survey)
+      result_.unachieved.push_back("survey " + pddl::toString(*survey->goal) +
+                                   ": no plan reaches it (" + planned.reason + ")");
     return false;
   }
   std::ostringstream text;
@@ -557,8 +604,12 @@ MissionResult Mission::run() {
     if (!next) {
       bool pending = false;
       for (const auto& s : steps_) pending = pending || s.state == Step::State::Pending;
-      if (goals().open.empty()) break;
-      if (!replan(pending ? "stuck: no step can start" : "plan done, goals remain")) break;
+      const auto count = goals();
+      if (count.total > 0 && count.open.empty()) break;
+      if (!replan(pending           ? "stuck: no step can start"
+                  : count.total > 0 ? "plan done, goals remain"
+                                    : "survey leg done"))
+        break;
       continue;
     }
     if (next->eventTime() == kInfinity) {  // a light waiting for steps that can never start

@@ -191,6 +191,22 @@ TEST(Mission, APillarFoundOnTheWayOpensNewGoals) {
   EXPECT_EQ(count(r, "observe_pillar"), 2u);
 }
 
+TEST(Mission, NothingInRangeMeansSurveyingUntilSomethingIsFound) {
+  Scenario s = tiny();
+  s.sonarRange = 8;  // the pillar is 9.9 m from both starts
+  auto o = options(true);
+  const auto r = runMission(s, o);
+  EXPECT_TRUE(r.complete) << (r.unachieved.empty() ? "" : r.unachieved[0]);
+  EXPECT_EQ(r.goalsTotal, 1u);
+  EXPECT_GE(r.replans.count("new goals") + r.replans.count("survey leg done"), 1u);
+  // An empty site is surveyed once over and then the mission ends, with nothing to inspect.
+  s.pillars.clear();
+  const auto empty = runMission(s, o);
+  EXPECT_EQ(empty.goalsTotal, 0u);
+  EXPECT_GT(empty.actions, 0u);
+  EXPECT_LT(empty.missionTime, 1000);
+}
+
 TEST(Mission, AnEmptySiteHasNothingToDo) {
   Scenario s = tiny();
   s.pillars.clear();
