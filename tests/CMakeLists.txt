@@ -91,6 +91,7 @@ add_executable(sim_tests
   sim/mission_test.cpp
   sim/wall_segmentation_test.cpp
   sim/goal_triage_test.cpp
+  sim/vehicle_model_test.cpp
 )
 target_link_libraries(sim_tests PRIVATE ontoplan::sim ontoplan::kb SQLite::SQLite3 GTest::gtest_main)
 target_compile_definitions(sim_tests PRIVATE ONTOPLAN_SOURCE="${ONTOPLAN_SOURCE_DIR}")

@@ -144,6 +144,16 @@ def problem(pillars, extra_points, waypoints, seed, flavour, knowledge):
         for k, w in pillar_views:
             for v in vehicles:
                 init.append(f"({pred} {v} wp{w} pillar{k})")
+        if flavour == "ontoplan":  # observe_pillar needs a light from the side (rules/auv)
+            for k, (c, r) in enumerate(ps):
+                ws = [w for m, w in pillar_views if m == k]
+                for a in ws:
+                    for b in ws:
+                        va = (wps[a][0] - c[0], wps[a][1] - c[1])
+                        vb = (wps[b][0] - c[0], wps[b][1] - c[1])
+                        cos = (va[0] * vb[0] + va[1] * vb[1]) / (math.hypot(*va) * math.hypot(*vb))
+                        if a != b and abs(cos) <= 0.94:
+                            init.append(f"(oblique wp{a} wp{b} pillar{k})")
     out.append("(:init\n  " + "\n  ".join(init) + ")")
     goals = [f"(>= (observed {ip[0]}) 1)" for ip in ips
              if ip[0] not in covered and seen.get(ip[0], 0) >= 1]

@@ -113,6 +113,10 @@ class Mission {
   void complete(Step& s);
   /// The executor's timeout: stops a step that has run past its deadline.
   void cancel(Step& s);
+  /// Stops a running step where the vehicle now is (a failure), without replanning yet.
+  void stop(Step& s);
+  /// A move whose roadmap edge has just been found blocked stops at once, not at the wall.
+  void stopBlockedMoves();
   /// After a step ended (done, failed or cancelled): ping, progress, and whether to replan.
   void afterAction(const Step& s, const std::optional<std::string>& failure);
   std::optional<std::string> planStillGood();
@@ -451,7 +455,7 @@ void Mission::start(Step& s) {
   log_.event(now_, "dispatch", v.name, describe(a) + " planned at " + fmt(a.time, 3));
 }
 
-void Mission::cancel(Step& s) {
+void Mission::stop(Step& s) {
   Vehicle& v = vehicles_[s.vehicle];
   const auto& a = s.planned;
   s.end = now_;
@@ -468,11 +472,33 @@ void Mission::cancel(Step& s) {
   }
   if (!nearest.empty()) placeVehicle(v, "near", nearest);
   result_.executed.push_back({v.name, a.action, a.args, s.start, s.end, false});
-  const std::string what = describe(a) + " by " + v.name + " cancelled after " +
+}
+
+void Mission::cancel(Step& s) {
+  stop(s);
+  const auto& a = s.planned;
+  const std::string what = describe(a) + " by " + vehicles_[s.vehicle].name + " cancelled after " +
                            fmt(now_ - s.start) + " s (planned " + fmt(a.duration.value_or(0)) +
                            " s)";
-  log_.event(now_, "timeout", v.name, what);
+  log_.event(now_, "timeout", vehicles_[s.vehicle].name, what);
   afterAction(s, "timeout: " + what);
+}
+
+void Mission::stopBlockedMoves() {
+  for (auto& s : steps_) {
+    const auto& a = s.planned;
+    if (s.state != Step::State::Running || a.args.size() < 3 ||
+        (a.action != "do_hover_fast" && a.action != "do_hover_controlled"))
+      continue;
+    const auto edge = [&](const std::string& x, const std::string& y) {
+      return kb_.has(kb_.mission("e_" + x + "_" + y), kb_.type(), kb_.auv("Edge"));
+    };
+    if (edge(a.args[1], a.args[2]) || edge(a.args[2], a.args[1])) continue;
+    stop(s);
+    log_.event(now_, "cancelled", vehicles_[s.vehicle].name, describe(a) + ": its edge is blocked");
+    say("[" + fmt(now_) + " s] " + vehicles_[s.vehicle].name + " STOPPED " + describe(a) +
+        ": its edge is blocked");
+  }
 }
 
 void Mission::afterAction(const Step& s, const std::optional<std::string>& failure) {
@@ -487,6 +513,7 @@ void Mission::afterAction(const Step& s, const std::optional<std::string>& failu
       std::to_string(count.total));
   if (replanReason_) return;
   replanReason_ = failure ? failure : planStillGood();
+  if (replanReason_ && replanReason_->starts_with("plan invalidated")) stopBlockedMoves();
 }
 
 std::optional<std::string> Mission::planStillGood() {
@@ -518,13 +545,16 @@ void Mission::complete(Step& s) {
   v.position = s.outcome.endPosition;
   result_.tracks[v.name].emplace_back(v.position.x(), v.position.y(), v.position.z(), now_);
   if (a.action == "observe_pillar" && s.success) {
-    // Only under another vehicle's light for the whole observation.
+    // Only under another vehicle's light for the whole observation, shone from an oblique
+    // angle where the vehicles really are.
     bool lit = false;
+    const auto pillar = kb_.position(kb_.mission(a.args[2]));
     for (const auto& other : steps_)
       if (other.planned.action == "illuminate_pillar" && other.vehicle != s.vehicle &&
-          other.planned.args.back() == a.args.back() && other.start <= s.start &&
+          other.planned.args.back() == a.args[2] && other.start <= s.start &&
           other.state == Step::State::Running)
-        lit = true;
+        lit = lit || !pillar ||
+              detail::obliqueLight(*pillar, v.position, vehicles_[other.vehicle].position);
     s.success = lit;
   }
   if (a.action == "observe_inspection_point" && s.success) {
@@ -551,7 +581,7 @@ void Mission::complete(Step& s) {
   if (a.action == "observe_pillar" && s.success) {
     auto tx = store_.begin();
     for (auto n : kb_.subjects(kb_.type(), kb_.auv("Pillar")))
-      if (kb_.labelOf(n) == a.args.back()) tx.add({n, kb_.type(), kb_.auv("ObservedPillar")});
+      if (kb_.labelOf(n) == a.args[2]) tx.add({n, kb_.type(), kb_.auv("ObservedPillar")});
     tx.commit();
   }
   // Where the knowledge base now says the vehicle is.

@@ -2,6 +2,8 @@
 #include "vehicle_model.hpp"
 
 #include <algorithm>
+#include <cmath>
+#include <numbers>
 
 namespace ontoplan::sim::detail {
 namespace {
@@ -56,6 +58,16 @@ ActionOutcome simulateAction(const std::string& action, const Eigen::Vector3d& p
   }
   outcome.duration = std::max(outcome.duration, 0.1);
   return outcome;
+}
+
+bool obliqueLight(const Eigen::Vector3d& target, const Eigen::Vector3d& camera,
+                  const Eigen::Vector3d& light) {
+  constexpr double kMinDegrees = 20, kMaxDegrees = 160;
+  const Eigen::Vector2d a = (camera - target).head<2>(), b = (light - target).head<2>();
+  if (a.norm() < 1e-9 || b.norm() < 1e-9) return false;
+  const double degrees =
+      std::acos(std::clamp(a.normalized().dot(b.normalized()), -1.0, 1.0)) * 180 / std::numbers::pi;
+  return degrees >= kMinDegrees && degrees <= kMaxDegrees;
 }
 
 Eigen::Vector3d positionDuring(const ActionOutcome& outcome, const Eigen::Vector3d& from,

@@ -30,4 +30,11 @@ Eigen::Vector3d positionDuring(const ActionOutcome& outcome, const Eigen::Vector
 
 bool isMove(const std::string& action);
 
+/// Whether a light at `light` shines on `target` obliquely for a camera at `camera`: seen from
+/// the target, in the horizontal plane, they are 20 to 160 degrees apart (nearer, the light's
+/// backscatter blinds the camera; further, the camera sees the unlit side). The ontology's
+/// auv:obliqueMaxCosine says the same of waypoints.
+bool obliqueLight(const Eigen::Vector3d& target, const Eigen::Vector3d& camera,
+                  const Eigen::Vector3d& light);
+
 }  // namespace ontoplan::sim::detail

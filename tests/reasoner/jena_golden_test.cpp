@@ -72,4 +72,6 @@ INSTANTIATE_TEST_SUITE_P(
                       GoldenCase{kData + "builtins.rules", "circles.ttl",
                                  "builtins_circles.jena.nt"},
                       GoldenCase{std::string(ONTOPLAN_SOURCE) + "/rules/auv/mission.rules",
-                                 "auv_scene.ttl", "auv_scene.jena.nt"}));
+                                 "auv_scene.ttl", "auv_scene.jena.nt"},
+                      GoldenCase{std::string(ONTOPLAN_SOURCE) + "/rules/auv/mission.rules",
+                                 "auv_pillar_scene.ttl", "auv_pillar_scene.jena.nt"}));

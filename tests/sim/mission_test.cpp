@@ -110,26 +110,36 @@ TEST(Mission, FailuresAreReplannedAndLogged) {
 
 TEST(Mission, StalledActionsTimeOutAndAreReplanned) {
   Scenario s = tiny();
-  s.actionStallRate = 0.25;
-  MissionOptions o = options(true);
-  o.logPath = ::testing::TempDir() + "/mission_stalls.db";
-  std::remove(o.logPath.c_str());
-  const auto r = runMission(s, o);
-  EXPECT_TRUE(r.complete) << (r.unachieved.empty() ? "" : r.unachieved[0]);
-  ASSERT_GE(r.replans.count("timeout"), 1u);
-  // Each cancelled action ran exactly to its deadline, which the log records.
-  sqlite3* db = nullptr;
-  ASSERT_EQ(sqlite3_open(o.logPath.c_str(), &db), SQLITE_OK);
-  sqlite3_stmt* q = nullptr;
-  sqlite3_prepare_v2(db, "SELECT count(*) FROM events WHERE kind='timeout'", -1, &q, nullptr);
-  ASSERT_EQ(sqlite3_step(q), SQLITE_ROW);
-  EXPECT_EQ(static_cast<std::size_t>(sqlite3_column_int(q, 0)), r.replans.at("timeout"));
-  sqlite3_finalize(q);
-  sqlite3_close(db);
-  std::size_t cancelled = 0;
-  for (const auto& e : r.executed)
-    if (!e.success && e.end - e.start > 10) ++cancelled;  // failures end sooner than a deadline
-  EXPECT_GE(cancelled, r.replans.at("timeout"));
+  s.actionStallRate = 0.4;
+  std::size_t timeouts = 0;
+  // A plan here has four or five actions that can stall: over a few seeds some do.
+  for (std::uint64_t seed = 1; seed <= 4 && timeouts == 0; ++seed) {
+    MissionOptions o = options(true);
+    o.seed = seed;
+    o.logPath = ::testing::TempDir() + "/mission_stalls.db";
+    std::remove(o.logPath.c_str());
+    const auto r = runMission(s, o);
+    EXPECT_TRUE(r.complete) << "seed " << seed << ": "
+                            << (r.unachieved.empty() ? "" : r.unachieved[0]);
+    if (!r.replans.count("timeout")) continue;
+    timeouts = r.replans.at("timeout");
+    // The log records each timeout.
+    sqlite3* db = nullptr;
+    ASSERT_EQ(sqlite3_open(o.logPath.c_str(), &db), SQLITE_OK);
+    sqlite3_stmt* q = nullptr;
+    sqlite3_prepare_v2(db, "SELECT count(*) FROM events WHERE kind='timeout'", -1, &q, nullptr);
+    ASSERT_EQ(sqlite3_step(q), SQLITE_ROW);
+    EXPECT_EQ(static_cast<std::size_t>(sqlite3_column_int(q, 0)), timeouts);
+    sqlite3_finalize(q);
+    sqlite3_close(db);
+    // A cancelled action ran to its deadline: 1.5x its planned duration + 10 s, more than any
+    // action of this site takes by itself.
+    std::size_t cancelled = 0;
+    for (const auto& e : r.executed)
+      if (!e.success && e.end - e.start > 10) ++cancelled;
+    EXPECT_GE(cancelled, timeouts);
+  }
+  EXPECT_GE(timeouts, 1u);
 }
 
 TEST(Mission, AStrongCurrentSlowsTheMovesButEveryGoalIsAchieved) {
@@ -142,12 +152,34 @@ TEST(Mission, AStrongCurrentSlowsTheMovesButEveryGoalIsAchieved) {
 }
 
 TEST(Mission, AWallOnTheRouteInvalidatesThePlan) {
+  // Where the plan sends the vehicles when nothing is in the way: the longest move of all.
   Scenario s = tiny();
-  // A wall appears early between the vehicles and the pillar's west side.
-  s.walls.push_back({{-4, -8}, {-4, 4}, 0.3, -1, 5});
-  const auto r = runMission(s, options(true));
+  const auto calm = runMission(s, options(true));
+  const ExecutedAction* longest = nullptr;
+  for (const auto& e : calm.executed)
+    if (e.action.starts_with("do_hover") &&
+        (!longest || e.end - e.start > longest->end - longest->start))
+      longest = &e;
+  ASSERT_TRUE(longest);
+  const auto& track = calm.tracks.at(longest->vehicle);
+  Eigen::Vector2d from = track.front().head<2>(), to = from;
+  for (std::size_t k = 1; k < track.size(); ++k)
+    if (track[k].w() == longest->end) {
+      from = track[k - 1].head<2>();
+      to = track[k].head<2>();
+    }
+  ASSERT_GT((to - from).norm(), 3);
+  // A wall appears across the middle of that move as soon as it has begun.
+  const Eigen::Vector2d middle = 0.5 * (from + to);
+  const Eigen::Vector2d across = Eigen::Vector2d(from.y() - to.y(), to.x() - from.x()).normalized();
+  s.walls.push_back({middle - 1.5 * across, middle + 1.5 * across, 0.3, -1, longest->start + 0.5});
+  MissionOptions o = options(true);
+  o.logPath = ::testing::TempDir() + "/mission_wall.db";
+  std::remove(o.logPath.c_str());
+  const auto r = runMission(s, o);
   EXPECT_TRUE(r.complete) << (r.unachieved.empty() ? "" : r.unachieved[0]);
-  EXPECT_GE(r.replans.count("plan invalidated") + r.replans.count("new goals"), 1u);
+  EXPECT_GE(r.replans.count("plan invalidated"), 1u);
+  EXPECT_NE(r.missionTime, calm.missionTime);
 }
 
 TEST(Mission, TheSameSeedGivesTheSameMission) {

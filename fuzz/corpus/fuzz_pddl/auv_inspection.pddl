@@ -2,7 +2,9 @@
 ; Ontology" (Figure 2), completed where the figure is a fragment: two vehicles move between
 ; roadmap waypoints (fast hover arrives only near the target; controlled hover and
 ; correct_position reach it), observe inspection points, and inspect a pillar as a whole
-; while the other vehicle lights it. The light's duration is the planner's choice.
+; while the other vehicle lights it. The light's duration is the planner's choice. Beyond the
+; figure: observe_pillar names the waypoint the light comes from, which must be oblique to the
+; camera's (the figure's pillar_illuminated becomes lit_from, which says where from).
 (define (domain auv_inspection)
   (:requirements :typing :durative-actions :duration-inequalities :fluents)
   (:types vehicle waypoint inspectionpoint pillar)
@@ -12,7 +14,8 @@
     (connected ?from ?to - waypoint)
     (cansee ?v - vehicle ?ip - inspectionpoint ?wp - waypoint)
     (can_observe_pillar ?v - vehicle ?wp - waypoint ?p - pillar)
-    (pillar_illuminated ?p - pillar)
+    (lit_from ?wp - waypoint ?p - pillar)
+    (oblique ?light ?camera - waypoint ?p - pillar)
     (observed_pillar ?p - pillar))
   (:functions
     (distance ?from ?to - waypoint)
@@ -53,16 +56,16 @@
     :parameters (?v - vehicle ?wp - waypoint ?p - pillar)
     :duration (>= ?duration 0)
     :condition (and (over all (at ?v ?wp)) (at start (can_observe_pillar ?v ?wp ?p)))
-    :effect (and (at start (pillar_illuminated ?p)) (at start (not (can_observe_pillar ?v ?wp ?p)))
-                 (at end (not (pillar_illuminated ?p))) (at end (can_observe_pillar ?v ?wp ?p))
-                 (at end (near ?v ?wp))))
+    :effect (and (at start (lit_from ?wp ?p)) (at start (not (can_observe_pillar ?v ?wp ?p)))
+                 (at end (not (lit_from ?wp ?p))) (at end (can_observe_pillar ?v ?wp ?p))))
 
-  ; Observing a pillar from afar needs the other vehicle's light over the whole observation.
+  ; Observing a pillar from afar needs the other vehicle's light over the whole observation,
+  ; shone from an oblique angle (the ontology says which light waypoints are).
   (:durative-action observe_pillar
-    :parameters (?v - vehicle ?wp - waypoint ?p - pillar)
+    :parameters (?v - vehicle ?wp - waypoint ?p - pillar ?light - waypoint)
     :duration (= ?duration 10)
     :condition (and (at start (at ?v ?wp)) (at start (can_observe_pillar ?v ?wp ?p))
-                    (over all (pillar_illuminated ?p)))
+                    (at start (oblique ?light ?wp ?p)) (over all (lit_from ?light ?p)))
     :effect (and (at start (not (can_observe_pillar ?v ?wp ?p))) (at start (not (at ?v ?wp)))
                  (at end (observed_pillar ?p)) (at end (near ?v ?wp))))
 )

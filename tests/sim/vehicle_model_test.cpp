@@ -1,0 +1,62 @@
+// The simulated vehicles: time from their own kinematics and the current, stalls, and which
+// lights are oblique.
+#include "../../sim/src/vehicle_model.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+namespace ontoplan::sim::detail {
+namespace {
+
+Eigen::Vector3d at(double degrees, double r) {
+  const double t = degrees * M_PI / 180;
+  return {r * std::cos(t), r * std::sin(t), -5};
+}
+
+TEST(VehicleModel, OnlyALightFromTheSideIsOblique) {
+  const Eigen::Vector3d pillar(0, 0, -5);
+  EXPECT_FALSE(obliqueLight(pillar, at(0, 4), at(10, 6)));  // beside the camera: backscatter
+  EXPECT_TRUE(obliqueLight(pillar, at(0, 4), at(45, 6)));
+  EXPECT_TRUE(obliqueLight(pillar, at(0, 4), at(-90, 3)));
+  EXPECT_FALSE(obliqueLight(pillar, at(0, 4), at(175, 6)));  // behind the pillar
+  EXPECT_FALSE(obliqueLight(pillar, pillar, at(90, 6)));
+}
+
+TEST(VehicleModel, TheCurrentSlowsAMoveAgainstItAndSpeedsOneWithIt) {
+  Scenario calm;
+  Scenario flowing;
+  flowing.current = {0.2, 0};
+  const Eigen::Vector3d a(0, 0, -5), b(10, 0, -5);
+  std::mt19937_64 rng(1);
+  const double still = simulateAction("do_hover_controlled", a, b, 0.5, 0.3, calm, rng).duration;
+  EXPECT_NEAR(still, 10 / 0.25, 1e-9);
+  EXPECT_NEAR(simulateAction("do_hover_controlled", a, b, 0.5, 0.3, flowing, rng).duration,
+              10 / 0.45, 1e-9);
+  // Against a current stronger than the vehicle it still makes a fifth of its speed.
+  EXPECT_NEAR(simulateAction("do_hover_controlled", b, a, 0.5, 0.3, flowing, rng).duration,
+              10 / 0.05, 1e-9);
+}
+
+TEST(VehicleModel, AStalledVehicleStaysWhereItWas) {
+  Scenario s;
+  s.actionStallRate = 0.9;
+  std::mt19937_64 rng(2);
+  const Eigen::Vector3d a(0, 0, -5), b(10, 0, -5);
+  std::size_t stalled = 0;
+  for (int i = 0; i < 50; ++i) {
+    const auto outcome = simulateAction("do_hover_fast", a, b, 0.5, 0.3, s, rng);
+    if (!outcome.stalls) {
+      EXPECT_NEAR((positionDuring(outcome, a, outcome.duration / 2) - a).norm(),
+                  0.5 * (outcome.endPosition - a).norm(), 1e-9);
+      continue;
+    }
+    ++stalled;
+    EXPECT_EQ(positionDuring(outcome, a, 100), a);
+  }
+  EXPECT_GT(stalled, 35u);
+  EXPECT_LT(stalled, 50u);
+}
+
+}  // namespace
+}  // namespace ontoplan::sim::detail
