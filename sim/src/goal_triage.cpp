@@ -26,6 +26,7 @@ std::vector<GoalVerdict> triageGoals(const pddl::Domain& domain, const pddl::Pro
     verdict.goal = pddl::toString(goal);
     const auto result = planner::plan(domain, alone, options);
     verdict.reachable = result.plan.has_value();
+    verdict.proved = result.status == planner::PlanStatus::Unsolvable;
     if (!verdict.reachable)
       verdict.reason = result.status == planner::PlanStatus::Unsolvable
                            ? "no plan reaches it (proved: " + result.reason + ")"
@@ -33,6 +34,15 @@ std::vector<GoalVerdict> triageGoals(const pddl::Domain& domain, const pddl::Pro
     verdicts.push_back(std::move(verdict));
   }
   return verdicts;
+}
+
+pddl::Problem withGoals(pddl::Problem problem, const std::vector<std::string>& kept) {
+  pddl::Condition goal;  // a conjunction
+  for (const auto& c : goalConjuncts(problem))
+    if (std::find(kept.begin(), kept.end(), pddl::toString(c)) != kept.end())
+      goal.children.push_back(c);
+  problem.goal = std::move(goal);
+  return problem;
 }
 
 pddl::Problem withoutGoals(pddl::Problem problem, const std::vector<std::string>& excluded) {

@@ -13,6 +13,8 @@ namespace ontoplan::sim::detail {
 struct GoalVerdict {
   std::string goal;
   bool reachable = false;
+  /// Not reachable, and proved so (not merely out of budget).
+  bool proved = false;
   std::string reason;  // why not, when not
 };
 
@@ -22,6 +24,9 @@ std::vector<pddl::Condition> goalConjuncts(const pddl::Problem& problem);
 /// Plans for each conjunct alone (first plan, within `limits`) and says which are reachable.
 std::vector<GoalVerdict> triageGoals(const pddl::Domain& domain, const pddl::Problem& problem,
                                      const planner::StopConditions& limits);
+
+/// The problem with only the goal conjuncts whose text is in `kept`.
+pddl::Problem withGoals(pddl::Problem problem, const std::vector<std::string>& kept);
 
 /// The problem without the goal conjuncts whose text is in `excluded`.
 pddl::Problem withoutGoals(pddl::Problem problem, const std::vector<std::string>& excluded);

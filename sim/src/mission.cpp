@@ -106,7 +106,9 @@ class Mission {
   /// Nothing found to inspect yet: a problem that sends each vehicle to the waypoint furthest
   /// from every place a ping was taken, while one is more than 70% of the sonar range away.
   std::optional<pddl::Problem> surveyProblem();
-  bool dropUnreachableGoals(const pddl::Problem& problem);
+  /// No plan reaches every goal: leave out the goals proved unreachable (reported), and plan
+  /// for fewer goals at a time.
+  planner::PlanResult planForFewerGoals(const pddl::Problem& problem, planner::PlanResult failed);
   void dependencies();
   bool startable(const Step& s) const;
   void start(Step& s);
@@ -150,6 +152,8 @@ class Mission {
   std::vector<Eigen::Vector3d> pingOrigins_;
   /// Goals (PDDL text) no plan reaches even alone, with the reason; left out of every problem.
   std::vector<std::pair<std::string, std::string>> unreachable_;
+  /// Goals (PDDL text) the current plan leaves for a later one.
+  std::vector<std::string> deferred_;
   MissionResult result_;
 };
 
@@ -289,21 +293,50 @@ std::optional<pddl::Problem> Mission::surveyProblem() {
   return problem;
 }
 
-bool Mission::dropUnreachableGoals(const pddl::Problem& problem) {
+planner::PlanResult Mission::planForFewerGoals(const pddl::Problem& problem,
+                                               planner::PlanResult failed) {
   planner::StopConditions limits;
-  limits.timeLimitSeconds = options_.planTimeLimit / 2;
-  limits.nodeBudget = options_.planNodes / 2;
+  limits.timeLimitSeconds = options_.planTimeLimit;
+  limits.nodeBudget = options_.planNodes;
   const auto verdicts = detail::triageGoals(domain_, problem, limits);
-  std::size_t reachable = 0;
-  for (const auto& v : verdicts) reachable += v.reachable;
-  if (reachable == 0 || reachable == verdicts.size()) return false;
+  // Goals proved unreachable are reported and left out for good; the rest are kept, those a
+  // plan reached alone first.
+  std::vector<std::string> dropped, kept;
   for (const auto& v : verdicts) {
-    if (v.reachable) continue;
+    if (v.reachable || !v.proved) continue;
+    dropped.push_back(v.goal);
     unreachable_.emplace_back(v.goal, v.reason);
     log_.event(now_, "goal unreachable", "", v.goal + ": " + v.reason);
     say("[" + fmt(now_) + " s] goal " + v.goal + " left out: " + v.reason);
   }
-  return true;
+  for (const auto& v : verdicts)
+    if (v.reachable) kept.push_back(v.goal);
+  for (const auto& v : verdicts)
+    if (!v.reachable && !v.proved) kept.push_back(v.goal);
+  if (kept.empty()) return failed;
+  if (!dropped.empty()) {
+    auto planned = planWithRetries(detail::withGoals(problem, kept));
+    if (planned.plan) return planned;
+  }
+  // Still no plan: plan for the first half of the goals, then of that half, and so on; the
+  // goals left out wait for the next plan.
+  while (kept.size() > 1) {
+    kept.resize((kept.size() + 1) / 2);
+    auto planned = planWithRetries(detail::withGoals(problem, kept));
+    if (!planned.plan) continue;
+    for (const auto& c : detail::goalConjuncts(problem)) {
+      const auto text = pddl::toString(c);
+      if (std::find(kept.begin(), kept.end(), text) == kept.end() &&
+          std::find(dropped.begin(), dropped.end(), text) == dropped.end())
+        deferred_.push_back(text);
+    }
+    log_.event(now_, "goals deferred", "",
+               std::to_string(deferred_.size()) + " goals wait for a later plan");
+    say("[" + fmt(now_) + " s] planning for " + std::to_string(kept.size()) + " of the " +
+        std::to_string(kept.size() + deferred_.size()) + " goals now, the rest later");
+    return planned;
+  }
+  return failed;
 }
 
 bool Mission::replan(const std::string& reason) {
@@ -344,8 +377,8 @@ bool Mission::replan(const std::string& reason) {
   auto planned = planWithRetries(survey ? *survey : compiled.problem);
   // No plan for all goals: find the ones no plan reaches even alone, report and leave them out,
   // and plan for the rest.
-  if (!planned.plan && !survey && dropUnreachableGoals(compiled.problem))
-    planned = planWithRetries(compile().problem);
+  deferred_.clear();
+  if (!planned.plan && !survey) planned = planForFewerGoals(compiled.problem, std::move(planned));
   const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
   result_.planningSeconds += seconds;
@@ -532,7 +565,8 @@ std::optional<std::string> Mission::planStillGood() {
       rest.steps.push_back(step);
     }
   const auto compiled = compile();
-  const auto verdict = pddl::validate(domain_, compiled.problem, rest);
+  const auto verdict =
+      pddl::validate(domain_, detail::withoutGoals(compiled.problem, deferred_), rest);
   if (verdict.valid) return std::nullopt;
   if (verdict.error.find("goal") != std::string::npos) return "new goals: " + verdict.error;
   return "plan invalidated: " + verdict.error;

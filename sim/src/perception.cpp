@@ -114,17 +114,19 @@ PingSummary Perception::ingest(const std::vector<SonarSlice>& slices) {
         }
     }
   }
-  // Circles first: the reasoner derives their inspection points and strategic waypoints.
+  // Three commits, each on what the reasoner derived from the one before: the circles (their
+  // inspection points and strategic waypoints follow), the roadmap at those places with its
+  // edges (the views follow), and the views the map shows occluded.
   {
     auto tx = store_.begin();
     syncCircles(tx);
     tx.commit();
   }
-  syncWaypoints();
-  const auto report = roadmap_->revalidate(world_.takeChanges());
-  summary.edgesInvalidated = report.invalidatedEdges.size();
   {
     auto tx = store_.begin();
+    syncWaypoints(tx);
+    const auto report = roadmap_->revalidate(world_.takeChanges());
+    summary.edgesInvalidated = report.invalidatedEdges.size();
     syncEdges(tx);
     tx.commit();
   }
@@ -161,7 +163,7 @@ void Perception::syncCircles(kb::Transaction& tx) {
   }
 }
 
-void Perception::syncWaypoints() {
+void Perception::syncWaypoints(kb::Transaction& tx) {
   detail::KbAccess kb(store_);
   // Derived places to be: strategic waypoints (the ontology's), and a viewing waypoint at each
   // inspection point (where observing it sees all of it).
@@ -179,7 +181,6 @@ void Perception::syncWaypoints() {
       const std::string name = kb.labelOf(n) + "_v";
       wanted.push_back({name, kb.mission(name), *p, true});
     }
-  auto tx = store_.begin();
   for (const auto& w : wanted) {
     auto it = byName_.find(w.name);
     if (it != byName_.end() &&
@@ -198,8 +199,13 @@ void Perception::syncWaypoints() {
       tx.add({w.node, kb.label(), kb.text(w.name)});
       assertPosition(tx, w.node, w.position.unaryExpr(&round2));
     }
+    names_[w.node] = w.name;
   }
-  tx.commit();
+}
+
+std::string Perception::nameOf(kb::TermId waypoint) const {
+  auto it = names_.find(waypoint);
+  return it != names_.end() ? it->second : detail::KbAccess(store_).labelOf(waypoint);
 }
 
 void Perception::syncEdges(kb::Transaction& tx) {
@@ -211,7 +217,7 @@ void Perception::syncEdges(kb::Transaction& tx) {
     if (a == nodeOf_.end() || b == nodeOf_.end() || a->second == b->second) continue;
     now.insert({a->second, b->second});
     if (edges_.count({a->second, b->second})) continue;
-    const kb::TermId edge = kb.mission("e_" + kb.labelOf(a->second) + "_" + kb.labelOf(b->second));
+    const kb::TermId edge = kb.mission("e_" + nameOf(a->second) + "_" + nameOf(b->second));
     tx.add({edge, kb.type(), kb.auv("Edge")});
     tx.add({edge, kb.auv("edgeFrom"), a->second});
     tx.add({edge, kb.auv("edgeTo"), b->second});
@@ -219,7 +225,7 @@ void Perception::syncEdges(kb::Transaction& tx) {
   }
   for (const auto& [a, b] : edges_) {
     if (now.count({a, b})) continue;
-    const kb::TermId edge = kb.mission("e_" + kb.labelOf(a) + "_" + kb.labelOf(b));
+    const kb::TermId edge = kb.mission("e_" + nameOf(a) + "_" + nameOf(b));
     tx.remove({edge, kb.type(), kb.auv("Edge")});
     tx.remove({edge, kb.auv("edgeFrom"), a});
     tx.remove({edge, kb.auv("edgeTo"), b});

@@ -48,6 +48,8 @@ TEST(GoalTriage, GoalsNoPlanReachesAloneAreNamed) {
   planner::PlannerOptions options;
   options.stop = limits;
   EXPECT_TRUE(planner::plan(domain, rest, options).plan);
+  EXPECT_EQ(pddl::toString(*detail::withGoals(problem, {"(visited b)"}).goal), "(and (visited b))");
+  EXPECT_TRUE(verdicts[1].proved);  // no action adds (visited d): grounding proves it
   EXPECT_FALSE(planner::plan(domain, problem, options).plan);
 }
 

@@ -50,7 +50,9 @@ class Perception {
 
  private:
   void syncCircles(kb::Transaction& tx);
-  void syncWaypoints();
+  void syncWaypoints(kb::Transaction& tx);
+  /// A waypoint's name, also before the transaction that labels it has committed.
+  std::string nameOf(kb::TermId waypoint) const;
   void syncEdges(kb::Transaction& tx);
   std::size_t syncViews();
   void replaceNumber(kb::Transaction& tx, kb::TermId s, kb::TermId p, double v);
@@ -67,6 +69,7 @@ class Perception {
   std::map<std::size_t, kb::TermId> nodeOf_;           // roadmap vertex -> waypoint node
   std::set<std::pair<kb::TermId, kb::TermId>> edges_;  // asserted edges (from, to)
   std::set<std::pair<kb::TermId, kb::TermId>> blocked_;
+  std::map<kb::TermId, std::string> names_;  // waypoints this bridge named
 };
 
 }  // namespace ontoplan::sim
