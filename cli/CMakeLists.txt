@@ -16,6 +16,7 @@ add_executable(ontoplan
   src/cmd_pddl.cpp
   src/cmd_plan.cpp
   src/cmd_mission.cpp
+  src/cmd_replay.cpp
   src/rule_files.cpp
   src/repl_session.cpp
   src/line_input.cpp

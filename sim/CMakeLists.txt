@@ -10,6 +10,7 @@ add_library(ontoplan_sim
   src/kb_access.cpp
   src/perception.cpp
   src/mission_log.cpp
+  src/mission_log_reader.cpp
   src/goal_triage.cpp
   src/vehicle_model.cpp
   src/mission.cpp

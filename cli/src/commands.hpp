@@ -14,6 +14,7 @@ void addPddlCommand(CLI::App& app);
 void addPlanCommand(CLI::App& app);
 void addMissionCommand(CLI::App& app);
 void addExperimentCommand(CLI::App& app);
+void addReplayCommand(CLI::App& app);
 
 /// Thrown by a subcommand to exit with `code` after printing `message` (one line).
 struct CommandError {

@@ -19,6 +19,7 @@ int main(int argc, char** argv) {
   ontoplan::cli::addPlanCommand(app);
   ontoplan::cli::addMissionCommand(app);
   ontoplan::cli::addExperimentCommand(app);
+  ontoplan::cli::addReplayCommand(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

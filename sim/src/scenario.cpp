@@ -16,16 +16,16 @@ struct Checker {
   std::string file;
   std::vector<kb::Diagnostic> errors;
 
-  void error(const toml::node& at, std::string message) {
-    const auto& where = at.source().begin;
-    errors.push_back({file, static_cast<unsigned>(where.line), static_cast<unsigned>(where.column),
-                      std::move(message)});
+  void error(const toml::node& at, std::string message) { error(at.source(), std::move(message)); }
+  void error(const toml::source_region& at, std::string message) {
+    errors.push_back({file, static_cast<unsigned>(at.begin.line),
+                      static_cast<unsigned>(at.begin.column), std::move(message)});
   }
 
   void allowOnly(const toml::table& table, std::set<std::string> keys, const std::string& what) {
     for (const auto& [key, value] : table)
       if (!keys.count(std::string(key.str())))
-        error(value, "unknown key '" + std::string(key.str()) + "' in " + what);
+        error(key.source(), "unknown key '" + std::string(key.str()) + "' in " + what);
   }
 
   bool number(const toml::table& t, const char* key, double& out, double lo = -1e9,

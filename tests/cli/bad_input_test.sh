@@ -86,4 +86,20 @@ head -c 100 /dev/urandom > binary.plan
 rc=$(rc_of "$ontoplan" validate "$d" "$p" binary.plan)
 check "validate: a binary plan file" 1 "$rc"
 
+# The mission's scenario file and the mission log.
+: > empty.toml
+printf 'name = "x"\n[site]\nmin = [1.0, ' > truncated.toml
+printf '\xc0\xff\x00binary' > binary.toml
+printf 'name = "x"\nspeed = 3\n' > unknown.toml
+run "$ontoplan" mission -q empty.toml
+check "mission: empty scenario" "1 empty.toml:1:1: the mission needs exactly two [[vehicle]] entries (one lights while the other observes); found 0" "$rc $out"
+run "$ontoplan" mission -q truncated.toml
+check "mission: truncated scenario" "1 truncated.toml:3:13: Error while parsing array: encountered end-of-file" "$rc $out"
+run "$ontoplan" mission -q binary.toml
+check "mission: binary scenario" "1 binary.toml:1:1: Encountered invalid utf-8 sequence" "$rc $out"
+run "$ontoplan" mission -q unknown.toml
+check "mission: unknown key" "1 unknown.toml:2:1: unknown key 'speed' in the scenario" "$rc $out"
+run "$ontoplan" replay binary.toml
+check "replay: not a mission log" "1 ontoplan: error: binary.toml: not a mission log (file is not a database)" "$rc $out"
+
 finish

@@ -2,6 +2,8 @@
 // that must not replan.
 #include "ontoplan/sim/mission.hpp"
 
+#include "ontoplan/sim/mission_log.hpp"
+
 #include <gtest/gtest.h>
 
 #include <Eigen/Core>
@@ -106,6 +108,21 @@ TEST(Mission, FailuresAreReplannedAndLogged) {
   EXPECT_EQ(static_cast<std::size_t>(sqlite3_column_int(q, 0)), r.replans.at("failure"));
   sqlite3_finalize(q);
   sqlite3_close(db);
+  // Read back for a replay: in order, from the first ping to the end, one success or failure
+  // per executed action, at the times the mission gave.
+  const auto events = readMissionLog(o.logPath);
+  ASSERT_FALSE(events.empty());
+  EXPECT_EQ(events.front().kind, "ping");
+  EXPECT_EQ(events.back().kind, "end");
+  std::vector<double> ends;
+  for (std::size_t i = 0; i < events.size(); ++i) {
+    if (i > 0) EXPECT_LT(events[i - 1].sequence, events[i].sequence);
+    if (i > 0) EXPECT_LE(events[i - 1].time, events[i].time);
+    if (events[i].kind == "success" || events[i].kind == "failure") ends.push_back(events[i].time);
+  }
+  ASSERT_EQ(ends.size(), r.executed.size());
+  for (std::size_t i = 0; i < ends.size(); ++i) EXPECT_EQ(ends[i], r.executed[i].end);
+  EXPECT_THROW(readMissionLog(o.logPath + ".missing"), std::runtime_error);
 }
 
 TEST(Mission, StalledActionsTimeOutAndAreReplanned) {

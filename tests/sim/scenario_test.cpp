@@ -87,7 +87,7 @@ start = [0.0, 0.0]
 speed = -1.0
 )");
   ASSERT_EQ(errors.size(), 4u);
-  EXPECT_EQ(errors[0].format(), "s.toml:2:10: unknown key 'colour' in the scenario");
+  EXPECT_EQ(errors[0].format(), "s.toml:2:1: unknown key 'colour' in the scenario");
   EXPECT_EQ(errors[1].format(), "s.toml:4:9: range must be a number");
   EXPECT_EQ(errors[2].format(), "s.toml:6:9: start must be an array of 2 numbers");
   EXPECT_EQ(errors[3].format(), "s.toml:9:9: speed must be between 0.01 and 20");

@@ -1,0 +1,22 @@
+#pragma once
+// Reading a mission log back (the SQLite file `ontoplan mission --log` writes): its events in
+// the order they happened, to replay and inspect a mission afterwards.
+#include <string>
+#include <vector>
+
+namespace ontoplan::sim {
+
+/// One row of the log: mission time (s), what happened (ping, plan, dispatch, success,
+/// failure, timeout, cancelled, replan, goal unreachable, goals deferred, survey, end), the
+/// vehicle it concerns (or empty) and the details.
+struct LoggedEvent {
+  long long sequence = 0;
+  double time = 0;
+  std::string kind, vehicle, detail;
+};
+
+/// Every event of the log at `path`, in order. Throws std::runtime_error when the file cannot
+/// be read as a mission log.
+std::vector<LoggedEvent> readMissionLog(const std::string& path);
+
+}  // namespace ontoplan::sim
