@@ -92,7 +92,12 @@ add_executable(sim_tests
   sim/wall_segmentation_test.cpp
   sim/goal_triage_test.cpp
   sim/vehicle_model_test.cpp
+  sim/mission_log_crash_test.cpp
 )
 target_link_libraries(sim_tests PRIVATE ontoplan::sim ontoplan::kb SQLite::SQLite3 GTest::gtest_main)
-target_compile_definitions(sim_tests PRIVATE ONTOPLAN_SOURCE="${ONTOPLAN_SOURCE_DIR}")
+target_compile_definitions(sim_tests PRIVATE ONTOPLAN_SOURCE="${ONTOPLAN_SOURCE_DIR}"
+  ONTOPLAN_LOG_CRASH_WRITER="$<TARGET_FILE:log_crash_writer>")
+add_executable(log_crash_writer sim/log_crash_writer.cpp)
+target_link_libraries(log_crash_writer PRIVATE ontoplan::sim SQLite::SQLite3)
+add_dependencies(sim_tests log_crash_writer)
 gtest_discover_tests(sim_tests DISCOVERY_TIMEOUT 30 PROPERTIES TIMEOUT 600)

@@ -15,7 +15,8 @@ class MissionLog {
   MissionLog(const MissionLog&) = delete;
   MissionLog& operator=(const MissionLog&) = delete;
 
-  /// kind: ping, plan, dispatch, success, failure, replan, goal, end.
+  /// kind: ping, plan, dispatch, success, failure, timeout, cancelled, replan, goal
+  /// unreachable, goals deferred, survey, end (one SQLite transaction, durable on return).
   void event(double time, const std::string& kind, const std::string& vehicle,
              const std::string& detail);
 
