@@ -10,6 +10,7 @@ add_library(ontoplan_planner
   src/temporal_rpg.cpp
   src/relaxed_numeric.cpp
   src/search.cpp
+  src/redundant_steps.cpp
   src/hill_climbing.cpp
   src/lazy_best_first.cpp
   src/planner.cpp

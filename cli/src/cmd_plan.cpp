@@ -88,6 +88,7 @@ void addPlanCommand(CLI::App& app) {
               << pddl::formatNumber(s.totalSeconds) << " s";
     if (s.firstPlanSeconds >= 0)
       std::cerr << ", first plan at " << pddl::formatNumber(s.firstPlanSeconds) << " s";
+    if (s.redundantSteps > 0) std::cerr << ", " << s.redundantSteps << " redundant steps removed";
     std::cerr << '\n';
     if (s.invalidPlans > 0)
       std::cerr << "ontoplan: PLANNER BUG: " << s.invalidPlans

@@ -1,5 +1,7 @@
 #include "search.hpp"
 
+#include "redundant_steps.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -303,6 +305,7 @@ bool Search::accept(std::int64_t goal) {
         "planner bug: a plan failed validation: " + check.error + "\n" + pddl::writePlan(plan);
     return false;
   }
+  result_.stats.redundantSteps += detail::removeRedundantSteps(domain_, problem_, plan, vo);
   double makespan = 0;
   for (const auto& ps : plan.steps)
     makespan = std::max(makespan, ps.time + ps.duration.value_or(0));

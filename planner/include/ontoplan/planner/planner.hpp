@@ -38,6 +38,8 @@ struct PlannerStats {
   std::size_t expanded = 0, generated = 0, evaluated = 0, plansFound = 0;
   /// Plans the search produced that failed validation (a planner bug when not zero).
   std::size_t invalidPlans = 0;
+  /// Steps removed from the plans found because the plans were valid, and no worse, without.
+  std::size_t redundantSteps = 0;
   double groundingSeconds = 0, firstPlanSeconds = -1, totalSeconds = 0;
   double initialHeuristic = 0;
   std::size_t peakMemoryMB = 0;
