@@ -30,6 +30,14 @@ std::vector<std::int64_t> atMostOneGroups(const Task& task) {
     owned[f] = !o.empty();
     owner[f] = ownerIndex.emplace(o, ownerIndex.size()).first->second;
   }
+  // A predicate with two initial facts for one owner is in no at-most-one group (it would
+  // spoil any group it joined: "can_observe_pillar auv0 ..." beside "at auv0 wp0").
+  std::vector<char> several(predicateIndex.size(), 0);
+  {
+    std::map<std::pair<std::size_t, std::size_t>, int> count;
+    for (auto f : task.initialFacts)
+      if (owned[f] && ++count[{pred[f], owner[f]}] > 1) several[pred[f]] = 1;
+  }
   // Candidate groups: predicates exchanged for one owner by some action.
   std::vector<std::size_t> parent(predicateIndex.size());
   std::iota(parent.begin(), parent.end(), 0);
@@ -40,11 +48,12 @@ std::vector<std::int64_t> atMostOneGroups(const Task& task) {
   std::vector<char> linked(predicateIndex.size(), 0);
   for (const auto& a : task.actions)
     for (auto d : a.startEffects.del) {
-      if (!owned[d] || !std::binary_search(a.atStart.positive.begin(), a.atStart.positive.end(), d))
+      if (!owned[d] || several[pred[d]] ||
+          !std::binary_search(a.atStart.positive.begin(), a.atStart.positive.end(), d))
         continue;
       for (const auto* adds : {&a.startEffects.add, &a.endEffects.add})
         for (auto x : *adds)
-          if (owned[x] && owner[x] == owner[d]) {
+          if (owned[x] && !several[pred[x]] && owner[x] == owner[d]) {
             parent[find(pred[x])] = find(pred[d]);
             linked[pred[x]] = linked[pred[d]] = 1;
           }

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <fstream>
 #include <limits>
@@ -32,6 +33,8 @@ constexpr double kInfinity = std::numeric_limits<double>::infinity();
 /// Seconds an action may run past one and a half times its planned duration before the
 /// executor cancels it.
 constexpr double kTimeoutSlack = 10;
+/// Seconds between pings of a moving vehicle (and after each action it ends).
+constexpr double kPingInterval = 10;
 
 /// A simulated vehicle: where it really is, and which waypoint the knowledge base says.
 struct Vehicle {
@@ -115,6 +118,9 @@ class Mission {
   void complete(Step& s);
   /// The executor's timeout: stops a step that has run past its deadline.
   void cancel(Step& s);
+  /// Vehicles sense while they move: pings the moving vehicle due for one before `nextEvent`
+  /// (every kPingInterval s of a move) and checks the plan; false when none is due.
+  bool senseOnTheWay(double nextEvent);
   /// Stops a running step where the vehicle now is (a failure), without replanning yet.
   void stop(Step& s);
   /// A move whose roadmap edge has just been found blocked stops at once, not at the wall.
@@ -150,6 +156,7 @@ class Mission {
   std::optional<std::string> replanReason_;
   std::size_t stalled_ = 0, executedAtLastPlan_ = 0;
   std::vector<Eigen::Vector3d> pingOrigins_;
+  std::vector<double> lastPing_;  // per vehicle, when it last pinged
   /// Goals (PDDL text) no plan reaches even alone, with the reason; left out of every problem.
   std::vector<std::pair<std::string, std::string>> unreachable_;
   /// Goals (PDDL text) the current plan leaves for a later one.
@@ -180,6 +187,7 @@ void Mission::setUp() {
     tx.add({v.node, kb_.auv("inverseSpeed"), kb_.number(1.0 / spec.speed)});
     tx.commit();
     vehicles_.push_back(v);
+    lastPing_.push_back(0);
     placeVehicle(vehicles_.back(), "at", spec.name + "_start");
     result_.tracks[v.name].emplace_back(v.position.x(), v.position.y(), v.position.z(), 0);
   }
@@ -196,7 +204,30 @@ void Mission::placeVehicle(Vehicle& v, const std::string& relation, const std::s
   tx.commit();
 }
 
+bool Mission::senseOnTheWay(double nextEvent) {
+  Step* moving = nullptr;
+  double at = kInfinity;
+  for (auto& s : steps_)
+    if (s.state == Step::State::Running && detail::isMove(s.planned.action) &&
+        lastPing_[s.vehicle] + kPingInterval < at) {
+      at = lastPing_[s.vehicle] + kPingInterval;
+      moving = &s;
+    }
+  if (!moving || at >= nextEvent) return false;
+  now_ = std::max(now_, at);
+  Vehicle& v = vehicles_[moving->vehicle];
+  v.position = detail::positionDuring(moving->outcome, moving->startPosition, now_ - moving->start);
+  result_.tracks[v.name].emplace_back(v.position.x(), v.position.y(), v.position.z(), now_);
+  pingFrom(moving->vehicle);
+  if (!replanReason_) {
+    replanReason_ = planStillGood();
+    if (replanReason_ && replanReason_->starts_with("plan invalidated")) stopBlockedMoves();
+  }
+  return true;
+}
+
 void Mission::pingFrom(std::size_t i) {
+  lastPing_[i] = now_;
   pingOrigins_.push_back(vehicles_[i].position);
   const auto slices = scene_.ping(vehicles_[i].position, now_, rng_);
   const auto summary = perception_.ingest(slices);
@@ -679,6 +710,7 @@ MissionResult Mission::run() {
     if (next->eventTime() == kInfinity) {  // a light waiting for steps that can never start
       next->end = now_;
     }
+    if (senseOnTheWay(next->eventTime())) continue;
     now_ = std::max(now_, next->eventTime());
     if (next->deadline < next->end)
       cancel(*next);
