@@ -94,6 +94,7 @@ add_executable(sim_tests
   sim/goal_triage_test.cpp
   sim/vehicle_model_test.cpp
   sim/mission_log_crash_test.cpp
+  sim/perception_test.cpp
 )
 target_link_libraries(sim_tests PRIVATE ontoplan::sim ontoplan::kb SQLite::SQLite3 GTest::gtest_main)
 target_compile_definitions(sim_tests PRIVATE ONTOPLAN_SOURCE="${ONTOPLAN_SOURCE_DIR}"

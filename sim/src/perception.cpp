@@ -46,6 +46,7 @@ void Perception::addStartWaypoint(const std::string& name, const Eigen::Vector3d
   tx.commit();
   byName_[name] = added.front();
   nodeOf_[added.front()] = node;
+  names_[node] = name;
 }
 
 void Perception::buildRoadmap() {
@@ -62,6 +63,7 @@ void Perception::buildRoadmap() {
     assertPosition(tx, node, p.unaryExpr(&round2));
     byName_[name] = i;
     nodeOf_[i] = node;
+    names_[node] = name;  // the edges below are named before this transaction labels it
   }
   syncEdges(tx);
   tx.commit();

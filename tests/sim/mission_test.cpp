@@ -176,11 +176,7 @@ TEST(Mission, AStrongCurrentSlowsTheMovesButEveryGoalIsAchieved) {
   EXPECT_NE(r.missionTime, calm.missionTime);
 }
 
-// Disabled: a known bug (issue 7). Seen from 0.4 m the wall is in the world model and the world
-// model says the vehicle's edge is blocked (checked by hand), yet the roadmap keeps the edge
-// valid and the knowledge base keeps (connected ...), so the plan is not invalidated and the
-// simulated vehicle passes through the wall. To be found in the roadmap's edge bookkeeping.
-TEST(Mission, DISABLED_AWallOnTheRouteInvalidatesThePlan) {
+TEST(Mission, AWallOnTheRouteInvalidatesThePlan) {
   // Where the plan sends the vehicles when nothing is in the way: the longest move of all.
   Scenario s = tiny();
   const auto calm = runMission(s, options(true));
