@@ -10,6 +10,7 @@ add_library(ontoplan_kb
   src/triple_index.cpp
   src/store.cpp
   src/diagnostic.cpp
+  src/limits.cpp
   src/file_contents.cpp
   src/ntriples_parse.cpp
   src/turtle_parse.cpp

@@ -3,12 +3,17 @@
 
 #include "commands.hpp"
 #include "ontoplan/kb/diagnostic.hpp"
+#include "ontoplan/kb/limits.hpp"
 #include "ontoplan/reasoner/reasoner.hpp"
 
 int main(int argc, char** argv) {
   CLI::App app{"ontoplan: a knowledge engine that couples an ontology with a temporal planner"};
   app.require_subcommand(1);
   app.set_version_flag("--version", "ontoplan 0.1.0");
+  app.add_option_function<std::size_t>(
+         "--max-nesting", [](std::size_t depth) { ontoplan::kb::setMaxNesting(depth); },
+         "deepest nesting of brackets the parsers accept (default 1000)")
+      ->check(CLI::PositiveNumber);
   ontoplan::cli::addLoadCommand(app);
   ontoplan::cli::addExportCommand(app);
   ontoplan::cli::addQueryCommand(app);

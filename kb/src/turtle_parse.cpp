@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <cstring>
 
+#include "ontoplan/kb/limits.hpp"
 #include "ontoplan/kb/rdf_parse.hpp"
 
 namespace ontoplan::kb {
@@ -140,6 +141,35 @@ SerdStatus onError(void* handle, const SerdError* error) {
   return SERD_SUCCESS;
 }
 
+/// Where blank-node property lists and collections first nest deeper than `limit` (serd reads
+/// them recursively), outside strings, IRIs and comments; npos when they do not.
+std::size_t tooDeepAt(std::string_view text, std::size_t limit) {
+  std::size_t depth = 0;
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    const char c = text[i];
+    if (c == '#') {  // a comment to the end of the line
+      while (i < text.size() && text[i] != '\n') ++i;
+    } else if (c == '<') {  // an IRI (or a comparison-free '<' that serd will reject anyway)
+      while (i + 1 < text.size() && text[i + 1] != '>' && text[i + 1] != '\n') ++i;
+    } else if (c == '"' || c == '\'') {
+      const bool longString = text.substr(i, 3) == std::string(3, c);
+      const std::string_view close = longString ? std::string_view(&text[i], 3) : text.substr(i, 1);
+      i += longString ? 3 : 1;
+      while (i < text.size() && text.substr(i, close.size()) != close) {
+        if (text[i] == '\\') ++i;  // an escaped character
+        if (!longString && text[i] == '\n') break;
+        ++i;
+      }
+      i += close.size() - 1;
+    } else if (c == '[' || c == '(') {
+      if (++depth > limit) return i;
+    } else if ((c == ']' || c == ')') && depth > 0) {
+      --depth;
+    }
+  }
+  return std::string_view::npos;
+}
+
 }  // namespace
 
 std::vector<Diagnostic> parseTurtle(std::string_view text, std::string_view fileName,
@@ -156,7 +186,12 @@ std::vector<Diagnostic> parseTurtle(std::string_view text, std::string_view file
   target.blankPrefix.clear();
 
   std::string copy(text);  // serd reads a NUL-terminated string
-  if (copy.find('\0') != std::string::npos) {
+  const std::size_t deep = tooDeepAt(text, maxNesting());
+  if (deep != std::string_view::npos) {
+    sink.errors.push_back(diagnosticAt(sink.fileName, text, deep,
+                                       "blank nodes and collections nest deeper than " +
+                                           std::to_string(maxNesting()) + " (--max-nesting)"));
+  } else if (copy.find('\0') != std::string::npos) {
     sink.errors.push_back(
         diagnosticAt(sink.fileName, text, copy.find('\0'), "NUL byte in input (binary file?)"));
   } else {

@@ -2,6 +2,7 @@
 #include <boost/spirit/home/x3.hpp>
 
 #include "ontoplan/kb/diagnostic.hpp"
+#include "ontoplan/kb/limits.hpp"
 #include "sexpr.hpp"
 
 namespace ontoplan::pddl::detail {
@@ -19,7 +20,15 @@ SExprFile readSExpressions(std::string_view text, std::string_view file) {
   auto offsetOf = [base](auto it) { return static_cast<std::uint32_t>(&*it - base); };
 
   // Actions read the matched range from raw[]'s attribute.
+  const std::size_t maxDepth = kb::maxNesting();
+  bool tooDeep = false;
   auto onOpen = [&](auto& ctx) {
+    if (open.size() >= maxDepth && !tooDeep) {
+      tooDeep = true;  // the readers after the lexer recurse: refuse what would exhaust the stack
+      errors.push_back(kb::diagnosticAt(
+          file, text, offsetOf(x3::_attr(ctx).begin()),
+          "lists nest deeper than " + std::to_string(maxDepth) + " (--max-nesting)"));
+    }
     open.push_back(static_cast<std::uint32_t>(nodes.size()));
     nodes.push_back({SNode::Kind::List, offsetOf(x3::_attr(ctx).begin()), 0, 0});
   };

@@ -102,4 +102,17 @@ check "mission: unknown key" "1 unknown.toml:2:1: unknown key 'speed' in the sce
 run "$ontoplan" replay binary.toml
 check "replay: not a mission log" "1 ontoplan: error: binary.toml: not a mission log (file is not a database)" "$rc $out"
 
+# Nesting deeper than the parsers accept (--max-nesting, default 1000).
+python3 -c "
+open('deep.ttl', 'w').write('@prefix ex: <http://ex.org/> .\nex:a ex:p ' + '[ ex:p ' * 100000 + 'ex:b' + ' ]' * 100000 + ' .\n')
+open('deep.pddl', 'w').write('(define (domain d) (:requirements :strips) (:predicates (p)) (:action a :parameters () :precondition ' + '(and ' * 100000 + '(p)' + ')' * 100000 + ' :effect (p)))')"
+run "$ontoplan" load deep.ttl --db s.db
+check "load: nesting too deep" "1 deep.ttl:2:7011: blank nodes and collections nest deeper than 1000 (--max-nesting)" "$rc $out"
+cmp -s before.db s.db; check "load: the store is unchanged after too deep a file" 0 "$?"
+run "$ontoplan" plan deep.pddl deep.pddl
+check "plan: nesting too deep" "1 deep.pddl:1:5092: lists nest deeper than 1000 (--max-nesting)" "$rc $out"
+printf '(define (domain d) (:predicates (p)) (:action a :parameters () :precondition (and (and (and (p)))) :effect (p)))' > nested.pddl
+run "$ontoplan" --max-nesting 3 plan nested.pddl nested.pddl
+check "plan: --max-nesting sets the limit" "1 nested.pddl:1:83: lists nest deeper than 3 (--max-nesting)" "$rc $out"
+
 finish
