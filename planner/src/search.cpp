@@ -337,6 +337,8 @@ PlanResult Search::run() {
     if (!result_.plan) {
       result_.status = noPlan;
       if (result_.reason.empty() || noPlan != PlanStatus::Unsolvable) result_.reason = reason;
+    } else if (result_.reason.empty()) {
+      result_.reason = reason;  // what ended the anytime search
     }
     return result_;
   };

@@ -288,8 +288,13 @@ planner::PlanResult Mission::planWithRetries(const pddl::Problem& problem) {
     po.stop.nodeBudget *= 2;
     planned = planner::plan(domain_, problem, po);
   }
-  if (planned.status == planner::PlanStatus::TimeLimit && options_.planNodes > 0)
-    say("[" + fmt(now_) + " s] note: the time cap, not the node budget, ended this search");
+  if (options_.planNodes > 0 && planned.reason.starts_with("time limit")) {
+    const std::string note =
+        "the time cap, not the node budget, ended this search: from here "
+        "the mission depends on the machine's speed";
+    log_.event(now_, "note", "", note);
+    say("[" + fmt(now_) + " s] note: " + note);
+  }
   return planned;
 }
 

@@ -265,6 +265,18 @@ TEST(Mission, NothingInRangeMeansSurveyingUntilSomethingIsFound) {
   EXPECT_LT(empty.missionTime, 1000);
 }
 
+TEST(Mission, ASearchTheTimeCapEndsIsLoggedAsMachineDependent) {
+  MissionOptions o = options(true);
+  o.planTimeLimit = 1e-4;  // the cap, not the budget, ends every search
+  o.logPath = ::testing::TempDir() + "/mission_time_cap.db";
+  std::remove(o.logPath.c_str());
+  runMission(tiny(), o);
+  std::size_t notes = 0;
+  for (const auto& e : readMissionLog(o.logPath))
+    notes += e.kind == "note" && e.detail.find("time cap") != std::string::npos;
+  EXPECT_GE(notes, 1u);
+}
+
 TEST(Mission, AnEmptySiteHasNothingToDo) {
   Scenario s = tiny();
   s.pillars.clear();

@@ -57,7 +57,9 @@ const char* toString(PlanStatus s);
 
 struct PlanResult {
   PlanStatus status = PlanStatus::TimeLimit;
-  std::string reason;  // why there is no plan, or why search stopped
+  /// Why there is no plan; with a plan, what stopped the search for a better one (empty when
+  /// the search space was exhausted or only the first plan was asked for).
+  std::string reason;
   std::optional<pddl::Plan> plan;
   double makespan = 0;
   double metric = 0;
