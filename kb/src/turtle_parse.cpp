@@ -149,14 +149,14 @@ std::size_t tooDeepAt(std::string_view text, std::size_t limit) {
     const char c = text[i];
     if (c == '#') {  // a comment to the end of the line
       while (i < text.size() && text[i] != '\n') ++i;
-    } else if (c == '<') {  // an IRI (or a comparison-free '<' that serd will reject anyway)
+    } else if (c == '<') {  // an IRI
       while (i + 1 < text.size() && text[i + 1] != '>' && text[i + 1] != '\n') ++i;
     } else if (c == '"' || c == '\'') {
       const bool longString = text.substr(i, 3) == std::string(3, c);
       const std::string_view close = longString ? std::string_view(&text[i], 3) : text.substr(i, 1);
       i += longString ? 3 : 1;
       while (i < text.size() && text.substr(i, close.size()) != close) {
-        if (text[i] == '\\') ++i;  // an escaped character
+        if (text[i] == '\\' && i + 1 < text.size()) ++i;  // an escaped character
         if (!longString && text[i] == '\n') break;
         ++i;
       }
