@@ -52,8 +52,8 @@ void addMissionCommand(CLI::App& app) {
     std::string scenario, data, log, svg;
     bool noPillars = false, quiet = false;
     std::uint64_t seed = 0;
-    double planTime = 60;
-    std::size_t planNodes = 200000;
+    double planTime = sim::MissionOptions{}.planTimeLimit;
+    std::size_t planNodes = sim::MissionOptions{}.planNodes;
   };
   auto a = std::make_shared<Args>();
   cmd->add_option("scenario", a->scenario, "scenario file (TOML); default: the built-in one")
@@ -102,8 +102,8 @@ void addExperimentCommand(CLI::App& app) {
   struct Args {
     std::string csv, data;
     unsigned seeds = 2;
-    double planTime = 60;
-    std::size_t planNodes = 200000;
+    double planTime = sim::MissionOptions{}.planTimeLimit;
+    std::size_t planNodes = sim::MissionOptions{}.planNodes;
   };
   auto a = std::make_shared<Args>();
   cmd->add_option("--seeds", a->seeds, "seeds per scenario (default 2)")

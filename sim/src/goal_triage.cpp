@@ -6,6 +6,21 @@
 #include "ontoplan/pddl/writer.hpp"
 
 namespace ontoplan::sim::detail {
+namespace {
+
+/// The problem whose goal is the conjunction of the conjuncts listed in `texts` (or, with
+/// `listed` false, of those not listed).
+pddl::Problem keepingGoals(pddl::Problem problem, const std::vector<std::string>& texts,
+                           bool listed) {
+  pddl::Condition goal;  // a conjunction
+  for (const auto& c : goalConjuncts(problem))
+    if ((std::find(texts.begin(), texts.end(), pddl::toString(c)) != texts.end()) == listed)
+      goal.children.push_back(c);
+  problem.goal = std::move(goal);
+  return problem;
+}
+
+}  // namespace
 
 std::vector<pddl::Condition> goalConjuncts(const pddl::Problem& problem) {
   if (!problem.goal) return {};
@@ -37,24 +52,12 @@ std::vector<GoalVerdict> triageGoals(const pddl::Domain& domain, const pddl::Pro
 }
 
 pddl::Problem withGoals(pddl::Problem problem, const std::vector<std::string>& kept) {
-  pddl::Condition goal;  // a conjunction
-  for (const auto& c : goalConjuncts(problem))
-    if (std::find(kept.begin(), kept.end(), pddl::toString(c)) != kept.end())
-      goal.children.push_back(c);
-  problem.goal = std::move(goal);
-  return problem;
+  return keepingGoals(std::move(problem), kept, true);
 }
 
 pddl::Problem withoutGoals(pddl::Problem problem, const std::vector<std::string>& excluded) {
   if (!problem.goal || excluded.empty()) return problem;
-  const auto out = [&](const pddl::Condition& c) {
-    return std::find(excluded.begin(), excluded.end(), pddl::toString(c)) != excluded.end();
-  };
-  if (problem.goal->kind == pddl::Condition::Kind::And)
-    std::erase_if(problem.goal->children, out);
-  else if (out(*problem.goal))
-    problem.goal = pddl::Condition{};  // an empty conjunction: nothing left to achieve
-  return problem;
+  return keepingGoals(std::move(problem), excluded, false);
 }
 
 }  // namespace ontoplan::sim::detail

@@ -105,9 +105,9 @@ class Mission {
   }
   bool replan(const std::string& reason);
   planner::PlanResult planWithRetries(const pddl::Problem& problem);
-  /// Nothing found to inspect yet: a problem that sends each vehicle to the waypoint furthest
+  /// Nothing found to inspect yet: a goal that sends each vehicle to the waypoint furthest
   /// from every place a ping was taken, while one is more than 70% of the sonar range away.
-  std::optional<pddl::Problem> surveyProblem();
+  std::optional<pddl::Condition> surveyGoal();
   /// No plan reaches every goal: leave out the goals proved unreachable (reported), and plan
   /// for fewer goals at a time.
   planner::PlanResult planForFewerGoals(const pddl::Problem& problem, planner::PlanResult failed);
@@ -126,6 +126,9 @@ class Mission {
   void stopBlockedMoves();
   /// After a step ended (done, failed or cancelled): ping, progress, and whether to replan.
   void afterAction(const Step& s, const std::optional<std::string>& failure);
+  /// Unless a replan is due already: one is, for `failure` or when the rest of the plan no
+  /// longer holds (then moves on blocked edges stop).
+  void checkPlan(const std::optional<std::string>& failure);
   std::optional<std::string> planStillGood();
   /// The goals the knowledge base holds now.
   struct GoalCount {
@@ -218,10 +221,7 @@ bool Mission::senseOnTheWay(double nextEvent) {
   v.position = detail::positionDuring(moving->outcome, moving->startPosition, now_ - moving->start);
   result_.tracks[v.name].emplace_back(v.position.x(), v.position.y(), v.position.z(), now_);
   pingFrom(moving->vehicle);
-  if (!replanReason_) {
-    replanReason_ = planStillGood();
-    if (replanReason_ && replanReason_->starts_with("plan invalidated")) stopBlockedMoves();
-  }
+  checkPlan(std::nullopt);
   return true;
 }
 
@@ -298,7 +298,7 @@ planner::PlanResult Mission::planWithRetries(const pddl::Problem& problem) {
   return planned;
 }
 
-std::optional<pddl::Problem> Mission::surveyProblem() {
+std::optional<pddl::Condition> Mission::surveyGoal() {
   pddl::Condition goal;  // a conjunction
   std::set<std::string> chosen;
   for (const auto& v : vehicles_) {
@@ -323,9 +323,7 @@ std::optional<pddl::Problem> Mission::surveyProblem() {
     goal.children.push_back(std::move(at));
   }
   if (goal.children.empty()) return std::nullopt;
-  auto problem = compile().problem;
-  problem.goal = std::move(goal);
-  return problem;
+  return goal;
 }
 
 planner::PlanResult Mission::planForFewerGoals(const pddl::Problem& problem,
@@ -391,17 +389,17 @@ bool Mission::replan(const std::string& reason) {
     say("[" + fmt(now_) + " s] replan: " + reason);
   }
   const auto before = goals();
-  std::optional<pddl::Problem> survey;
+  std::optional<pddl::Condition> survey;
   if (before.open.empty()) {  // every reachable goal achieved, or nothing found to inspect
     if (before.total > 0) return false;
-    survey = surveyProblem();
+    survey = surveyGoal();
     if (!survey) {
       say("[" + fmt(now_) + " s] nothing to inspect: the site is surveyed and no structure was " +
           "detected");
       return false;
     }
-    log_.event(now_, "survey", "", "nothing found yet: " + pddl::toString(*survey->goal));
-    say("[" + fmt(now_) + " s] nothing found yet: surveying " + pddl::toString(*survey->goal));
+    log_.event(now_, "survey", "", "nothing found yet: " + pddl::toString(*survey));
+    say("[" + fmt(now_) + " s] nothing found yet: surveying " + pddl::toString(*survey));
   }
   const auto compiled = compile();
   if (const char* dump = std::getenv("ONTOPLAN_MISSION_DUMP")) {
@@ -409,9 +407,11 @@ bool Mission::replan(const std::string& reason) {
     out << compiled.text;
   }
   const auto begin = std::chrono::steady_clock::now();
-  auto planned = planWithRetries(survey ? *survey : compiled.problem);
-  // No plan for all goals: find the ones no plan reaches even alone, report and leave them out,
-  // and plan for the rest.
+  pddl::Problem problem = compiled.problem;
+  if (survey) problem.goal = *survey;
+  auto planned = planWithRetries(problem);
+  // No plan for all goals: leave out those proved unreachable (reported), and plan for fewer
+  // goals at a time.
   deferred_.clear();
   if (!planned.plan && !survey) planned = planForFewerGoals(compiled.problem, std::move(planned));
   const double seconds =
@@ -424,8 +424,8 @@ bool Mission::replan(const std::string& reason) {
     for (auto& g : goals().open)
       result_.unachieved.push_back(g + ": no plan reaches it (" + planned.reason + ")");
     if (survey)
-      result_.unachieved.push_back("survey " + pddl::toString(*survey->goal) +
-                                   ": no plan reaches it (" + planned.reason + ")");
+      result_.unachieved.push_back("survey " + pddl::toString(*survey) + ": no plan reaches it (" +
+                                   planned.reason + ")");
     return false;
   }
   std::ostringstream text;
@@ -558,10 +558,7 @@ void Mission::stopBlockedMoves() {
     if (s.state != Step::State::Running || a.args.size() < 3 ||
         (a.action != "do_hover_fast" && a.action != "do_hover_controlled"))
       continue;
-    const auto edge = [&](const std::string& x, const std::string& y) {
-      return kb_.has(kb_.mission("e_" + x + "_" + y), kb_.type(), kb_.auv("Edge"));
-    };
-    if (edge(a.args[1], a.args[2]) || edge(a.args[2], a.args[1])) continue;
+    if (perception_.hasEdge(a.args[1], a.args[2])) continue;
     stop(s);
     log_.event(now_, "cancelled", vehicles_[s.vehicle].name, describe(a) + ": its edge is blocked");
     say("[" + fmt(now_) + " s] " + vehicles_[s.vehicle].name + " STOPPED " + describe(a) +
@@ -579,6 +576,10 @@ void Mission::afterAction(const Step& s, const std::optional<std::string>& failu
                                                     : "FAILED ") +
       describe(s.planned) + " | goals " + std::to_string(count.achieved) + "/" +
       std::to_string(count.total));
+  checkPlan(failure);
+}
+
+void Mission::checkPlan(const std::optional<std::string>& failure) {
   if (replanReason_) return;
   replanReason_ = failure ? failure : planStillGood();
   if (replanReason_ && replanReason_->starts_with("plan invalidated")) stopBlockedMoves();

@@ -289,4 +289,9 @@ std::optional<kb::TermId> Perception::waypointNode(const std::string& name) cons
   return node->second;
 }
 
+bool Perception::hasEdge(const std::string& a, const std::string& b) const {
+  const auto from = waypointNode(a), to = waypointNode(b);
+  return from && to && (edges_.count({*from, *to}) || edges_.count({*to, *from}));
+}
+
 }  // namespace ontoplan::sim

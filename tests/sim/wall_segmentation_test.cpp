@@ -25,64 +25,70 @@ double distanceToPillar(const Scenario& s, const Eigen::Vector2d& c) {
   return best;
 }
 
-TEST(WallSegmentation, WallEndsAndCornersAreNeverCircles) {
-  const Scenario s = site();
+/// A place in the open the site is pinged from, and the circles its slices give.
+struct Vantage {
+  Eigen::Vector3d origin;
+  std::vector<geometry::CircleCandidate> circles;
+};
+
+/// Every point of a 3 m grid at the travel depth at least 1.5 m from any structure, pinged once
+/// and each slice segmented (with the sensor's origin, as the perception bridge does).
+std::vector<Vantage> vantagePoints(const Scenario& s, std::uint64_t seed) {
   TrueScene world(s);
-  std::mt19937_64 rng(7);
+  std::mt19937_64 rng(seed);
   geometry::SegmentationOptions options;
   options.maxRadius = 5;
-  std::size_t wallCircles = 0, vantagePoints = 0;
-  std::string where;
+  std::vector<Vantage> out;
   for (double x = -18; x <= 18; x += 3)
     for (double y = -18; y <= 18; y += 3) {
-      const Eigen::Vector3d origin(x, y, -6);
-      if (world.clearance(origin, 0) < 1.5) continue;
-      ++vantagePoints;
-      options.origin = origin.head<2>();
-      for (const auto& slice : world.ping(origin, 0, rng))
-        for (const auto& c : geometry::segmentCircles(slice.points, options))
-          if (distanceToPillar(s, c.fit.centre) > 0.5) {
-            ++wallCircles;
-            where += " (" + std::to_string(c.fit.centre.x()) + ", " +
-                     std::to_string(c.fit.centre.y()) + ") r " + std::to_string(c.fit.radius) +
-                     " from (" + std::to_string(x) + ", " + std::to_string(y) + ");";
-          }
+      Vantage v{{x, y, -6}, {}};
+      if (world.clearance(v.origin, 0) < 1.5) continue;
+      options.origin = v.origin.head<2>();
+      for (const auto& slice : world.ping(v.origin, 0, rng))
+        for (auto& c : geometry::segmentCircles(slice.points, options))
+          v.circles.push_back(std::move(c));
+      out.push_back(std::move(v));
     }
-  EXPECT_GT(vantagePoints, 100u);
+  return out;
+}
+
+TEST(WallSegmentation, WallEndsAndCornersAreNeverCircles) {
+  const Scenario s = site();
+  const auto vantages = vantagePoints(s, 7);
+  std::size_t wallCircles = 0;
+  std::string where;
+  for (const auto& v : vantages)
+    for (const auto& c : v.circles)
+      if (distanceToPillar(s, c.fit.centre) > 0.5) {
+        ++wallCircles;
+        where += " (" + std::to_string(c.fit.centre.x()) + ", " + std::to_string(c.fit.centre.y()) +
+                 ") r " + std::to_string(c.fit.radius) + " from (" + std::to_string(v.origin.x()) +
+                 ", " + std::to_string(v.origin.y()) + ");";
+      }
+  EXPECT_GT(vantages.size(), 100u);
   EXPECT_EQ(wallCircles, 0u) << where;
 }
 
 TEST(WallSegmentation, PillarsInClearViewAreFound) {
   const Scenario s = site();
   TrueScene world(s);
-  std::mt19937_64 rng(8);
-  geometry::SegmentationOptions options;
-  options.maxRadius = 5;
   std::size_t views = 0, found = 0;
-  for (double x = -18; x <= 18; x += 3)
-    for (double y = -18; y <= 18; y += 3) {
-      const Eigen::Vector3d origin(x, y, -6);
-      if (world.clearance(origin, 0) < 1.5) continue;
-      const auto slices = world.ping(origin, 0, rng);
-      for (const auto& p : s.pillars) {
-        const Eigen::Vector3d centre(p.centre.x(), p.centre.y(), -6);
-        const double range = (centre - origin).norm();
-        // In range and in the open: nothing within 2 m of the line of sight but the pillar.
-        if (range > 12) continue;
-        bool open = true;
-        for (double t = 0; t < range - p.radius - 0.1; t += 0.1) {
-          const Eigen::Vector3d q = origin + (centre - origin) * (t / range);
-          open = open && world.clearance(q, 0) >= std::min(2.0, range - t - p.radius) - 1e-6;
-        }
-        if (!open) continue;
-        ++views;
-        bool seen = false;
-        options.origin = origin.head<2>();
-        for (const auto& slice : slices)
-          for (const auto& c : geometry::segmentCircles(slice.points, options))
-            seen = seen || (c.fit.centre - p.centre).norm() < 0.5;
-        found += seen;
+  for (const auto& v : vantagePoints(s, 8))
+    for (const auto& p : s.pillars) {
+      const Eigen::Vector3d centre(p.centre.x(), p.centre.y(), -6);
+      const double range = (centre - v.origin).norm();
+      // In range and in the open: nothing within 2 m of the line of sight but the pillar.
+      if (range > 12) continue;
+      bool open = true;
+      for (double t = 0; t < range - p.radius - 0.1; t += 0.1) {
+        const Eigen::Vector3d q = v.origin + (centre - v.origin) * (t / range);
+        open = open && world.clearance(q, 0) >= std::min(2.0, range - t - p.radius) - 1e-6;
       }
+      if (!open) continue;
+      ++views;
+      bool seen = false;
+      for (const auto& c : v.circles) seen = seen || (c.fit.centre - p.centre).norm() < 0.5;
+      found += seen;
     }
   EXPECT_GT(views, 20u);
   EXPECT_GE(static_cast<double>(found), 0.95 * static_cast<double>(views))

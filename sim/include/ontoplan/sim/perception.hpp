@@ -42,6 +42,8 @@ class Perception {
   std::optional<Eigen::Vector3d> waypointPosition(const std::string& name) const;
   /// The knowledge-base node of the waypoint of this PDDL name.
   std::optional<kb::TermId> waypointNode(const std::string& name) const;
+  /// Whether the knowledge base holds a roadmap edge between the waypoints of these names.
+  bool hasEdge(const std::string& a, const std::string& b) const;
   const geometry::WorldModel& world() const { return world_; }
   const geometry::Roadmap& roadmap() const { return *roadmap_; }
   const geometry::CircleMerger& circles() const { return merger_; }
