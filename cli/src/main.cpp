@@ -13,7 +13,7 @@ int main(int argc, char** argv) {
   app.add_option_function<std::size_t>(
          "--max-nesting", [](std::size_t depth) { ontoplan::kb::setMaxNesting(depth); },
          "deepest nesting of brackets the parsers accept (default 1000)")
-      ->check(CLI::PositiveNumber);
+      ->check(CLI::Range(std::size_t{1}, std::size_t{1000000}));
   ontoplan::cli::addLoadCommand(app);
   ontoplan::cli::addExportCommand(app);
   ontoplan::cli::addQueryCommand(app);
