@@ -60,15 +60,23 @@ int main(int argc, char** argv) {
   auto domain = pddl::parseDomain(kDomain, "chain.pddl");
   std::string text = problem(n);
   double mb = static_cast<double>(text.size()) / 1e6;
-  double best = 1e9;
-  for (int rep = 0; rep < 3; ++rep) {
+  // The first parse of a process touches fresh memory (page faults: some 8 us per 4 KiB page on
+  // this VM class); the later ones reuse the heap the first one freed. Both are printed.
+  double first = 0, best = 1e9;
+  for (int rep = 0; rep < 4; ++rep) {
     auto t0 = Clock::now();
     auto p = pddl::parseProblem(text, domain, "big.pddl");
-    best = std::min(best, since(t0));
+    double t = since(t0);
+    if (rep == 0)
+      first = t;
+    else
+      best = std::min(best, t);
     if (p.init.empty()) return 1;
   }
-  std::printf("parse + check of a %.1f MB problem (%zu waypoints): %.3f s = %.1f MB/s\n", mb, n,
-              best, mb / best);
+  std::printf(
+      "parse + check of a %.1f MB problem (%zu waypoints): %.3f s = %.1f MB/s (best of 3 "
+      "after the first); first parse of the process %.3f s = %.1f MB/s\n",
+      mb, n, best, mb / best, first, mb / first);
 
   // A 1,000-step plan along the chain.
   std::string small = problem(1001);

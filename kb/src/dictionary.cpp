@@ -5,7 +5,7 @@
 #include <functional>
 #include <stdexcept>
 
-#include "huge_pages.hpp"
+#include "ontoplan/kb/huge_pages.hpp"
 #include "ontoplan/kb/vocabulary.hpp"
 
 namespace ontoplan::kb {

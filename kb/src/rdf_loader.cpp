@@ -1,7 +1,7 @@
 #include <algorithm>
 
-#include "huge_pages.hpp"
 #include "ontoplan/kb/file_contents.hpp"
+#include "ontoplan/kb/huge_pages.hpp"
 
 #include "ontoplan/kb/rdf_io.hpp"
 

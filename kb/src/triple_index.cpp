@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <iterator>
 
-#include "huge_pages.hpp"
+#include "ontoplan/kb/huge_pages.hpp"
 
 namespace ontoplan::kb {
 

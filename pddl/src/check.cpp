@@ -1,6 +1,7 @@
 #include "ontoplan/pddl/check.hpp"
 
 #include <algorithm>
+#include <functional>
 #include <map>
 #include <set>
 #include <unordered_map>
@@ -76,8 +77,10 @@ class Checker {
       for (const auto& t : o.types) checkType(t, o.pos);
     }
     durative_ = false;
-    std::unordered_map<std::string, double> valued;
-    for (const auto& e : p.init) {
+    auto conflicting = conflictingValues(p.init);
+    auto nextConflict = conflicting.begin();
+    for (std::size_t k = 0; k < p.init.size(); ++k) {
+      const auto& e = p.init[k];
       switch (e.kind) {
         case InitElement::Kind::Fact:
         case InitElement::Kind::Timed:
@@ -85,16 +88,15 @@ class Checker {
           if (e.kind == InitElement::Kind::Timed && !declares({"timed-initial-literals"}))
             error(e.pos, "timed initial literals need the :timed-initial-literals requirement");
           break;
-        case InitElement::Kind::FluentValue: {
+        case InitElement::Kind::FluentValue:
           checkAtom(e.atom, functions_, "function");
-          std::string key = e.atom.name;
-          for (const auto& a : e.atom.args) key += " " + a.name;
-          // The same value twice is harmless (PANDORA's Mission0 repeats distances).
-          auto [it, fresh] = valued.emplace(key, e.value);
-          if (!fresh && it->second != e.value)
+          if (nextConflict != conflicting.end() && *nextConflict == k) {
+            std::string key = e.atom.name;
+            for (const auto& a : e.atom.args) key += " " + a.name;
             error(e.pos, "(" + key + ") is given two different values");
+            ++nextConflict;
+          }
           break;
-        }
       }
     }
     if (p.goal) checkCondition(*p.goal, false, false);
@@ -103,6 +105,47 @@ class Checker {
   }
 
  private:
+  // The init elements (indexes, ascending) that give a fluent a value other than the one an
+  // earlier element gave it; the same value twice is harmless (PANDORA's Mission0 repeats
+  // distances). Sorting by a hash of the fluent keeps this free of a string key per element.
+  static std::vector<std::size_t> conflictingValues(const std::vector<InitElement>& init) {
+    auto hashOf = [](const Atom& a) {
+      std::size_t h = std::hash<std::string>{}(a.name);
+      for (const auto& t : a.args) h = h * 1000003u ^ std::hash<std::string>{}(t.name);
+      return h;
+    };
+    auto sameFluent = [](const Atom& a, const Atom& b) {
+      if (a.name != b.name || a.args.size() != b.args.size()) return false;
+      for (std::size_t i = 0; i < a.args.size(); ++i)
+        if (a.args[i].name != b.args[i].name) return false;
+      return true;
+    };
+    std::vector<std::pair<std::size_t, std::size_t>> keyed;  // (hash, index)
+    for (std::size_t k = 0; k < init.size(); ++k)
+      if (init[k].kind == InitElement::Kind::FluentValue)
+        keyed.emplace_back(hashOf(init[k].atom), k);
+    std::sort(keyed.begin(), keyed.end());
+    std::vector<std::size_t> out;
+    for (std::size_t g = 0; g < keyed.size();) {
+      std::size_t end = g + 1;
+      while (end < keyed.size() && keyed[end].first == keyed[g].first) ++end;
+      // Within a group of equal hashes, each element is compared with the earliest element
+      // naming the same fluent (hash collisions between different fluents are told apart).
+      for (std::size_t i = g + 1; i < end; ++i) {
+        const auto& e = init[keyed[i].second];
+        for (std::size_t j = g; j < i; ++j) {
+          const auto& first = init[keyed[j].second];
+          if (!sameFluent(first.atom, e.atom)) continue;
+          if (first.value != e.value) out.push_back(keyed[i].second);
+          break;
+        }
+      }
+      g = end;
+    }
+    std::sort(out.begin(), out.end());
+    return out;
+  }
+
   void error(SourcePos pos, std::string msg) {
     errors_.push_back({file_, pos.line, pos.column, std::move(msg)});
   }

@@ -1,5 +1,7 @@
 #include "reader.hpp"
 
+#include "ontoplan/kb/huge_pages.hpp"
+
 #include <cctype>
 #include <charconv>
 #include <cstdlib>
@@ -21,8 +23,21 @@ std::optional<Comparison> comparisonOf(std::string_view s) {
   return std::nullopt;
 }
 
+// A number token as the lexer matched it (-?digits[.digits]).
 double toNumber(std::string_view s) {
-  return std::strtod(std::string(s).c_str(), nullptr);
+  double v = 0;
+  std::from_chars(s.data(), s.data() + s.size(), v);
+  return v;
+}
+
+bool equalsIgnoringCase(std::string_view s, std::string_view lowerCase) {
+  if (s.size() != lowerCase.size()) return false;
+  for (std::size_t k = 0; k < s.size(); ++k) {
+    char c = s[k];
+    if (c >= 'A' && c <= 'Z') c = static_cast<char>(c - 'A' + 'a');
+    if (c != lowerCase[k]) return false;
+  }
+  return true;
 }
 
 }  // namespace
@@ -504,13 +519,26 @@ InitElement Reader::initElement(Index i) const {
   InitElement e;
   e.pos = pos(i);
   if (!isList(i)) fail(i, "expected a fact in parentheses");
-  // Most elements are plain facts: read them without building the list of children.
-  if (i + 1 < node(i).end && node(i + 1).kind == SNode::Kind::Symbol) {
-    std::string head = lower(text(i + 1));
-    bool plain = head != "=" && head != "not" &&
-                 !(head == "at" && node(i + 1).end < node(i).end &&
-                   node(node(i + 1).end).kind == SNode::Kind::Number);
-    if (plain) {
+  // Most elements are plain facts or (= (f args) number): read those without building the
+  // list of children or lower-casing the head.
+  const Index end = node(i).end;
+  if (i + 1 < end && node(i + 1).kind == SNode::Kind::Symbol) {
+    std::string_view head = text(i + 1);
+    const Index second = node(i + 1).end;
+    if (head == "=") {
+      if (second < end && isList(second)) {
+        const Index third = node(second).end;
+        if (third + 1 == end && node(third).kind == SNode::Kind::Number) {
+          e.kind = InitElement::Kind::FluentValue;
+          e.atom = atom(second, false);
+          e.valueText = std::string(text(third));
+          e.value = toNumber(text(third));
+          return e;
+        }
+      }
+    } else if (!equalsIgnoringCase(head, "not") &&
+               !(equalsIgnoringCase(head, "at") && second < end &&
+                 node(second).kind == SNode::Kind::Number)) {
       e.atom = atom(i, false);
       return e;
     }
@@ -578,7 +606,7 @@ Problem Reader::problem() {
       } else if (key == "objects") {
         p.objects = typedList({items.begin() + 1, items.end()}, false);
       } else if (key == "init") {
-        p.init.reserve(p.init.size() + items.size());  // large problems: no regrowth copies
+        kb::detail::reserveHuge(p.init, p.init.size() + items.size());  // no regrowth copies
         for (std::size_t k = 1; k < items.size(); ++k) {
           try {
             p.init.push_back(initElement(items[k]));

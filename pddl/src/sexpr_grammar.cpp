@@ -2,6 +2,7 @@
 #include <boost/spirit/home/x3.hpp>
 
 #include "ontoplan/kb/diagnostic.hpp"
+#include "ontoplan/kb/huge_pages.hpp"
 #include "ontoplan/kb/limits.hpp"
 #include "sexpr.hpp"
 
@@ -13,7 +14,7 @@ SExprFile readSExpressions(std::string_view text, std::string_view file) {
   SExprFile out;
   out.text = text;
   auto& nodes = out.nodes;
-  nodes.reserve(text.size() / 5 + 16);
+  kb::detail::reserveHuge(nodes, text.size() / 5 + 16);
   std::vector<std::uint32_t> open;
   std::vector<kb::Diagnostic> errors;
   const char* base = text.data();

@@ -214,6 +214,18 @@ TEST(PddlParser, ProblemErrorsAgainstTheDomain) {
              "p.pddl:5:30: undefined constant or object 'v9'"}));
 }
 
+// A fluent given a value again: the same value is harmless, another one is an error at each
+// later element that differs from the first value; fluents with other arguments are separate.
+TEST(PddlParser, ReportsEachConflictingFluentValueInFileOrder) {
+  auto e = errorsOf(kSmallDomain, R"((define (problem p) (:domain t)
+  (:objects w1 w2 w3 - waypoint)
+  (:init (= (d w1 w2) 3) (= (d w2 w1) 4) (= (d w1 w2) 3) (= (D W1 W2) 5)
+         (= (d w2 w1) 4) (= (d w1 w3) 1) (= (d w1 w2) 6) (= (d w1 w3) 1.0)))
+)");
+  EXPECT_EQ(e, (std::vector<std::string>{"p.pddl:3:58: (d w1 w2) is given two different values",
+                                         "p.pddl:4:42: (d w1 w2) is given two different values"}));
+}
+
 // The real benchmark files: every IPC temporal domain and problem, and the PANDORA domains of
 // the paper's authors, parse, check, and survive a round trip. Skipped without ../shared.
 TEST(PddlConformance, IpcAndPandoraFilesLoadAndRoundTrip) {

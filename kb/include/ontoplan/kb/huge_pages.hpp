@@ -1,13 +1,17 @@
 #pragma once
-// Transparent huge pages for the store's big arrays (internal to kb).
+// Transparent huge pages for big arrays (the store's indexes, the PDDL reader's node and init
+// arrays).
 //
 // Loading a million triples touches some 100 MB of fresh memory; with 4 KiB pages the page
 // faults and TLB misses cost as much as the parsing (measured: 1.07 s vs 0.65 s per 1M
-// triples). Debian's default THP mode is "madvise", so large buffers are advised explicitly.
+// triples); on this VM class a first touch costs some 8 us per 4 KiB page, so a 37 MB PDDL
+// problem spent 0.5 of its 1.1 s parse in page faults. Debian's default THP mode is "madvise",
+// so large buffers are advised explicitly.
 #include <sys/mman.h>
 
 #include <cstddef>
 #include <cstdint>
+#include <iterator>
 
 namespace ontoplan::kb::detail {
 
@@ -26,7 +30,7 @@ void reserveHuge(Container& c, std::size_t n) {
   Container fresh;
   fresh.reserve(n);
   adviseHugePages(fresh.data(), n * sizeof(*fresh.data()));
-  fresh.insert(fresh.end(), c.begin(), c.end());
+  fresh.insert(fresh.end(), std::make_move_iterator(c.begin()), std::make_move_iterator(c.end()));
   c.swap(fresh);
 }
 
