@@ -9,7 +9,7 @@ cmake --preset default > /dev/null
 cmake --build --preset default --target ontoplan > /dev/null
 ontoplan=build/default/cli/ontoplan
 mkdir -p out
-rm -f out/mission.db out/mission.db-wal out/mission.db-shm
+rm -f out/mission.db out/mission.db-wal out/mission.db-shm out/mission-kb.db*
 
-"$ontoplan" mission "$@" --log out/mission.db --svg out/mission.svg
+"$ontoplan" mission "$@" --log out/mission.db --kb out/mission-kb.db --svg out/mission.svg
 echo "(the mission log: sqlite3 out/mission.db 'SELECT time, kind, vehicle, detail FROM events')"

@@ -1,4 +1,4 @@
-// ontoplan mission [SCENARIO] [--no-pillars] [--seed N] [--log FILE] [--svg FILE]
+// ontoplan mission [SCENARIO] [--no-pillars] [--seed N] [--log FILE] [--kb FILE] [--svg FILE]
 // ontoplan experiment [--seeds N] [--csv FILE]
 #include <cstdio>
 #include <fstream>
@@ -49,7 +49,7 @@ void addMissionCommand(CLI::App& app) {
   auto* cmd = app.add_subcommand(
       "mission", "Run the simulated two-AUV inspection mission (closed loop, with replanning)");
   struct Args {
-    std::string scenario, data, log, svg;
+    std::string scenario, data, log, kb, svg;
     bool noPillars = false, quiet = false;
     std::uint64_t seed = 0;
     double planTime = sim::MissionOptions{}.planTimeLimit;
@@ -62,6 +62,8 @@ void addMissionCommand(CLI::App& app) {
                 "without pillar knowledge: inspect every circle point by point");
   auto* seed = cmd->add_option("--seed", a->seed, "random seed (default: the scenario's)");
   cmd->add_option("--log", a->log, "write the mission log to this SQLite file");
+  cmd->add_option("--kb", a->kb,
+                  "keep the knowledge base in this new SQLite file (one transaction per ping)");
   cmd->add_option("--svg", a->svg, "write a top view and a Gantt chart to this SVG file");
   addPlanningOptions(cmd, a->planNodes, a->planTime);
   cmd->add_option("--data-dir", a->data, "folder with rules/auv and pddl/domains");
@@ -74,6 +76,7 @@ void addMissionCommand(CLI::App& app) {
     if (seed->count()) options.seed = a->seed;
     options.dataDir = dataDir(a->data);
     options.logPath = a->log;
+    options.kbPath = a->kb;
     options.planTimeLimit = a->planTime;
     options.planNodes = a->planNodes;
     if (!a->quiet) options.progress = [](const std::string& line) { std::puts(line.c_str()); };

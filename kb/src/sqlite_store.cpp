@@ -123,8 +123,26 @@ SqliteStore::SqliteStore(const std::string& path, Store& store, Durability durab
 }
 
 SqliteStore::~SqliteStore() {
-  store_.setJournal(nullptr);
+  try {
+    store_.setJournal(nullptr);  // writes an open group: the store in memory has its commits
+  } catch (...) {
+  }
   if (db_) sqlite3_close(db_);
+}
+
+void SqliteStore::beginGroup() {
+  exec("BEGIN IMMEDIATE");
+  inGroup_ = true;
+}
+
+void SqliteStore::endGroup() {
+  if (!inGroup_) return;
+  inGroup_ = false;
+  if (sqlite3_exec(db_, "COMMIT", nullptr, nullptr, nullptr) != SQLITE_OK) {
+    std::string msg = sqlite3_errmsg(db_);
+    sqlite3_exec(db_, "ROLLBACK", nullptr, nullptr, nullptr);
+    throw std::runtime_error(path_ + ": cannot write the group of commits: " + msg);
+  }
 }
 
 void SqliteStore::exec(const char* sql) {
@@ -178,7 +196,7 @@ void SqliteStore::load() {
 }
 
 void SqliteStore::persist(const Store& store, const ChangeEvent& change) {
-  exec("BEGIN IMMEDIATE");
+  exec(inGroup_ ? "SAVEPOINT one_commit" : "BEGIN IMMEDIATE");
   try {
     const Dictionary& dict = store.dictionary();
     if (change.firstNewTerm < dict.size()) {
@@ -237,9 +255,12 @@ void SqliteStore::persist(const Store& store, const ChangeEvent& change) {
     Statement rev(db_, "UPDATE meta SET value = ?1 WHERE key = 'revision'");
     rev.bind(1, std::to_string(change.revision));
     rev.run();
-    exec("COMMIT");
+    exec(inGroup_ ? "RELEASE one_commit" : "COMMIT");
   } catch (...) {
-    sqlite3_exec(db_, "ROLLBACK", nullptr, nullptr, nullptr);
+    if (inGroup_)
+      sqlite3_exec(db_, "ROLLBACK TO one_commit; RELEASE one_commit", nullptr, nullptr, nullptr);
+    else
+      sqlite3_exec(db_, "ROLLBACK", nullptr, nullptr, nullptr);
     throw;
   }
 }

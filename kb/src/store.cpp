@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <iterator>
+#include <stdexcept>
+#include <utility>
 
 namespace ontoplan::kb {
 
@@ -69,6 +71,37 @@ const ChangeEvent& Transaction::commit() {
 }
 
 Store::Store() : prefixes_(PrefixMap::withStandardPrefixes()) {}
+
+void Store::setJournal(CommitJournal* journal) {
+  if (openGroups_ > 0 && journal)
+    throw std::logic_error("a journal cannot be attached while a commit group is open");
+  if (openGroups_ > 0 && journal_) journal_->endGroup();  // the journal is going away
+  journal_ = journal;
+}
+
+CommitGroup::CommitGroup(Store& store) : store_(&store) {
+  if (store_->openGroups_++ == 0 && store_->journal_) {
+    try {
+      store_->journal_->beginGroup();
+    } catch (...) {
+      --store_->openGroups_;
+      throw;
+    }
+  }
+}
+
+void CommitGroup::close() {
+  if (!store_) return;
+  Store* store = std::exchange(store_, nullptr);
+  if (--store->openGroups_ == 0 && store->journal_) store->journal_->endGroup();
+}
+
+CommitGroup::~CommitGroup() {
+  try {
+    close();
+  } catch (...) {  // destructors do not throw: a caller that must know calls close()
+  }
+}
 
 Store::SubscriptionId Store::subscribe(Subscriber fn) {
   auto id = nextSubscription_++;

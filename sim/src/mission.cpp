@@ -14,6 +14,7 @@
 #include "goal_triage.hpp"
 #include "kb_access.hpp"
 #include "mission_log.hpp"
+#include "ontoplan/kb/sqlite_store.hpp"
 #include "ontoplan/pddl/kb_compiler.hpp"
 #include "ontoplan/pddl/parser.hpp"
 #include "ontoplan/pddl/validator.hpp"
@@ -146,6 +147,7 @@ class Mission {
   TrueScene scene_;
   std::mt19937_64 rng_;
   kb::Store store_;
+  std::unique_ptr<kb::SqliteStore> kbFile_;  // persists store_ when options_.kbPath is set
   Perception perception_;
   detail::MissionLog log_;
   detail::KbAccess kb_;
@@ -167,6 +169,13 @@ class Mission {
 };
 
 void Mission::setUp() {
+  if (!options_.kbPath.empty()) {
+    kbFile_ = std::make_unique<kb::SqliteStore>(options_.kbPath, store_);
+    if (store_.size() != 0 || store_.revision() != 0)
+      throw std::runtime_error(options_.kbPath + ": already holds a knowledge base (revision " +
+                               std::to_string(store_.revision()) +
+                               "); a mission starts from an empty one: remove it or name another");
+  }
   auto rules = rules::parseRuleFile(options_.dataDir + "/rules/auv/mission.rules");
   if (!options_.pillarKnowledge)
     std::erase_if(rules.rules, [](const rules::Rule& r) { return r.name == "pillar"; });

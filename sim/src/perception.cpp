@@ -118,7 +118,9 @@ PingSummary Perception::ingest(const std::vector<SonarSlice>& slices) {
   }
   // Three commits, each on what the reasoner derived from the one before: the circles (their
   // inspection points and strategic waypoints follow), the roadmap at those places with its
-  // edges (the views follow), and the views the map shows occluded.
+  // edges (the views follow), and the views the map shows occluded. They persist as one: a
+  // store on disk holds a ping entirely or not at all.
+  kb::CommitGroup ping(store_);
   {
     auto tx = store_.begin();
     syncCircles(tx);
@@ -133,6 +135,7 @@ PingSummary Perception::ingest(const std::vector<SonarSlice>& slices) {
     tx.commit();
   }
   summary.blockedViews = syncViews();
+  ping.close();
   summary.circles = merger_.tracks().size();
   summary.waypoints = byName_.size();
   summary.edges = edges_.size();

@@ -74,6 +74,71 @@ TEST(SqliteStore, ReopenGivesTheIdenticalStore) {
   EXPECT_EQ(again.revision(), 4u);
 }
 
+// The commits of a group reach the disk together: a reader opening the file while the group is
+// open sees the store as it was before it (a nested group writes nothing of its own); once the
+// outer group closes, the file holds every commit, and reopens as the identical store.
+TEST(SqliteStore, ACommitGroupReachesTheDiskAsOne) {
+  TempDb db;
+  Store store;
+  SqliteStore disk(db.path.string(), store);
+  auto iri = [](int i) { return Term::iri("http://ex.org/n" + std::to_string(i)); };
+  auto commit = [&](int i, bool add) {
+    auto tx = store.begin();
+    if (add)
+      tx.add(iri(i), iri(100), iri(101));
+    else
+      tx.remove(iri(i), iri(100), iri(101));
+    tx.commit();
+  };
+  auto onDisk = [&] {
+    Store other;
+    SqliteStore reader(db.path.string(), other);
+    return std::pair<std::size_t, Revision>{other.size(), other.revision()};
+  };
+  commit(0, true);
+  using Seen = std::pair<std::size_t, Revision>;
+  {
+    CommitGroup group(store);
+    for (int i = 1; i <= 3; ++i) commit(i, true);
+    EXPECT_EQ(store.size(), 4u);  // applied in memory one by one
+    EXPECT_EQ(store.revision(), 4u);
+    EXPECT_EQ(onDisk(), (Seen{1, 1}));
+    {
+      CommitGroup inner(store);
+      commit(0, false);
+      inner.close();
+    }
+    EXPECT_EQ(onDisk(), (Seen{1, 1}));
+    group.close();
+  }
+  EXPECT_EQ(onDisk(), (Seen{3, 5}));
+  commit(4, true);  // after the group, each commit is written by itself again
+  EXPECT_EQ(onDisk(), (Seen{4, 6}));
+  Store again;
+  SqliteStore reopened(db.path.string(), again);
+  EXPECT_EQ(ntriples(again), ntriples(store));
+}
+
+// A store on disk that goes away inside a group writes what the group committed so far: the
+// file never lags behind what the store in memory was told.
+TEST(SqliteStore, ClosingTheDatabaseInsideAGroupWritesIt) {
+  TempDb db;
+  Store store;
+  {
+    auto disk = std::make_unique<SqliteStore>(db.path.string(), store);
+    CommitGroup group(store);
+    auto tx = store.begin();
+    tx.add(Term::iri("http://ex.org/a"), Term::iri("http://ex.org/p"), Term::literal("v"));
+    tx.commit();
+    disk.reset();
+    group.close();
+  }
+  Store again;
+  SqliteStore reopened(db.path.string(), again);
+  EXPECT_EQ(again.size(), 1u);
+  EXPECT_EQ(again.revision(), 1u);
+}
+
 TEST(SqliteStore, APrefixOnlyChangeIsCommittedAndPersisted) {
   TempDb db;
   {

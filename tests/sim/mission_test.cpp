@@ -2,6 +2,7 @@
 // that must not replan.
 #include "ontoplan/sim/mission.hpp"
 
+#include "ontoplan/kb/sqlite_store.hpp"
 #include "ontoplan/sim/mission_log.hpp"
 
 #include <gtest/gtest.h>
@@ -74,6 +75,29 @@ TEST(Mission, PillarKnowledgeObservesThePillarUnderLight) {
   // Nothing changed that the plan needed: no replan.
   EXPECT_TRUE(r.replans.empty());
   EXPECT_GT(r.missionTime, 0);
+}
+
+// With a file for the knowledge base, the mission's store is on disk at the end, derived facts
+// included (the observed pillar; that a ping's commits reach the disk as one is kb's
+// SqliteStore.ACommitGroupReachesTheDiskAsOne). A file that holds knowledge is refused.
+TEST(Mission, TheKnowledgeBasePersistsPingByPing) {
+  MissionOptions o = options(true);
+  o.kbPath = ::testing::TempDir() + "/mission_kb.db";
+  for (const char* suffix : {"", "-wal", "-shm"}) std::remove((o.kbPath + suffix).c_str());
+  const auto r = runMission(tiny(), o);
+  EXPECT_TRUE(r.complete);
+  kb::Store store;
+  { kb::SqliteStore file(o.kbPath, store); }
+  const auto id = [&](const std::string& iri) { return store.lookup(kb::Term::iri(iri)); };
+  const kb::TermId type = id("http://www.w3.org/1999/02/22-rdf-syntax-ns#type");
+  const kb::TermId observed = id("http://ontoplan.org/auv#ObservedPillar");
+  ASSERT_NE(observed, kb::kNoTerm);
+  std::size_t pillarsObserved = 0;
+  auto cursor = store.match({kb::kAny, type, observed});
+  for (kb::Triple t; cursor.next(t);) ++pillarsObserved;
+  EXPECT_EQ(pillarsObserved, 1u);
+  EXPECT_GT(store.graph(kb::Graph::Derived).size(), 0u);
+  EXPECT_THROW(runMission(tiny(), o), std::runtime_error);  // holds a knowledge base now
 }
 
 TEST(Mission, WithoutPillarKnowledgeEveryInspectionPointIsObserved) {

@@ -29,6 +29,10 @@ class SqliteStore : public CommitJournal {
   SqliteStore& operator=(const SqliteStore&) = delete;
 
   void persist(const Store& store, const ChangeEvent& change) override;
+  /// One SQLite transaction for the whole group; each commit in it is a savepoint, so a commit
+  /// that fails to persist is undone alone (and the store stays as it was before it).
+  void beginGroup() override;
+  void endGroup() override;
   const std::string& path() const { return path_; }
 
  private:
@@ -38,6 +42,7 @@ class SqliteStore : public CommitJournal {
   std::string path_;
   Store& store_;
   sqlite3* db_ = nullptr;
+  bool inGroup_ = false;
 };
 
 }  // namespace ontoplan::kb

@@ -21,6 +21,27 @@ class CommitJournal {
  public:
   virtual ~CommitJournal() = default;
   virtual void persist(const Store& store, const ChangeEvent& change) = 0;
+  /// The commits persisted between these two calls reach the disk together (see CommitGroup).
+  virtual void beginGroup() {}
+  virtual void endGroup() {}
+};
+
+/// A scope whose commits persist as one: while it is open the journal keeps every commit in one
+/// durable transaction, written when the group closes, so that a crash leaves the store on disk
+/// as it was before the group or after it, never in between (a sonar ping's circles, its
+/// roadmap and its views, each with what the reasoner derived from it). Commits are still
+/// applied and published one by one, in memory. Groups nest; the outermost one writes.
+/// close() reports a failed write; the destructor closes an open group and cannot.
+class CommitGroup {
+ public:
+  explicit CommitGroup(Store& store);
+  ~CommitGroup();
+  CommitGroup(const CommitGroup&) = delete;
+  CommitGroup& operator=(const CommitGroup&) = delete;
+  void close();
+
+ private:
+  Store* store_;
 };
 
 /// Which of the store's two graphs a triple belongs to: what was said (loaded files, sensors,
@@ -119,7 +140,8 @@ class Store {
   /// A maintainer (the reasoner) runs after every subscriber has seen a commit, and may commit
   /// a follow-up transaction of its own; that one is delivered in order, as the next revision.
   SubscriptionId addCommitHook(Subscriber fn);
-  void setJournal(CommitJournal* journal) { journal_ = journal; }
+  /// Attaches (or, with nullptr, detaches) the journal; not while a CommitGroup is open.
+  void setJournal(CommitJournal* journal);
 
   /// Replaces the whole content at a given revision without publishing (used when reopening
   /// a persisted store).
@@ -131,6 +153,7 @@ class Store {
 
  private:
   friend class Transaction;
+  friend class CommitGroup;
   struct Batch {
     std::vector<Triple> assertedAdds, assertedRemoves, derivedAdds, derivedRemoves;
   };
@@ -142,6 +165,7 @@ class Store {
   Revision revision_ = 0;
   std::size_t persistedTerms_ = 0;
   CommitJournal* journal_ = nullptr;
+  std::size_t openGroups_ = 0;
   std::vector<std::pair<SubscriptionId, Subscriber>> subscribers_;
   std::vector<std::pair<SubscriptionId, Subscriber>> hooks_;
   SubscriptionId nextSubscription_ = 1;

@@ -31,6 +31,10 @@ struct MissionOptions {
   std::string dataDir;
   /// SQLite mission log; empty: none.
   std::string logPath;
+  /// SQLite file that keeps the mission's knowledge base (asserted and derived triples), each
+  /// ping's changes written as one transaction; empty: the knowledge base lives in memory only.
+  /// The file must be new or hold an empty store: a mission starts from no knowledge.
+  std::string kbPath;
   /// Called with each line of progress.
   std::function<void(const std::string&)> progress;
 };
