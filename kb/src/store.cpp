@@ -18,15 +18,16 @@ void Transaction::remove(const Term& s, const Term& p, const Term& o) {
   remove(Triple{ids[0], ids[1], ids[2]});
 }
 
-void Transaction::addAll(std::vector<Triple> triples) {
+void Transaction::addAll(std::vector<Triple> triples, Graph g) {
   if (!ops_.empty()) {  // keep call order with the operations already queued
-    for (const auto& t : triples) add(t);
+    for (const auto& t : triples) add(t, g);
     return;
   }
-  if (bulk_.empty()) {
-    bulk_ = std::move(triples);
+  auto& bulk = g == Graph::Asserted ? bulk_ : bulkDerived_;
+  if (bulk.empty()) {
+    bulk = std::move(triples);
   } else {
-    bulk_.insert(bulk_.end(), triples.begin(), triples.end());
+    bulk.insert(bulk.end(), triples.begin(), triples.end());
   }
 }
 
@@ -35,6 +36,8 @@ const ChangeEvent& Transaction::commit() {
   // Bulk additions precede every queued operation.
   batch.assertedAdds = std::move(bulk_);
   bulk_.clear();
+  batch.derivedAdds = std::move(bulkDerived_);
+  bulkDerived_.clear();
   // Without removals the order of operations cannot matter (adding twice is adding once; a
   // triple added to both graphs is sorted out by apply), so no sort is needed: the reasoner
   // commits millions of derived additions this way.
@@ -45,10 +48,12 @@ const ChangeEvent& Transaction::commit() {
   } else {
     // Mixed batch: per graph, the last operation on each triple wins.
     std::vector<Op> all;
-    all.reserve(batch.assertedAdds.size() + ops_.size());
+    all.reserve(batch.assertedAdds.size() + batch.derivedAdds.size() + ops_.size());
     for (const auto& t : batch.assertedAdds) all.push_back({t, true, Graph::Asserted});
+    for (const auto& t : batch.derivedAdds) all.push_back({t, true, Graph::Derived});
     all.insert(all.end(), ops_.begin(), ops_.end());
     batch.assertedAdds.clear();
+    batch.derivedAdds.clear();
     std::vector<std::size_t> order(all.size());
     for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
     auto key = [&](std::size_t i) { return std::pair{all[i].graph, all[i].t}; };

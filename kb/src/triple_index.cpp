@@ -82,6 +82,8 @@ void countingSort(const std::vector<std::uint32_t>& in, std::vector<std::uint32_
 }  // namespace
 
 void radixSortSpo(std::vector<Triple>& triples, std::size_t idLimit) {
+  // Often sorted already (a closure handed over, a delta that was compacted): one linear pass.
+  if (std::is_sorted(triples.begin(), triples.end(), SpoLess{})) return;
   if (triples.size() < 2048) {
     std::sort(triples.begin(), triples.end(), SpoLess{});
     return;

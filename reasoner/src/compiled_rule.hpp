@@ -125,7 +125,9 @@ class Joiner {
     rule_ = &rule;
     delta_ = delta;
     deltaAtom_ = deltaAtom;
+    if (hasAnAtomWithoutFacts(rule, row)) return;
     const auto& plan = delta ? rule.plans[deltaAtom] : rule.plans.back();
+    forgetProbes(plan.size());
     step(plan, 0, row, onMatch);
   }
   /// Evaluates the body with `row` already binding some variables (a conclusion to check):
@@ -137,6 +139,7 @@ class Joiner {
     rule_ = &rule;
     delta_ = nullptr;
     deltaAtom_ = 0;
+    forgetProbes(rule.body.size() + rule.builtins.size());
     std::size_t best = rule.body.size();
     std::size_t bestSize = 0;
     for (std::size_t i = 0; i < rule.body.size(); ++i) {
@@ -152,6 +155,19 @@ class Joiner {
   }
 
  private:
+  // A body atom that nothing matches, whatever the other atoms bind (RDFS's (?p rdfs:domain ?c)
+  // on data without domains), makes the rule fire never: one index range each, before walking
+  // a delta of a million facts to probe it for each. The delta atom looks at the delta only.
+  bool hasAnAtomWithoutFacts(const CompiledRule& rule, const std::vector<kb::TermId>& row) const {
+    for (std::size_t i = 0; i < rule.body.size(); ++i) {
+      const Atom& a = rule.body[i];
+      kb::TriplePattern q{lookupValue(a.s, row), lookupValue(a.p, row), lookupValue(a.o, row)};
+      const bool fromDelta = delta_ && i == deltaAtom_;
+      if ((fromDelta ? delta_->estimate(q) : all_.estimate(q)) == 0) return true;
+    }
+    return false;
+  }
+
   kb::TermId value(const Slot& s, const std::vector<kb::TermId>& row) const {
     return s.isVar ? row[s.var] : s.id;
   }
@@ -201,8 +217,23 @@ class Joiner {
       auto c = delta_->match(q);
       kb::Triple t;
       while (c.next(t)) visit(t);
-    } else {
+    } else if (k == 0) {
       all_.forEach(q, visit);
+    } else {
+      // Consecutive probes at one step often ask the same (the delta walks in index order:
+      // RDFS's types of one class in a row, each probing that class's superclasses), and the
+      // facts do not change during a join: the last probe's matches are replayed.
+      Probe& probe = probes_[k];
+      if (!probe.valid || probe.q.s != q.s || probe.q.p != q.p || probe.q.o != q.o) {
+        probe.hits.clear();
+        all_.forEach(q, [&](const kb::Triple& t) {
+          probe.hits.push_back(t);
+          return true;
+        });
+        probe.q = q;
+        probe.valid = true;
+      }
+      for (std::size_t h = 0; h < probe.hits.size(); ++h) visit(probe.hits[h]);
     }
     if (bindS) row[a.s.var] = kb::kAny;
     if (bindP) row[a.p.var] = kb::kAny;
@@ -257,8 +288,19 @@ class Joiner {
     scratch_.release(mark);
   }
 
+  struct Probe {
+    kb::TriplePattern q;
+    std::vector<kb::Triple> hits;
+    bool valid = false;
+  };
+  void forgetProbes(std::size_t steps) {
+    if (probes_.size() < steps) probes_.resize(steps);
+    for (auto& p : probes_) p.valid = false;
+  }
+
   kb::Dictionary& dict_;
   const FactView& all_;
+  std::vector<Probe> probes_;  // per plan step: the last probe and its matches
   NumberScratch scratch_;
   SkolemOrigins* origins_;
   const CompiledRule* rule_ = nullptr;

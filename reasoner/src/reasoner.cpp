@@ -7,6 +7,7 @@
 #include <set>
 
 #include "compiled_rule.hpp"
+#include "ontoplan/kb/huge_pages.hpp"
 
 namespace ontoplan::reasoner {
 
@@ -70,8 +71,13 @@ struct Reasoner::Impl {
    public:
     Conclusions(const Impl& impl, const FactView& all) : impl_(impl), all_(all) {}
     std::vector<Triple>& buffer() { return items_; }
-    // Keeps the buffer bounded; call after each match.
+    // Keeps the buffer bounded; call after each match. A buffer that outgrows its first block
+    // gets one of the bound's size at once, on huge pages: no regrowth copies of millions of
+    // conclusions, nor a page fault per 4 KiB of them.
     void maybeCompact() {
+      if (items_.capacity() - items_.size() < kHeadroom && items_.capacity() < limit_ &&
+          items_.size() >= kSmall)
+        kb::detail::reserveHuge(items_, limit_ + kHeadroom);
       if (items_.size() >= limit_) {
         compact();
         limit_ = std::max(limit_, 2 * items_.size());
@@ -91,6 +97,7 @@ struct Reasoner::Impl {
     }
     const Impl& impl_;
     const FactView& all_;
+    static constexpr std::size_t kSmall = 1 << 14, kHeadroom = 64;
     std::vector<Triple> items_;
     std::size_t limit_ = 1 << 22;
   };
@@ -166,11 +173,11 @@ struct Reasoner::Impl {
   }
 
   // Commits the difference between the store's derived graph and `target`.
-  ReasonerStats commitDerived(const std::vector<Triple>& add, const std::vector<Triple>& remove) {
+  ReasonerStats commitDerived(std::vector<Triple> add, const std::vector<Triple>& remove) {
     ReasonerStats st;
     auto tx = store.begin();
+    tx.addAll(std::move(add), kb::Graph::Derived);  // before the removals: they are disjoint
     for (const auto& t : remove) tx.remove(t, kb::Graph::Derived);
-    for (const auto& t : add) tx.add(t, kb::Graph::Derived);
     committing = true;
     try {
       const auto& ev = tx.commit();
@@ -198,7 +205,7 @@ struct Reasoner::Impl {
       std::set_difference(current.begin(), current.end(), target.begin(), target.end(),
                           std::back_inserter(remove));
     }
-    auto st = commitDerived(add, remove);
+    auto st = commitDerived(std::move(add), remove);
     st.rounds = rounds;
     return st;
   }
@@ -425,7 +432,7 @@ struct Reasoner::Impl {
                         std::back_inserter(remove));
     for (const auto& t : back)
       if (!derived.contains(t)) add.push_back(t);
-    auto st = commitDerived(add, remove);
+    auto st = commitDerived(std::move(add), remove);
     st.rounds = rounds;
     return st;
   }

@@ -58,21 +58,23 @@ class Transaction {
   void add(const Triple& t, Graph g = Graph::Asserted) { ops_.push_back({t, true, g}); }
   void add(TermId s, TermId p, TermId o) { add(Triple{s, p, o}); }
   void add(const Term& s, const Term& p, const Term& o);
-  /// Adds many asserted triples at once (a bulk load), without per-triple bookkeeping.
-  void addAll(std::vector<Triple> triples);
+  /// Adds many triples at once (a bulk load, a reasoner's closure), without per-triple
+  /// bookkeeping; they precede the operations queued after them.
+  void addAll(std::vector<Triple> triples, Graph g = Graph::Asserted);
   void remove(const Triple& t, Graph g = Graph::Asserted) { ops_.push_back({t, false, g}); }
   void remove(const Term& s, const Term& p, const Term& o);
   /// Declares (or redeclares) a prefix as part of this transaction.
   void declarePrefix(std::string prefix, std::string iri) {
     prefixes_.emplace_back(std::move(prefix), std::move(iri));
   }
-  std::size_t pending() const { return ops_.size() + bulk_.size(); }
+  std::size_t pending() const { return ops_.size() + bulk_.size() + bulkDerived_.size(); }
   /// Applies the batch, bumps the revision and publishes one ChangeEvent. A batch that changes
   /// nothing (no triple, no prefix) keeps the revision and publishes nothing. Returns the event.
   const ChangeEvent& commit();
   void clear() {
     ops_.clear();
     bulk_.clear();
+    bulkDerived_.clear();
     prefixes_.clear();
   }
 
@@ -84,7 +86,7 @@ class Transaction {
   };
   Store* store_;
   std::vector<Op> ops_;
-  std::vector<Triple> bulk_;
+  std::vector<Triple> bulk_, bulkDerived_;
   std::vector<std::pair<std::string, std::string>> prefixes_;
   ChangeEvent last_;
 };
