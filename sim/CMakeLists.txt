@@ -14,6 +14,8 @@ add_library(ontoplan_sim
   src/goal_triage.cpp
   src/vehicle_model.cpp
   src/mission.cpp
+  src/mission_planning.cpp
+  src/mission_dispatch.cpp
   src/svg_report.cpp
 )
 target_include_directories(ontoplan_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

@@ -1,0 +1,218 @@
+// Dispatch of the plan's steps: their dependencies, start, end, cancellation, and the check
+// that the rest of the plan still holds after each change.
+#include "mission_executor.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "ontoplan/pddl/validator.hpp"
+
+namespace ontoplan::sim::detail {
+
+void Mission::dependencies() {
+  const auto shares = [](const pddl::PlanStep& a, const pddl::PlanStep& b) {
+    if (!a.args.empty() && !b.args.empty() && a.args[0] == b.args[0]) return true;  // vehicle
+    for (std::size_t i = 1; i < a.args.size(); ++i)
+      for (std::size_t j = 1; j < b.args.size(); ++j)
+        if (a.args[i] == b.args[j]) return true;
+    return false;
+  };
+  for (std::size_t j = 0; j < steps_.size(); ++j)
+    for (std::size_t i = 0; i < steps_.size(); ++i) {
+      if (i == j) continue;
+      const auto& a = steps_[i].planned;
+      const auto& b = steps_[j].planned;
+      const double aEnd = a.time + a.duration.value_or(0);
+      // Plan order with ties broken by position, so that no two steps wait for each other.
+      const bool before = a.time < b.time || (a.time == b.time && i < j);
+      if (!shares(a, b) || !before) continue;
+      if (aEnd <= b.time + 1e-6) {
+        steps_[j].afterEnd.push_back(i);
+      } else if (b.time < aEnd && a.args[0] != b.args[0]) {
+        // b runs inside a on another vehicle (observing under a's light).
+        steps_[j].afterStart.push_back(i);
+        if (steps_[i].flexible) steps_[i].holdsFor.push_back(j);
+      }
+    }
+}
+
+bool Mission::startable(const Step& s) const {
+  // The plan's own order, not a vehicle's being busy: a vehicle may hold several lights at
+  // once (steps the plan runs concurrently on one vehicle share no ordering).
+  if (s.state != Step::State::Pending) return false;
+  for (auto i : s.afterEnd)
+    if (steps_[i].state != Step::State::Done) return false;
+  for (auto i : s.afterStart)
+    if (steps_[i].state != Step::State::Running && steps_[i].state != Step::State::Done)
+      return false;
+  return true;
+}
+
+void Mission::start(Step& s) {
+  Vehicle& v = vehicles_[s.vehicle];
+  s.state = Step::State::Running;
+  s.start = now_;
+  const auto& a = s.planned;
+  const std::string& target = detail::isMove(a.action) ? a.args.back()
+                              : a.args.size() > 1      ? a.args[1]
+                                                       : "";
+  const auto goal = perception_.waypointPosition(target).value_or(v.position);
+  s.outcome = detail::simulateAction(a.action, v.position, goal, v.speed, v.drift, scenario_, rng_);
+  s.success = s.outcome.success;
+  s.startPosition = v.position;
+  s.end = s.flexible || s.outcome.stalls ? kInfinity : now_ + s.outcome.duration;
+  // Every action but a light (which the executor ends itself) has a deadline: half as long
+  // again as planned, and 10 s more.
+  if (!s.flexible) s.deadline = now_ + 1.5 * a.duration.value_or(0) + kTimeoutSlack;
+  log_.event(now_, "dispatch", v.name, describe(a) + " planned at " + fmt(a.time, 3));
+}
+
+void Mission::stop(Step& s) {
+  Vehicle& v = vehicles_[s.vehicle];
+  const auto& a = s.planned;
+  s.end = now_;
+  s.success = false;
+  s.state = Step::State::Failed;
+  v.position = detail::positionDuring(s.outcome, s.startPosition, now_ - s.start);
+  result_.tracks[v.name].emplace_back(v.position.x(), v.position.y(), v.position.z(), now_);
+  // Stopped on the way: near whichever end of the move is closer.
+  std::string nearest = a.args.size() > 1 ? a.args[1] : "";
+  if (detail::isMove(a.action) && a.args.size() > 2) {
+    const auto from = perception_.waypointPosition(a.args[1]);
+    const auto to = perception_.waypointPosition(a.args[2]);
+    if (from && to && (*to - v.position).norm() < (*from - v.position).norm()) nearest = a.args[2];
+  }
+  if (!nearest.empty()) placeVehicle(v, "near", nearest);
+  result_.executed.push_back({v.name, a.action, a.args, s.start, s.end, false});
+}
+
+void Mission::cancel(Step& s) {
+  stop(s);
+  const auto& a = s.planned;
+  const std::string what = describe(a) + " by " + vehicles_[s.vehicle].name + " cancelled after " +
+                           fmt(now_ - s.start) + " s (planned " + fmt(a.duration.value_or(0)) +
+                           " s)";
+  log_.event(now_, "timeout", vehicles_[s.vehicle].name, what);
+  afterAction(s, "timeout: " + what);
+}
+
+void Mission::stopBlockedMoves() {
+  for (auto& s : steps_) {
+    const auto& a = s.planned;
+    if (s.state != Step::State::Running || a.args.size() < 3 ||
+        (a.action != "do_hover_fast" && a.action != "do_hover_controlled"))
+      continue;
+    if (perception_.hasEdge(a.args[1], a.args[2])) continue;
+    stop(s);
+    log_.event(now_, "cancelled", vehicles_[s.vehicle].name, describe(a) + ": its edge is blocked");
+    say("[" + fmt(now_) + " s] " + vehicles_[s.vehicle].name + " STOPPED " + describe(a) +
+        ": its edge is blocked");
+  }
+}
+
+void Mission::afterAction(const Step& s, const std::optional<std::string>& failure) {
+  const Vehicle& v = vehicles_[s.vehicle];
+  pingFrom(s.vehicle);
+  const auto count = goals();
+  say("[" + fmt(now_) + " s] " + v.name + " " +
+      (s.success                                    ? "done "
+       : failure && failure->starts_with("timeout") ? "TIMED OUT "
+                                                    : "FAILED ") +
+      describe(s.planned) + " | goals " + std::to_string(count.achieved) + "/" +
+      std::to_string(count.total));
+  checkPlan(failure);
+}
+
+void Mission::checkPlan(const std::optional<std::string>& failure) {
+  if (replanReason_) return;
+  replanReason_ = failure ? failure : planStillGood();
+  if (replanReason_ && replanReason_->starts_with("plan invalidated")) stopBlockedMoves();
+}
+
+std::optional<std::string> Mission::planStillGood() {
+  // The rest of the plan (running and pending steps, at their planned times) must still be
+  // valid from what the knowledge base now says, and reach its goals.
+  pddl::Plan rest;
+  double first = kInfinity;
+  for (const auto& s : steps_)
+    if (s.state == Step::State::Pending || s.state == Step::State::Running)
+      first = std::min(first, s.planned.time);
+  if (first == kInfinity) return std::nullopt;
+  for (const auto& s : steps_)
+    if (s.state == Step::State::Pending || s.state == Step::State::Running) {
+      pddl::PlanStep step = s.planned;
+      step.time -= first;
+      rest.steps.push_back(step);
+    }
+  const auto compiled = compile();
+  const auto verdict =
+      pddl::validate(domain_, detail::withoutGoals(compiled.problem, deferred_), rest);
+  if (verdict.valid) return std::nullopt;
+  if (verdict.error.find("goal") != std::string::npos) return "new goals: " + verdict.error;
+  return "plan invalidated: " + verdict.error;
+}
+
+void Mission::complete(Step& s) {
+  Vehicle& v = vehicles_[s.vehicle];
+  const auto& a = s.planned;
+  s.end = now_;
+  v.position = s.outcome.endPosition;
+  result_.tracks[v.name].emplace_back(v.position.x(), v.position.y(), v.position.z(), now_);
+  if (a.action == "observe_pillar" && s.success) {
+    // Only under another vehicle's light for the whole observation, shone from an oblique
+    // angle where the vehicles really are.
+    bool lit = false;
+    const auto pillar = kb_.position(kb_.mission(a.args[2]));
+    for (const auto& other : steps_)
+      if (other.planned.action == "illuminate_pillar" && other.vehicle != s.vehicle &&
+          other.planned.args.back() == a.args[2] && other.start <= s.start &&
+          other.state == Step::State::Running)
+        lit = lit || !pillar ||
+              detail::obliqueLight(*pillar, v.position, vehicles_[other.vehicle].position);
+    s.success = lit;
+  }
+  if (a.action == "observe_inspection_point" && s.success) {
+    const kb::TermId wp = perception_.waypointNode(a.args[1]).value_or(kb_.mission(a.args[1]));
+    kb::TermId ip = 0;
+    for (auto n : kb_.subjects(kb_.type(), kb_.auv("InspectionPoint")))
+      if (kb_.labelOf(n) == a.args[2]) ip = n;
+    double quality = 0;
+    for (auto view : kb_.subjects(kb_.auv("from"), wp))
+      if (kb_.has(view, kb_.auv("target"), ip))
+        quality = kb_.numberOf(view, kb_.auv("quality")).value_or(0);
+    // The sonar must see the point: nothing solid between the vehicle and it.
+    const auto target = ip ? kb_.position(ip) : std::nullopt;
+    if (!target || !scene_.lineOfSight(v.position, *target, now_)) {
+      s.success = false;
+    } else {
+      const double before = kb_.numberOf(ip, kb_.auv("observedFraction")).value_or(0);
+      auto tx = store_.begin();
+      for (const auto& t : kb_.asserted(ip, kb_.auv("observedFraction"))) tx.remove(t);
+      tx.add({ip, kb_.auv("observedFraction"), kb_.number(before + quality)});
+      tx.commit();
+    }
+  }
+  if (a.action == "observe_pillar" && s.success) {
+    auto tx = store_.begin();
+    for (auto n : kb_.subjects(kb_.type(), kb_.auv("Pillar")))
+      if (kb_.labelOf(n) == a.args[2]) tx.add({n, kb_.type(), kb_.auv("ObservedPillar")});
+    tx.commit();
+  }
+  // Where the knowledge base now says the vehicle is.
+  if (a.action == "do_hover_fast")
+    placeVehicle(v, "near", s.success ? a.args[2] : a.args[1]);
+  else if (a.action == "do_hover_controlled")
+    placeVehicle(v, s.success ? "at" : "near", s.success ? a.args[2] : a.args[1]);
+  else if (a.action == "correct_position")
+    placeVehicle(v, s.success ? "at" : "near", a.args[1]);
+  else if (a.action == "observe_inspection_point" || a.action == "observe_pillar")
+    placeVehicle(v, "near", a.args[1]);
+  s.state = s.success ? Step::State::Done : Step::State::Failed;
+  result_.executed.push_back({v.name, a.action, a.args, s.start, s.end, s.success});
+  log_.event(now_, s.success ? "success" : "failure", v.name, describe(a));
+  afterAction(s, s.success
+                     ? std::nullopt
+                     : std::optional<std::string>("failure: " + describe(a) + " by " + v.name));
+}
+
+}  // namespace ontoplan::sim::detail

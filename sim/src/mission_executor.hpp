@@ -1,0 +1,171 @@
+#pragma once
+// The mission executor's state and parts (internal to sim/): the loop, planning episodes and
+// the dispatch of plan steps are in three files that share this class.
+#include <Eigen/Core>
+#include <limits>
+#include <map>
+#include <memory>
+#include <optional>
+#include <random>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "goal_triage.hpp"
+#include "kb_access.hpp"
+#include "mission_log.hpp"
+#include "ontoplan/kb/sqlite_store.hpp"
+#include "ontoplan/kb/store.hpp"
+#include "ontoplan/pddl/kb_compiler.hpp"
+#include "ontoplan/planner/planner.hpp"
+#include "ontoplan/reasoner/reasoner.hpp"
+#include "ontoplan/sim/mission.hpp"
+#include "ontoplan/sim/perception.hpp"
+#include "ontoplan/sim/true_scene.hpp"
+#include "vehicle_model.hpp"
+
+namespace ontoplan::sim::detail {
+
+constexpr double kInfinity = std::numeric_limits<double>::infinity();
+/// Seconds an action may run past one and a half times its planned duration before the
+/// executor cancels it.
+constexpr double kTimeoutSlack = 10;
+/// Seconds between pings of a moving vehicle (and after each action it ends).
+constexpr double kPingInterval = 10;
+
+/// A simulated vehicle: where it really is, and which waypoint the knowledge base says.
+struct Vehicle {
+  std::string name;
+  kb::TermId node = 0;
+  Eigen::Vector3d position;
+  double speed = 0.5, drift = 0.3;
+};
+
+/// One step of the plan being executed, with its predecessors.
+struct Step {
+  pddl::PlanStep planned;
+  std::size_t vehicle = 0;
+  enum class State { Pending, Running, Done, Failed } state = State::Pending;
+  double start = 0, end = kInfinity;
+  std::vector<std::size_t> afterEnd;    // steps that must have ended before this starts
+  std::vector<std::size_t> afterStart;  // steps that must be running (a light) before it starts
+  std::vector<std::size_t> holdsFor;    // a flexible step lasts until these have ended
+  bool flexible = false;
+  bool success = true;
+  /// What the simulated vehicle really does, and where it started.
+  detail::ActionOutcome outcome;
+  Eigen::Vector3d startPosition;
+  /// When the executor cancels it if it has not ended (a timeout); lights have none.
+  double deadline = kInfinity;
+  double eventTime() const { return std::min(end, deadline); }
+};
+
+inline std::string describe(const pddl::PlanStep& s) {
+  std::string text = "(" + s.action;
+  for (const auto& a : s.args) text += " " + a;
+  return text + ")";
+}
+
+inline std::string fmt(double v, int decimals = 1) {
+  std::ostringstream out;
+  out.setf(std::ios::fixed);
+  out.precision(decimals);
+  out << v;
+  return out.str();
+}
+
+/// The executor of one mission: owns the simulated world, the knowledge base, perception and
+/// the plan being carried out. Its parts are in mission.cpp (set-up, sensing, the main loop),
+/// mission_planning.cpp (planning episodes) and mission_dispatch.cpp (steps of the plan).
+class Mission {
+ public:
+  Mission(const Scenario& scenario, const MissionOptions& options)
+      : scenario_(scenario),
+        options_(options),
+        scene_(scenario),
+        rng_(options.seed.value_or(scenario.seed)),
+        perception_(scenario, store_, static_cast<unsigned>(options.seed.value_or(scenario.seed))),
+        log_(options.logPath),
+        kb_(store_) {}
+
+  MissionResult run();
+
+ private:
+  void setUp();
+  void say(const std::string& line) {
+    if (options_.progress) options_.progress(line);
+  }
+  void pingFrom(std::size_t vehicle);
+  /// The problem of the knowledge base now, without the goals found unreachable.
+  pddl::CompiledProblem compile() {
+    auto compiled = pddl::compileProblem(store_, domain_, mapping_, "mission");
+    std::vector<std::string> excluded;
+    for (const auto& [goal, reason] : unreachable_) excluded.push_back(goal);
+    compiled.problem = detail::withoutGoals(std::move(compiled.problem), excluded);
+    return compiled;
+  }
+  bool replan(const std::string& reason);
+  planner::PlanResult planWithRetries(const pddl::Problem& problem);
+  /// Nothing found to inspect yet: a goal that sends each vehicle to the waypoint furthest
+  /// from every place a ping was taken, while one is more than 70% of the sonar range away.
+  std::optional<pddl::Condition> surveyGoal();
+  /// No plan reaches every goal: leave out the goals proved unreachable (reported), and plan
+  /// for fewer goals at a time.
+  planner::PlanResult planForFewerGoals(const pddl::Problem& problem, planner::PlanResult failed);
+  void dependencies();
+  bool startable(const Step& s) const;
+  void start(Step& s);
+  void complete(Step& s);
+  /// The executor's timeout: stops a step that has run past its deadline.
+  void cancel(Step& s);
+  /// Vehicles sense while they move: pings the moving vehicle due for one before `nextEvent`
+  /// (every kPingInterval s of a move) and checks the plan; false when none is due.
+  bool senseOnTheWay(double nextEvent);
+  /// Stops a running step where the vehicle now is (a failure), without replanning yet.
+  void stop(Step& s);
+  /// A move whose roadmap edge has just been found blocked stops at once, not at the wall.
+  void stopBlockedMoves();
+  /// After a step ended (done, failed or cancelled): ping, progress, and whether to replan.
+  void afterAction(const Step& s, const std::optional<std::string>& failure);
+  /// Unless a replan is due already: one is, for `failure` or when the rest of the plan no
+  /// longer holds (then moves on blocked edges stop).
+  void checkPlan(const std::optional<std::string>& failure);
+  std::optional<std::string> planStillGood();
+  /// The goals the knowledge base holds now.
+  struct GoalCount {
+    std::size_t total = 0, achieved = 0;
+    std::vector<std::string> open;         // unachieved and not known unreachable, described
+    std::vector<std::string> unreachable;  // described, with the reason
+  };
+  GoalCount goals();
+  /// Why the goal on this object was left out, if it was.
+  std::optional<std::string> unreachableReason(const std::string& object) const;
+  void placeVehicle(Vehicle& v, const std::string& relation, const std::string& waypoint);
+
+  const Scenario& scenario_;
+  const MissionOptions& options_;
+  TrueScene scene_;
+  std::mt19937_64 rng_;
+  kb::Store store_;
+  std::unique_ptr<kb::SqliteStore> kbFile_;  // persists store_ when options_.kbPath is set
+  Perception perception_;
+  detail::MissionLog log_;
+  detail::KbAccess kb_;
+  std::unique_ptr<reasoner::Reasoner> reasoner_;
+  pddl::Domain domain_;
+  pddl::KbMapping mapping_;
+  std::vector<Vehicle> vehicles_;
+  std::vector<Step> steps_;
+  double now_ = 0;
+  std::optional<std::string> replanReason_;
+  std::size_t stalled_ = 0, executedAtLastPlan_ = 0;
+  std::vector<Eigen::Vector3d> pingOrigins_;
+  std::vector<double> lastPing_;  // per vehicle, when it last pinged
+  /// Goals (PDDL text) no plan reaches even alone, with the reason; left out of every problem.
+  std::vector<std::pair<std::string, std::string>> unreachable_;
+  /// Goals (PDDL text) the current plan leaves for a later one.
+  std::vector<std::string> deferred_;
+  MissionResult result_;
+};
+
+}  // namespace ontoplan::sim::detail

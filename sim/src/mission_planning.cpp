@@ -1,0 +1,210 @@
+// Planning episodes of the mission: retries with a larger budget, the survey when nothing is
+// known, fewer goals when no plan reaches them all, and the replan that dispatches the result.
+#include "mission_executor.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cstdlib>
+#include <fstream>
+#include <set>
+
+#include "ontoplan/pddl/validator.hpp"
+#include "ontoplan/pddl/writer.hpp"
+
+namespace ontoplan::sim::detail {
+
+planner::PlanResult Mission::planWithRetries(const pddl::Problem& problem) {
+  planner::PlannerOptions po;
+  po.stop.timeLimitSeconds = options_.planTimeLimit;
+  po.stop.nodeBudget = options_.planNodes;
+  auto planned = planner::plan(domain_, problem, po);
+  // No plan within the budget is not a proof that there is none: try twice more, each time
+  // with twice as much.
+  for (int attempt = 0; attempt < 2 && !planned.plan &&
+                        (planned.status == planner::PlanStatus::TimeLimit ||
+                         planned.status == planner::PlanStatus::NodeBudget);
+       ++attempt) {
+    say("[" + fmt(now_) + " s] no plan (" + planned.reason +
+        "); planning again with twice as much");
+    po.stop.timeLimitSeconds *= 2;
+    po.stop.nodeBudget *= 2;
+    planned = planner::plan(domain_, problem, po);
+  }
+  if (options_.planNodes > 0 && planned.reason.starts_with("time limit")) {
+    const std::string note =
+        "the time cap, not the node budget, ended this search: from here "
+        "the mission depends on the machine's speed";
+    log_.event(now_, "note", "", note);
+    say("[" + fmt(now_) + " s] note: " + note);
+  }
+  return planned;
+}
+
+std::optional<pddl::Condition> Mission::surveyGoal() {
+  pddl::Condition goal;  // a conjunction
+  std::set<std::string> chosen;
+  for (const auto& v : vehicles_) {
+    std::string best;
+    double furthest = 0.7 * scenario_.sonarRange;
+    for (const auto& [name, vertex] : perception_.namedWaypoints()) {
+      if (chosen.count(name)) continue;
+      const auto& p = perception_.roadmap().waypoints()[vertex].position;
+      double nearest = kInfinity;
+      for (const auto& o : pingOrigins_) nearest = std::min(nearest, (p - o).norm());
+      if (nearest > furthest) {
+        furthest = nearest;
+        best = name;
+      }
+    }
+    if (best.empty()) continue;
+    chosen.insert(best);
+    pddl::Condition at;
+    at.kind = pddl::Condition::Kind::Atom;
+    at.atom.name = "at";
+    at.atom.args = {pddl::Term{false, v.name, {}}, pddl::Term{false, best, {}}};
+    goal.children.push_back(std::move(at));
+  }
+  if (goal.children.empty()) return std::nullopt;
+  return goal;
+}
+
+planner::PlanResult Mission::planForFewerGoals(const pddl::Problem& problem,
+                                               planner::PlanResult failed) {
+  planner::StopConditions limits;
+  limits.timeLimitSeconds = options_.planTimeLimit;
+  limits.nodeBudget = options_.planNodes;
+  const auto verdicts = detail::triageGoals(domain_, problem, limits);
+  // Goals proved unreachable are reported and left out for good; the rest are kept, those a
+  // plan reached alone first.
+  std::vector<std::string> dropped, kept;
+  for (const auto& v : verdicts) {
+    if (v.reachable || !v.proved) continue;
+    dropped.push_back(v.goal);
+    unreachable_.emplace_back(v.goal, v.reason);
+    log_.event(now_, "goal unreachable", "", v.goal + ": " + v.reason);
+    say("[" + fmt(now_) + " s] goal " + v.goal + " left out: " + v.reason);
+  }
+  for (const auto& v : verdicts)
+    if (v.reachable) kept.push_back(v.goal);
+  for (const auto& v : verdicts)
+    if (!v.reachable && !v.proved) kept.push_back(v.goal);
+  if (kept.empty()) return failed;
+  if (!dropped.empty()) {
+    auto planned = planWithRetries(detail::withGoals(problem, kept));
+    if (planned.plan) return planned;
+  }
+  // Still no plan: plan for the first half of the goals, then of that half, and so on; the
+  // goals left out wait for the next plan.
+  while (kept.size() > 1) {
+    kept.resize((kept.size() + 1) / 2);
+    auto planned = planWithRetries(detail::withGoals(problem, kept));
+    if (!planned.plan) continue;
+    for (const auto& c : detail::goalConjuncts(problem)) {
+      const auto text = pddl::toString(c);
+      if (std::find(kept.begin(), kept.end(), text) == kept.end() &&
+          std::find(dropped.begin(), dropped.end(), text) == dropped.end())
+        deferred_.push_back(text);
+    }
+    log_.event(now_, "goals deferred", "",
+               std::to_string(deferred_.size()) + " goals wait for a later plan");
+    say("[" + fmt(now_) + " s] planning for " + std::to_string(kept.size()) + " of the " +
+        std::to_string(kept.size() + deferred_.size()) + " goals now, the rest later");
+    return planned;
+  }
+  return failed;
+}
+
+bool Mission::replan(const std::string& reason) {
+  // Replanning again and again without executing anything in between is a stall: stop and say.
+  stalled_ = executedAtLastPlan_ == result_.executed.size() && result_.plans > 0 ? stalled_ + 1 : 0;
+  executedAtLastPlan_ = result_.executed.size();
+  if (stalled_ >= 3) {
+    for (auto& g : goals().open)
+      result_.unachieved.push_back(g + ": the executor stalled (" + reason + ")");
+    log_.event(now_, "end", "", "stalled: " + reason);
+    say("[" + fmt(now_) + " s] stalled: three plans in a row executed nothing (" + reason + ")");
+    return false;
+  }
+  if (!reason.empty()) {
+    ++result_.replans[reason.substr(0, reason.find(':'))];
+    log_.event(now_, "replan", "", reason);
+    say("[" + fmt(now_) + " s] replan: " + reason);
+  }
+  const auto before = goals();
+  std::optional<pddl::Condition> survey;
+  if (before.open.empty()) {  // every reachable goal achieved, or nothing found to inspect
+    if (before.total > 0) return false;
+    survey = surveyGoal();
+    if (!survey) {
+      say("[" + fmt(now_) + " s] nothing to inspect: the site is surveyed and no structure was " +
+          "detected");
+      return false;
+    }
+    log_.event(now_, "survey", "", "nothing found yet: " + pddl::toString(*survey));
+    say("[" + fmt(now_) + " s] nothing found yet: surveying " + pddl::toString(*survey));
+  }
+  const auto compiled = compile();
+  if (const char* dump = std::getenv("ONTOPLAN_MISSION_DUMP")) {
+    std::ofstream out(std::string(dump) + "/problem" + std::to_string(result_.plans) + ".pddl");
+    out << compiled.text;
+  }
+  const auto begin = std::chrono::steady_clock::now();
+  pddl::Problem problem = compiled.problem;
+  if (survey) problem.goal = *survey;
+  auto planned = planWithRetries(problem);
+  // No plan for all goals: leave out those proved unreachable (reported), and plan for fewer
+  // goals at a time.
+  deferred_.clear();
+  if (!planned.plan && !survey) planned = planForFewerGoals(compiled.problem, std::move(planned));
+  const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
+  result_.planningSeconds += seconds;
+  ++result_.plans;
+  if (!planned.plan) {
+    log_.event(now_, "plan", "", "no plan: " + planned.reason);
+    say("[" + fmt(now_) + " s] no plan (" + planned.reason + ")");
+    for (auto& g : goals().open)
+      result_.unachieved.push_back(g + ": no plan reaches it (" + planned.reason + ")");
+    if (survey)
+      result_.unachieved.push_back("survey " + pddl::toString(*survey) + ": no plan reaches it (" +
+                                   planned.reason + ")");
+    return false;
+  }
+  std::ostringstream text;
+  for (const auto& s : planned.plan->steps)
+    text << fmt(s.time, 3) << ": " << describe(s) << " [" << fmt(s.duration.value_or(0), 3)
+         << "]\n";
+  log_.event(now_, "plan", "",
+             std::to_string(planned.plan->steps.size()) + " actions, makespan " +
+                 fmt(planned.makespan, 3) + ", planned in " + fmt(seconds, 2) + " s, " +
+                 std::to_string(planned.stats.generated) + " nodes generated\n" + text.str());
+  say("[" + fmt(now_) + " s] plan: " + std::to_string(planned.plan->steps.size()) +
+      " actions, makespan " + fmt(planned.makespan) + " s, goals left " +
+      std::to_string(goals().open.size()) + ", planned in " + fmt(seconds, 2) + " s (" +
+      std::to_string(planned.stats.generated) + " nodes)");
+  steps_.clear();
+  for (const auto& s : planned.plan->steps) {
+    Step step;
+    step.planned = s;
+    step.flexible = s.action == "illuminate_pillar";
+    for (std::size_t v = 0; v < vehicles_.size(); ++v)
+      if (!s.args.empty() && s.args[0] == vehicles_[v].name) step.vehicle = v;
+    steps_.push_back(step);
+  }
+  dependencies();
+  if (std::getenv("ONTOPLAN_MISSION_TRACE"))
+    for (std::size_t i = 0; i < steps_.size(); ++i) {
+      std::string line = "  step " + std::to_string(i) + " " + fmt(steps_[i].planned.time, 3) +
+                         " " + describe(steps_[i].planned) + " after-end";
+      for (auto j : steps_[i].afterEnd) line += " " + std::to_string(j);
+      line += " after-start";
+      for (auto j : steps_[i].afterStart) line += " " + std::to_string(j);
+      line += " holds";
+      for (auto j : steps_[i].holdsFor) line += " " + std::to_string(j);
+      say(line);
+    }
+  replanReason_.reset();
+  return true;
+}
+
+}  // namespace ontoplan::sim::detail
