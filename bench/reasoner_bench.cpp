@@ -1,10 +1,12 @@
 // Reasoner benchmark. Prints materialisation time and derived triples per second, incremental
 // add and retract of 1, 100 and 1000 facts, and (with --lubm DIR) the LUBM closure and the
 // answer counts of the 14 LUBM queries against their reference values.
-// Usage: reasoner_bench [--lubm DIR] [--triples N]
+// Usage: reasoner_bench [--lubm DIR] [--triples N]   (LUBM10=1 adds LUBM(10))
 //        reasoner_bench --write-rdfs N FILE | --write-mission CIRCLES WAYPOINTS FILE
 #include <chrono>
 #include <cstdio>
+#include <cstdlib>
+#include <filesystem>
 #include <fstream>
 #include <random>
 #include <sstream>
@@ -200,10 +202,32 @@ void missionLike(std::size_t circleCount, std::size_t waypoints) {
   r.detach();
 }
 
+// The data file of `file` in `dir`: as it is, or unpacked from its .gz or .xz (the form
+// ../shared/benchmarks/lubm ships) into the temporary folder; empty when there is neither.
+std::string lubmData(const std::string& dir, const std::string& file) {
+  const std::string plain = dir + "/" + file;
+  if (std::ifstream(plain)) return plain;
+  const std::string unpacked =
+      (std::filesystem::temp_directory_path() / ("ontoplan-bench-" + file)).string();
+  for (auto [suffix, tool] : {std::pair{".gz", "gzip"}, std::pair{".xz", "xz"}})
+    if (std::ifstream(plain + suffix)) {
+      const std::string command =
+          std::string(tool) + " -dc '" + plain + suffix + "' > '" + unpacked + "'";
+      if (std::system(command.c_str()) == 0) return unpacked;
+      std::fprintf(stderr, "cannot unpack %s%s with %s\n", plain.c_str(), suffix, tool);
+    }
+  return "";
+}
+
 void lubm(const std::string& dir, const std::string& file) {
+  const std::string data = lubmData(dir, file);
+  if (data.empty()) {
+    std::printf("%s: not in %s (nor .gz, .xz): skipped\n", file.c_str(), dir.c_str());
+    return;
+  }
   kb::Store store;
   kb::RdfLoader loader(store);
-  loader.addFile(dir + "/" + file);
+  loader.addFile(data);
   loader.addFile(dir + "/univ-bench.nt");
   loader.commit();
   reasoner::Reasoner r(store, rules::parseRuleFile(dir + "/owl2rl-lubm.rules"));
@@ -270,7 +294,7 @@ int main(int argc, char** argv) {
   missionLike(100, 2000);
   if (!lubmDir.empty()) {
     lubm(lubmDir, "lubm1.nt");
-    if (std::ifstream(lubmDir + "/lubm10.nt")) lubm(lubmDir, "lubm10.nt");
+    if (std::getenv("LUBM10")) lubm(lubmDir, "lubm10.nt");  // some 3 GB and minutes
   }
   return 0;
 }
