@@ -174,8 +174,12 @@ def main():
     ap.add_argument("--knowledge", choices=["points", "pillars"], default="pillars")
     ap.add_argument("-o", "--output")
     ap.add_argument("--set", help="write the benchmark set into this folder")
-    ap.add_argument("--ontoplan-domain", default="")
-    ap.add_argument("--pandora-dir", default="")
+    root = os.path.normpath(os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", ".."))
+    ap.add_argument("--ontoplan-domain",
+                    default=os.path.join(root, "pddl", "domains", "auv_inspection.pddl"))
+    ap.add_argument("--pandora-dir",
+                    default=os.path.join(root, "..", "shared", "benchmarks", "auv-pandora"),
+                    help="folder of domain_fixed.pddl and domain_flex.pddl (skipped if absent)")
     args = ap.parse_args()
     if not args.set:
         name, text = problem(args.pillars, args.points, args.waypoints, args.seed, args.flavour,
@@ -184,7 +188,12 @@ def main():
         return
     os.makedirs(args.set, exist_ok=True)
     lines = []
-    for flavour in ("ontoplan", "pandora"):
+    flavours = ["ontoplan"]
+    if os.path.exists(os.path.join(args.pandora_dir, "domain_flex.pddl")):
+        flavours.append("pandora")
+    else:
+        print(f"no PANDORA domains in {args.pandora_dir}: the set has the ontoplan flavour only")
+    for flavour in flavours:
         domains = ([args.ontoplan_domain] if flavour == "ontoplan" else
                    [os.path.join(args.pandora_dir, "domain_fixed.pddl"),
                     os.path.join(args.pandora_dir, "domain_flex.pddl")])
