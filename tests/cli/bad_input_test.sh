@@ -101,6 +101,12 @@ run "$ontoplan" mission -q unknown.toml
 check "mission: unknown key" "1 unknown.toml:2:1: unknown key 'speed' in the scenario" "$rc $out"
 run "$ontoplan" replay binary.toml
 check "replay: not a mission log" "1 ontoplan: error: binary.toml: not a mission log (file is not a database)" "$rc $out"
+# --kb: a mission starts from an empty knowledge base, in a file that is a database.
+out=$("$ontoplan" mission -q --kb s.db 2>&1 | grep error); rc=${PIPESTATUS[0]}
+check "mission: --kb file that holds knowledge" "1 ontoplan: error: s.db: already holds a knowledge base (revision 1); a mission starts from an empty one: remove it or name another" "$rc $out"
+out=$("$ontoplan" mission -q --kb binary.toml 2>&1 | grep error); rc=${PIPESTATUS[0]}
+check "mission: --kb file that is not a database" "1 ontoplan: error: binary.toml: sqlite: file is not a database" "$rc $out"
+cmp -s before.db s.db; check "mission: the refused --kb file is unchanged" 0 "$?"
 
 # Nesting deeper than the parsers accept (--max-nesting, default 1000).
 python3 -c "
