@@ -80,8 +80,9 @@ Store::Store() : prefixes_(PrefixMap::withStandardPrefixes()) {}
 void Store::setJournal(CommitJournal* journal) {
   if (openGroups_ > 0 && journal)
     throw std::logic_error("a journal cannot be attached while a commit group is open");
-  if (openGroups_ > 0 && journal_) journal_->endGroup();  // the journal is going away
-  journal_ = journal;
+  // Detached first, so that a journal whose last write fails is not left attached.
+  CommitJournal* old = std::exchange(journal_, journal);
+  if (openGroups_ > 0 && old) old->endGroup();  // the journal is going away: it writes the group
 }
 
 CommitGroup::CommitGroup(Store& store) : store_(&store) {
