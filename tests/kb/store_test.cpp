@@ -169,3 +169,34 @@ TEST(Store, DerivedTriplesAreAGraphOfTheirOwn) {
   while (cur.next(t)) ++seen;
   EXPECT_EQ(seen, 2u);
 }
+
+// A bulk addition to the derived graph (a reasoner's closure) behaves as the same triples added
+// one by one: unsorted and repeated input is fine, what is asserted is not derived as well,
+// and operations queued after it win over it (a removal of one of its triples).
+TEST(Store, BulkDerivedAdditionIsAddingEachTriple) {
+  Store store;
+  std::vector<TermId> n;
+  for (int i = 0; i < 6; ++i) n.push_back(store.intern(ex("n" + std::to_string(i))));
+  const TermId p = store.intern(ex("p"));
+  {
+    auto tx = store.begin();
+    tx.add({n[0], p, n[1]});
+    tx.commit();
+  }
+  std::vector<Triple> closure = {
+      {n[3], p, n[4]}, {n[0], p, n[1]}, {n[1], p, n[2]}, {n[3], p, n[4]}, {n[2], p, n[5]}};
+  auto tx = store.begin();
+  tx.addAll(closure, Graph::Derived);
+  tx.remove({n[2], p, n[5]}, Graph::Derived);  // queued after the bulk: it wins
+  const auto& ev = tx.commit();
+  EXPECT_EQ(ev.derivedAdded, (std::vector<Triple>{{n[1], p, n[2]}, {n[3], p, n[4]}}));
+  EXPECT_TRUE(store.isAsserted({n[0], p, n[1]}));
+  EXPECT_FALSE(store.isDerived({n[0], p, n[1]}));
+  EXPECT_FALSE(store.contains({n[2], p, n[5]}));
+  EXPECT_EQ(store.graph(Graph::Derived).size(), 2u);
+  // Without queued operations a bulk is taken as it is (the reasoner's first run).
+  auto again = store.begin();
+  again.addAll({{n[5], p, n[0]}, {n[4], p, n[0]}}, Graph::Derived);
+  EXPECT_EQ(again.commit().derivedAdded.size(), 2u);
+  EXPECT_EQ(store.graph(Graph::Derived).size(), 4u);
+}
