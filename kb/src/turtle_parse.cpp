@@ -185,16 +185,17 @@ std::vector<Diagnostic> parseTurtle(std::string_view text, std::string_view file
   // serd applies the blank prefix itself; do not apply it twice.
   target.blankPrefix.clear();
 
-  std::string copy(text);  // serd reads a NUL-terminated string
   const std::size_t deep = tooDeepAt(text, maxNesting());
+  const std::size_t nul = text.find('\0');
   if (deep != std::string_view::npos) {
     sink.errors.push_back(diagnosticAt(sink.fileName, text, deep,
                                        "blank nodes and collections nest deeper than " +
                                            std::to_string(maxNesting()) + " (--max-nesting)"));
-  } else if (copy.find('\0') != std::string::npos) {
+  } else if (nul != std::string_view::npos) {
     sink.errors.push_back(
-        diagnosticAt(sink.fileName, text, copy.find('\0'), "NUL byte in input (binary file?)"));
+        diagnosticAt(sink.fileName, text, nul, "NUL byte in input (binary file?)"));
   } else {
+    std::string copy(text);  // serd reads a NUL-terminated string
     FILE* f = fmemopen(copy.data(), copy.size(), "r");
     if (f) {
       SerdStatus st = serd_reader_read_file_handle(
