@@ -13,4 +13,4 @@ rm -f out/mission.db out/mission.db-wal out/mission.db-shm out/mission-kb.db*
 
 "$ontoplan" mission "$@" --log out/mission.db --kb out/mission-kb.db --svg out/mission.svg
 echo "(the mission log: sqlite3 out/mission.db 'SELECT time, kind, vehicle, detail FROM events')"
-echo "(its knowledge base: build/default/cli/ontoplan query --db out/mission-kb.db '(?p rdf:type <http://ontoplan.org/auv#Pillar>)')"
+echo "(its knowledge base: build/default/cli/ontoplan query --db out/mission-kb.db '(?p rdf:type auv:Pillar) (?p auv:radius ?r)')"

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 
 namespace ontoplan::geometry {
 namespace {
@@ -121,6 +122,20 @@ bool WorldModel::isSphereFree(const Eigen::Vector3d& p, double radius) const {
 bool WorldModel::isEdgeFree(const Eigen::Vector3d& a, const Eigen::Vector3d& b,
                             double radius) const {
   return !occupied_.anyNearSegment(a, b, blockingRadius(radius));
+}
+
+bool WorldModel::isRingFree(const Eigen::Vector2d& centre, double inner, double outer,
+                            double z) const {
+  const double half = 0.5 * (outer - inner), middle = 0.5 * (inner + outer);
+  if (!(half > 0) || !(middle > 0)) return true;
+  const auto count = static_cast<std::size_t>(std::ceil(2 * std::numbers::pi * middle / half));
+  for (std::size_t i = 0; i < count; ++i) {
+    const double angle = 2 * std::numbers::pi * static_cast<double>(i) / static_cast<double>(count);
+    const Eigen::Vector3d p(centre.x() + middle * std::cos(angle),
+                            centre.y() + middle * std::sin(angle), z);
+    if (!isSphereFree(p, half)) return false;
+  }
+  return true;
 }
 
 bool WorldModel::isVisible(const Eigen::Vector3d& from, const Eigen::Vector3d& target,

@@ -60,4 +60,30 @@ pddl::Problem withoutGoals(pddl::Problem problem, const std::vector<std::string>
   return keepingGoals(std::move(problem), excluded, false);
 }
 
+void LeftOutGoals::add(std::string goal, std::string reason, std::size_t roadmap) {
+  entries_.push_back({std::move(goal), std::move(reason), roadmap});
+}
+
+std::vector<LeftOutGoals::Entry> LeftOutGoals::readmit(std::size_t roadmap) {
+  std::vector<Entry> readmitted;
+  std::erase_if(entries_, [&](Entry& e) {
+    if (e.roadmap == roadmap) return false;
+    readmitted.push_back(std::move(e));
+    return true;
+  });
+  return readmitted;
+}
+
+std::optional<std::string> LeftOutGoals::reasonFor(const std::string& object) const {
+  for (const auto& e : entries_)
+    if (e.goal.find(" " + object + ")") != std::string::npos) return e.reason;
+  return std::nullopt;
+}
+
+std::vector<std::string> LeftOutGoals::goals() const {
+  std::vector<std::string> texts;
+  for (const auto& e : entries_) texts.push_back(e.goal);
+  return texts;
+}
+
 }  // namespace ontoplan::sim::detail

@@ -22,6 +22,12 @@ void Mission::setUp() {
   auto rules = rules::parseRuleFile(options_.dataDir + "/rules/auv/mission.rules");
   if (!options_.pillarKnowledge)
     std::erase_if(rules.rules, [](const rules::Rule& r) { return r.name == "pillar"; });
+  {  // so that the knowledge base reads as the rules do in the REPL and `ontoplan query`
+    auto tx = store_.begin();
+    tx.declarePrefix("auv", kAuv);
+    tx.declarePrefix("mission", kMission);
+    tx.commit();
+  }
   reasoner_ = std::make_unique<reasoner::Reasoner>(store_, std::move(rules));
   reasoner_->materialize();
   reasoner_->attach();
@@ -70,7 +76,7 @@ bool Mission::senseOnTheWay(double nextEvent) {
   if (!moving || at >= nextEvent) return false;
   now_ = std::max(now_, at);
   Vehicle& v = vehicles_[moving->vehicle];
-  v.position = detail::positionDuring(moving->outcome, moving->startPosition, now_ - moving->start);
+  v.position = moving->where(now_);
   result_.tracks[v.name].emplace_back(v.position.x(), v.position.y(), v.position.z(), now_);
   pingFrom(moving->vehicle);
   checkPlan(std::nullopt);
@@ -92,9 +98,7 @@ void Mission::pingFrom(std::size_t i) {
 }
 
 std::optional<std::string> Mission::unreachableReason(const std::string& object) const {
-  for (const auto& [goal, reason] : unreachable_)
-    if (goal.find(" " + object + ")") != std::string::npos) return reason;
-  return std::nullopt;
+  return unreachable_.reasonFor(object);
 }
 
 Mission::GoalCount Mission::goals() {
@@ -157,8 +161,10 @@ MissionResult Mission::run() {
       bool pending = false;
       for (const auto& s : steps_) pending = pending || s.state == Step::State::Pending;
       const auto count = goals();
-      if (count.total > 0 && count.open.empty()) break;
-      if (!replan(pending           ? "stuck: no step can start"
+      if (count.total > 0 && count.open.empty() && !readmitGoals()) break;
+      if (!replan(count.open.empty() && count.total > 0
+                      ? "roadmap changed: goals left out tried again"
+                  : pending         ? "stuck: no step can start"
                   : count.total > 0 ? "plan done, goals remain"
                                     : "survey leg done"))
         break;

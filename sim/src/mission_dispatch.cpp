@@ -60,6 +60,7 @@ void Mission::start(Step& s) {
   s.outcome = detail::simulateAction(a.action, v.position, goal, v.speed, v.drift, scenario_, rng_);
   s.success = s.outcome.success;
   s.startPosition = v.position;
+  s.motionStart = now_;
   s.end = s.flexible || s.outcome.stalls ? kInfinity : now_ + s.outcome.duration;
   // Every action but a light (which the executor ends itself) has a deadline: half as long
   // again as planned, and 10 s more.
@@ -67,23 +68,71 @@ void Mission::start(Step& s) {
   log_.event(now_, "dispatch", v.name, describe(a) + " planned at " + fmt(a.time, 3));
 }
 
-void Mission::stop(Step& s) {
+std::optional<Eigen::Vector3d> Mission::retreatPoint(const Step& s) const {
+  const Eigen::Vector3d stopped = vehicles_[s.vehicle].position;
+  const double back = (stopped - s.startPosition).norm();
+  for (double d = 0; d < back; d += 0.1) {
+    const Eigen::Vector3d p = stopped + d / back * (s.startPosition - stopped);
+    if (perception_.world().isSphereFree(p, kStopClearance)) return p;
+  }
+  return std::nullopt;
+}
+
+bool Mission::settleStopped(Step& s, bool nearEnd) {
   Vehicle& v = vehicles_[s.vehicle];
   const auto& a = s.planned;
+  s.state = Step::State::Failed;
+  s.success = false;
+  s.retreating = false;
+  const std::string here = v.name + "_stop" + std::to_string(stops_ + 1);
+  if (!nearEnd) {
+    if (!perception_.addWaypointAt(here, v.position)) return false;
+    ++stops_;
+    placeVehicle(v, "at", here);
+    log_.event(now_, "waypoint", v.name, here + ": where the vehicle stopped");
+  } else {
+    std::string nearest = a.args.size() > 1 ? a.args[1] : "";
+    if (detail::isMove(a.action) && a.args.size() > 2) {
+      const auto from = perception_.waypointPosition(a.args[1]);
+      const auto to = perception_.waypointPosition(a.args[2]);
+      if (from && to && (*to - v.position).norm() < (*from - v.position).norm())
+        nearest = a.args[2];
+    }
+    if (!nearest.empty()) placeVehicle(v, "near", nearest);
+  }
+  result_.executed.push_back({v.name, a.action, a.args, s.start, s.end, false});
+  return true;
+}
+
+void Mission::stop(Step& s) {
+  Vehicle& v = vehicles_[s.vehicle];
   s.end = now_;
   s.success = false;
   s.state = Step::State::Failed;
-  v.position = detail::positionDuring(s.outcome, s.startPosition, now_ - s.start);
+  v.position = s.where(now_);
   result_.tracks[v.name].emplace_back(v.position.x(), v.position.y(), v.position.z(), now_);
-  // Stopped on the way: near whichever end of the move is closer.
-  std::string nearest = a.args.size() > 1 ? a.args[1] : "";
-  if (detail::isMove(a.action) && a.args.size() > 2) {
-    const auto from = perception_.waypointPosition(a.args[1]);
-    const auto to = perception_.waypointPosition(a.args[2]);
-    if (from && to && (*to - v.position).norm() < (*from - v.position).norm()) nearest = a.args[2];
+  // Stopped on the way: backs off along the way it came (which was free) until the map shows
+  // kStopClearance of free water round it, and is given a waypoint there, joined to the
+  // roadmap by the free edges; else it is near whichever end of the move is closer.
+  if (detail::isMove(s.planned.action) && (v.position - s.startPosition).norm() > 0.5) {
+    if (const auto p = retreatPoint(s)) {
+      const double distance = (*p - v.position).norm();
+      if (distance < 0.05) {
+        if (settleStopped(s, false)) return;
+      } else {  // the retreat takes its time, at a fast hover's speed
+        s.state = Step::State::Running;
+        s.retreating = true;
+        s.outcome = {distance / v.speed, *p, false, false};
+        s.startPosition = v.position;
+        s.motionStart = now_;
+        s.end = now_ + s.outcome.duration;
+        s.deadline = kInfinity;
+        log_.event(now_, "retreat", v.name, fmt(distance) + " m back along its way, to free water");
+        return;
+      }
+    }
   }
-  if (!nearest.empty()) placeVehicle(v, "near", nearest);
-  result_.executed.push_back({v.name, a.action, a.args, s.start, s.end, false});
+  settleStopped(s, true);
 }
 
 void Mission::cancel(Step& s) {
@@ -99,7 +148,7 @@ void Mission::cancel(Step& s) {
 void Mission::stopBlockedMoves() {
   for (auto& s : steps_) {
     const auto& a = s.planned;
-    if (s.state != Step::State::Running || a.args.size() < 3 ||
+    if (s.state != Step::State::Running || s.retreating || a.args.size() < 3 ||
         (a.action != "do_hover_fast" && a.action != "do_hover_controlled"))
       continue;
     if (perception_.hasEdge(a.args[1], a.args[2])) continue;
@@ -156,6 +205,14 @@ void Mission::complete(Step& s) {
   Vehicle& v = vehicles_[s.vehicle];
   const auto& a = s.planned;
   s.end = now_;
+  if (s.retreating) {  // backed off after a stop: the failure was reported when it stopped
+    v.position = s.outcome.endPosition;
+    result_.tracks[v.name].emplace_back(v.position.x(), v.position.y(), v.position.z(), now_);
+    if (!settleStopped(s, false)) settleStopped(s, true);
+    pingFrom(s.vehicle);
+    say("[" + fmt(now_) + " s] " + v.name + " backed off to free water after " + describe(a));
+    return;
+  }
   v.position = s.outcome.endPosition;
   result_.tracks[v.name].emplace_back(v.position.x(), v.position.y(), v.position.z(), now_);
   if (a.action == "observe_pillar" && s.success) {

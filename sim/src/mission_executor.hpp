@@ -30,6 +30,9 @@ constexpr double kInfinity = std::numeric_limits<double>::infinity();
 /// Seconds an action may run past one and a half times its planned duration before the
 /// executor cancels it.
 constexpr double kTimeoutSlack = 10;
+/// Metres of free water around the waypoint a stopped vehicle is given: its radius and a
+/// margin, so that the rest of the obstacle that stopped it does not cut it off at once.
+constexpr double kStopClearance = 1.5;
 /// Seconds between pings of a moving vehicle (and after each action it ends).
 constexpr double kPingInterval = 10;
 
@@ -52,9 +55,15 @@ struct Step {
   std::vector<std::size_t> holdsFor;    // a flexible step lasts until these have ended
   bool flexible = false;
   bool success = true;
-  /// What the simulated vehicle really does, and where it started.
+  /// What the simulated vehicle really does, and where and when that motion started.
   detail::ActionOutcome outcome;
   Eigen::Vector3d startPosition;
+  double motionStart = 0;
+  /// A stopped move whose vehicle is backing off to free water (it ends there, failed).
+  bool retreating = false;
+  Eigen::Vector3d where(double now) const {
+    return detail::positionDuring(outcome, startPosition, now - motionStart);
+  }
   /// When the executor cancels it if it has not ended (a timeout); lights have none.
   double deadline = kInfinity;
   double eventTime() const { return std::min(end, deadline); }
@@ -99,9 +108,7 @@ class Mission {
   /// The problem of the knowledge base now, without the goals found unreachable.
   pddl::CompiledProblem compile() {
     auto compiled = pddl::compileProblem(store_, domain_, mapping_, "mission");
-    std::vector<std::string> excluded;
-    for (const auto& [goal, reason] : unreachable_) excluded.push_back(goal);
-    compiled.problem = detail::withoutGoals(std::move(compiled.problem), excluded);
+    compiled.problem = detail::withoutGoals(std::move(compiled.problem), unreachable_.goals());
     return compiled;
   }
   bool replan(const std::string& reason);
@@ -121,8 +128,15 @@ class Mission {
   /// Vehicles sense while they move: pings the moving vehicle due for one before `nextEvent`
   /// (every kPingInterval s of a move) and checks the plan; false when none is due.
   bool senseOnTheWay(double nextEvent);
-  /// Stops a running step where the vehicle now is (a failure), without replanning yet.
+  /// Stops a running step where the vehicle now is (a failure), without replanning yet. A move
+  /// stopped close to what stopped it goes on as a retreat to free water (still running).
   void stop(Step& s);
+  /// A stopped move's vehicle is given a waypoint where it is (false when the place is not
+  /// free); or, with `nearEnd`, placed near the closer end of the move.
+  bool settleStopped(Step& s, bool nearEnd);
+  /// Where, back along the way it came, a stopped move's vehicle has kStopClearance of free
+  /// water round it (none within the way back).
+  std::optional<Eigen::Vector3d> retreatPoint(const Step& s) const;
   /// A move whose roadmap edge has just been found blocked stops at once, not at the wall.
   void stopBlockedMoves();
   /// After a step ended (done, failed or cancelled): ping, progress, and whether to replan.
@@ -141,6 +155,9 @@ class Mission {
   /// Why the goal on this object was left out, if it was.
   std::optional<std::string> unreachableReason(const std::string& object) const;
   void placeVehicle(Vehicle& v, const std::string& relation, const std::string& waypoint);
+  /// Goals left out as unreachable are tried again once the roadmap they were proved on has
+  /// changed; true when some were (each is logged).
+  bool readmitGoals();
 
   const Scenario& scenario_;
   const MissionOptions& options_;
@@ -161,8 +178,10 @@ class Mission {
   std::size_t stalled_ = 0, executedAtLastPlan_ = 0;
   std::vector<Eigen::Vector3d> pingOrigins_;
   std::vector<double> lastPing_;  // per vehicle, when it last pinged
-  /// Goals (PDDL text) no plan reaches even alone, with the reason; left out of every problem.
-  std::vector<std::pair<std::string, std::string>> unreachable_;
+  /// Goals no plan reaches even alone, with the reason; left out of every problem until the
+  /// roadmap changes (its version: perception_.roadmapChanges()).
+  detail::LeftOutGoals unreachable_;
+  std::size_t stops_ = 0;  // moves stopped between waypoints (names their waypoints)
   /// Goals (PDDL text) the current plan leaves for a later one.
   std::vector<std::string> deferred_;
   MissionResult result_;

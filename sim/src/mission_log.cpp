@@ -18,6 +18,7 @@ MissionLog::MissionLog(const std::string& path) {
   exec(
       "CREATE TABLE IF NOT EXISTS events(seq INTEGER PRIMARY KEY, time REAL NOT NULL, "
       "kind TEXT NOT NULL, vehicle TEXT, detail TEXT)");
+  exec("DELETE FROM events");  // the log of this mission alone, as --svg is its picture alone
   if (sqlite3_prepare_v2(db_, "INSERT INTO events(time, kind, vehicle, detail) VALUES(?,?,?,?)", -1,
                          &insert_, nullptr) != SQLITE_OK)
     throw std::runtime_error(path + ": " + sqlite3_errmsg(db_));

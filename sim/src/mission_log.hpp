@@ -9,14 +9,16 @@ namespace ontoplan::sim::detail {
 
 class MissionLog {
  public:
-  /// An empty path keeps no log. Throws std::runtime_error when the file cannot be opened.
+  /// An empty path keeps no log; a log already in the file is replaced (the file holds one
+  /// mission). Throws std::runtime_error when the file cannot be opened.
   explicit MissionLog(const std::string& path);
   ~MissionLog();
   MissionLog(const MissionLog&) = delete;
   MissionLog& operator=(const MissionLog&) = delete;
 
-  /// kind: ping, plan, dispatch, success, failure, timeout, cancelled, replan, goal
-  /// unreachable, goals deferred, survey, end (one SQLite transaction, durable on return).
+  /// kind: ping, plan, dispatch, success, failure, timeout, cancelled, retreat, waypoint,
+  /// replan, goal unreachable, goal readmitted, goals deferred, survey, note, end (one SQLite
+  /// transaction, durable on return).
   void event(double time, const std::string& kind, const std::string& vehicle,
              const std::string& detail);
 

@@ -80,7 +80,7 @@ planner::PlanResult Mission::planForFewerGoals(const pddl::Problem& problem,
   for (const auto& v : verdicts) {
     if (v.reachable || !v.proved) continue;
     dropped.push_back(v.goal);
-    unreachable_.emplace_back(v.goal, v.reason);
+    unreachable_.add(v.goal, v.reason, perception_.roadmapChanges());
     log_.event(now_, "goal unreachable", "", v.goal + ": " + v.reason);
     say("[" + fmt(now_) + " s] goal " + v.goal + " left out: " + v.reason);
   }
@@ -114,6 +114,15 @@ planner::PlanResult Mission::planForFewerGoals(const pddl::Problem& problem,
   return failed;
 }
 
+bool Mission::readmitGoals() {
+  const auto readmitted = unreachable_.readmit(perception_.roadmapChanges());
+  for (const auto& e : readmitted) {
+    log_.event(now_, "goal readmitted", "", e.goal + ": the roadmap changed since " + e.reason);
+    say("[" + fmt(now_) + " s] goal " + e.goal + " tried again: the roadmap changed");
+  }
+  return !readmitted.empty();
+}
+
 bool Mission::replan(const std::string& reason) {
   // Replanning again and again without executing anything in between is a stall: stop and say.
   stalled_ = executedAtLastPlan_ == result_.executed.size() && result_.plans > 0 ? stalled_ + 1 : 0;
@@ -130,6 +139,7 @@ bool Mission::replan(const std::string& reason) {
     log_.event(now_, "replan", "", reason);
     say("[" + fmt(now_) + " s] replan: " + reason);
   }
+  readmitGoals();
   const auto before = goals();
   std::optional<pddl::Condition> survey;
   if (before.open.empty()) {  // every reachable goal achieved, or nothing found to inspect

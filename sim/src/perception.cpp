@@ -49,6 +49,25 @@ void Perception::addStartWaypoint(const std::string& name, const Eigen::Vector3d
   names_[node] = name;
 }
 
+bool Perception::addWaypointAt(const std::string& name, const Eigen::Vector3d& position) {
+  detail::KbAccess kb(store_);
+  const auto added = roadmap_->addStrategicWaypoints(std::vector<Eigen::Vector3d>{position});
+  if (added.empty()) return false;
+  const kb::TermId node = kb.mission(name);
+  auto tx = store_.begin();
+  tx.add({node, kb.type(), kb.auv("Waypoint")});
+  tx.add({node, kb.label(), kb.text(name)});
+  assertPosition(tx, node, position.unaryExpr(&round2));
+  if (auto old = byName_.find(name); old != byName_.end()) nodeOf_.erase(old->second);
+  byName_[name] = added.front();
+  nodeOf_[added.front()] = node;
+  names_[node] = name;
+  ++roadmapChanges_;
+  syncEdges(tx);
+  tx.commit();
+  return true;
+}
+
 void Perception::buildRoadmap() {
   detail::KbAccess kb(store_);
   roadmap_->grow(roadmap_->waypoints().size() + scenario_.roadmapVertices, 10);
@@ -147,7 +166,8 @@ void Perception::syncCircles(kb::Transaction& tx) {
   detail::KbAccess kb(store_);
   for (const auto& track : merger_.tracks()) {
     const auto& e = track.estimate;
-    if (!track.alive) {  // merged into another track: its circle is gone
+    // Merged into another track, or part of a larger structure: no circle (any more).
+    if (!track.alive || attachedToStructure(e)) {
       const kb::TermId node = kb.mission("c" + std::to_string(track.id));
       auto cursor = store_.graph(kb::Graph::Asserted).match({node, kb::kAny, kb::kAny});
       for (kb::Triple t; cursor.next(t);) tx.remove(t);
@@ -166,6 +186,13 @@ void Perception::syncCircles(kb::Transaction& tx) {
     replaceNumber(tx, node, kb.auv("slicesSeen"),
                   static_cast<double>(sliceDepths_[track.id].size()));
   }
+}
+
+bool Perception::attachedToStructure(const geometry::CircleFit& e) const {
+  // A free-standing cylinder has open water round its outline; the end of a wall, a corner or
+  // a bollard on a quay has the rest of the structure there: look from 0.35 m to 0.85 m
+  // outside the outline, at the travel depth where the circle was seen.
+  return !world_.isRingFree(e.centre, e.radius + 0.35, e.radius + 0.85, scenario_.travelDepth);
 }
 
 void Perception::syncWaypoints(kb::Transaction& tx) {
@@ -199,6 +226,7 @@ void Perception::syncWaypoints(kb::Transaction& tx) {
     }
     byName_[w.name] = added.front();
     nodeOf_[added.front()] = w.node;
+    ++roadmapChanges_;
     if (w.create) {
       tx.add({w.node, kb.type(), kb.auv("Waypoint")});
       tx.add({w.node, kb.label(), kb.text(w.name)});
@@ -222,6 +250,7 @@ void Perception::syncEdges(kb::Transaction& tx) {
     if (a == nodeOf_.end() || b == nodeOf_.end() || a->second == b->second) continue;
     now.insert({a->second, b->second});
     if (edges_.count({a->second, b->second})) continue;
+    ++roadmapChanges_;
     const kb::TermId edge = kb.mission("e_" + nameOf(a->second) + "_" + nameOf(b->second));
     tx.add({edge, kb.type(), kb.auv("Edge")});
     tx.add({edge, kb.auv("edgeFrom"), a->second});
@@ -230,6 +259,7 @@ void Perception::syncEdges(kb::Transaction& tx) {
   }
   for (const auto& [a, b] : edges_) {
     if (now.count({a, b})) continue;
+    ++roadmapChanges_;
     const kb::TermId edge = kb.mission("e_" + nameOf(a) + "_" + nameOf(b));
     tx.remove({edge, kb.type(), kb.auv("Edge")});
     tx.remove({edge, kb.auv("edgeFrom"), a});

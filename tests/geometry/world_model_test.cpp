@@ -94,6 +94,42 @@ TEST(WorldModel, SpheresAndEdgesAgainstTheOccupiedCells) {
   EXPECT_LT(blocked, 290);
 }
 
+TEST(WorldModel, ARingIsFreeOnlyWhenNoStructureIsInIt) {
+  const Eigen::Vector3d origin(0, 0, -5);
+  WorldModel world = mapOf(wallScene(), origin);
+  // Round the pillar, just outside its outline: open water.
+  EXPECT_TRUE(world.isRingFree({-3, 2}, 0.85, 1.35, -5));
+  // A small circle at the wall's end: the wall's face is in the ring.
+  EXPECT_FALSE(world.isRingFree({4.15, 5}, 0.5, 1.0, -5));
+  // A wide ring round the pillar reaches the wall 7 m away; a narrower one does not.
+  EXPECT_FALSE(world.isRingFree({-3, 2}, 6.8, 7.6, -5));
+  EXPECT_TRUE(world.isRingFree({-3, 2}, 5.0, 5.8, -5));
+  // Against every occupied cell: a ring is free exactly when no cell centre is within its
+  // spheres (radius half the width plus the cell's half diagonal) of the ring's middle.
+  std::vector<Eigen::Vector3d> cells;
+  world.forEachOccupied([&](const Eigen::Vector3d& c) { cells.push_back(c); });
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<> x(-6, 6), r(0.2, 4);
+  int free = 0;
+  for (int i = 0; i < 200; ++i) {
+    const Eigen::Vector2d centre(x(rng), x(rng));
+    const double inner = r(rng), outer = inner + 0.5;
+    bool nearRing = false, inRing = false;
+    for (const auto& c : cells) {
+      const double radial = (c.head<2>() - centre).norm();
+      const double dz = std::abs(c.z() + 5);
+      inRing = inRing || (radial >= inner && radial <= outer && dz < 0.2);
+      nearRing = nearRing || std::hypot(radial - 0.5 * (inner + outer), dz) < 0.25 + 0.1;
+    }
+    const bool result = world.isRingFree(centre, inner, outer, -5);
+    if (inRing) EXPECT_FALSE(result) << i;    // nothing in the ring is missed
+    if (!nearRing) EXPECT_TRUE(result) << i;  // nothing far from it counts
+    free += result;
+  }
+  EXPECT_GT(free, 20);
+  EXPECT_LT(free, 180);
+}
+
 TEST(WorldModel, VisibilityMatchesABruteForceRayTest) {
   const Eigen::Vector3d origin(0, 0, -5);
   WorldModel world = mapOf(wallScene(), origin);

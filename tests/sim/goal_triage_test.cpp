@@ -67,5 +67,41 @@ TEST(GoalTriage, GoalsReachableOnlyOneAtATimeAreEachReachable) {
                                        // impossible alone
 }
 
+TEST(GoalTriage, AGoalLeftOutOnOneRoadmapIsTriedAgainOnAnother) {
+  const auto domain = pddl::parseDomain(kDomain);
+  planner::StopConditions limits;
+  limits.timeLimitSeconds = 5;
+  planner::PlannerOptions options;
+  options.stop = limits;
+  detail::LeftOutGoals leftOut;
+  const auto verdicts = detail::triageGoals(domain, pddl::parseProblem(kProblem, domain), limits);
+  for (const auto& v : verdicts)
+    if (!v.reachable && v.proved) leftOut.add(v.goal, v.reason, 7);
+  ASSERT_EQ(leftOut.goals(), std::vector<std::string>{"(visited d)"});
+  EXPECT_EQ(leftOut.reasonFor("d"), verdicts[1].reason);
+  EXPECT_FALSE(leftOut.reasonFor("b"));
+  // The same roadmap: nothing to try again, and the problem still leaves d out.
+  EXPECT_TRUE(leftOut.readmit(7).empty());
+  EXPECT_FALSE(leftOut.empty());
+  // A road to d appears: the roadmap is another one, d is tried again and now reached.
+  std::string text = kProblem;
+  text.replace(text.find("(road a c)"), 10, "(road a c) (road b d)");
+  const auto wider = pddl::parseProblem(text, domain);
+  const auto readmitted = leftOut.readmit(8);
+  ASSERT_EQ(readmitted.size(), 1u);
+  EXPECT_EQ(readmitted[0].goal, "(visited d)");
+  EXPECT_EQ(readmitted[0].roadmap, 7u);
+  EXPECT_TRUE(leftOut.empty());
+  EXPECT_FALSE(leftOut.reasonFor("d"));
+  EXPECT_TRUE(planner::plan(domain, detail::withoutGoals(wider, leftOut.goals()), options).plan);
+  // Two goals proved on different roadmaps: only the one from another roadmap comes back.
+  leftOut.add("(visited d)", "no way in", 8);
+  leftOut.add("(visited e)", "no way in", 9);
+  const auto back = leftOut.readmit(9);
+  ASSERT_EQ(back.size(), 1u);
+  EXPECT_EQ(back[0].goal, "(visited d)");
+  EXPECT_EQ(leftOut.goals(), std::vector<std::string>{"(visited e)"});
+}
+
 }  // namespace
 }  // namespace ontoplan::sim

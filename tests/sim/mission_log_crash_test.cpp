@@ -10,6 +10,7 @@
 #include <filesystem>
 #include <random>
 
+#include "../../sim/src/mission_log.hpp"
 #include "ontoplan/sim/mission_log.hpp"
 
 namespace ontoplan::sim {
@@ -65,6 +66,24 @@ TEST(MissionLog, KilledWriterLosesNoEventAndLeavesNoPartialOne) {
     ASSERT_LE(seen, acknowledged + 1) << "round " << round;
     acknowledged = 0;
   }
+}
+
+TEST(MissionLog, ALogFileHoldsOneMission) {
+  const auto path = (std::filesystem::path(::testing::TempDir()) / "one_mission.db").string();
+  for (const char* suffix : {"", "-wal", "-shm"}) std::filesystem::remove(path + suffix);
+  {
+    detail::MissionLog first(path);
+    first.event(1, "ping", "auv0", "first mission");
+    first.event(2, "end", "", "first mission");
+  }
+  {
+    detail::MissionLog second(path);
+    second.event(5, "ping", "auv1", "second mission");
+  }
+  const auto events = readMissionLog(path);
+  ASSERT_EQ(events.size(), 1u);
+  EXPECT_EQ(events[0].detail, "second mission");
+  EXPECT_EQ(events[0].vehicle, "auv1");
 }
 
 }  // namespace

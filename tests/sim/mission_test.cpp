@@ -230,6 +230,14 @@ TEST(Mission, AWallOnTheRouteInvalidatesThePlan) {
   EXPECT_TRUE(r.complete) << (r.unachieved.empty() ? "" : r.unachieved[0]);
   EXPECT_GE(r.replans.count("plan invalidated"), 1u);
   EXPECT_NE(r.missionTime, calm.missionTime);
+  // The move the wall stopped left its vehicle between waypoints: it is given a waypoint where
+  // it stopped, and the next plan moves it on from there.
+  bool movedOnFromTheStop = false;
+  for (const auto& e : r.executed)
+    movedOnFromTheStop =
+        movedOnFromTheStop || (e.action.starts_with("do_hover") && e.args.size() > 1 &&
+                               e.args[1].find("_stop") != std::string::npos);
+  EXPECT_TRUE(movedOnFromTheStop);
 }
 
 TEST(Mission, TheSameSeedGivesTheSameMission) {

@@ -51,6 +51,10 @@ class WorldModel {
   bool isSphereFree(const Eigen::Vector3d& p, double radius) const;
   /// The sphere swept along the straight edge a-b meets no occupied cell.
   bool isEdgeFree(const Eigen::Vector3d& a, const Eigen::Vector3d& b, double radius) const;
+  /// No occupied cell in the horizontal ring between `inner` and `outer` from `centre` at depth
+  /// `z` (tested as spheres of the ring's half width along its middle, at most that far apart,
+  /// so reaching as far above and below): whether a circle stands clear of other structure.
+  bool isRingFree(const Eigen::Vector2d& centre, double inner, double outer, double z) const;
   /// No occupied cell on the line of sight from `from` to `target`, except cells within
   /// `targetTolerance` of the target (the target's own surface).
   bool isVisible(const Eigen::Vector3d& from, const Eigen::Vector3d& target,

@@ -35,6 +35,10 @@ class Perception {
   void addStartWaypoint(const std::string& name, const Eigen::Vector3d& position);
   /// Grows the roadmap's sampled part and asserts it.
   void buildRoadmap();
+  /// A waypoint named `name` where a vehicle really is (it stopped between waypoints), joined
+  /// to the roadmap by the free edges to its nearest vertices, asserted with those edges. False
+  /// when the place is not free in the world model (then nothing changes).
+  bool addWaypointAt(const std::string& name, const Eigen::Vector3d& position);
   /// One ping: map, circles, roadmap, views; the knowledge base follows.
   PingSummary ingest(const std::vector<SonarSlice>& slices);
 
@@ -47,12 +51,18 @@ class Perception {
   const geometry::WorldModel& world() const { return world_; }
   const geometry::Roadmap& roadmap() const { return *roadmap_; }
   const geometry::CircleMerger& circles() const { return merger_; }
+  /// Counts the changes to the roadmap the knowledge base holds (an edge or waypoint asserted
+  /// or retracted): equal counts, same roadmap.
+  std::size_t roadmapChanges() const { return roadmapChanges_; }
   /// The roadmap vertices that carry a waypoint of the knowledge base, by name.
   const std::map<std::string, std::size_t>& namedWaypoints() const { return byName_; }
 
  private:
   void syncCircles(kb::Transaction& tx);
   void syncWaypoints(kb::Transaction& tx);
+  /// Whether the world model shows structure just outside this circle's outline (it is part of
+  /// something larger, not a cylinder standing on its own).
+  bool attachedToStructure(const geometry::CircleFit& e) const;
   /// A waypoint's name, also before the transaction that labels it has committed.
   std::string nameOf(kb::TermId waypoint) const;
   void syncEdges(kb::Transaction& tx);
@@ -72,6 +82,7 @@ class Perception {
   std::set<std::pair<kb::TermId, kb::TermId>> edges_;  // asserted edges (from, to)
   std::set<std::pair<kb::TermId, kb::TermId>> blocked_;
   std::map<kb::TermId, std::string> names_;  // waypoints this bridge named
+  std::size_t roadmapChanges_ = 0;
 };
 
 }  // namespace ontoplan::sim
