@@ -546,7 +546,14 @@ InitElement Reader::initElement(Index i) const {
   auto items = children(i);
   if (items.empty()) fail(i, "empty fact");
   std::string head = node(items[0]).kind == SNode::Kind::Symbol ? lower(text(items[0])) : "";
-  if (head == "=" && items.size() == 3 && isList(items[1])) {
+  if (head == "=" && (items.size() != 3 || !isList(items[1]))) {
+    if (items.size() >= 2 && !isList(items[1]))
+      fail(items[1], "a function in (= ...) is written in parentheses: (= (" +
+                         std::string(text(items[1])) + " ...) NUMBER)");
+    if (items.size() < 3) fail(i, "(= (function args) NUMBER) needs a value after the function");
+    fail(items[3], "(= (function args) NUMBER) takes one value; this is one too many");
+  }
+  if (head == "=") {
     e.kind = InitElement::Kind::FluentValue;
     e.atom = atom(items[1], false);
     if (node(items[2]).kind != SNode::Kind::Number) fail(items[2], "expected a number");

@@ -185,6 +185,20 @@ TEST(PddlParser, EveryErrorKindWithItsPosition) {
                                          "d.pddl:1:1: '(' is never closed"}));
 }
 
+TEST(PddlParser, AMalformedFluentValueInInitSaysWhatIsMissing) {
+  const auto e = errorsOf(kSmallDomain, R"((define (problem p) (:domain t)
+  (:objects v1 - vehicle w1 w2 - waypoint)
+  (:init (= (d w1 w2)) (= d 4) (= (d w1 w2) 4 5) (= (d w2 w1) 2))
+  (:goal (at v1 w2)))
+)");
+  EXPECT_EQ(e, (std::vector<std::string>{
+                   "p.pddl:3:10: (= (function args) NUMBER) needs a value after the function",
+                   "p.pddl:3:27: a function in (= ...) is written in parentheses: (= (d ...) "
+                   "NUMBER)",
+                   "p.pddl:3:47: (= (function args) NUMBER) takes one value; this is one too "
+                   "many"}));
+}
+
 TEST(PddlParser, ProblemErrorsAgainstTheDomain) {
   auto e = errorsOf(kSmallDomain, R"((define (problem p) (:domain other)
   (:objects v1 - vehicle w1 w2 - waypoint x - nosuchtype)
