@@ -45,7 +45,7 @@ bool TemporalRpg::satisfiableByRepeating(std::uint32_t c) const {
   if (!linear_[c]) return false;
   for (auto [f, coef] : linear_[c]->terms)
     for (auto [snap, amount] : fluentContributors_[f])
-      if (benefit(c, f, amount) > 1e-12) return true;
+      if (!oneShot_[snap / 2] && benefit(c, f, amount) > 1e-12) return true;
   return false;
 }
 
@@ -57,7 +57,7 @@ void TemporalRpg::needCondition(std::uint32_t c, const State& state) {
     return;
   }
   // Contributions in the order the graph reached them, until the deficit is covered; then
-  // the best one repeated as often as still needed.
+  // the best one that can be repeated (not a one-shot action's) as often as still needed.
   double missing = deficit(c, state.values);
   double best = 0;
   std::uint32_t bestSnap = 0;
@@ -65,7 +65,7 @@ void TemporalRpg::needCondition(std::uint32_t c, const State& state) {
     for (auto [snap, amount] : fluentContributors_[f]) {
       double b = benefit(c, f, amount);
       if (b <= 1e-12) continue;
-      if (b > best) {
+      if (b > best && !oneShot_[snap / 2]) {
         best = b;
         bestSnap = snap;
       }

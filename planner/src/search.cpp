@@ -344,7 +344,9 @@ PlanResult Search::run() {
   };
   if (std::isinf(nodes_[0].h))
     return finish(PlanStatus::Unsolvable,
-                  "the goals cannot be reached even ignoring deletes (relaxed planning graph)");
+                  "the goals cannot be reached even in the relaxed planning graph (deletes "
+                  "ignored, except that an action whose start consumes a condition nothing "
+                  "restores runs once)");
   const bool trace = std::getenv("ONTOPLAN_PLANNER_TRACE") != nullptr;
   auto phase = [&](const char* what) {
     if (trace)

@@ -106,6 +106,21 @@ TemporalRpg::TemporalRpg(const Task& task, double separation) : task_(task), eps
       if (!bound.isConstant()) constant = false;
     constantMinDuration_[a] = constant ? minDuration(a, {}) : std::nan("");
   }
+  std::vector<char> added(task.facts.size(), 0);
+  for (const auto& g : task.actions) {
+    for (auto f : g.startEffects.add) added[f] = 1;
+    for (auto f : g.endEffects.add) added[f] = 1;
+  }
+  for (const auto& tl : task.timedLiterals)
+    if (tl.add) added[tl.fact] = 1;
+  oneShot_.assign(nActions, 0);
+  for (std::uint32_t a = 0; a < nActions; ++a) {
+    const auto& g = task.actions[a];
+    for (auto f : g.atStart.positive)
+      if (!added[f] && std::find(g.startEffects.del.begin(), g.startEffects.del.end(), f) !=
+                           g.startEffects.del.end())
+        oneShot_[a] = 1;
+  }
   // Envelopes: actions whose start adds a fact that another action needs over all and whose
   // own end deletes it (a light kept on while something is observed). In the relaxation the
   // end's other effects would be available at once, so the enclosed action would seem to be

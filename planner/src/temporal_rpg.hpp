@@ -88,6 +88,9 @@ class TemporalRpg {
   std::vector<double> envelopeDelay_, delay_;
   std::vector<std::vector<FactId>> envelopeProducts_;  // what the enclosed actions achieve
   std::vector<char> isGoal_;
+  /// Per action: it can start at most once in any plan (its start deletes one of its start
+  /// conditions that nothing adds), so its updates cannot be repeated to meet a condition.
+  std::vector<char> oneShot_;
   /// Large enough that real times (under ~115 days) are the remainder: real = fmod(t, delay).
   static constexpr double kEnvelopeDelay = 1e7;  // NaN when it depends on the state
 

@@ -120,6 +120,66 @@ TEST(Planner, ProvesUnsolvableWhenOnlyDeletesMakeTheGoalUnreachable) {
   EXPECT_NE(r.reason.find("exhausted"), std::string::npos) << r.reason;
 }
 
+// A camera adds what each view shows of a target; a view is used up by looking from it
+// (nothing restores it), a sweep can be repeated.
+constexpr const char* kViewsDomain = R"((define (domain views)
+  (:requirements :typing :durative-actions :fluents)
+  (:types view)
+  (:predicates (fresh ?v - view) (sweeping))
+  (:functions (seen) (quality ?v - view))
+  (:durative-action look
+    :parameters (?v - view)
+    :duration (= ?duration 2)
+    :condition (at start (fresh ?v))
+    :effect (and (at start (not (fresh ?v))) (at end (increase (seen) (quality ?v)))))
+  (:durative-action sweep
+    :parameters ()
+    :duration (= ?duration 5)
+    :condition (at start (sweeping))
+    :effect (at end (increase (seen) 0.25)))))";
+
+planner::PlanResult planViews(const std::string& views, const std::string& extra) {
+  const auto d = pddl::parseDomain(kViewsDomain, "views.pddl");
+  std::string objects, init;
+  for (const auto& v :
+       {std::string("v1"), std::string("v2"), std::string("v3"), std::string("v4")}) {
+    if (views.find(v) == std::string::npos) continue;
+    objects += " " + v;
+    init += " (fresh " + v + ") (= (quality " + v + ") 0.3)";
+  }
+  const auto p = pddl::parseProblem("(define (problem p) (:domain views) (:objects" + objects +
+                                        " - view) (:init (= (seen) 0)" + init + extra +
+                                        ") (:goal (>= (seen) 1)))",
+                                    d, "p.pddl");
+  planner::PlannerOptions o;
+  o.stop.timeLimitSeconds = 20;
+  auto r = planner::plan(d, p, o);
+  if (r.plan) {
+    const auto v = pddl::validate(d, p, *r.plan);
+    EXPECT_TRUE(v.valid) << v.error;
+  }
+  return r;
+}
+
+TEST(Planner, UpdatesOfActionsThatRunOnceAreNotRepeatedToMeetANumericGoal) {
+  // Two views of 0.3 cannot make 1: proved before any search (the relaxation used to repeat
+  // them and search the whole space).
+  auto r = planViews("v1 v2", "");
+  EXPECT_EQ(r.status, planner::PlanStatus::Unsolvable) << r.reason;
+  EXPECT_EQ(r.stats.expanded, 0u);
+  EXPECT_NE(r.reason.find("relaxed planning graph"), std::string::npos) << r.reason;
+  // Four views of 0.3 can: each is looked from once.
+  r = planViews("v1 v2 v3 v4", "");
+  ASSERT_EQ(r.status, planner::PlanStatus::Solved) << r.reason;
+  EXPECT_EQ(r.plan->steps.size(), 4u);
+  // With a sweep that can be repeated, two views are enough again.
+  r = planViews("v1 v2", " (sweeping)");
+  ASSERT_EQ(r.status, planner::PlanStatus::Solved) << r.reason;
+  std::size_t sweeps = 0;
+  for (const auto& step : r.plan->steps) sweeps += step.action == "sweep";
+  EXPECT_GE(sweeps, 2u);  // 0.6 from the views, 0.4 more: two sweeps at least
+}
+
 TEST(Planner, ReportsAGoalNoActionReaches) {
   auto r = solve(load("rovers_domain.pddl", "rovers_unreachable.pddl"));
   EXPECT_EQ(r.status, planner::PlanStatus::Unsolvable);
