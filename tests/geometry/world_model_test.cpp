@@ -122,8 +122,12 @@ TEST(WorldModel, ARingIsFreeOnlyWhenNoStructureIsInIt) {
       nearRing = nearRing || std::hypot(radial - 0.5 * (inner + outer), dz) < 0.25 + 0.1;
     }
     const bool result = world.isRingFree(centre, inner, outer, -5);
-    if (inRing) EXPECT_FALSE(result) << i;    // nothing in the ring is missed
-    if (!nearRing) EXPECT_TRUE(result) << i;  // nothing far from it counts
+    if (inRing) {
+      EXPECT_FALSE(result) << i;  // nothing in the ring is missed
+    }
+    if (!nearRing) {
+      EXPECT_TRUE(result) << i;  // nothing far from it counts
+    }
     free += result;
   }
   EXPECT_GT(free, 20);
