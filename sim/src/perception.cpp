@@ -34,34 +34,31 @@ Perception::Perception(const Scenario& scenario, kb::Store& store, unsigned seed
 
 Perception::~Perception() = default;
 
-void Perception::addStartWaypoint(const std::string& name, const Eigen::Vector3d& position) {
+std::optional<kb::TermId> Perception::addNamedVertex(kb::Transaction& tx, const std::string& name,
+                                                     const Eigen::Vector3d& position,
+                                                     const Eigen::Vector3d& asserted) {
   detail::KbAccess kb(store_);
   const auto added = roadmap_->addStrategicWaypoints(std::vector<Eigen::Vector3d>{position});
-  if (added.empty()) return;
+  if (added.empty()) return std::nullopt;
   const kb::TermId node = kb.mission(name);
-  auto tx = store_.begin();
   tx.add({node, kb.type(), kb.auv("Waypoint")});
   tx.add({node, kb.label(), kb.text(name)});
-  assertPosition(tx, node, position);
-  tx.commit();
-  byName_[name] = added.front();
-  nodeOf_[added.front()] = node;
-  names_[node] = name;
-}
-
-bool Perception::addWaypointAt(const std::string& name, const Eigen::Vector3d& position) {
-  detail::KbAccess kb(store_);
-  const auto added = roadmap_->addStrategicWaypoints(std::vector<Eigen::Vector3d>{position});
-  if (added.empty()) return false;
-  const kb::TermId node = kb.mission(name);
-  auto tx = store_.begin();
-  tx.add({node, kb.type(), kb.auv("Waypoint")});
-  tx.add({node, kb.label(), kb.text(name)});
-  assertPosition(tx, node, position.unaryExpr(&round2));
+  assertPosition(tx, node, asserted);
   if (auto old = byName_.find(name); old != byName_.end()) nodeOf_.erase(old->second);
   byName_[name] = added.front();
   nodeOf_[added.front()] = node;
   names_[node] = name;
+  return node;
+}
+
+void Perception::addStartWaypoint(const std::string& name, const Eigen::Vector3d& position) {
+  auto tx = store_.begin();
+  if (addNamedVertex(tx, name, position, position)) tx.commit();
+}
+
+bool Perception::addWaypointAt(const std::string& name, const Eigen::Vector3d& position) {
+  auto tx = store_.begin();
+  if (!addNamedVertex(tx, name, position, position.unaryExpr(&round2))) return false;
   ++roadmapChanges_;
   syncEdges(tx);
   tx.commit();

@@ -58,6 +58,11 @@ class Perception {
   const std::map<std::string, std::size_t>& namedWaypoints() const { return byName_; }
 
  private:
+  /// Adds a roadmap vertex at `position` (if free) and, in `tx`, its waypoint named `name` at
+  /// `asserted`; the bridge's name maps follow. Its node, or nothing when the place is not free.
+  std::optional<kb::TermId> addNamedVertex(kb::Transaction& tx, const std::string& name,
+                                           const Eigen::Vector3d& position,
+                                           const Eigen::Vector3d& asserted);
   void syncCircles(kb::Transaction& tx);
   void syncWaypoints(kb::Transaction& tx);
   /// Whether the world model shows structure just outside this circle's outline (it is part of
