@@ -111,7 +111,7 @@ TEST(Perception, APillarNearAWallIsACircleAndTheWallsEndIsNot) {
   p.buildRoadmap();
   TrueScene scene(s);
   std::mt19937_64 rng(5);
-  for (const Eigen::Vector3d origin :
+  for (const Eigen::Vector3d& origin :
        {Eigen::Vector3d(-1.02, 5.04, -6), Eigen::Vector3d(-1.76, 7.25, -6),
         Eigen::Vector3d(4.73, 2.84, -6)})
     p.ingest(scene.ping(origin, 1, rng));
