@@ -60,6 +60,7 @@ add_test(NAME cli_pddl COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/pddl_cli_tes
 add_executable(planner_tests
   planner/planner_test.cpp
   planner/redundant_steps_test.cpp
+  planner/temporal_rpg_test.cpp
 )
 target_link_libraries(planner_tests PRIVATE ontoplan::planner ontoplan::pddl ontoplan::kb GTest::gtest_main)
 target_compile_definitions(planner_tests PRIVATE

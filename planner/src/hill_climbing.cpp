@@ -1,9 +1,11 @@
-// Enforced hill-climbing on helpful snaps, with a lookahead along the relaxed plan.
+// Enforced hill-climbing on helpful snaps, with a lookahead along the relaxed plan and a
+// best-first search out of each plateau.
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
-#include <deque>
+#include <queue>
+#include <tuple>
 #include <unordered_map>
 
 #include "search.hpp"
@@ -43,6 +45,45 @@ std::int64_t Search::lookahead(std::int64_t from) {
   return cur == from ? -1 : cur;
 }
 
+std::int64_t Search::plateauSearch(std::int64_t current) {
+  const bool trace = std::getenv("ONTOPLAN_PLANNER_TRACE") != nullptr;
+  // Lowest heuristic first; among equals the newest first, so that on a plateau the search
+  // follows one line of snaps (a vehicle's route to its next observation) to its end before
+  // it tries every order of the other vehicles' snaps, as breadth-first would.
+  using Entry = std::tuple<double, std::uint64_t, std::int64_t>;
+  std::priority_queue<Entry, std::vector<Entry>, std::greater<>> queue;
+  std::uint64_t newest = ~std::uint64_t{0};
+  queue.emplace(nodes_[current].h, newest--, current);
+  std::unordered_multimap<std::uint64_t, std::int64_t> seen;
+  seen.emplace(nodes_[current].state.hash(), current);
+  while (!queue.empty()) {
+    std::int64_t u = std::get<2>(queue.top());
+    queue.pop();
+    for (auto& kid : successors(u, true)) {
+      if (stop()) return kStopped;
+      auto h = kid.state.hash();
+      bool dup = false;
+      for (auto [it, end] = seen.equal_range(h); it != end; ++it)
+        if (nodes_[it->second].state.sameAs(kid.state)) dup = true;
+      if (dup) continue;
+      std::int64_t k = store(std::move(kid));
+      seen.emplace(h, k);
+      evaluate(k);
+      if (trace && std::getenv("ONTOPLAN_PLANNER_TRACE")[0] == '3')  // every child
+        std::fprintf(stderr, "[planner]   from depth %u: %s%s h %g\n", nodes_[u].depth,
+                     nodes_[k].step.kind == StepKind::End ? "end " : "",
+                     nodes_[k].step.kind == StepKind::TimedLiteral
+                         ? "timed literal"
+                         : task_.actions[nodes_[k].step.action].text().c_str(),
+                     nodes_[k].h);
+      if (std::isinf(nodes_[k].h)) continue;
+      if (nodes_[k].h < nodes_[current].h || transition_.goalReached(nodes_[k].state)) return k;
+      queue.emplace(nodes_[k].h, newest--, k);
+    }
+  }
+  return -1;
+}
+
 Search::Outcome Search::hillClimb() {
   std::int64_t current = 0;
   keepRelaxedPlans_ = true;
@@ -72,10 +113,6 @@ Search::Outcome Search::hillClimb() {
         continue;
       }
     }
-    std::deque<std::int64_t> queue{current};
-    std::unordered_multimap<std::uint64_t, std::int64_t> seen;
-    seen.emplace(nodes_[current].state.hash(), current);
-    std::int64_t better = -1;
     ++improvements;
     if (trace && std::getenv("ONTOPLAN_PLANNER_TRACE")[0] == '2') {
       std::fprintf(stderr,
@@ -85,36 +122,8 @@ Search::Outcome Search::hillClimb() {
         std::fprintf(stderr, " %s%s", r.end ? "end " : "", task_.actions[r.action].text().c_str());
       std::fprintf(stderr, "\n");
     }
-    while (!queue.empty() && better < 0) {
-      std::int64_t u = queue.front();
-      queue.pop_front();
-      for (auto& kid : successors(u, true)) {
-        if (stop()) return Outcome::Stopped;
-        auto h = kid.state.hash();
-        bool dup = false;
-        for (auto [it, end] = seen.equal_range(h); it != end; ++it)
-          if (nodes_[it->second].state.sameAs(kid.state)) dup = true;
-        if (dup) continue;
-        std::int64_t k = store(std::move(kid));
-        seen.emplace(h, k);
-        evaluate(k);
-        if (trace && std::getenv("ONTOPLAN_PLANNER_TRACE")[0] == '3')  // every child
-          std::fprintf(stderr, "[planner]   from depth %u: %s%s h %g\n", nodes_[u].depth,
-                       nodes_[k].step.kind == StepKind::End ? "end " : "",
-                       nodes_[k].step.kind == StepKind::TimedLiteral
-                           ? "timed literal"
-                           : task_.actions[nodes_[k].step.action].text().c_str(),
-                       nodes_[k].h);
-        if (std::isinf(nodes_[k].h)) continue;
-        const Node& kn = nodes_[k];
-        const Node& cn = nodes_[current];
-        if (kn.h < cn.h || transition_.goalReached(kn.state)) {
-          better = k;
-          break;
-        }
-        queue.push_back(k);
-      }
-    }
+    std::int64_t better = plateauSearch(current);
+    if (better == kStopped) return Outcome::Stopped;
     if (better < 0) return Outcome::Exhausted;
     if (trace && improvements % 50 == 0)
       std::fprintf(stderr, "[planner] hill-climbing: h %g, depth %u, %zu evaluated\n",

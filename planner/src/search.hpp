@@ -41,6 +41,11 @@ class Search {
   bool stop();
 
   Outcome hillClimb();
+  /// Searches helpful snaps from node `current`, lowest heuristic first, for a state with a
+  /// lower heuristic than it (or a goal state): that node, -1 when there is none, or
+  /// kStopped when a stop condition ended the search.
+  std::int64_t plateauSearch(std::int64_t current);
+  static constexpr std::int64_t kStopped = -2;
   /// Applies as much of node i's relaxed plan as can be applied, in its order (a lookahead
   /// as in YAHSP); the last node reached, or -1 when nothing applied.
   std::int64_t lookahead(std::int64_t i);

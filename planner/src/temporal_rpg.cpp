@@ -382,7 +382,7 @@ void TemporalRpg::ready(std::uint32_t s, double t, const State& state) {
   if (incompatible_[s].empty()) return fire(s, t, state.values);
   std::uint32_t unresolved = 0;
   for (auto p : watchedOf_[s]) {
-    if (state.facts.test(p)) continue;
+    if (state.facts.test(p) && !heldByIncompatible(p, s, state)) continue;
     bool found = false;
     for (auto a : achievers_[p])
       if (!std::binary_search(incompatible_[s].begin(), incompatible_[s].end(), a / 2)) {
@@ -401,6 +401,16 @@ void TemporalRpg::ready(std::uint32_t s, double t, const State& state) {
   if (unresolved == 0) fire(s, t, state.values);
 }
 
+bool TemporalRpg::heldByIncompatible(FactId p, std::uint32_t s, const State& state) const {
+  for (const auto& o : state.open) {
+    const auto& del = task_.actions[o.action].endEffects.del;
+    if (std::find(del.begin(), del.end(), p) != del.end() &&
+        std::binary_search(incompatible_[s].begin(), incompatible_[s].end(), o.action))
+      return true;
+  }
+  return false;
+}
+
 void TemporalRpg::addToPlan(std::uint32_t s, const State& state) {
   if (inPlan_[s]) return;
   inPlan_[s] = 1;
@@ -408,7 +418,7 @@ void TemporalRpg::addToPlan(std::uint32_t s, const State& state) {
   for (auto f : snaps_[s].pre) {
     auto it = std::find_if(support_[s].begin(), support_[s].end(),
                            [&](const auto& x) { return x.first == f; });
-    if (it != support_[s].end() && !state.facts.test(f))
+    if (it != support_[s].end())
       addToPlan(it->second, state);
     else
       needFact(f, state);

@@ -53,6 +53,10 @@ class TemporalRpg {
   /// A start whose conditions are all reached: fires it, unless an invariant it needs has
   /// so far only achievers it cannot run inside (see incompatible_); then it waits.
   void ready(std::uint32_t snap, double t, const State& state);
+  /// Whether fact p, true in the state, is held there by an open action that start snap s
+  /// cannot run inside (the action's end deletes p): s cannot use it, and needs another
+  /// achiever (a vehicle cannot observe by its own light when observing moves it).
+  bool heldByIncompatible(FactId p, std::uint32_t s, const State& state) const;
   void push(double t, std::uint32_t code);
   void addToPlan(std::uint32_t snap, const State& state);
   void needFact(FactId f, const State& state);

@@ -1,0 +1,103 @@
+// The temporal relaxed planning graph: what its relaxed plan may and may not use.
+#include "../../planner/src/temporal_rpg.hpp"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "../../planner/src/snap_transition.hpp"
+#include "ontoplan/pddl/parser.hpp"
+#include "ontoplan/planner/grounder.hpp"
+
+namespace ontoplan::planner {
+namespace {
+
+// A vehicle lights a pillar while it stays where it is; observing the pillar needs a light
+// from another waypoint over the whole observation, and moves the observer off its waypoint.
+constexpr const char* kDomain = R"(
+(define (domain lights)
+  (:requirements :typing :durative-actions :duration-inequalities)
+  (:types vehicle waypoint pillar)
+  (:predicates (at ?v - vehicle ?w - waypoint) (road ?a ?b - waypoint)
+               (can_light ?v - vehicle ?w - waypoint ?p - pillar)
+               (lit_from ?w - waypoint ?p - pillar) (oblique ?light ?cam - waypoint)
+               (observed ?p - pillar))
+  (:durative-action move
+    :parameters (?v - vehicle ?a ?b - waypoint)
+    :duration (= ?duration 5)
+    :condition (and (at start (at ?v ?a)) (at start (road ?a ?b)))
+    :effect (and (at start (not (at ?v ?a))) (at end (at ?v ?b))))
+  (:durative-action illuminate
+    :parameters (?v - vehicle ?w - waypoint ?p - pillar)
+    :duration (>= ?duration 0)
+    :condition (and (over all (at ?v ?w)) (at start (can_light ?v ?w ?p)))
+    :effect (and (at start (lit_from ?w ?p)) (at start (not (can_light ?v ?w ?p)))
+                 (at end (not (lit_from ?w ?p))) (at end (can_light ?v ?w ?p))))
+  (:durative-action observe
+    :parameters (?v - vehicle ?w - waypoint ?p - pillar ?light - waypoint)
+    :duration (= ?duration 10)
+    :condition (and (at start (at ?v ?w)) (at start (oblique ?light ?w))
+                    (over all (lit_from ?light ?p)))
+    :effect (and (at start (not (at ?v ?w))) (at end (at ?v ?w)) (at end (observed ?p)))))
+)";
+// v0 can light the pillar from a; the camera waypoint b is one move from a, and two from
+// c, where v1 is.
+constexpr const char* kProblem = R"(
+(define (problem p) (:domain lights)
+  (:objects v0 v1 - vehicle a b c d - waypoint pole - pillar)
+  (:init (at v0 a) (at v1 c) (road a b) (road b a) (road c d) (road d b)
+         (can_light v0 a pole) (oblique a b))
+  (:goal (observed pole)))
+)";
+
+TEST(TemporalRpg, AVehicleCannotObserveByTheLightItIsHoldingItself) {
+  const auto domain = pddl::parseDomain(kDomain);
+  const auto problem = pddl::parseProblem(kProblem, domain);
+  const auto grounded = ground(domain, problem);
+  const Task& task = grounded.task;
+  auto action = [&](const std::string& text) {
+    for (std::uint32_t a = 0; a < task.actions.size(); ++a)
+      if (task.actions[a].text() == text) return a;
+    ADD_FAILURE() << "no ground action " << text;
+    return std::uint32_t{0};
+  };
+  detail::State init;
+  init.facts = detail::FactSet(task.facts.size());
+  for (auto f : task.initialFacts) init.facts.set(f);
+  init.values = task.initialValues;
+  // v0 has started its light at a.
+  detail::SnapTransition transition(task);
+  detail::State lit;
+  detail::Step step;
+  ASSERT_TRUE(transition.apply(init, detail::StepKind::Start, action("(illuminate v0 a pole)"), 0,
+                               lit, step));
+  ASSERT_EQ(lit.open.size(), 1u);
+
+  detail::TemporalRpg rpg(task, 0.001);
+  std::vector<double> factTimes(task.facts.size(), 0);
+  const auto r = rpg.evaluate(lit, factTimes, {0.0});
+  ASSERT_FALSE(std::isinf(r.h));
+  auto inPlan = [&](const std::string& text) {
+    const auto a = action(text);
+    return std::any_of(r.relaxedPlan.begin(), r.relaxedPlan.end(),
+                       [&](const detail::HelpfulSnap& s) { return s.action == a && !s.end; });
+  };
+  // v0 leaving a would end its own light: v1 comes to b (two moves) and observes by it.
+  // Without the rule the relaxed plan was v0's move a -> b and observation, 5 snaps.
+  EXPECT_FALSE(inPlan("(move v0 a b)"));
+  EXPECT_TRUE(inPlan("(move v1 c d)"));
+  EXPECT_TRUE(inPlan("(move v1 d b)"));
+  EXPECT_TRUE(inPlan("(observe v1 b pole a)"));
+  // Two moves and the observation (start and end each) and the end of the open light.
+  EXPECT_EQ(r.h, 7);
+
+  // From the start state, where nobody lights yet, v0 lights and v1 observes as well: v0
+  // cannot observe by its own light there either.
+  detail::TemporalRpg fresh(task, 0.001);
+  const auto r0 = fresh.evaluate(init, factTimes, {});
+  EXPECT_EQ(r0.h, 8);
+}
+
+}  // namespace
+}  // namespace ontoplan::planner
