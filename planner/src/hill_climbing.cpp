@@ -45,19 +45,21 @@ std::int64_t Search::lookahead(std::int64_t from) {
   return cur == from ? -1 : cur;
 }
 
-std::int64_t Search::plateauSearch(std::int64_t current) {
+std::int64_t Search::plateauSearch(std::int64_t current, PlateauOrder order) {
   const bool trace = std::getenv("ONTOPLAN_PLANNER_TRACE") != nullptr;
-  // Lowest heuristic first; among equals the newest first, so that on a plateau the search
-  // follows one line of snaps (a vehicle's route to its next observation) to its end before
-  // it tries every order of the other vehicles' snaps, as breadth-first would.
-  using Entry = std::tuple<double, std::uint64_t, std::int64_t>;
+  // Lowest heuristic first; among equals (PlateauOrder::Newest) the newest first, so that on a
+  // plateau the search follows one line of snaps (a vehicle's route to its next observation)
+  // to its end before it tries every order of the other vehicles' snaps, as breadth-first
+  // would; or (PlateauOrder::Estimate) the earliest relaxed end first, then the newest.
+  using Entry = std::tuple<double, double, std::uint64_t, std::int64_t>;
+  auto second = [&](const Node& n) { return order == PlateauOrder::Estimate ? n.estimate : 0.0; };
   std::priority_queue<Entry, std::vector<Entry>, std::greater<>> queue;
   std::uint64_t newest = ~std::uint64_t{0};
-  queue.emplace(nodes_[current].h, newest--, current);
+  queue.emplace(nodes_[current].h, 0.0, newest--, current);
   std::unordered_multimap<std::uint64_t, std::int64_t> seen;
   seen.emplace(nodes_[current].state.hash(), current);
   while (!queue.empty()) {
-    std::int64_t u = std::get<2>(queue.top());
+    std::int64_t u = std::get<3>(queue.top());
     queue.pop();
     for (auto& kid : successors(u, true)) {
       if (stop()) return kStopped;
@@ -76,15 +78,15 @@ std::int64_t Search::plateauSearch(std::int64_t current) {
                          ? "timed literal"
                          : task_.actions[nodes_[k].step.action].text().c_str(),
                      nodes_[k].h);
-      if (std::isinf(nodes_[k].h)) continue;
+      if (std::isinf(nodes_[k].h) || nodes_[k].estimate >= bound_ - 1e-6) continue;
       if (nodes_[k].h < nodes_[current].h || transition_.goalReached(nodes_[k].state)) return k;
-      queue.emplace(nodes_[k].h, newest--, k);
+      queue.emplace(nodes_[k].h, second(nodes_[k]), newest--, k);
     }
   }
   return -1;
 }
 
-Search::Outcome Search::hillClimb() {
+Search::Outcome Search::hillClimb(PlateauOrder order) {
   std::int64_t current = 0;
   keepRelaxedPlans_ = true;
   struct Reset {
@@ -96,14 +98,13 @@ Search::Outcome Search::hillClimb() {
   const bool trace = std::getenv("ONTOPLAN_PLANNER_TRACE") != nullptr;
   while (true) {
     if (transition_.goalReached(nodes_[current].state)) {
-      accept(current);
-      return Outcome::Found;
+      return accept(current) ? Outcome::Found : Outcome::Exhausted;
     }
     if (stop()) return Outcome::Stopped;
     // Lookahead first: jump along the relaxed plan when that improves the heuristic.
     if (std::int64_t la = lookahead(current); la >= 0) {
       evaluate(la);
-      if (!std::isinf(nodes_[la].h) &&
+      if (!std::isinf(nodes_[la].h) && nodes_[la].estimate < bound_ - 1e-6 &&
           (nodes_[la].h < nodes_[current].h || transition_.goalReached(nodes_[la].state))) {
         nodes_[current].relaxedPlan.clear();
         if (std::getenv("ONTOPLAN_PLANNER_TRACE"))
@@ -122,7 +123,7 @@ Search::Outcome Search::hillClimb() {
         std::fprintf(stderr, " %s%s", r.end ? "end " : "", task_.actions[r.action].text().c_str());
       std::fprintf(stderr, "\n");
     }
-    std::int64_t better = plateauSearch(current);
+    std::int64_t better = plateauSearch(current, order);
     if (better == kStopped) return Outcome::Stopped;
     if (better < 0) return Outcome::Exhausted;
     if (trace && improvements % 50 == 0)

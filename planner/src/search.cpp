@@ -355,9 +355,19 @@ PlanResult Search::run() {
           std::chrono::duration<double>(std::chrono::steady_clock::now() - started_).count(), what,
           result_.stats.expanded, result_.stats.evaluated);
   };
-  Outcome o = std::getenv("ONTOPLAN_PLANNER_NO_EHC") ? Outcome::Exhausted : hillClimb();
+  const bool climb = std::getenv("ONTOPLAN_PLANNER_NO_EHC") == nullptr;
+  Outcome o = climb ? hillClimb(PlateauOrder::Newest) : Outcome::Exhausted;
   phase(o == Outcome::Found ? "hill-climbing found a plan" : "hill-climbing ended");
   if (o == Outcome::Stopped) return finish(stopStatus_, stopReason_);
+  // The newest-first plateau order finds plans fast, and wanders; climbing again with the
+  // earliest relaxed end first, under the best makespan so far, usually finds a shorter one;
+  // again while it does.
+  for (o = Outcome::Found; result_.plan && !options_.firstPlanOnly && o == Outcome::Found;) {
+    o = hillClimb(PlateauOrder::Estimate);
+    phase(o == Outcome::Found ? "hill-climbing under the bound found a better plan"
+                              : "hill-climbing under the bound ended");
+    if (o == Outcome::Stopped) return finish(stopStatus_, stopReason_);
+  }
   if (!result_.plan || !options_.firstPlanOnly) {
     o = lazyBestFirst(!options_.firstPlanOnly);
     phase("greedy best-first ended");

@@ -40,11 +40,15 @@ class Search {
   void timesOf(std::int64_t i, std::vector<double>& out) const;
   bool stop();
 
-  Outcome hillClimb();
+  /// How the plateau search orders states of equal heuristic.
+  enum class PlateauOrder { Newest, Estimate };
+  /// From the initial state, improving the heuristic step by step; with a plan already found
+  /// (the bound), only through states that can still beat it.
+  Outcome hillClimb(PlateauOrder order);
   /// Searches helpful snaps from node `current`, lowest heuristic first, for a state with a
   /// lower heuristic than it (or a goal state): that node, -1 when there is none, or
   /// kStopped when a stop condition ended the search.
-  std::int64_t plateauSearch(std::int64_t current);
+  std::int64_t plateauSearch(std::int64_t current, PlateauOrder order);
   static constexpr std::int64_t kStopped = -2;
   /// Applies as much of node i's relaxed plan as can be applied, in its order (a lookahead
   /// as in YAHSP); the last node reached, or -1 when nothing applied.
