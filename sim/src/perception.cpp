@@ -41,14 +41,24 @@ std::optional<kb::TermId> Perception::addNamedVertex(kb::Transaction& tx, const 
   const auto added = roadmap_->addStrategicWaypoints(std::vector<Eigen::Vector3d>{position});
   if (added.empty()) return std::nullopt;
   const kb::TermId node = kb.mission(name);
+  assertWaypoint(tx, node, name, asserted);
+  nameVertex(name, added.front(), node);
+  return node;
+}
+
+void Perception::assertWaypoint(kb::Transaction& tx, kb::TermId node, const std::string& name,
+                                const Eigen::Vector3d& position) {
+  detail::KbAccess kb(store_);
   tx.add({node, kb.type(), kb.auv("Waypoint")});
   tx.add({node, kb.label(), kb.text(name)});
-  assertPosition(tx, node, asserted);
+  assertPosition(tx, node, position);
+}
+
+void Perception::nameVertex(const std::string& name, std::size_t vertex, kb::TermId node) {
   if (auto old = byName_.find(name); old != byName_.end()) nodeOf_.erase(old->second);
-  byName_[name] = added.front();
-  nodeOf_[added.front()] = node;
+  byName_[name] = vertex;
+  nodeOf_[vertex] = node;
   names_[node] = name;
-  return node;
 }
 
 void Perception::addStartWaypoint(const std::string& name, const Eigen::Vector3d& position) {
@@ -216,20 +226,16 @@ void Perception::syncWaypoints(kb::Transaction& tx) {
         (roadmap_->waypoints()[it->second].position - w.position).norm() < kMoveTolerance)
       continue;
     const auto added = roadmap_->addStrategicWaypoints(std::vector<Eigen::Vector3d>{w.position});
-    if (it != byName_.end()) nodeOf_.erase(it->second);
     if (added.empty()) {  // not a free place (yet): no vertex
-      if (it != byName_.end()) byName_.erase(it);
+      if (it != byName_.end()) {
+        nodeOf_.erase(it->second);
+        byName_.erase(it);
+      }
       continue;
     }
-    byName_[w.name] = added.front();
-    nodeOf_[added.front()] = w.node;
+    nameVertex(w.name, added.front(), w.node);
     ++roadmapChanges_;
-    if (w.create) {
-      tx.add({w.node, kb.type(), kb.auv("Waypoint")});
-      tx.add({w.node, kb.label(), kb.text(w.name)});
-      assertPosition(tx, w.node, w.position.unaryExpr(&round2));
-    }
-    names_[w.node] = w.name;
+    if (w.create) assertWaypoint(tx, w.node, w.name, w.position.unaryExpr(&round2));
   }
 }
 

@@ -63,6 +63,12 @@ class Perception {
   std::optional<kb::TermId> addNamedVertex(kb::Transaction& tx, const std::string& name,
                                            const Eigen::Vector3d& position,
                                            const Eigen::Vector3d& asserted);
+  /// In `tx`: `node` is a waypoint labelled `name`, at `position`.
+  void assertWaypoint(kb::Transaction& tx, kb::TermId node, const std::string& name,
+                      const Eigen::Vector3d& position);
+  /// Roadmap vertex `vertex` is now the waypoint `name` (node `node`): the bridge's name maps,
+  /// without the vertex that name had before.
+  void nameVertex(const std::string& name, std::size_t vertex, kb::TermId node);
   void syncCircles(kb::Transaction& tx);
   void syncWaypoints(kb::Transaction& tx);
   /// Whether the world model shows structure just outside this circle's outline (it is part of
