@@ -1,5 +1,5 @@
-// Enforced hill-climbing on helpful snaps, with a lookahead along the relaxed plan and a
-// best-first search out of each plateau.
+// Enforced hill-climbing on helpful snaps: a lookahead toward the nearest goal and along the
+// whole relaxed plan, and a best-first search out of each plateau.
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -7,13 +7,13 @@
 #include <queue>
 #include <tuple>
 #include <unordered_map>
+#include <unordered_set>
 
 #include "search.hpp"
 
 namespace ontoplan::planner::detail {
 
-std::int64_t Search::lookahead(std::int64_t from) {
-  const auto plan = nodes_[from].relaxedPlan;
+std::int64_t Search::lookahead(std::int64_t from, const std::vector<HelpfulSnap>& plan) {
   std::vector<char> used(plan.size(), 0);
   std::int64_t cur = from;
   for (bool progress = true; progress;) {
@@ -45,7 +45,38 @@ std::int64_t Search::lookahead(std::int64_t from) {
   return cur == from ? -1 : cur;
 }
 
-std::int64_t Search::plateauSearch(std::int64_t current, PlateauOrder order) {
+double Search::goalDistance(const State& s) const {
+  // A numeric goal counts by the part of its initial gap still open: one observation of two
+  // that an inspection point needs is progress.
+  auto gap = [&](std::uint32_t c, const std::vector<double>& values) {
+    const auto& nc = task_.numConditions[c];
+    double l = planner::evaluate(nc.lhs, values), r = planner::evaluate(nc.rhs, values);
+    if (std::isnan(l) || std::isnan(r)) return kInfinity;
+    switch (nc.op) {
+      case pddl::Comparison::Greater:
+      case pddl::Comparison::GreaterEqual:
+        return std::max(0.0, r - l);
+      case pddl::Comparison::Less:
+      case pddl::Comparison::LessEqual:
+        return std::max(0.0, l - r);
+      case pddl::Comparison::Equal:
+        return std::abs(l - r);
+    }
+    return 0.0;
+  };
+  double d = 0;
+  for (auto f : task_.goal.positive)
+    if (!s.facts.test(f)) d += 1;
+  for (auto c : task_.goal.numeric) {
+    if (holds(task_.numConditions[c], s.values)) continue;
+    double initial = gap(c, task_.initialValues), now = gap(c, s.values);
+    d += initial > 0 && !std::isinf(initial) && !std::isinf(now) ? std::min(1.0, now / initial)
+                                                                 : 1.0;
+  }
+  return d;
+}
+
+std::int64_t Search::plateauSearch(std::int64_t current, PlateauOrder order, bool towardGoals) {
   const bool trace = std::getenv("ONTOPLAN_PLANNER_TRACE") != nullptr;
   // Lowest heuristic first; among equals (PlateauOrder::Newest) the newest first, so that on a
   // plateau the search follows one line of snaps (a vehicle's route to its next observation)
@@ -57,12 +88,16 @@ std::int64_t Search::plateauSearch(std::int64_t current, PlateauOrder order) {
   std::uint64_t newest = ~std::uint64_t{0};
   queue.emplace(nodes_[current].h, 0.0, newest--, current);
   std::unordered_multimap<std::uint64_t, std::int64_t> seen;
+  const double distance = goalDistance(nodes_[current].state);
+  const std::size_t evaluatedBefore = result_.stats.evaluated;
   seen.emplace(nodes_[current].state.hash(), current);
   while (!queue.empty()) {
     std::int64_t u = std::get<3>(queue.top());
     queue.pop();
     for (auto& kid : successors(u, true)) {
       if (stop()) return kStopped;
+      if (towardGoals && result_.stats.evaluated - evaluatedBefore >= kGoalPlateauLimit)
+        return kGaveUp;
       auto h = kid.state.hash();
       bool dup = false;
       for (auto [it, end] = seen.equal_range(h); it != end; ++it)
@@ -80,13 +115,19 @@ std::int64_t Search::plateauSearch(std::int64_t current, PlateauOrder order) {
                      nodes_[k].h);
       if (std::isinf(nodes_[k].h) || nodes_[k].estimate >= bound_ - 1e-6) continue;
       if (nodes_[k].h < nodes_[current].h || transition_.goalReached(nodes_[k].state)) return k;
+      // Toward the goals, as good a heuristic and nearer the goals (an observation made, its
+      // vehicle now needing to correct its position: the relaxed plan is no shorter) is
+      // progress too.
+      if (towardGoals && nodes_[k].h <= nodes_[current].h &&
+          goalDistance(nodes_[k].state) < distance - 1e-9)
+        return k;
       queue.emplace(nodes_[k].h, second(nodes_[k]), newest--, k);
     }
   }
   return -1;
 }
 
-Search::Outcome Search::hillClimb(PlateauOrder order) {
+Search::Outcome Search::hillClimb(PlateauOrder order, bool towardGoals) {
   std::int64_t current = 0;
   keepRelaxedPlans_ = true;
   struct Reset {
@@ -95,27 +136,54 @@ Search::Outcome Search::hillClimb(PlateauOrder order) {
   } reset{keepRelaxedPlans_};
   evaluate(0);
   std::size_t improvements = 0;
-  const bool trace = std::getenv("ONTOPLAN_PLANNER_TRACE") != nullptr;
+  // States the goal lookahead moved to: it may raise the heuristic, so it must not return to
+  // one (every other move lowers the heuristic, or keeps it and comes nearer the goals).
+  std::unordered_set<std::uint64_t> visited{nodes_[0].state.hash()};
+  const char* trace = std::getenv("ONTOPLAN_PLANNER_TRACE");
+  auto usable = [&](std::int64_t k) {
+    return !std::isinf(nodes_[k].h) && nodes_[k].estimate < bound_ - 1e-6;
+  };
+  auto moveTo = [&](std::int64_t k, const char* how) {
+    if (trace)
+      std::fprintf(stderr, "[planner] %s: h %g -> %g, depth %u -> %u\n", how, nodes_[current].h,
+                   nodes_[k].h, nodes_[current].depth, nodes_[k].depth);
+    nodes_[current].relaxedPlan.clear();
+    nodes_[current].firstGoalPlan.clear();
+    current = k;
+  };
   while (true) {
     if (transition_.goalReached(nodes_[current].state)) {
       return accept(current) ? Outcome::Found : Outcome::Exhausted;
     }
     if (stop()) return Outcome::Stopped;
-    // Lookahead first: jump along the relaxed plan when that improves the heuristic.
-    if (std::int64_t la = lookahead(current); la >= 0) {
+    // Goal lookahead: apply the part of the relaxed plan that reaches the goal the relaxed
+    // graph reaches first (a vehicle's way to the nearest inspection point and the
+    // observation), and keep it when it comes nearer the goals, even if the heuristic rises
+    // (the relaxed plan then needs the way back to what is left behind).
+    const double distance = goalDistance(nodes_[current].state);
+    const auto part = nodes_[current].firstGoalPlan;
+    if (std::int64_t la = towardGoals ? lookahead(current, part) : -1; la >= 0) {
       evaluate(la);
-      if (!std::isinf(nodes_[la].h) && nodes_[la].estimate < bound_ - 1e-6 &&
+      if (usable(la) &&
+          (nodes_[la].h < nodes_[current].h || transition_.goalReached(nodes_[la].state) ||
+           (goalDistance(nodes_[la].state) < distance - 1e-9 &&
+            visited.insert(nodes_[la].state.hash()).second))) {
+        moveTo(la, "goal lookahead");
+        continue;
+      }
+    }
+    // Then along the whole relaxed plan, when that lowers the heuristic.
+    const auto whole = nodes_[current].relaxedPlan;
+    if (std::int64_t la = lookahead(current, whole); la >= 0) {
+      evaluate(la);
+      if (usable(la) &&
           (nodes_[la].h < nodes_[current].h || transition_.goalReached(nodes_[la].state))) {
-        nodes_[current].relaxedPlan.clear();
-        if (std::getenv("ONTOPLAN_PLANNER_TRACE"))
-          std::fprintf(stderr, "[planner] lookahead: h %g -> %g, depth %u -> %u\n",
-                       nodes_[current].h, nodes_[la].h, nodes_[current].depth, nodes_[la].depth);
-        current = la;
+        moveTo(la, "lookahead");
         continue;
       }
     }
     ++improvements;
-    if (trace && std::getenv("ONTOPLAN_PLANNER_TRACE")[0] == '2') {
+    if (trace && trace[0] == '2') {
       std::fprintf(stderr,
                    "[planner] plateau search from h %g, depth %u; relaxed plan:", nodes_[current].h,
                    nodes_[current].depth);
@@ -123,12 +191,22 @@ Search::Outcome Search::hillClimb(PlateauOrder order) {
         std::fprintf(stderr, " %s%s", r.end ? "end " : "", task_.actions[r.action].text().c_str());
       std::fprintf(stderr, "\n");
     }
-    std::int64_t better = plateauSearch(current, order);
+    // Toward the goals, a long plateau means that the goal taken first was the wrong one:
+    // give up, for the climb on the heuristic alone.
+    std::int64_t better = plateauSearch(current, order, towardGoals);
     if (better == kStopped) return Outcome::Stopped;
+    if (better == kGaveUp) {
+      if (trace)
+        std::fprintf(stderr, "[planner] giving up the climb toward the goals at h %g, depth %u\n",
+                     nodes_[current].h, nodes_[current].depth);
+      return Outcome::Exhausted;
+    }
     if (better < 0) return Outcome::Exhausted;
     if (trace && improvements % 50 == 0)
       std::fprintf(stderr, "[planner] hill-climbing: h %g, depth %u, %zu evaluated\n",
                    nodes_[better].h, nodes_[better].depth, result_.stats.evaluated);
+    nodes_[current].relaxedPlan.clear();
+    nodes_[current].firstGoalPlan.clear();
     current = better;
   }
 }

@@ -170,7 +170,10 @@ void Search::evaluate(std::int64_t i) {
   n.estimate = std::max(n.makespan, r.estimate);
   if (tilsLeft > 0) n.estimate = std::max(n.estimate, task_.timedLiterals.back().time);
   n.helpful = std::move(r.helpful);
-  if (keepRelaxedPlans_) n.relaxedPlan = std::move(r.relaxedPlan);
+  if (keepRelaxedPlans_) {
+    n.relaxedPlan = std::move(r.relaxedPlan);
+    n.firstGoalPlan = std::move(r.firstGoalPlan);
+  }
 }
 
 bool Search::makeChild(std::int64_t parent, StepKind kind, std::uint32_t id, Node& child) {
@@ -356,16 +359,23 @@ PlanResult Search::run() {
           result_.stats.expanded, result_.stats.evaluated);
   };
   const bool climb = std::getenv("ONTOPLAN_PLANNER_NO_EHC") == nullptr;
-  Outcome o = climb ? hillClimb(PlateauOrder::Newest) : Outcome::Exhausted;
-  phase(o == Outcome::Found ? "hill-climbing found a plan" : "hill-climbing ended");
+  // Toward the goals first, then on the heuristic alone when that gives up.
+  auto climbBoth = [&](PlateauOrder order) {
+    Outcome found = hillClimb(order, true);
+    phase(found == Outcome::Found ? "hill-climbing toward the goals found a plan"
+                                  : "hill-climbing toward the goals ended");
+    if (found != Outcome::Exhausted) return found;
+    found = hillClimb(order, false);
+    phase(found == Outcome::Found ? "hill-climbing found a plan" : "hill-climbing ended");
+    return found;
+  };
+  Outcome o = climb ? climbBoth(PlateauOrder::Newest) : Outcome::Exhausted;
   if (o == Outcome::Stopped) return finish(stopStatus_, stopReason_);
   // The newest-first plateau order finds plans fast, and wanders; climbing again with the
   // earliest relaxed end first, under the best makespan so far, usually finds a shorter one;
   // again while it does.
   for (o = Outcome::Found; result_.plan && !options_.firstPlanOnly && o == Outcome::Found;) {
-    o = hillClimb(PlateauOrder::Estimate);
-    phase(o == Outcome::Found ? "hill-climbing under the bound found a better plan"
-                              : "hill-climbing under the bound ended");
+    o = climbBoth(PlateauOrder::Estimate);
     if (o == Outcome::Stopped) return finish(stopStatus_, stopReason_);
   }
   if (!result_.plan || !options_.firstPlanOnly) {

@@ -43,16 +43,26 @@ class Search {
   /// How the plateau search orders states of equal heuristic.
   enum class PlateauOrder { Newest, Estimate };
   /// From the initial state, improving the heuristic step by step; with a plan already found
-  /// (the bound), only through states that can still beat it.
-  Outcome hillClimb(PlateauOrder order);
+  /// (the bound), only through states that can still beat it. `towardGoals`: first try the
+  /// goal lookahead (the relaxed plan's way to the goal it reaches first, kept when it comes
+  /// nearer the goals even if the heuristic rises), count coming nearer the goals at an equal
+  /// heuristic as progress, and give up at a plateau that takes more than kGoalPlateauLimit
+  /// evaluations.
+  Outcome hillClimb(PlateauOrder order, bool towardGoals);
+  static constexpr std::size_t kGoalPlateauLimit = 1000;
   /// Searches helpful snaps from node `current`, lowest heuristic first, for a state with a
-  /// lower heuristic than it (or a goal state): that node, -1 when there is none, or
-  /// kStopped when a stop condition ended the search.
-  std::int64_t plateauSearch(std::int64_t current, PlateauOrder order);
-  static constexpr std::int64_t kStopped = -2;
-  /// Applies as much of node i's relaxed plan as can be applied, in its order (a lookahead
-  /// as in YAHSP); the last node reached, or -1 when nothing applied.
-  std::int64_t lookahead(std::int64_t i);
+  /// lower heuristic than it (or, `towardGoals`, as low and nearer the goals; or a goal
+  /// state): that node, -1 when there is none, kStopped when a stop condition ended the
+  /// search, or (`towardGoals`) kGaveUp after kGoalPlateauLimit evaluations.
+  std::int64_t plateauSearch(std::int64_t current, PlateauOrder order, bool towardGoals);
+  static constexpr std::int64_t kStopped = -2, kGaveUp = -3;
+  /// Applies as much of `plan` (node i's relaxed plan, or its part that reaches the first
+  /// goal) as can be applied, in its order (a lookahead as in YAHSP); the last node reached,
+  /// or -1 when nothing applied.
+  std::int64_t lookahead(std::int64_t i, const std::vector<HelpfulSnap>& plan);
+  /// How far state s is from the goals: the goal facts it lacks, and for each numeric goal
+  /// that does not hold the part of its gap in the initial state still open (at most 1).
+  double goalDistance(const State& s) const;
   bool keepRelaxedPlans_ = false;
   /// Lazy greedy best-first search with preferred snaps; with `anytime`, after each plan it
   /// goes on, pruning states that cannot beat the best makespan, until the space is exhausted.

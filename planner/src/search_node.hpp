@@ -83,8 +83,9 @@ struct Node {
   double h = kInfinity;  // relaxed plan size
   double estimate = 0;   // lower bound on the makespan of a plan through here
   std::vector<HelpfulSnap> helpful;
-  std::vector<HelpfulSnap> relaxedPlan;  // kept only while hill-climbing
-  bool closed = false;                   // expanded (or found a dead end)
+  std::vector<HelpfulSnap> relaxedPlan;    // kept only while hill-climbing
+  std::vector<HelpfulSnap> firstGoalPlan;  // likewise: the part reaching the first goal
+  bool closed = false;                     // expanded (or found a dead end)
 };
 
 }  // namespace ontoplan::planner::detail

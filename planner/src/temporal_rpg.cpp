@@ -583,6 +583,26 @@ RpgResult TemporalRpg::evaluate(const State& state, const std::vector<double>& f
     if (now) r.helpful.push_back({a, end});
   }
   for (auto s : order) r.relaxedPlan.push_back({s / 2, s % 2 == 1});
+  // The goal the graph reaches first, extracted again on its own.
+  double firstTime = kInfinity;
+  std::int64_t firstGoal = -1;
+  for (auto f : task_.goal.positive)
+    if (!state.facts.test(f) && factTime_[f] < firstTime) {
+      firstTime = factTime_[f];
+      firstGoal = f;
+    }
+  for (auto c : task_.goal.numeric)
+    if (!holds(task_.numConditions[c], state.values) && conditionTime_[c] < firstTime) {
+      firstTime = conditionTime_[c];
+      firstGoal = F + c;
+    }
+  for (auto s : plan_) inPlan_[s] = 0;
+  plan_.clear();
+  if (firstGoal >= 0 && firstGoal < F) needFact(static_cast<FactId>(firstGoal), state);
+  if (firstGoal >= F) needCondition(static_cast<std::uint32_t>(firstGoal - F), state);
+  std::stable_sort(plan_.begin(), plan_.end(),
+                   [&](std::uint32_t x, std::uint32_t y) { return snapTime_[x] < snapTime_[y]; });
+  for (auto s : plan_) r.firstGoalPlan.push_back({s / 2, s % 2 == 1});
   return r;
 }
 

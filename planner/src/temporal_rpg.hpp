@@ -24,6 +24,9 @@ struct RpgResult {
   std::vector<HelpfulSnap> helpful;
   /// The relaxed plan's snaps in the order of their relaxed times.
   std::vector<HelpfulSnap> relaxedPlan;
+  /// The part of the relaxed plan that reaches the goal the graph reaches first (with
+  /// everything that part needs), in the order of relaxed times.
+  std::vector<HelpfulSnap> firstGoalPlan;
 };
 
 class TemporalRpg {

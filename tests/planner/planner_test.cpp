@@ -2,6 +2,7 @@
 
 #include <atomic>
 #include <filesystem>
+#include <map>
 
 #include "ontoplan/kb/diagnostic.hpp"
 #include "ontoplan/pddl/parser.hpp"
@@ -38,7 +39,9 @@ planner::PlanResult solve(const Files& f, planner::PlannerOptions o = {}) {
     EXPECT_TRUE(v.valid) << v.error;
     bool timedLiterals = false;
     for (const auto& e : f.problem.init) timedLiterals |= e.kind == pddl::InitElement::Kind::Timed;
-    if (!timedLiterals) EXPECT_NEAR(v.makespan, r.makespan, 1e-6);
+    if (!timedLiterals) {
+      EXPECT_NEAR(v.makespan, r.makespan, 1e-6);
+    }
   }
   return r;
 }
@@ -212,6 +215,37 @@ TEST(Planner, StopsAtTheNodeBudgetAndOnCancellation) {
   c.stop.cancel = &cancel;
   r = planner::plan(f.domain, f.problem, c);
   EXPECT_EQ(r.status, planner::PlanStatus::Cancelled);
+}
+
+// Two AUVs, twelve inspection points on a wall seen from 40 waypoints (bench/planner/gen_auv.py
+// --pillars 0 --points 12 --waypoints 40 --seed 3). Moving along the relaxed plan's tree of
+// routes leaves the heuristic level (the way back to the other branches is added), and an
+// observation does too (the vehicle must then correct its position): the climb heads for the
+// goal the relaxed graph reaches first instead. Before, it needed 1,117 nodes and its plan
+// moved vehicles back and forth 4 times.
+TEST(Planner, HeadsForTheNearestInspectionPointInsteadOfWandering) {
+  Files f;
+  f.domain =
+      pddl::parseDomainFile(std::string(ONTOPLAN_SOURCE) + "/pddl/domains/auv_inspection.pddl");
+  f.problem = pddl::parseProblemFile(kData + "auv_twelve_points.pddl", f.domain);
+  planner::PlannerOptions o;
+  o.firstPlanOnly = true;
+  o.stop.nodeBudget = 500;
+  auto r = solve(f, o);
+  ASSERT_EQ(r.status, planner::PlanStatus::Solved) << r.reason;
+  std::map<std::string, std::pair<std::string, std::string>> lastMove;
+  std::size_t backAndForth = 0;
+  auto steps = r.plan->steps;
+  for (const auto& s : steps) {
+    if (s.action.rfind("do_hover", 0) != 0) {
+      lastMove.erase(s.args[0]);
+      continue;
+    }
+    auto it = lastMove.find(s.args[0]);
+    if (it != lastMove.end() && it->second == std::pair{s.args[2], s.args[1]}) ++backAndForth;
+    lastMove[s.args[0]] = {s.args[1], s.args[2]};
+  }
+  EXPECT_EQ(backAndForth, 0u) << pddl::writePlan(*r.plan);
 }
 
 TEST(Planner, FirstPlansAreDeterministic) {

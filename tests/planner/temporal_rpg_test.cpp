@@ -99,5 +99,54 @@ TEST(TemporalRpg, AVehicleCannotObserveByTheLightItIsHoldingItself) {
   EXPECT_EQ(r0.h, 8);
 }
 
+// One rover on a road a - b - c - d; pictures are wanted of b and of d.
+constexpr const char* kRoadDomain = R"(
+(define (domain road)
+  (:requirements :typing :durative-actions)
+  (:types place)
+  (:predicates (at ?p - place) (next ?a ?b - place) (picture ?p - place))
+  (:durative-action drive
+    :parameters (?a ?b - place)
+    :duration (= ?duration 4)
+    :condition (and (at start (at ?a)) (at start (next ?a ?b)))
+    :effect (and (at start (not (at ?a))) (at end (at ?b))))
+  (:durative-action shoot
+    :parameters (?p - place)
+    :duration (= ?duration 1)
+    :condition (over all (at ?p))
+    :effect (at end (picture ?p))))
+)";
+constexpr const char* kRoadProblem = R"(
+(define (problem two) (:domain road)
+  (:objects a b c d - place)
+  (:init (at a) (next a b) (next b c) (next c d))
+  (:goal (and (picture d) (picture b))))
+)";
+
+TEST(TemporalRpg, TheFirstGoalPartHoldsWhatTheGoalReachedFirstNeedsAndNothingElse) {
+  const auto domain = pddl::parseDomain(kRoadDomain);
+  const auto problem = pddl::parseProblem(kRoadProblem, domain);
+  const auto grounded = ground(domain, problem);
+  const Task& task = grounded.task;
+  detail::State init;
+  init.facts = detail::FactSet(task.facts.size());
+  for (auto f : task.initialFacts) init.facts.set(f);
+  init.values = task.initialValues;
+  detail::TemporalRpg rpg(task, 0.001);
+  std::vector<double> factTimes(task.facts.size(), 0);
+  const auto r = rpg.evaluate(init, factTimes, {});
+  // The whole relaxed plan: three drives and two pictures, start and end each.
+  EXPECT_EQ(r.h, 10);
+  auto text = [&](const std::vector<detail::HelpfulSnap>& part) {
+    std::string out;
+    for (const auto& s : part) out += (s.end ? "end " : "") + task.actions[s.action].text() + "; ";
+    return out;
+  };
+  // The picture of b is reached first (the goal listed second): the drive there and the
+  // picture, in their relaxed order.
+  EXPECT_EQ(text(r.firstGoalPlan), "(drive a b); end (drive a b); (shoot b); end (shoot b); ");
+  EXPECT_EQ(r.relaxedPlan.size(), 10u);
+}
+
 }  // namespace
 }  // namespace ontoplan::planner
