@@ -130,10 +130,11 @@ std::int64_t Search::plateauSearch(std::int64_t current, PlateauOrder order, boo
 Search::Outcome Search::hillClimb(PlateauOrder order, bool towardGoals) {
   std::int64_t current = 0;
   keepRelaxedPlans_ = true;
+  towardGoals_ = towardGoals;
   struct Reset {
-    bool& flag;
-    ~Reset() { flag = false; }
-  } reset{keepRelaxedPlans_};
+    bool &keep, &toward;
+    ~Reset() { keep = toward = false; }
+  } reset{keepRelaxedPlans_, towardGoals_};
   evaluate(0);
   std::size_t improvements = 0;
   // States the goal lookahead moved to: it may raise the heuristic, so it must not return to

@@ -164,7 +164,7 @@ void Search::evaluate(std::int64_t i) {
     if (factStamp_[f] != stamp_) factTimes_[f] = 0;
   std::vector<double> openStarts;
   for (const auto& o : n.state.open) openStarts.push_back(times[o.startStep]);
-  RpgResult r = rpg_.evaluate(n.state, factTimes_, openStarts);
+  RpgResult r = rpg_.evaluate(n.state, factTimes_, openStarts, towardGoals_);
   std::size_t tilsLeft = task_.timedLiterals.size() - n.state.timedLiteralsDone;
   n.h = r.h + static_cast<double>(tilsLeft);
   n.estimate = std::max(n.makespan, r.estimate);

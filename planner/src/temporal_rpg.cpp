@@ -431,7 +431,7 @@ void TemporalRpg::addToPlan(std::uint32_t s, const State& state) {
 }
 
 RpgResult TemporalRpg::evaluate(const State& state, const std::vector<double>& factTimes,
-                                const std::vector<double>& openStarts) {
+                                const std::vector<double>& openStarts, bool firstGoalFirst) {
   const auto F = static_cast<std::uint32_t>(task_.facts.size());
   const auto C = static_cast<std::uint32_t>(task_.numConditions.size());
   const auto S = static_cast<std::uint32_t>(snaps_.size());
@@ -561,6 +561,26 @@ RpgResult TemporalRpg::evaluate(const State& state, const std::vector<double>& f
   }
   RpgResult r;
   if (goalsLeft > 0 || openLeft_ > 0) return r;
+  // The goal the graph reaches first, extracted first when asked, so that its part of the
+  // relaxed plan is a prefix (the order of extraction decides between achievers of equal time).
+  std::size_t firstPart = 0;
+  if (firstGoalFirst) {
+    double firstTime = kInfinity;
+    std::int64_t firstGoal = -1;
+    for (auto f : task_.goal.positive)
+      if (!state.facts.test(f) && factTime_[f] < firstTime) {
+        firstTime = factTime_[f];
+        firstGoal = f;
+      }
+    for (auto c : task_.goal.numeric)
+      if (!holds(task_.numConditions[c], state.values) && conditionTime_[c] < firstTime) {
+        firstTime = conditionTime_[c];
+        firstGoal = F + c;
+      }
+    if (firstGoal >= 0 && firstGoal < F) needFact(static_cast<FactId>(firstGoal), state);
+    if (firstGoal >= F) needCondition(static_cast<std::uint32_t>(firstGoal - F), state);
+    firstPart = plan_.size();
+  }
   for (auto f : task_.goal.positive) needFact(f, state);
   for (auto c : task_.goal.numeric) needCondition(c, state);
   std::size_t count = plan_.size() + repeats_;
@@ -583,26 +603,12 @@ RpgResult TemporalRpg::evaluate(const State& state, const std::vector<double>& f
     if (now) r.helpful.push_back({a, end});
   }
   for (auto s : order) r.relaxedPlan.push_back({s / 2, s % 2 == 1});
-  // The goal the graph reaches first, extracted again on its own.
-  double firstTime = kInfinity;
-  std::int64_t firstGoal = -1;
-  for (auto f : task_.goal.positive)
-    if (!state.facts.test(f) && factTime_[f] < firstTime) {
-      firstTime = factTime_[f];
-      firstGoal = f;
-    }
-  for (auto c : task_.goal.numeric)
-    if (!holds(task_.numConditions[c], state.values) && conditionTime_[c] < firstTime) {
-      firstTime = conditionTime_[c];
-      firstGoal = F + c;
-    }
-  for (auto s : plan_) inPlan_[s] = 0;
-  plan_.clear();
-  if (firstGoal >= 0 && firstGoal < F) needFact(static_cast<FactId>(firstGoal), state);
-  if (firstGoal >= F) needCondition(static_cast<std::uint32_t>(firstGoal - F), state);
-  std::stable_sort(plan_.begin(), plan_.end(),
-                   [&](std::uint32_t x, std::uint32_t y) { return snapTime_[x] < snapTime_[y]; });
-  for (auto s : plan_) r.firstGoalPlan.push_back({s / 2, s % 2 == 1});
+  if (firstGoalFirst) {
+    std::vector<std::uint32_t> first(plan_.begin(), plan_.begin() + firstPart);
+    std::stable_sort(first.begin(), first.end(),
+                     [&](std::uint32_t x, std::uint32_t y) { return snapTime_[x] < snapTime_[y]; });
+    for (auto s : first) r.firstGoalPlan.push_back({s / 2, s % 2 == 1});
+  }
   return r;
 }
 

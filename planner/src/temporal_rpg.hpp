@@ -25,7 +25,7 @@ struct RpgResult {
   /// The relaxed plan's snaps in the order of their relaxed times.
   std::vector<HelpfulSnap> relaxedPlan;
   /// The part of the relaxed plan that reaches the goal the graph reaches first (with
-  /// everything that part needs), in the order of relaxed times.
+  /// everything that part needs), in the order of relaxed times; only when asked for.
   std::vector<HelpfulSnap> firstGoalPlan;
 };
 
@@ -35,9 +35,10 @@ class TemporalRpg {
 
   /// `factTimes[f]`: when true fact f became available (the time of the step that made it
   /// true, plus the separation; 0 for initial facts). `openStarts[i]`: the start time of
-  /// state.open[i].
+  /// state.open[i]. `firstGoalFirst`: extract the goal the graph reaches first before the
+  /// others, and return its part (RpgResult::firstGoalPlan).
   RpgResult evaluate(const State& state, const std::vector<double>& factTimes,
-                     const std::vector<double>& openStarts);
+                     const std::vector<double>& openStarts, bool firstGoalFirst = false);
 
   /// The shortest duration the action may take in a state with these values.
   double minDuration(std::uint32_t action, const std::vector<double>& values) const;
