@@ -134,7 +134,7 @@ TEST(TemporalRpg, TheFirstGoalPartHoldsWhatTheGoalReachedFirstNeedsAndNothingEls
   init.values = task.initialValues;
   detail::TemporalRpg rpg(task, 0.001);
   std::vector<double> factTimes(task.facts.size(), 0);
-  const auto r = rpg.evaluate(init, factTimes, {});
+  const auto r = rpg.evaluate(init, factTimes, {}, true);
   // The whole relaxed plan: three drives and two pictures, start and end each.
   EXPECT_EQ(r.h, 10);
   auto text = [&](const std::vector<detail::HelpfulSnap>& part) {
@@ -146,6 +146,11 @@ TEST(TemporalRpg, TheFirstGoalPartHoldsWhatTheGoalReachedFirstNeedsAndNothingEls
   // picture, in their relaxed order.
   EXPECT_EQ(text(r.firstGoalPlan), "(drive a b); end (drive a b); (shoot b); end (shoot b); ");
   EXPECT_EQ(r.relaxedPlan.size(), 10u);
+  // Not asked for: the same heuristic, no part.
+  detail::TemporalRpg plain(task, 0.001);
+  const auto p = plain.evaluate(init, factTimes, {});
+  EXPECT_EQ(p.h, 10);
+  EXPECT_TRUE(p.firstGoalPlan.empty());
 }
 
 }  // namespace
