@@ -164,7 +164,17 @@ void Search::evaluate(std::int64_t i) {
     if (factStamp_[f] != stamp_) factTimes_[f] = 0;
   std::vector<double> openStarts;
   for (const auto& o : n.state.open) openStarts.push_back(times[o.startStep]);
-  RpgResult r = rpg_.evaluate(n.state, factTimes_, openStarts, towardGoals_);
+  // Restarts toward the goals take, now and then, the second or third goal the graph reaches
+  // instead of the first (drawn from the restart's seed and the depth: deterministic).
+  unsigned rank = 0;
+  if (restartSeed_ > 0) {
+    std::uint64_t x = restartSeed_ * 0x9e3779b97f4a7c15ull + n.depth;
+    x = (x ^ (x >> 30)) * 0xbf58476d1ce4e5b9ull;
+    x = (x ^ (x >> 27)) * 0x94d049bb133111ebull;
+    x ^= x >> 31;
+    rank = x % 6 < 4 ? 0 : static_cast<unsigned>(x % 6) - 3;
+  }
+  RpgResult r = rpg_.evaluate(n.state, factTimes_, openStarts, towardGoals_, rank);
   std::size_t tilsLeft = task_.timedLiterals.size() - n.state.timedLiteralsDone;
   n.h = r.h + static_cast<double>(tilsLeft);
   n.estimate = std::max(n.makespan, r.estimate);
@@ -360,10 +370,12 @@ PlanResult Search::run() {
   };
   const bool climb = std::getenv("ONTOPLAN_PLANNER_NO_EHC") == nullptr;
   // Toward the goals first, then on the heuristic alone when that gives up.
+  bool goalsFoundAPlan = false;  // the climb toward the goals suits this problem
   auto climbBoth = [&](PlateauOrder order) {
     Outcome found = hillClimb(order, true);
     phase(found == Outcome::Found ? "hill-climbing toward the goals found a plan"
                                   : "hill-climbing toward the goals ended");
+    goalsFoundAPlan = goalsFoundAPlan || found == Outcome::Found;
     if (found != Outcome::Exhausted) return found;
     found = hillClimb(order, false);
     phase(found == Outcome::Found ? "hill-climbing found a plan" : "hill-climbing ended");
@@ -378,6 +390,20 @@ PlanResult Search::run() {
     o = climbBoth(PlateauOrder::Estimate);
     if (o == Outcome::Stopped) return finish(stopStatus_, stopReason_);
   }
+  // Then, where climbing toward the goals found a plan, climbs toward the goals again, each
+  // taking now and then another goal than the one the relaxed graph reaches first, under the
+  // best makespan, until kRestartMisses in a row find nothing better.
+  for (std::uint64_t seed = 1, misses = 0;
+       goalsFoundAPlan && !options_.firstPlanOnly && misses < kRestartMisses; ++seed) {
+    nodes_.resize(1);
+    expandedNode_ = -1;
+    restartSeed_ = seed;
+    o = hillClimb(PlateauOrder::Estimate, true);
+    restartSeed_ = 0;
+    if (o == Outcome::Stopped) return finish(stopStatus_, stopReason_);
+    misses = o == Outcome::Found ? 0 : misses + 1;
+  }
+  phase("restarts toward the goals ended");
   if (!result_.plan || !options_.firstPlanOnly) {
     o = lazyBestFirst(!options_.firstPlanOnly);
     phase("greedy best-first ended");

@@ -64,7 +64,9 @@ class Search {
   /// that does not hold the part of its gap in the initial state still open (at most 1).
   double goalDistance(const State& s) const;
   bool keepRelaxedPlans_ = false;
-  bool towardGoals_ = false;  // evaluations extract the first goal's part first
+  bool towardGoals_ = false;       // evaluations extract the first goal's part first
+  std::uint64_t restartSeed_ = 0;  // > 0: a restart, which varies the first goal
+  static constexpr std::uint64_t kRestartMisses = 30;
   /// Lazy greedy best-first search with preferred snaps; with `anytime`, after each plan it
   /// goes on, pruning states that cannot beat the best makespan, until the space is exhausted.
   Outcome lazyBestFirst(bool anytime);

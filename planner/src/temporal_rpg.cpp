@@ -431,7 +431,8 @@ void TemporalRpg::addToPlan(std::uint32_t s, const State& state) {
 }
 
 RpgResult TemporalRpg::evaluate(const State& state, const std::vector<double>& factTimes,
-                                const std::vector<double>& openStarts, bool firstGoalFirst) {
+                                const std::vector<double>& openStarts, bool firstGoalFirst,
+                                unsigned goalRank) {
   const auto F = static_cast<std::uint32_t>(task_.facts.size());
   const auto C = static_cast<std::uint32_t>(task_.numConditions.size());
   const auto S = static_cast<std::uint32_t>(snaps_.size());
@@ -565,18 +566,27 @@ RpgResult TemporalRpg::evaluate(const State& state, const std::vector<double>& f
   // relaxed plan is a prefix (the order of extraction decides between achievers of equal time).
   std::size_t firstPart = 0;
   if (firstGoalFirst) {
-    double firstTime = kInfinity;
-    std::int64_t firstGoal = -1;
+    // Goals not yet true by the time the graph reaches them (ties in the order of the goal),
+    // and their goal codes (facts, then F + numeric condition); the one of rank goalRank.
+    std::vector<std::pair<double, std::size_t>> reached;
+    std::vector<std::int64_t> code;
     for (auto f : task_.goal.positive)
-      if (!state.facts.test(f) && factTime_[f] < firstTime) {
-        firstTime = factTime_[f];
-        firstGoal = f;
+      if (!state.facts.test(f)) {
+        reached.emplace_back(factTime_[f], code.size());
+        code.push_back(f);
       }
     for (auto c : task_.goal.numeric)
-      if (!holds(task_.numConditions[c], state.values) && conditionTime_[c] < firstTime) {
-        firstTime = conditionTime_[c];
-        firstGoal = F + c;
+      if (!holds(task_.numConditions[c], state.values)) {
+        reached.emplace_back(conditionTime_[c], code.size());
+        code.push_back(std::int64_t{F} + c);
       }
+    std::int64_t firstGoal = -1;
+    if (!reached.empty()) {
+      const auto k = std::min<std::size_t>(goalRank, reached.size() - 1);
+      std::nth_element(reached.begin(), reached.begin() + static_cast<std::ptrdiff_t>(k),
+                       reached.end());
+      firstGoal = code[reached[k].second];
+    }
     if (firstGoal >= 0 && firstGoal < F) needFact(static_cast<FactId>(firstGoal), state);
     if (firstGoal >= F) needCondition(static_cast<std::uint32_t>(firstGoal - F), state);
     firstPart = plan_.size();

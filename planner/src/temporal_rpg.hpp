@@ -35,10 +35,12 @@ class TemporalRpg {
 
   /// `factTimes[f]`: when true fact f became available (the time of the step that made it
   /// true, plus the separation; 0 for initial facts). `openStarts[i]`: the start time of
-  /// state.open[i]. `firstGoalFirst`: extract the goal the graph reaches first before the
-  /// others, and return its part (RpgResult::firstGoalPlan).
+  /// state.open[i]. `firstGoalFirst`: extract the goal the graph reaches first (or, with
+  /// `goalRank` k, the (k+1)-th it reaches) before the others, and return its part
+  /// (RpgResult::firstGoalPlan).
   RpgResult evaluate(const State& state, const std::vector<double>& factTimes,
-                     const std::vector<double>& openStarts, bool firstGoalFirst = false);
+                     const std::vector<double>& openStarts, bool firstGoalFirst = false,
+                     unsigned goalRank = 0);
 
   /// The shortest duration the action may take in a state with these values.
   double minDuration(std::uint32_t action, const std::vector<double>& values) const;

@@ -248,6 +248,24 @@ TEST(Planner, HeadsForTheNearestInspectionPointInsteadOfWandering) {
   EXPECT_EQ(backAndForth, 0u) << pddl::writePlan(*r.plan);
 }
 
+// After the first plan, climbs toward the goals that now and then take the second or third
+// goal the relaxed graph reaches find shorter plans: 345.083 -> 293.510 within 40,000 nodes
+// (without them the anytime search found none better in that budget).
+TEST(Planner, RestartsTowardOtherGoalsShortenTheInspection) {
+  Files f;
+  f.domain =
+      pddl::parseDomainFile(std::string(ONTOPLAN_SOURCE) + "/pddl/domains/auv_inspection.pddl");
+  f.problem = pddl::parseProblemFile(kData + "auv_twelve_points.pddl", f.domain);
+  planner::PlannerOptions o;
+  o.stop.nodeBudget = 40000;
+  std::vector<double> seen;
+  o.onPlan = [&](const pddl::Plan&, double makespan, double) { seen.push_back(makespan); };
+  auto r = solve(f, o);
+  ASSERT_EQ(r.status, planner::PlanStatus::Solved) << r.reason;
+  ASSERT_GE(seen.size(), 2u);
+  EXPECT_LT(r.makespan, 0.9 * seen.front());
+}
+
 TEST(Planner, FirstPlansAreDeterministic) {
   auto f = load("match_domain.pddl", "match_problem.pddl");
   planner::PlannerOptions o;
