@@ -1,5 +1,6 @@
 // ontoplan plan DOMAIN PROBLEM [--time-limit S] [--first] [-o PLAN] [--nodes N] [--memory MB]
 #include <cmath>
+#include <cstdlib>
 #include <fstream>
 #include <iostream>
 
@@ -41,7 +42,16 @@ void addPlanCommand(CLI::App& app) {
   cmd->add_option("problem", a->problem, "problem file")->required()->check(CLI::ExistingFile);
   cmd->add_option("--time-limit", a->timeLimit,
                   "seconds to search, improving the plan (default 10)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(CLI::Validator(
+          [](std::string& text) {
+            // CLI11's NonNegativeNumber names its range's upper end, DBL_MAX, in full.
+            char* end = nullptr;
+            const double v = std::strtod(text.c_str(), &end);
+            if (end == text.c_str() || *end != '\0' || std::isnan(v))
+              return "not a number of seconds: " + text;
+            return v >= 0 ? std::string() : "a time limit cannot be negative: " + text;
+          },
+          "SECONDS"));
   cmd->add_flag("--first", a->first, "stop at the first plan instead of improving it");
   cmd->add_option("-o,--output", a->output,
                   "write the best plan to this file (rewritten on each "

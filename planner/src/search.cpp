@@ -395,8 +395,9 @@ PlanResult Search::run() {
   // best makespan, until kRestartMisses in a row find nothing better.
   for (std::uint64_t seed = 1, misses = 0;
        goalsFoundAPlan && !options_.firstPlanOnly && misses < kRestartMisses; ++seed) {
-    nodes_.resize(1);
+    nodes_.resize(1);  // the plans found are kept in result_
     expandedNode_ = -1;
+    bytes_ = 0;
     restartSeed_ = seed;
     o = hillClimb(PlateauOrder::Estimate, true);
     restartSeed_ = 0;
