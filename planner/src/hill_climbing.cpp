@@ -45,31 +45,32 @@ std::int64_t Search::lookahead(std::int64_t from, const std::vector<HelpfulSnap>
   return cur == from ? -1 : cur;
 }
 
+double Search::goalGap(const NumCondition& c, const std::vector<double>& values) {
+  double l = planner::evaluate(c.lhs, values), r = planner::evaluate(c.rhs, values);
+  if (std::isnan(l) || std::isnan(r)) return kInfinity;
+  switch (c.op) {
+    case pddl::Comparison::Greater:
+    case pddl::Comparison::GreaterEqual:
+      return std::max(0.0, r - l);
+    case pddl::Comparison::Less:
+    case pddl::Comparison::LessEqual:
+      return std::max(0.0, l - r);
+    case pddl::Comparison::Equal:
+      return std::abs(l - r);
+  }
+  return 0.0;
+}
+
 double Search::goalDistance(const State& s) const {
   // A numeric goal counts by the part of its initial gap still open: one observation of two
   // that an inspection point needs is progress.
-  auto gap = [&](std::uint32_t c, const std::vector<double>& values) {
-    const auto& nc = task_.numConditions[c];
-    double l = planner::evaluate(nc.lhs, values), r = planner::evaluate(nc.rhs, values);
-    if (std::isnan(l) || std::isnan(r)) return kInfinity;
-    switch (nc.op) {
-      case pddl::Comparison::Greater:
-      case pddl::Comparison::GreaterEqual:
-        return std::max(0.0, r - l);
-      case pddl::Comparison::Less:
-      case pddl::Comparison::LessEqual:
-        return std::max(0.0, l - r);
-      case pddl::Comparison::Equal:
-        return std::abs(l - r);
-    }
-    return 0.0;
-  };
   double d = 0;
   for (auto f : task_.goal.positive)
     if (!s.facts.test(f)) d += 1;
-  for (auto c : task_.goal.numeric) {
-    if (holds(task_.numConditions[c], s.values)) continue;
-    double initial = gap(c, task_.initialValues), now = gap(c, s.values);
+  for (std::size_t k = 0; k < task_.goal.numeric.size(); ++k) {
+    const auto& nc = task_.numConditions[task_.goal.numeric[k]];
+    if (holds(nc, s.values)) continue;
+    const double initial = initialGoalGaps_[k], now = goalGap(nc, s.values);
     d += initial > 0 && !std::isinf(initial) && !std::isinf(now) ? std::min(1.0, now / initial)
                                                                  : 1.0;
   }
@@ -144,8 +145,8 @@ Search::Outcome Search::hillClimb(PlateauOrder order, bool towardGoals) {
   auto usable = [&](std::int64_t k) {
     return !std::isinf(nodes_[k].h) && nodes_[k].estimate < bound_ - 1e-6;
   };
-  auto moveTo = [&](std::int64_t k, const char* how) {
-    if (trace)
+  auto moveTo = [&](std::int64_t k, const char* how) {  // how: nullptr, not traced
+    if (trace && how)
       std::fprintf(stderr, "[planner] %s: h %g -> %g, depth %u -> %u\n", how, nodes_[current].h,
                    nodes_[k].h, nodes_[current].depth, nodes_[k].depth);
     nodes_[current].relaxedPlan.clear();
@@ -206,9 +207,7 @@ Search::Outcome Search::hillClimb(PlateauOrder order, bool towardGoals) {
     if (trace && improvements % 50 == 0)
       std::fprintf(stderr, "[planner] hill-climbing: h %g, depth %u, %zu evaluated\n",
                    nodes_[better].h, nodes_[better].depth, result_.stats.evaluated);
-    nodes_[current].relaxedPlan.clear();
-    nodes_[current].firstGoalPlan.clear();
-    current = better;
+    moveTo(better, nullptr);
   }
 }
 

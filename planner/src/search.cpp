@@ -71,6 +71,8 @@ Search::Search(const Task& task, const pddl::Domain& domain, const pddl::Problem
   }
   factTimes_.assign(task.facts.size(), 0);
   factStamp_.assign(task.facts.size(), 0);
+  for (auto c : task.goal.numeric)
+    initialGoalGaps_.push_back(goalGap(task.numConditions[c], task.initialValues));
 }
 
 bool Search::stop() {
@@ -340,9 +342,7 @@ bool Search::accept(std::int64_t goal) {
 PlanResult Search::run() {
   started_ = std::chrono::steady_clock::now();
   Node root;
-  root.state.facts = FactSet(task_.facts.size());
-  for (auto f : task_.initialFacts) root.state.facts.set(f);
-  root.state.values = task_.initialValues;
+  root.state = initialState(task_);
   store(std::move(root));
   evaluate(0);
   result_.stats.initialHeuristic = nodes_[0].h;

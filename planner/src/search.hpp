@@ -63,6 +63,9 @@ class Search {
   /// How far state s is from the goals: the goal facts it lacks, and for each numeric goal
   /// that does not hold the part of its gap in the initial state still open (at most 1).
   double goalDistance(const State& s) const;
+  /// How far numeric condition c is from holding with these values (0 when it holds).
+  static double goalGap(const NumCondition& c, const std::vector<double>& values);
+  std::vector<double> initialGoalGaps_;  // goalGap of each numeric goal in the initial state
   bool keepRelaxedPlans_ = false;
   bool towardGoals_ = false;       // evaluations extract the first goal's part first
   std::uint64_t restartSeed_ = 0;  // > 0: a restart, which varies the first goal

@@ -41,6 +41,15 @@ struct State {
   bool sameAs(const State& o) const;
 };
 
+/// The task's initial state: its initial facts and fluent values, nothing open.
+inline State initialState(const Task& task) {
+  State s;
+  s.facts = FactSet(task.facts.size());
+  for (auto f : task.initialFacts) s.facts.set(f);
+  s.values = task.initialValues;
+  return s;
+}
+
 /// What a new step is: the start or end of a durative action, an instantaneous action, or a
 /// timed initial literal.
 enum class StepKind : std::uint8_t { Start, End, Instant, TimedLiteral };

@@ -598,9 +598,11 @@ RpgResult TemporalRpg::evaluate(const State& state, const std::vector<double>& f
     if (!inPlan_[2 * o.action + 1]) ++count;
   r.h = static_cast<double>(count);
   r.estimate = std::max(estimate_, openEnds);
+  auto byRelaxedTime = [&](std::uint32_t x, std::uint32_t y) {
+    return snapTime_[x] < snapTime_[y];
+  };
   std::vector<std::uint32_t> order = plan_;
-  std::stable_sort(order.begin(), order.end(),
-                   [&](std::uint32_t x, std::uint32_t y) { return snapTime_[x] < snapTime_[y]; });
+  std::stable_sort(order.begin(), order.end(), byRelaxedTime);
   for (auto s : order) {
     std::uint32_t a = s / 2;
     bool end = s % 2 == 1;
@@ -615,8 +617,7 @@ RpgResult TemporalRpg::evaluate(const State& state, const std::vector<double>& f
   for (auto s : order) r.relaxedPlan.push_back({s / 2, s % 2 == 1});
   if (firstGoalFirst) {
     std::vector<std::uint32_t> first(plan_.begin(), plan_.begin() + firstPart);
-    std::stable_sort(first.begin(), first.end(),
-                     [&](std::uint32_t x, std::uint32_t y) { return snapTime_[x] < snapTime_[y]; });
+    std::stable_sort(first.begin(), first.end(), byRelaxedTime);
     for (auto s : first) r.firstGoalPlan.push_back({s / 2, s % 2 == 1});
   }
   return r;

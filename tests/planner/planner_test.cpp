@@ -217,6 +217,19 @@ TEST(Planner, StopsAtTheNodeBudgetAndOnCancellation) {
   EXPECT_EQ(r.status, planner::PlanStatus::Cancelled);
 }
 
+namespace {
+
+/// The shipped inspection domain with tests/data/planner/auv_twelve_points.pddl.
+Files loadTwelvePoints() {
+  Files f;
+  f.domain =
+      pddl::parseDomainFile(std::string(ONTOPLAN_SOURCE) + "/pddl/domains/auv_inspection.pddl");
+  f.problem = pddl::parseProblemFile(kData + "auv_twelve_points.pddl", f.domain);
+  return f;
+}
+
+}  // namespace
+
 // Two AUVs, twelve inspection points on a wall seen from 40 waypoints (bench/planner/gen_auv.py
 // --pillars 0 --points 12 --waypoints 40 --seed 3). Moving along the relaxed plan's tree of
 // routes leaves the heuristic level (the way back to the other branches is added), and an
@@ -224,10 +237,7 @@ TEST(Planner, StopsAtTheNodeBudgetAndOnCancellation) {
 // goal the relaxed graph reaches first instead. Before, it needed 1,117 nodes and its plan
 // moved vehicles back and forth 4 times.
 TEST(Planner, HeadsForTheNearestInspectionPointInsteadOfWandering) {
-  Files f;
-  f.domain =
-      pddl::parseDomainFile(std::string(ONTOPLAN_SOURCE) + "/pddl/domains/auv_inspection.pddl");
-  f.problem = pddl::parseProblemFile(kData + "auv_twelve_points.pddl", f.domain);
+  const auto f = loadTwelvePoints();
   planner::PlannerOptions o;
   o.firstPlanOnly = true;
   o.stop.nodeBudget = 500;
@@ -252,10 +262,7 @@ TEST(Planner, HeadsForTheNearestInspectionPointInsteadOfWandering) {
 // goal the relaxed graph reaches find shorter plans: 345.083 -> 293.510 within 40,000 nodes
 // (without them the anytime search found none better in that budget).
 TEST(Planner, RestartsTowardOtherGoalsShortenTheInspection) {
-  Files f;
-  f.domain =
-      pddl::parseDomainFile(std::string(ONTOPLAN_SOURCE) + "/pddl/domains/auv_inspection.pddl");
-  f.problem = pddl::parseProblemFile(kData + "auv_twelve_points.pddl", f.domain);
+  const auto f = loadTwelvePoints();
   planner::PlannerOptions o;
   o.stop.nodeBudget = 40000;
   std::vector<double> seen;

@@ -62,10 +62,7 @@ TEST(TemporalRpg, AVehicleCannotObserveByTheLightItIsHoldingItself) {
     ADD_FAILURE() << "no ground action " << text;
     return std::uint32_t{0};
   };
-  detail::State init;
-  init.facts = detail::FactSet(task.facts.size());
-  for (auto f : task.initialFacts) init.facts.set(f);
-  init.values = task.initialValues;
+  const detail::State init = detail::initialState(task);
   // v0 has started its light at a.
   detail::SnapTransition transition(task);
   detail::State lit;
@@ -128,10 +125,7 @@ TEST(TemporalRpg, TheFirstGoalPartHoldsWhatTheGoalReachedFirstNeedsAndNothingEls
   const auto problem = pddl::parseProblem(kRoadProblem, domain);
   const auto grounded = ground(domain, problem);
   const Task& task = grounded.task;
-  detail::State init;
-  init.facts = detail::FactSet(task.facts.size());
-  for (auto f : task.initialFacts) init.facts.set(f);
-  init.values = task.initialValues;
+  const detail::State init = detail::initialState(task);
   detail::TemporalRpg rpg(task, 0.001);
   std::vector<double> factTimes(task.facts.size(), 0);
   const auto r = rpg.evaluate(init, factTimes, {}, true);
