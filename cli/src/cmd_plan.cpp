@@ -102,7 +102,7 @@ void addPlanCommand(CLI::App& app) {
     std::cerr << '\n';
     if (s.invalidPlans > 0)
       std::cerr << "ontoplan: PLANNER BUG: " << s.invalidPlans
-                << " plan(s) failed validation and were discarded: " << r.reason << '\n';
+                << " plan(s) failed validation and were discarded; the first: " << r.invalidPlan;
     if (r.status == planner::PlanStatus::Solved) {
       std::cerr << "best makespan " << pddl::formatTime(r.makespan)
                 << (r.exhausted

@@ -52,6 +52,8 @@ bool Scheduler::precedesEndOf(const Step& s, std::uint32_t action) const {
     if (in(e.reads, f) || in(e.effects, f)) return true;
   for (auto f : s.reads)
     if (in(e.effects, f)) return true;
+  for (auto f : s.touches)
+    if (in(e.reads, f)) return true;
   // Increases and decreases commute with each other; anything else on a fluent does not.
   for (auto f : s.additiveWrites)
     if (in(e.fluentReads, f) || in(e.fluentWrites, f)) return true;
@@ -114,8 +116,11 @@ void Scheduler::orderAfterDependencies(const std::deque<Node>& nodes, std::int64
           factDone[i] = 1;
           --open;
         }
+    // Since the last change of f: a change of f follows every read of it, and an effect on
+    // f that changes nothing (a touch) is kept apart from every read of f, either way.
     for (auto f : j.reads)
-      if (contains(s.changes, f))
+      if (contains(s.changes, f) ||
+          (contains(s.reads, f) && (contains(s.touches, f) || contains(j.touches, f))))
         for (std::size_t i = 0; i < facts.size(); ++i)
           if (!factDone[i] && facts[i] == f) edge(depth);
     for (std::size_t i = 0; i < fluents.size(); ++i) {

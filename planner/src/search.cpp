@@ -315,9 +315,8 @@ bool Search::accept(std::int64_t goal) {
     check = pddl::validate(domain_, problem_, plan, vo);
   }
   if (!check.valid) {
-    ++result_.stats.invalidPlans;
-    result_.reason =
-        "planner bug: a plan failed validation: " + check.error + "\n" + pddl::writePlan(plan);
+    if (result_.stats.invalidPlans++ == 0)
+      result_.invalidPlan = check.error + "\n" + pddl::writePlan(plan);
     return false;
   }
   result_.stats.redundantSteps += detail::removeRedundantSteps(domain_, problem_, plan, vo);

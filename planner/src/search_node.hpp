@@ -63,6 +63,10 @@ struct Step {
   /// Facts whose value this step reads (conditions, invariants, effects that change nothing)
   /// and facts whose value it changes.
   std::vector<FactId> reads, changes;
+  /// Of `reads`, the facts of effects that change nothing (an add of a true fact): they need
+  /// no support, but must not happen together with a step that reads the fact, PDDL2.1's
+  /// "no moving targets" (an effect on a fact interferes with a condition on it).
+  std::vector<FactId> touches;
   /// Fluents it reads; fluents it updates, additively (increase/decrease) or not.
   std::vector<FluentId> fluentReads, additiveWrites, otherWrites;
   /// Ordering: this step at least `gap` after step `from` (depth).

@@ -46,6 +46,7 @@ void SnapTransition::applyEffects(const EffectSet& e, const State& before, State
       addUnique(step.changes, f);
     } else {
       addUnique(step.reads, f);
+      addUnique(step.touches, f);
     }
   }
   for (auto f : e.add) {
@@ -54,6 +55,7 @@ void SnapTransition::applyEffects(const EffectSet& e, const State& before, State
       addUnique(step.changes, f);
     } else {
       addUnique(step.reads, f);
+      addUnique(step.touches, f);
     }
   }
   for (const auto& n : e.numeric) {
@@ -82,9 +84,11 @@ void SnapTransition::applyEffects(const EffectSet& e, const State& before, State
     addUnique(n.isAdditive() ? step.additiveWrites : step.otherWrites, n.fluent);
   }
   // A fact both read and changed is changed.
-  std::erase_if(step.reads, [&](FactId f) {
+  auto changed = [&](FactId f) {
     return std::find(step.changes.begin(), step.changes.end(), f) != step.changes.end();
-  });
+  };
+  std::erase_if(step.reads, changed);
+  std::erase_if(step.touches, changed);
 }
 
 bool SnapTransition::apply(const State& state, StepKind kind, std::uint32_t id, std::uint32_t depth,

@@ -79,7 +79,7 @@ TemporalRpg::TemporalRpg(const Task& task, double separation) : task_(task), eps
   factUsers_.resize(task.facts.size());
   conditionUsers_.resize(task.numConditions.size());
   fluentConditions_.resize(task.fluents.size());
-  constantMinDuration_.assign(nActions, 0);
+  constantMinDuration_.assign(nActions, std::nan(""));  // filled below, once computed
   for (std::uint32_t a = 0; a < nActions; ++a) {
     const auto& g = task.actions[a];
     Snap& s = snaps_[2 * a];
@@ -187,6 +187,14 @@ TemporalRpg::TemporalRpg(const Task& task, double separation) : task_(task), eps
             for (auto q : needs)
               if (mutex(i, q)) clash = true;
           }
+          // Nor when A holds a lock B needs: A's start takes away a fact that its end gives
+          // back, and B needs it to start or throughout (a vehicle that is lighting is not
+          // free to observe).
+          for (auto q : A.startEffects.del)
+            if (std::find(A.endEffects.add.begin(), A.endEffects.add.end(), q) !=
+                    A.endEffects.add.end() &&
+                std::find(needs.begin(), needs.end(), q) != needs.end())
+              clash = true;
           // Nor when A's end takes p away and A cannot last as long as B must.
           if (std::find(A.endEffects.del.begin(), A.endEffects.del.end(), p) !=
                   A.endEffects.del.end() &&

@@ -33,7 +33,7 @@ Files load(const std::string& domain, const std::string& problem) {
 planner::PlanResult solve(const Files& f, planner::PlannerOptions o = {}) {
   o.stop.timeLimitSeconds = 20;
   auto r = planner::plan(f.domain, f.problem, o);
-  EXPECT_EQ(r.stats.invalidPlans, 0u) << r.reason;
+  EXPECT_EQ(r.stats.invalidPlans, 0u) << r.invalidPlan;
   if (r.plan) {
     auto v = pddl::validate(f.domain, f.problem, *r.plan);
     EXPECT_TRUE(v.valid) << v.error;
@@ -92,6 +92,17 @@ TEST(Planner, ChoosesADurationLongEnoughToEncloseTheWork) {
   EXPECT_NEAR(work->time, 0.001, 1e-9);
   EXPECT_NEAR(*cover->duration, 4.002, 1e-6);  // covers the work, ends 0.001 after it
   EXPECT_NEAR(r.makespan, 4.002, 1e-6);
+}
+
+TEST(Planner, KeepsAnEffectThatChangesNothingApartFromAConditionOnTheSameFact) {
+  // PDDL2.1's no moving targets: the second firing's start adds (ready k), already true, and
+  // may not happen together with a bake's start, whose invariant reads it. The schedule once
+  // put them together and the plans failed validation.
+  auto r = solve(load("kiln_domain.pddl", "kiln_two_firings.pddl"));
+  ASSERT_EQ(r.status, planner::PlanStatus::Solved) << r.reason;
+  // Both firings overlap and both bakes run inside them: 20 s, plus at most one separation.
+  EXPECT_GE(r.makespan, 20 - 1e-9);
+  EXPECT_LE(r.makespan, 20.001 + 1e-9);
 }
 
 TEST(Planner, NumericGoalIsMetBySamplesOfTwoRoversInParallel) {
@@ -330,7 +341,7 @@ TEST(Planner, NeverSchedulesADurativeActionOfZeroDuration) {
   auto d = pddl::parseDomain(text.substr(0, cut), "d.pddl");
   auto p = pddl::parseProblem(text.substr(cut + 6), d, "p.pddl");
   auto r = planner::plan(d, p);
-  EXPECT_EQ(r.stats.invalidPlans, 0u) << r.reason;
+  EXPECT_EQ(r.stats.invalidPlans, 0u) << r.invalidPlan;
   EXPECT_EQ(r.status, planner::PlanStatus::Unsolvable);
 }
 

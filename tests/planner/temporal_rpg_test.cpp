@@ -147,5 +147,113 @@ TEST(TemporalRpg, TheFirstGoalPartHoldsWhatTheGoalReachedFirstNeedsAndNothingEls
   EXPECT_TRUE(p.firstGoalPlan.empty());
 }
 
+TEST(TemporalRpg, TheEstimateIsWhenTheLastGoalIsReachedWithEveryDuration) {
+  const auto domain = pddl::parseDomain(kRoadDomain);
+  const auto problem = pddl::parseProblem(kRoadProblem, domain);
+  const auto grounded = ground(domain, problem);
+  const Task& task = grounded.task;
+  detail::TemporalRpg rpg(task, 0.001);
+  std::vector<double> factTimes(task.facts.size(), 0);
+  const auto r = rpg.evaluate(detail::initialState(task), factTimes, {});
+  // The picture of d: three drives of 4 and a shot of 1, each snap separated from what it
+  // needs by 0.001 (the relaxed graph once took every fixed duration for 0: 0.007).
+  EXPECT_NEAR(r.estimate, 3 * 4 + 1 + 3 * 0.001, 1e-9);
+}
+
+// Two rovers can take the picture of d: r1 (listed first) three hours away, r2 one.
+constexpr const char* kTwoRoversDomain = R"(
+(define (domain rovers)
+  (:requirements :typing :durative-actions :fluents)
+  (:types rover place)
+  (:predicates (at ?r - rover ?p - place) (road ?a ?b - place) (picture ?p - place))
+  (:functions (hours ?a ?b - place))
+  (:durative-action drive
+    :parameters (?r - rover ?a ?b - place)
+    :duration (= ?duration (hours ?a ?b))
+    :condition (and (at start (at ?r ?a)) (at start (road ?a ?b)))
+    :effect (and (at start (not (at ?r ?a))) (at end (at ?r ?b))))
+  (:durative-action shoot
+    :parameters (?r - rover ?p - place)
+    :duration (= ?duration 1)
+    :condition (over all (at ?r ?p))
+    :effect (at end (picture ?p))))
+)";
+constexpr const char* kTwoRoversProblem = R"(
+(define (problem near-and-far) (:domain rovers)
+  (:objects r1 r2 - rover far near d - place)
+  (:init (at r1 far) (at r2 near) (road far d) (road near d)
+         (= (hours far d) 3) (= (hours near d) 1))
+  (:goal (picture d)))
+)";
+
+TEST(TemporalRpg, TheRelaxedPlanTakesTheAchieverThatIsReadyFirst) {
+  const auto domain = pddl::parseDomain(kTwoRoversDomain);
+  const auto problem = pddl::parseProblem(kTwoRoversProblem, domain);
+  const auto grounded = ground(domain, problem);
+  const Task& task = grounded.task;
+  detail::TemporalRpg rpg(task, 0.001);
+  std::vector<double> factTimes(task.facts.size(), 0);
+  const auto r = rpg.evaluate(detail::initialState(task), factTimes, {});
+  std::string plan;
+  for (const auto& s : r.relaxedPlan)
+    if (!s.end) plan += task.actions[s.action].text() + "; ";
+  EXPECT_EQ(plan, "(drive r2 near d); (shoot r2 d); ");
+  EXPECT_NEAR(r.estimate, 1 + 1 + 0.001, 1e-9);
+}
+
+// As the PANDORA domains have it: the light takes its vehicle's (free ?v) at its start and
+// gives it back at its end, and observing needs a free vehicle.
+constexpr const char* kLockDomain = R"(
+(define (domain locks)
+  (:requirements :typing :durative-actions)
+  (:types vehicle waypoint pillar)
+  (:predicates (at ?v - vehicle ?w - waypoint) (road ?a ?b - waypoint) (free ?v - vehicle)
+               (can_light ?w - waypoint ?p - pillar) (view ?w - waypoint ?p - pillar)
+               (lit ?p - pillar) (observed ?p - pillar))
+  (:durative-action move
+    :parameters (?v - vehicle ?a ?b - waypoint)
+    :duration (= ?duration 5)
+    :condition (and (at start (at ?v ?a)) (at start (road ?a ?b)))
+    :effect (and (at start (not (at ?v ?a))) (at end (at ?v ?b))))
+  (:durative-action light
+    :parameters (?v - vehicle ?w - waypoint ?p - pillar)
+    :duration (= ?duration 50)
+    :condition (and (at start (at ?v ?w)) (at start (can_light ?w ?p)))
+    :effect (and (at start (lit ?p)) (at start (not (free ?v)))
+                 (at end (not (lit ?p))) (at end (free ?v))))
+  (:durative-action observe
+    :parameters (?v - vehicle ?w - waypoint ?p - pillar)
+    :duration (= ?duration 10)
+    :condition (and (at start (at ?v ?w)) (at start (free ?v)) (at start (view ?w ?p))
+                    (over all (lit ?p)))
+    :effect (at end (observed ?p))))
+)";
+constexpr const char* kLockProblem = R"(
+(define (problem lock) (:domain locks)
+  (:objects v0 v1 - vehicle a b c d - waypoint pole - pillar)
+  (:init (at v0 a) (at v1 c) (free v0) (free v1) (road c d) (road d b)
+         (can_light a pole) (view a pole) (view b pole))
+  (:goal (observed pole)))
+)";
+
+TEST(TemporalRpg, AVehicleWhoseLightTakesItsFreedomCannotObserveByIt) {
+  const auto domain = pddl::parseDomain(kLockDomain);
+  const auto problem = pddl::parseProblem(kLockProblem, domain);
+  const auto grounded = ground(domain, problem);
+  const Task& task = grounded.task;
+  detail::TemporalRpg rpg(task, 0.001);
+  std::vector<double> factTimes(task.facts.size(), 0);
+  const auto r = rpg.evaluate(detail::initialState(task), factTimes, {});
+  std::vector<std::string> starts;
+  for (const auto& s : r.relaxedPlan)
+    if (!s.end) starts.push_back(task.actions[s.action].text());
+  std::sort(starts.begin(), starts.end());
+  // v0 lights from a; v1 comes to b in two moves and observes there. Without the rule, v0
+  // lit and observed by itself (4 snaps).
+  EXPECT_EQ(starts, (std::vector<std::string>{"(light v0 a pole)", "(move v1 c d)", "(move v1 d b)",
+                                              "(observe v1 b pole)"}));
+  EXPECT_EQ(r.h, 8);
+}
+
 }  // namespace
 }  // namespace ontoplan::planner

@@ -49,6 +49,17 @@ MissionOptions options(bool pillars) {
   return o;
 }
 
+/// The actions a mission executed, one a line (for failure messages).
+std::string executedText(const MissionResult& r) {
+  std::string out;
+  for (const auto& e : r.executed) {
+    out += std::to_string(e.start) + "-" + std::to_string(e.end) + " " + e.action;
+    for (const auto& a : e.args) out += " " + a;
+    out += e.success ? "\n" : " (failed)\n";
+  }
+  return out;
+}
+
 std::size_t count(const MissionResult& r, const std::string& action) {
   std::size_t n = 0;
   for (const auto& e : r.executed) n += e.action == action && e.success;
@@ -231,13 +242,14 @@ TEST(Mission, AWallOnTheRouteInvalidatesThePlan) {
   EXPECT_GE(r.replans.count("plan invalidated"), 1u);
   EXPECT_NE(r.missionTime, calm.missionTime);
   // The move the wall stopped left its vehicle between waypoints: it is given a waypoint where
-  // it stopped, and the next plan moves it on from there.
-  bool movedOnFromTheStop = false;
+  // it stopped, and the next plan starts it from there (moves it on, or lights the pillar
+  // from where it is when the rules find that it can).
+  bool plannedFromTheStop = false;
   for (const auto& e : r.executed)
-    movedOnFromTheStop =
-        movedOnFromTheStop || (e.action.starts_with("do_hover") && e.args.size() > 1 &&
-                               e.args[1].find("_stop") != std::string::npos);
-  EXPECT_TRUE(movedOnFromTheStop);
+    for (std::size_t k = 1; k < e.args.size(); ++k)
+      plannedFromTheStop =
+          plannedFromTheStop || (e.success && e.args[k].find("_stop") != std::string::npos);
+  EXPECT_TRUE(plannedFromTheStop) << executedText(r);
 }
 
 TEST(Mission, TheSameSeedGivesTheSameMission) {

@@ -66,13 +66,17 @@ struct PlanResult {
   /// The search space was exhausted after the last plan: no better makespan exists (with the
   /// planner's partial-order schedule).
   bool exhausted = false;
+  /// The first plan that failed validation, with why (stats.invalidPlans counts them all):
+  /// a planner bug to report; empty when there was none.
+  std::string invalidPlan;
   /// What the user should know about the input (actions left out, and why).
   std::vector<std::string> warnings;
   PlannerStats stats;
 };
 
 /// Plans for a checked domain and problem. Every plan it returns or reports has passed
-/// pddl::validate; a plan that does not is a planner bug and throws std::logic_error.
+/// pddl::validate; one that does not is a planner bug: it is discarded, counted
+/// (stats.invalidPlans) and the first is kept in PlanResult::invalidPlan.
 /// Throws kb::InputError for a feature the planner does not support, naming it.
 PlanResult plan(const pddl::Domain& domain, const pddl::Problem& problem,
                 const PlannerOptions& options = {});
