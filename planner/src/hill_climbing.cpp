@@ -128,19 +128,19 @@ std::int64_t Search::plateauSearch(std::int64_t current, PlateauOrder order, boo
   return -1;
 }
 
-Search::Outcome Search::hillClimb(PlateauOrder order, bool towardGoals) {
-  std::int64_t current = 0;
+Search::Outcome Search::hillClimb(PlateauOrder order, bool towardGoals, std::int64_t from) {
+  std::int64_t current = from;
   keepRelaxedPlans_ = true;
   towardGoals_ = towardGoals;
   struct Reset {
     bool &keep, &toward;
     ~Reset() { keep = toward = false; }
   } reset{keepRelaxedPlans_, towardGoals_};
-  evaluate(0);
+  evaluate(current);
   std::size_t improvements = 0;
   // States the goal lookahead moved to: it may raise the heuristic, so it must not return to
   // one (every other move lowers the heuristic, or keeps it and comes nearer the goals).
-  std::unordered_set<std::uint64_t> visited{nodes_[0].state.hash()};
+  std::unordered_set<std::uint64_t> visited{nodes_[current].state.hash()};
   const char* trace = std::getenv("ONTOPLAN_PLANNER_TRACE");
   auto usable = [&](std::int64_t k) {
     return !std::isinf(nodes_[k].h) && nodes_[k].estimate < bound_ - 1e-6;

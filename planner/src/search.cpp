@@ -334,8 +334,29 @@ bool Search::accept(std::int64_t goal) {
     result_.stats.firstPlanSeconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - started_).count();
   if (task_.metricIsTotalTime) bound_ = g.makespan;
+  incumbent_.assign(g.depth + 1, Node{});
+  for (std::int64_t k = goal; k >= 0; k = nodes_[k].parent) {
+    Node& copy = incumbent_[nodes_[k].depth];
+    copy = nodes_[k];
+    copy.parent = static_cast<std::int64_t>(copy.depth) - 1;
+    copy.helpful.clear();
+    copy.relaxedPlan.clear();
+    copy.firstGoalPlan.clear();
+    if (copy.depth == 0) break;
+  }
   if (options_.onPlan) options_.onPlan(*result_.plan, result_.makespan, result_.metric);
   return true;
+}
+
+std::int64_t Search::restoreIncumbentPrefix(std::uint32_t depth) {
+  depth = std::min<std::uint32_t>(depth, static_cast<std::uint32_t>(incumbent_.size() - 1));
+  nodes_.assign(incumbent_.begin(), incumbent_.begin() + depth + 1);
+  expandedNode_ = -1;
+  bytes_ = 0;
+  for (const auto& n : nodes_)
+    bytes_ += sizeof(Node) + n.state.facts.words.size() * 8 + n.state.values.size() * 8 +
+              n.timeChanges.size() * 16;
+  return depth;
 }
 
 PlanResult Search::run() {
@@ -374,8 +395,11 @@ PlanResult Search::run() {
     Outcome found = hillClimb(order, true);
     phase(found == Outcome::Found ? "hill-climbing toward the goals found a plan"
                                   : "hill-climbing toward the goals ended");
+    // Where it found the first plan, it is what improves it too: the climb on the heuristic
+    // alone, slow on such problems, would spend the time the restarts need.
+    const bool fallBack = !goalsFoundAPlan;
     goalsFoundAPlan = goalsFoundAPlan || found == Outcome::Found;
-    if (found != Outcome::Exhausted) return found;
+    if (found != Outcome::Exhausted || !fallBack) return found;
     found = hillClimb(order, false);
     phase(found == Outcome::Found ? "hill-climbing found a plan" : "hill-climbing ended");
     return found;
@@ -392,13 +416,19 @@ PlanResult Search::run() {
   // Then, where climbing toward the goals found a plan, climbs toward the goals again, each
   // taking now and then another goal than the one the relaxed graph reaches first, under the
   // best makespan, until kRestartMisses in a row find nothing better.
+  // Every other restart keeps a prefix of the best plan (of a length drawn from the restart's
+  // number) and climbs again from its end: large problems, where a climb from the start
+  // takes seconds, get more tries at the part of the plan that makes it long.
   for (std::uint64_t seed = 1, misses = 0;
        goalsFoundAPlan && !options_.firstPlanOnly && misses < kRestartMisses; ++seed) {
-    nodes_.resize(1);  // the plans found are kept in result_
-    expandedNode_ = -1;
-    bytes_ = 0;
+    const auto depth = static_cast<std::uint32_t>(incumbent_.size() - 1);
+    const std::uint32_t keep =
+        seed % 2 == 1 ? 0
+                      : static_cast<std::uint32_t>((seed * 0x9e3779b97f4a7c15ull >> 33) %
+                                                   std::max<std::uint32_t>(depth, 1));
+    const std::int64_t from = restoreIncumbentPrefix(keep);
     restartSeed_ = seed;
-    o = hillClimb(PlateauOrder::Estimate, true);
+    o = hillClimb(PlateauOrder::Estimate, true, from);
     restartSeed_ = 0;
     if (o == Outcome::Stopped) return finish(stopStatus_, stopReason_);
     misses = o == Outcome::Found ? 0 : misses + 1;

@@ -48,7 +48,7 @@ class Search {
   /// nearer the goals even if the heuristic rises), count coming nearer the goals at an equal
   /// heuristic as progress, and give up at a plateau that takes more than kGoalPlateauLimit
   /// evaluations.
-  Outcome hillClimb(PlateauOrder order, bool towardGoals);
+  Outcome hillClimb(PlateauOrder order, bool towardGoals, std::int64_t from = 0);
   static constexpr std::size_t kGoalPlateauLimit = 1000;
   /// Searches helpful snaps from node `current`, lowest heuristic first, for a state with a
   /// lower heuristic than it (or, `towardGoals`, as low and nearer the goals; or a goal
@@ -70,6 +70,11 @@ class Search {
   bool towardGoals_ = false;       // evaluations extract the first goal's part first
   std::uint64_t restartSeed_ = 0;  // > 0: a restart, which varies the first goal
   static constexpr std::uint64_t kRestartMisses = 30;
+  /// The nodes from the root to the goal node of the best plan (their relaxed plans dropped):
+  /// a restart keeps a prefix of them and climbs again from its end.
+  std::vector<Node> incumbent_;
+  /// Makes nodes_ the first `depth` steps of the best plan; its last node's index.
+  std::int64_t restoreIncumbentPrefix(std::uint32_t depth);
   /// Lazy greedy best-first search with preferred snaps; with `anytime`, after each plan it
   /// goes on, pruning states that cannot beat the best makespan, until the space is exhausted.
   Outcome lazyBestFirst(bool anytime);
