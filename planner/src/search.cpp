@@ -434,6 +434,16 @@ PlanResult Search::run() {
     misses = o == Outcome::Found ? 0 : misses + 1;
   }
   phase("restarts toward the goals ended");
+  // Then the climb on the heuristic alone, which the climbs after the first plan left out
+  // there: on some problems it is what finds the shorter plan (DriverlogShift).
+  for (o = Outcome::Found; goalsFoundAPlan && !options_.firstPlanOnly && o == Outcome::Found;) {
+    nodes_.resize(1);
+    expandedNode_ = -1;
+    bytes_ = 0;
+    o = hillClimb(PlateauOrder::Estimate, false);
+    phase(o == Outcome::Found ? "hill-climbing found a plan" : "hill-climbing ended");
+    if (o == Outcome::Stopped) return finish(stopStatus_, stopReason_);
+  }
   if (!result_.plan || !options_.firstPlanOnly) {
     o = lazyBestFirst(!options_.firstPlanOnly);
     phase("greedy best-first ended");
