@@ -415,10 +415,10 @@ PlanResult Search::run() {
   }
   // Then, where climbing toward the goals found a plan, climbs toward the goals again, each
   // taking now and then another goal than the one the relaxed graph reaches first, under the
-  // best makespan, until kRestartMisses in a row find nothing better.
-  // Every other restart keeps a prefix of the best plan (of a length drawn from the restart's
-  // number) and climbs again from its end: large problems, where a climb from the start
-  // takes seconds, get more tries at the part of the plan that makes it long.
+  // best makespan, until kRestartMisses in a row find nothing better. Every other restart
+  // keeps a prefix of the best plan (of a length drawn from the restart's number) and climbs
+  // from its end: on large problems, where a climb from the start takes seconds, that gives
+  // more tries at the part of the plan that makes it long.
   for (std::uint64_t seed = 1, misses = 0;
        goalsFoundAPlan && !options_.firstPlanOnly && misses < kRestartMisses; ++seed) {
     const auto depth = static_cast<std::uint32_t>(incumbent_.size() - 1);

@@ -112,6 +112,10 @@ class Mission {
     return compiled;
   }
   bool replan(const std::string& reason);
+  /// A vehicle holding at a waypoint that a change of the map left with no edge (a wall
+  /// appeared across all of them) is given a waypoint where it is, joined to the roadmap
+  /// anew: otherwise no plan could move it again.
+  void reanchorCutOffVehicles();
   planner::PlanResult planWithRetries(const pddl::Problem& problem);
   /// Nothing found to inspect yet: a goal that sends each vehicle to the waypoint furthest
   /// from every place a ping was taken, while one is more than 70% of the sonar range away.

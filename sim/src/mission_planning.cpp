@@ -4,8 +4,10 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdlib>
 #include <fstream>
+#include <numbers>
 #include <set>
 
 #include "ontoplan/pddl/validator.hpp"
@@ -123,6 +125,40 @@ bool Mission::readmitGoals() {
   return !readmitted.empty();
 }
 
+void Mission::reanchorCutOffVehicles() {
+  const auto free = [&](const Eigen::Vector3d& p) {
+    return perception_.world().isSphereFree(p, kStopClearance);
+  };
+  for (auto& v : vehicles_) {
+    std::optional<kb::TermId> waypoint;
+    for (const char* r : {"at", "near"})
+      for (const auto& t : kb_.asserted(v.node, kb_.auv(r))) waypoint = t.o;
+    if (!waypoint || perception_.hasAnyEdge(*waypoint)) continue;
+    // Where it is, or else the nearest free water around it (the wall came up beside it).
+    std::optional<Eigen::Vector3d> to;
+    if (free(v.position)) to = v.position;
+    for (double r = 0.25; !to && r <= 5; r += 0.25)
+      for (int k = 0; k < 16 && !to; ++k) {
+        const double a = 2 * std::numbers::pi * k / 16;
+        const Eigen::Vector3d p = v.position + r * Eigen::Vector3d(std::cos(a), std::sin(a), 0);
+        if (free(p)) to = p;
+      }
+    const std::string here = v.name + "_stop" + std::to_string(stops_ + 1);
+    if (!to || !perception_.addWaypointAt(here, *to)) continue;
+    ++stops_;
+    if (const double d = (*to - v.position).norm(); d > 0) {  // backs off at its speed
+      now_ += d / v.speed;
+      v.position = *to;
+      result_.tracks[v.name].emplace_back(to->x(), to->y(), to->z(), now_);
+      log_.event(now_, "retreat", v.name, fmt(d) + " m, to free water");
+    }
+    placeVehicle(v, "at", here);
+    log_.event(now_, "waypoint", v.name,
+               here + ": where the vehicle holds, its waypoint cut off from the roadmap");
+    say("[" + fmt(now_) + " s] " + v.name + " is cut off from the roadmap: new waypoint " + here);
+  }
+}
+
 bool Mission::replan(const std::string& reason) {
   // Replanning again and again without executing anything in between is a stall: stop and say.
   stalled_ = executedAtLastPlan_ == result_.executed.size() && result_.plans > 0 ? stalled_ + 1 : 0;
@@ -139,6 +175,7 @@ bool Mission::replan(const std::string& reason) {
     log_.event(now_, "replan", "", reason);
     say("[" + fmt(now_) + " s] replan: " + reason);
   }
+  reanchorCutOffVehicles();
   readmitGoals();
   const auto before = goals();
   std::optional<pddl::Condition> survey;

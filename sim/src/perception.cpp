@@ -325,6 +325,14 @@ std::optional<kb::TermId> Perception::waypointNode(const std::string& name) cons
   return node->second;
 }
 
+bool Perception::hasAnyEdge(kb::TermId waypoint) const {
+  auto out = edges_.lower_bound({waypoint, 0});
+  if (out != edges_.end() && out->first == waypoint) return true;
+  for (const auto& [from, to] : edges_)
+    if (to == waypoint) return true;
+  return false;
+}
+
 bool Perception::hasEdge(const std::string& a, const std::string& b) const {
   const auto from = waypointNode(a), to = waypointNode(b);
   return from && to && (edges_.count({*from, *to}) || edges_.count({*to, *from}));

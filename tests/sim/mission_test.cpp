@@ -252,6 +252,23 @@ TEST(Mission, AWallOnTheRouteInvalidatesThePlan) {
   EXPECT_TRUE(plannedFromTheStop) << executedText(r);
 }
 
+TEST(Mission, AVehicleTheWallCutsOffBacksOffToANewWaypoint) {
+  // The shipped wall scenario, seed 4: auv0 holds near wp17 when the wall comes up beside it
+  // and takes every edge of wp17 away. It backs off to free water, is given a waypoint there,
+  // joined to the roadmap anew, and both pillars are still observed (the pillar it would have
+  // helped with was proved unreachable before).
+  Scenario s = loadScenario(std::string(ONTOPLAN_SOURCE) + "/sim/scenarios/wall.toml");
+  s.seed = 4;
+  const auto r = runMission(s, options(true));
+  EXPECT_TRUE(r.complete) << (r.unachieved.empty() ? "" : r.unachieved[0]) << executedText(r);
+  bool usedTheNewWaypoint = false;
+  for (const auto& e : r.executed)
+    for (std::size_t k = 1; k < e.args.size(); ++k)
+      usedTheNewWaypoint =
+          usedTheNewWaypoint || (e.success && e.vehicle == "auv0" && e.args[k] == "auv0_stop1");
+  EXPECT_TRUE(usedTheNewWaypoint) << executedText(r);
+}
+
 TEST(Mission, TheSameSeedGivesTheSameMission) {
   Scenario s = tiny();
   s.actionFailureRate = 0.2;

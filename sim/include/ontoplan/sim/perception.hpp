@@ -48,6 +48,8 @@ class Perception {
   std::optional<kb::TermId> waypointNode(const std::string& name) const;
   /// Whether the knowledge base holds a roadmap edge between the waypoints of these names.
   bool hasEdge(const std::string& a, const std::string& b) const;
+  /// Whether any edge of the roadmap the knowledge base holds leaves or reaches `waypoint`.
+  bool hasAnyEdge(kb::TermId waypoint) const;
   const geometry::WorldModel& world() const { return world_; }
   const geometry::Roadmap& roadmap() const { return *roadmap_; }
   const geometry::CircleMerger& circles() const { return merger_; }
