@@ -147,14 +147,30 @@ TEST(TemporalRpg, TheFirstGoalPartHoldsWhatTheGoalReachedFirstNeedsAndNothingEls
   EXPECT_TRUE(p.firstGoalPlan.empty());
 }
 
+/// A domain and problem parsed and ground, and the relaxed graph evaluated in the initial
+/// state (no fact true before time 0, nothing open), with the starts of its relaxed plan.
+struct Evaluated {
+  Evaluated(const char* domainText, const char* problemText)
+      : domain(pddl::parseDomain(domainText)),
+        problem(pddl::parseProblem(problemText, domain)),
+        grounded(ground(domain, problem)) {
+    const Task& task = grounded.task;
+    detail::TemporalRpg rpg(task, 0.001);
+    std::vector<double> factTimes(task.facts.size(), 0);
+    result = rpg.evaluate(detail::initialState(task), factTimes, {});
+    for (const auto& s : result.relaxedPlan)
+      if (!s.end) starts.push_back(task.actions[s.action].text());
+  }
+  pddl::Domain domain;
+  pddl::Problem problem;
+  GroundingResult grounded;
+  detail::RpgResult result;
+  std::vector<std::string> starts;  // in the relaxed plan's order
+};
+
 TEST(TemporalRpg, TheEstimateIsWhenTheLastGoalIsReachedWithEveryDuration) {
-  const auto domain = pddl::parseDomain(kRoadDomain);
-  const auto problem = pddl::parseProblem(kRoadProblem, domain);
-  const auto grounded = ground(domain, problem);
-  const Task& task = grounded.task;
-  detail::TemporalRpg rpg(task, 0.001);
-  std::vector<double> factTimes(task.facts.size(), 0);
-  const auto r = rpg.evaluate(detail::initialState(task), factTimes, {});
+  const Evaluated e(kRoadDomain, kRoadProblem);
+  const auto& r = e.result;
   // The picture of d: three drives of 4 and a shot of 1, each snap separated from what it
   // needs by 0.001 (the relaxed graph once took every fixed duration for 0: 0.007).
   EXPECT_NEAR(r.estimate, 3 * 4 + 1 + 3 * 0.001, 1e-9);
@@ -187,17 +203,9 @@ constexpr const char* kTwoRoversProblem = R"(
 )";
 
 TEST(TemporalRpg, TheRelaxedPlanTakesTheAchieverThatIsReadyFirst) {
-  const auto domain = pddl::parseDomain(kTwoRoversDomain);
-  const auto problem = pddl::parseProblem(kTwoRoversProblem, domain);
-  const auto grounded = ground(domain, problem);
-  const Task& task = grounded.task;
-  detail::TemporalRpg rpg(task, 0.001);
-  std::vector<double> factTimes(task.facts.size(), 0);
-  const auto r = rpg.evaluate(detail::initialState(task), factTimes, {});
-  std::string plan;
-  for (const auto& s : r.relaxedPlan)
-    if (!s.end) plan += task.actions[s.action].text() + "; ";
-  EXPECT_EQ(plan, "(drive r2 near d); (shoot r2 d); ");
+  const Evaluated e(kTwoRoversDomain, kTwoRoversProblem);
+  const auto& r = e.result;
+  EXPECT_EQ(e.starts, (std::vector<std::string>{"(drive r2 near d)", "(shoot r2 d)"}));
   EXPECT_NEAR(r.estimate, 1 + 1 + 0.001, 1e-9);
 }
 
@@ -237,16 +245,9 @@ constexpr const char* kLockProblem = R"(
 )";
 
 TEST(TemporalRpg, AVehicleWhoseLightTakesItsFreedomCannotObserveByIt) {
-  const auto domain = pddl::parseDomain(kLockDomain);
-  const auto problem = pddl::parseProblem(kLockProblem, domain);
-  const auto grounded = ground(domain, problem);
-  const Task& task = grounded.task;
-  detail::TemporalRpg rpg(task, 0.001);
-  std::vector<double> factTimes(task.facts.size(), 0);
-  const auto r = rpg.evaluate(detail::initialState(task), factTimes, {});
-  std::vector<std::string> starts;
-  for (const auto& s : r.relaxedPlan)
-    if (!s.end) starts.push_back(task.actions[s.action].text());
+  const Evaluated e(kLockDomain, kLockProblem);
+  const auto& r = e.result;
+  auto starts = e.starts;
   std::sort(starts.begin(), starts.end());
   // v0 lights from a; v1 comes to b in two moves and observes there. Without the rule, v0
   // lit and observed by itself (4 snaps).
