@@ -334,7 +334,8 @@ bool Search::accept(std::int64_t goal) {
     result_.stats.firstPlanSeconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - started_).count();
   if (task_.metricIsTotalTime) bound_ = g.makespan;
-  incumbent_.assign(g.depth + 1, Node{});
+  incumbent_.clear();
+  incumbent_.resize(g.depth + 1);
   for (std::int64_t k = goal; k >= 0; k = nodes_[k].parent) {
     Node& copy = incumbent_[nodes_[k].depth];
     copy = nodes_[k];

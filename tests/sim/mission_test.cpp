@@ -157,8 +157,10 @@ TEST(Mission, FailuresAreReplannedAndLogged) {
   EXPECT_EQ(events.back().kind, "end");
   std::vector<double> ends;
   for (std::size_t i = 0; i < events.size(); ++i) {
-    if (i > 0) EXPECT_LT(events[i - 1].sequence, events[i].sequence);
-    if (i > 0) EXPECT_LE(events[i - 1].time, events[i].time);
+    if (i > 0) {
+      EXPECT_LT(events[i - 1].sequence, events[i].sequence);
+      EXPECT_LE(events[i - 1].time, events[i].time);
+    }
     if (events[i].kind == "success" || events[i].kind == "failure") ends.push_back(events[i].time);
   }
   ASSERT_EQ(ends.size(), r.executed.size());
