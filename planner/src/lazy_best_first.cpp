@@ -11,9 +11,7 @@
 namespace ontoplan::planner::detail {
 
 Search::Outcome Search::lazyBestFirst(bool anytime) {
-  nodes_.resize(1);
-  expandedNode_ = -1;
-  bytes_ = 0;
+  keepOnlyTheRoot();
   // Lazy greedy search as in Fast Downward: an open entry is a parent and a snap, valued by the
   // parent's heuristic; the child is made and evaluated only when taken. Two open lists: every
   // snap, and the snaps the parent's relaxed plan starts with (preferred), taken more often

@@ -131,6 +131,18 @@ void Search::timesOf(std::int64_t i, std::vector<double>& out) const {
   for (auto [step, t] : n.timeChanges) out[step] = t;
 }
 
+std::size_t Search::nodeBytes(const Node& n) {
+  return sizeof(Node) + n.state.facts.words.size() * 8 + n.state.values.size() * 8 +
+         n.state.open.size() * sizeof(OpenAction) + n.timeChanges.size() * 16 +
+         (n.step.reads.size() + n.step.changes.size() + n.step.after.size() * 2) * 4 + 64;
+}
+
+void Search::keepOnlyTheRoot() {
+  nodes_.resize(1);
+  expandedNode_ = -1;
+  bytes_ = 0;
+}
+
 std::int64_t Search::store(Node&& n) {
   if (n.depth > 0) {
     n.timeChanges.clear();
@@ -139,9 +151,7 @@ std::int64_t Search::store(Node&& n) {
     n.timeChanges.emplace_back(n.depth - 1, n.times.back());
     std::vector<double>().swap(n.times);
   }
-  bytes_ += sizeof(Node) + n.state.facts.words.size() * 8 + n.state.values.size() * 8 +
-            n.state.open.size() * sizeof(OpenAction) + n.timeChanges.size() * 16 +
-            (n.step.reads.size() + n.step.changes.size() + n.step.after.size() * 2) * 4 + 64;
+  bytes_ += nodeBytes(n);
   result_.stats.peakMemoryMB =
       std::max(result_.stats.peakMemoryMB, std::max(bytes_, residentBytes_) / (1024 * 1024));
   nodes_.push_back(std::move(n));
@@ -343,7 +353,6 @@ bool Search::accept(std::int64_t goal) {
     copy.helpful.clear();
     copy.relaxedPlan.clear();
     copy.firstGoalPlan.clear();
-    if (copy.depth == 0) break;
   }
   if (options_.onPlan) options_.onPlan(*result_.plan, result_.makespan, result_.metric);
   return true;
@@ -354,9 +363,7 @@ std::int64_t Search::restoreIncumbentPrefix(std::uint32_t depth) {
   nodes_.assign(incumbent_.begin(), incumbent_.begin() + depth + 1);
   expandedNode_ = -1;
   bytes_ = 0;
-  for (const auto& n : nodes_)
-    bytes_ += sizeof(Node) + n.state.facts.words.size() * 8 + n.state.values.size() * 8 +
-              n.timeChanges.size() * 16;
+  for (const auto& n : nodes_) bytes_ += nodeBytes(n);
   return depth;
 }
 
@@ -438,9 +445,7 @@ PlanResult Search::run() {
   // Then the climb on the heuristic alone, which the climbs after the first plan left out
   // there: on some problems it is what finds the shorter plan (DriverlogShift).
   for (o = Outcome::Found; goalsFoundAPlan && !options_.firstPlanOnly && o == Outcome::Found;) {
-    nodes_.resize(1);
-    expandedNode_ = -1;
-    bytes_ = 0;
+    keepOnlyTheRoot();
     o = hillClimb(PlateauOrder::Estimate, false);
     phase(o == Outcome::Found ? "hill-climbing found a plan" : "hill-climbing ended");
     if (o == Outcome::Stopped) return finish(stopStatus_, stopReason_);

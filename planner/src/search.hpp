@@ -36,6 +36,10 @@ class Search {
   std::vector<Node> successors(std::int64_t i, bool helpfulOnly);
   bool makeChild(std::int64_t parent, StepKind kind, std::uint32_t id, Node& child);
   std::int64_t store(Node&& n);
+  /// What the search counts a stored node as holding (the memory limit's estimate).
+  static std::size_t nodeBytes(const Node& n);
+  /// Drops every node but the root (evaluated already), for a new search from the start.
+  void keepOnlyTheRoot();
   /// The schedule of node i (every step's time), rebuilt from the changes along its chain.
   void timesOf(std::int64_t i, std::vector<double>& out) const;
   bool stop();
