@@ -47,6 +47,7 @@ add_executable(pddl_tests
   pddl/parser_test.cpp
   pddl/validator_test.cpp
   pddl/kb_compiler_test.cpp
+  pddl/val_conformance_test.cpp
 )
 target_link_libraries(pddl_tests PRIVATE ontoplan::pddl ontoplan::reasoner ontoplan::rules ontoplan::kb GTest::gtest_main)
 target_compile_definitions(pddl_tests PRIVATE

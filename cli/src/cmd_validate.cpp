@@ -23,8 +23,8 @@ void addValidateCommand(CLI::App& app) {
       ->required()
       ->check(CLI::ExistingFile);
   cmd->add_option("-t,--tolerance", *tolerance,
-                  "minimum separation of interfering happenings, and the rounding allowed in "
-                  "durations (default 0.001)")
+                  "VAL's -t: events closer than a tenth of it are one happening, and durations "
+                  "may miss their constraints by less (default 0.001; VAL's is 0.01)")
       ->check(CLI::PositiveNumber);
   cmd->add_flag("--from-log", *fromLog, "the plan file is a planner's log: check its last plan");
   cmd->footer("Exit status: 0 valid, 2 invalid (the reason is printed), 1 unreadable input.");

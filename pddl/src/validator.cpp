@@ -17,14 +17,14 @@ using detail::Evaluator;
 using detail::Footprint;
 using detail::WorldState;
 
-constexpr double kSameTime = 1e-9;  // events this close are one happening
-
 struct GroundStep {
   const Action* action = nullptr;
   Bindings bindings;
   double start = 0, duration = 0;
   unsigned line = 0;
   std::string label;  // (name args)
+  /// The happenings of its start and its end (the same for an instantaneous action).
+  std::size_t startHappening = 0, endHappening = 0;
   double end() const { return start + duration; }
 };
 
@@ -41,6 +41,26 @@ struct Event {
                                : TimeSpec::None;
   }
 };
+
+/// Whether a duration meets `?duration op bound`, with VAL's arithmetic (its
+/// DurativeActionElement::confirmPrecondition): = within the tolerance (strictly), >= and <=
+/// up to the tolerance. The default tolerance is 0.001 here, not VAL's 0.01. (PDDL2.1 has no
+/// strict duration constraint; the parser refuses them.)
+bool durationFits(double duration, Comparison op, double bound, double tolerance) {
+  switch (op) {
+    case Comparison::Greater:
+      return duration > bound;
+    case Comparison::Less:
+      return duration < bound;
+    case Comparison::GreaterEqual:
+      return tolerance >= bound - duration;
+    case Comparison::LessEqual:
+      return duration - bound <= tolerance;
+    case Comparison::Equal:
+      return (duration > bound ? duration - bound : bound - duration) < tolerance;
+  }
+  return false;
+}
 
 /// Runs one plan; the first failure ends it with a message.
 class Run {
@@ -149,8 +169,10 @@ class Run {
     return "";
   }
 
-  // What an event reads and writes: its conditions (and, for durative actions, the invariant:
-  // achieving or destroying it in the same happening as the action's start or end is a race).
+  // What an event reads and writes: the conditions of its snap (at start or at end) and the
+  // duration's fluents, and its effects. Not the over-all condition: in PDDL2.1 it holds on
+  // the open interval between the two snaps, so achieving or ending it at the time of the
+  // start or the end is no interference (VAL alike).
   Footprint footprintOf(const Event& e) {
     Footprint f;
     if (e.kind == Event::Kind::Timed) {
@@ -162,9 +184,9 @@ class Run {
     const Condition* c = a.condition ? &*a.condition : nullptr;
     TimeSpec when = e.when();
     for (auto* part : Evaluator::timed(c, when)) ev_.footprint(*part, s.bindings, f);
-    if (a.durative)
-      for (auto* part : Evaluator::timed(c, TimeSpec::OverAll)) ev_.footprint(*part, s.bindings, f);
-    if (a.effect) ev_.footprint(*a.effect, s.bindings, when, f);
+    if (e.kind == Event::Kind::Start)
+      for (const auto& dc : a.duration) ev_.footprint(dc.value, s.bindings, f);
+    if (a.effect) ev_.footprint(*a.effect, state_, s.bindings, s.duration, when, f);
     return f;
   }
 
@@ -199,20 +221,10 @@ class Run {
     if (e.kind == Event::Kind::Start) {
       for (const auto& dc : a.duration) {
         double v = ev_.value(dc.value, state_, s.bindings, s.duration);
-        // Planners print durations rounded (POPF to 3 decimals): a difference up to the
-        // tolerance passes, as in VAL (5.199 for 5.2 does not at 0.001).
-        double slack = o_.tolerance;
-        bool ok = dc.op == Comparison::Equal          ? std::fabs(s.duration - v) <= slack
-                  : dc.op == Comparison::LessEqual    ? s.duration <= v + slack
-                  : dc.op == Comparison::GreaterEqual ? s.duration >= v - slack
-                                                      : true;
-        if (!ok)
+        if (!durationFits(s.duration, dc.op, v, o_.tolerance))
           fail(where(s) + ", time " + formatTime(t) + ": the duration " + formatTime(s.duration) +
-               " breaks " + std::string("(") +
-               (dc.op == Comparison::Equal       ? "="
-                : dc.op == Comparison::LessEqual ? "<="
-                                                 : ">=") +
-               " ?duration " + toString(dc.value) + "), which is " + formatNumber(v) + " here");
+               " breaks (" + toString(dc.op) + " ?duration " + toString(dc.value) + "), which is " +
+               formatNumber(v) + " here");
       }
     }
     const char* label = when == TimeSpec::AtStart ? "at start condition"
@@ -226,9 +238,11 @@ class Run {
     }
   }
 
-  void checkInvariants(double t) {
+  // The over-all conditions of the actions open after happening k: started at or before it,
+  // ending after it.
+  void checkInvariants(std::size_t k, double t) {
     for (const auto& s : steps_) {
-      if (!s.action->durative || s.start > t + kSameTime || t >= s.end() - kSameTime) continue;
+      if (!s.action->durative || s.startHappening > k || s.endHappening <= k) continue;
       const Condition* c = s.action->condition ? &*s.action->condition : nullptr;
       for (auto* part : Evaluator::timed(c, TimeSpec::OverAll)) {
         Bindings b = s.bindings;
@@ -283,13 +297,24 @@ class Run {
   }
 
   void simulate() {
-    std::vector<Event> previous;
-    double previousTime = -1;
+    // Events within a tenth of the tolerance of a happening's first event are that happening
+    // (VAL's grouping): the rest, however close, are later happenings in time order.
+    std::vector<std::vector<Event>> happenings;
     for (std::size_t i = 0; i < events_.size();) {
-      double t = events_[i].time;
-      std::vector<Event> happening;
-      while (i < events_.size() && events_[i].time - t <= kSameTime)
-        happening.push_back(events_[i++]);
+      const double first = events_[i].time;
+      happenings.emplace_back();
+      for (; i < events_.size() && events_[i].time <= first + o_.tolerance / 10; ++i) {
+        const Event& e = events_[i];
+        if (e.kind == Event::Kind::Start || e.kind == Event::Kind::Instant)
+          steps_[e.step].startHappening = happenings.size() - 1;
+        if (e.kind == Event::Kind::End || e.kind == Event::Kind::Instant)
+          steps_[e.step].endHappening = happenings.size() - 1;
+        happenings.back().push_back(e);
+      }
+    }
+    for (std::size_t k = 0; k < happenings.size(); ++k) {
+      const auto& happening = happenings[k];
+      const double t = happening.front().time;
       ++result_.happenings;
       try {
         for (const auto& e : happening) checkConditions(e, t);
@@ -297,27 +322,16 @@ class Run {
         for (const auto& e : happening) prints.push_back(footprintOf(e));
         for (std::size_t a = 0; a < happening.size(); ++a)
           for (std::size_t b = a + 1; b < happening.size(); ++b)
-            if (auto k = clash(prints[a], prints[b]); !k.empty())
+            if (auto key = clash(prints[a], prints[b]); !key.empty())
               fail("time " + formatTime(t) + ": " + eventName(happening[a]) + " and " +
-                   eventName(happening[b]) + " happen together and interfere on " + show(k));
-        if (!previous.empty() && t - previousTime < o_.tolerance - 1e-12) {
-          for (const auto& e : previous) {
-            Footprint fe = footprintOf(e);
-            for (std::size_t b = 0; b < happening.size(); ++b)
-              if (auto k = clash(fe, prints[b]); !k.empty())
-                fail("times " + formatTime(previousTime) + " and " + formatTime(t) + ": " +
-                     eventName(e) + " and " + eventName(happening[b]) + " interfere on " + show(k) +
-                     " and are closer than the tolerance " + formatNumber(o_.tolerance));
-          }
-        }
+                   eventName(happening[b]) + " happen together and interfere on " + show(key));
         apply(happening);
-        checkInvariants(t);
+        checkInvariants(k, t);
       } catch (const std::runtime_error& e) {
         fail("time " + formatTime(t) + ": " + e.what());
       }
-      previous = std::move(happening);
-      previousTime = t;
-      result_.makespan = std::max(result_.makespan, t);
+      for (const auto& e : happening)
+        if (e.kind != Event::Kind::Timed) result_.makespan = std::max(result_.makespan, e.time);
     }
   }
 

@@ -157,19 +157,21 @@ bool Evaluator::holds(const Condition& c, const WorldState& s, Bindings& b, doub
     }
     case Condition::Kind::Compare: {
       double l = value(c.operands[0], s, b, duration), r = value(c.operands[1], s, b, duration);
+      // As VAL: >=, <= and = hold within kNumericSlack of the bound (values reached by
+      // sums of rounded decimals); unlike VAL, > and < are strict (VAL reads them as >=, <=).
       bool ok = false;
       switch (c.op) {
         case Comparison::Less:
           ok = l < r;
           break;
         case Comparison::LessEqual:
-          ok = l <= r;
+          ok = l - r <= kNumericSlack;
           break;
         case Comparison::Equal:
-          ok = l == r;
+          ok = std::fabs(l - r) < kNumericSlack;
           break;
         case Comparison::GreaterEqual:
-          ok = l >= r;
+          ok = l - r >= -kNumericSlack;
           break;
         case Comparison::Greater:
           ok = l > r;
@@ -236,9 +238,9 @@ void Evaluator::collect(const Effect& e, const WorldState& s, Bindings& b, doubl
   }
 }
 
-void Evaluator::footprintExpr(const Expr& e, const Bindings& b, Footprint& f) const {
+void Evaluator::footprint(const Expr& e, const Bindings& b, Footprint& f) const {
   if (e.kind == Expr::Kind::Fluent) f.reads.insert("=" + ground(e.fluent, b));
-  for (const auto& a : e.args) footprintExpr(a, b, f);
+  for (const auto& a : e.args) footprint(a, b, f);
 }
 
 void Evaluator::footprint(const Condition& c, Bindings& b, Footprint& f) const {
@@ -247,7 +249,7 @@ void Evaluator::footprint(const Condition& c, Bindings& b, Footprint& f) const {
       f.reads.insert(ground(c.atom, b));
       return;
     case Condition::Kind::Compare:
-      for (const auto& e : c.operands) footprintExpr(e, b, f);
+      for (const auto& e : c.operands) footprint(e, b, f);
       return;
     case Condition::Kind::Exists:
     case Condition::Kind::Forall:
@@ -261,14 +263,15 @@ void Evaluator::footprint(const Condition& c, Bindings& b, Footprint& f) const {
   }
 }
 
-void Evaluator::footprint(const Effect& e, Bindings& b, TimeSpec when, Footprint& f) const {
+void Evaluator::footprint(const Effect& e, const WorldState& s, Bindings& b, double duration,
+                          TimeSpec when, Footprint& f) const {
   switch (e.kind) {
     case Effect::Kind::And:
-      for (const auto& k : e.children) footprint(k, b, when, f);
+      for (const auto& k : e.children) footprint(k, s, b, duration, when, f);
       return;
     case Effect::Kind::Timed:
       if (e.time == when)
-        for (const auto& k : e.children) footprint(k, b, TimeSpec::None, f);
+        for (const auto& k : e.children) footprint(k, s, b, duration, TimeSpec::None, f);
       return;
     default:
       break;
@@ -283,20 +286,22 @@ void Evaluator::footprint(const Effect& e, Bindings& b, TimeSpec when, Footprint
       return;
     case Effect::Kind::Forall:
       forEachBinding(e.variables, 0, b, [&] {
-        footprint(e.children[0], b, when, f);
+        footprint(e.children[0], s, b, duration, when, f);
         return true;
       });
       return;
     case Effect::Kind::When:
-      footprint(e.condition, b, f);
-      footprint(e.children[0], b, when, f);
+      if (holds(e.condition, s, b, duration, nullptr)) {
+        footprint(e.condition, b, f);
+        footprint(e.children[0], s, b, duration, when, f);
+      }
       return;
     default: {
       std::string key = "=" + ground(e.atom, b);
       (e.kind == Effect::Kind::Increase || e.kind == Effect::Kind::Decrease ? f.additive
                                                                             : f.updates)
           .insert(key);
-      footprintExpr(e.value, b, f);
+      footprint(e.value, b, f);
       return;
     }
   }

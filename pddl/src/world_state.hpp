@@ -10,6 +10,10 @@
 
 namespace ontoplan::pddl::detail {
 
+/// How far a numeric condition (>=, <=, =) may miss its bound and hold: VAL's absolute 0.0001
+/// (its Comparison::evaluateAtPointError), whatever the plan tolerance.
+constexpr double kNumericSlack = 0.0001;
+
 /// Facts and fluent values, keyed by their ground text: "at auv0 wp1".
 struct WorldState {
   std::set<std::string> facts;
@@ -52,15 +56,19 @@ class Evaluator {
                Changes& out) const;
   /// The parts of a durative action's condition at one time.
   static std::vector<const Condition*> timed(const Condition* c, TimeSpec when);
-  /// Facts and fluents a condition reads and an effect writes (for interference).
+  /// Facts and fluents a condition reads and an effect writes (for interference). A
+  /// conditional effect counts, with its condition, only when the condition holds in `s` (the
+  /// state before the happening), as it is only then that it happens.
   void footprint(const Condition& c, Bindings& b, Footprint& f) const;
-  void footprint(const Effect& e, Bindings& b, TimeSpec when, Footprint& f) const;
+  void footprint(const Effect& e, const WorldState& s, Bindings& b, double duration, TimeSpec when,
+                 Footprint& f) const;
+  /// Fluents an expression reads.
+  void footprint(const Expr& e, const Bindings& b, Footprint& f) const;
 
   std::vector<std::string> objectsOf(const std::vector<std::string>& types) const;
   bool hasType(const std::string& object, const std::vector<std::string>& types) const;
 
  private:
-  void footprintExpr(const Expr& e, const Bindings& b, Footprint& f) const;
   template <typename Fn>
   bool forEachBinding(const std::vector<TypedName>& vars, std::size_t k, Bindings& b,
                       Fn&& fn) const;

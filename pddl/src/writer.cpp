@@ -8,22 +8,6 @@ namespace ontoplan::pddl {
 
 namespace {
 
-const char* comparisonText(Comparison op) {
-  switch (op) {
-    case Comparison::Less:
-      return "<";
-    case Comparison::LessEqual:
-      return "<=";
-    case Comparison::Equal:
-      return "=";
-    case Comparison::GreaterEqual:
-      return ">=";
-    case Comparison::Greater:
-      return ">";
-  }
-  return "=";
-}
-
 const char* timeText(TimeSpec t) {
   switch (t) {
     case TimeSpec::AtStart:
@@ -131,6 +115,22 @@ void requirementsLine(Printer& p, const std::vector<std::string>& reqs) {
 
 }  // namespace
 
+const char* toString(Comparison op) {
+  switch (op) {
+    case Comparison::Less:
+      return "<";
+    case Comparison::LessEqual:
+      return "<=";
+    case Comparison::Equal:
+      return "=";
+    case Comparison::GreaterEqual:
+      return ">=";
+    case Comparison::Greater:
+      return ">";
+  }
+  return "=";
+}
+
 std::string formatNumber(double v) {
   if (std::isfinite(v) && v == std::floor(v) && std::fabs(v) < 1e15) {
     char buf[32];
@@ -198,7 +198,7 @@ std::string toString(const Condition& c) {
     case Condition::Kind::Equal:
       return "(= " + termText(c.left) + " " + termText(c.right) + ")";
     case Condition::Kind::Compare:
-      return std::string("(") + comparisonText(c.op) + " " + toString(c.operands[0]) + " " +
+      return std::string("(") + toString(c.op) + " " + toString(c.operands[0]) + " " +
              toString(c.operands[1]) + ")";
     case Condition::Kind::Timed:
       return std::string("(") + timeText(c.time) + " " + toString(c.children[0]) + ")";
@@ -234,12 +234,12 @@ std::string writeDomain(const Domain& d) {
     p.line(2, ":parameters (" + typedList(a.parameters, true) + ")");
     if (a.durative) {
       if (a.duration.size() == 1) {
-        p.line(2, std::string(":duration (") + comparisonText(a.duration[0].op) + " ?duration " +
+        p.line(2, std::string(":duration (") + toString(a.duration[0].op) + " ?duration " +
                       toString(a.duration[0].value) + ")");
       } else {
         std::string s = ":duration (and";
         for (const auto& dc : a.duration)
-          s += std::string(" (") + comparisonText(dc.op) + " ?duration " + toString(dc.value) + ")";
+          s += std::string(" (") + toString(dc.op) + " ?duration " + toString(dc.value) + ")";
         p.line(2, s + ")");
       }
     }

@@ -57,8 +57,9 @@ struct Variant {
   std::vector<FlatEffect> effects;
   std::map<std::string, std::uint32_t> param;  // variable name -> parameter index
   std::vector<std::vector<char>> allowed;      // per parameter: which objects fit its type
-  std::vector<std::size_t> matchOrder;         // literals to join, in order
-  std::vector<std::size_t> laterChecks;        // positive atoms its own start may achieve
+  /// Literals to join, in order: every literal (the whole action: its instances), and only
+  /// those its start snap needs (static ones at any time, dynamic ones at start).
+  std::vector<std::size_t> matchOrder, startOrder;
 };
 
 class Grounder {
@@ -72,7 +73,7 @@ class Grounder {
     readInit();
     reachabilityFixpoint();
     for (auto& v : variants_)
-      enumerate(v, [&](const std::vector<std::uint32_t>& b) { instantiate(v, b); });
+      enumerate(v, v.matchOrder, [&](const std::vector<std::uint32_t>& b) { instantiate(v, b); });
     groundGoal();
     groundTimedLiterals();
     groundMetric();
@@ -176,24 +177,21 @@ class Grounder {
       for (auto o : objectsOf(params[i].types)) ok[o] = 1;
       v.allowed.push_back(std::move(ok));
     }
-    std::set<std::string> ownStartAdds;
-    for (const auto& e : v.effects)
-      if (e.kind == pddl::Effect::Kind::Add && e.time != TimeSpec::AtEnd)
-        ownStartAdds.insert(e.atom.name);
-    std::vector<std::size_t> statics, dynamics;
+    std::vector<std::size_t> statics, startDynamics, laterDynamics;
     for (std::size_t i = 0; i < v.literals.size(); ++i) {
       const auto& l = v.literals[i];
       if (l.kind != Literal::Kind::Atom || !l.positive) continue;
-      bool dynamic = dynamicPredicates_.count(l.atom.name) != 0;
-      if (dynamic && l.time != TimeSpec::AtStart && l.time != TimeSpec::None &&
-          ownStartAdds.count(l.atom.name)) {
-        v.laterChecks.push_back(i);
-        continue;
-      }
-      (dynamic ? dynamics : statics).push_back(i);
+      if (!dynamicPredicates_.count(l.atom.name))
+        statics.push_back(i);
+      else if (l.time == TimeSpec::AtStart || l.time == TimeSpec::None)
+        startDynamics.push_back(i);
+      else
+        laterDynamics.push_back(i);
     }
-    v.matchOrder = statics;
-    v.matchOrder.insert(v.matchOrder.end(), dynamics.begin(), dynamics.end());
+    v.startOrder = statics;
+    v.startOrder.insert(v.startOrder.end(), startDynamics.begin(), startDynamics.end());
+    v.matchOrder = v.startOrder;
+    v.matchOrder.insert(v.matchOrder.end(), laterDynamics.begin(), laterDynamics.end());
   }
 
   // ---- initial state -----------------------------------------------------------------
@@ -250,14 +248,18 @@ class Grounder {
     return kUnbound;
   }
 
-  void enumerate(Variant& v, const std::function<void(const Binding&)>& fn) {
+  /// Calls fn with every binding of v's parameters under which the literals of `order` (one
+  /// of v's match orders) hold in the initial (static) or reachable (dynamic) facts.
+  void enumerate(Variant& v, const std::vector<std::size_t>& order,
+                 const std::function<void(const Binding&)>& fn) {
     Binding b(v.action->parameters.size(), kUnbound);
-    match(v, 0, b, fn);
+    match(v, order, 0, b, fn);
   }
 
-  void match(Variant& v, std::size_t k, Binding& b, const std::function<void(const Binding&)>& fn) {
-    if (k == v.matchOrder.size()) return bindFree(v, 0, b, fn);
-    const auto& atom = v.literals[v.matchOrder[k]].atom;
+  void match(Variant& v, const std::vector<std::size_t>& order, std::size_t k, Binding& b,
+             const std::function<void(const Binding&)>& fn) {
+    if (k == order.size()) return bindFree(v, 0, b, fn);
+    const auto& atom = v.literals[order[k]].atom;
     bool dynamic = dynamicPredicates_.count(atom.name) != 0;
     auto& rels = dynamic ? reachable_ : initial_;
     auto rit = rels.find(atom.name);
@@ -298,7 +300,7 @@ class Grounder {
           }
         }
       }
-      if (ok) match(v, k + 1, b, fn);
+      if (ok) match(v, order, k + 1, b, fn);
       for (auto p : boundHere) b[p] = kUnbound;
     };
     if (candidates) {
@@ -320,27 +322,36 @@ class Grounder {
   }
 
   // ---- reachability ------------------------------------------------------------------
+  // Relaxed (deletes and time ignored) over snap actions, as POPF reasons: a start's effects
+  // are reachable once its at-start conditions are, an end's once every condition of the
+  // action is (its start's effects included). So an action whose end needs what its own start
+  // gives, or what an action it encloses gives, is kept (an action taken as a whole, every
+  // condition before any effect, would not be).
   void reachabilityFixpoint() {
     for (bool grew = true; grew;) {
       grew = false;
       for (auto& v : variants_) {
         std::vector<std::pair<std::string, std::vector<std::uint32_t>>> adds;
-        enumerate(v, [&](const Binding& b) {
+        auto collect = [&](const Binding& b, bool startOnly) {
           if (!staticallyTrue(v, b)) return;
           for (const auto& e : v.effects) {
-            if (e.kind != pddl::Effect::Kind::Add) continue;
+            if (e.kind != pddl::Effect::Kind::Add || (startOnly && e.time == TimeSpec::AtEnd))
+              continue;
             std::vector<std::uint32_t> t;
             for (const auto& x : e.atom.args) t.push_back(objectOf(v, x, b));
             adds.emplace_back(e.atom.name, std::move(t));
           }
-        });
+        };
+        if (v.action->durative)
+          enumerate(v, v.startOrder, [&](const Binding& b) { collect(b, true); });
+        enumerate(v, v.matchOrder, [&](const Binding& b) { collect(b, false); });
         for (auto& [name, t] : adds)
           if (reachable_[name].add(t)) grew = true;
       }
     }
   }
 
-  /// Equalities, static negative literals and the positive atoms left for later hold.
+  /// Equalities and static literals (at any time: they never change) hold.
   bool staticallyTrue(const Variant& v, const Binding& b) {
     for (const auto& l : v.literals) {
       if (l.kind == Literal::Kind::Equal) {
@@ -354,27 +365,7 @@ class Grounder {
         if (holds != l.positive) return false;
       }
     }
-    for (auto i : v.laterChecks) {
-      const auto& a = v.literals[i].atom;
-      std::vector<std::uint32_t> t;
-      for (const auto& x : a.args) t.push_back(objectOf(v, x, b));
-      auto it = reachable_.find(a.name);
-      bool holds = it != reachable_.end() && it->second.contains(t);
-      if (!holds && !ownStartAdds(v, a, b, t)) return false;
-    }
     return true;
-  }
-
-  bool ownStartAdds(const Variant& v, const pddl::Atom& a, const Binding& b,
-                    const std::vector<std::uint32_t>& t) {
-    for (const auto& e : v.effects) {
-      if (e.kind != pddl::Effect::Kind::Add || e.time == TimeSpec::AtEnd || e.atom.name != a.name)
-        continue;
-      std::vector<std::uint32_t> u;
-      for (const auto& x : e.atom.args) u.push_back(objectOf(v, x, b));
-      if (u == t) return true;
-    }
-    return false;
   }
 
   // ---- ground actions ----------------------------------------------------------------

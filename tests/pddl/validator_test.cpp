@@ -56,18 +56,42 @@ TEST_F(Validator, OverAllConditionBrokenByAShortLight) {
             "is broken at time 5.000: (lit p1) is false");
 }
 
-TEST_F(Validator, SimultaneousAndTooCloseHappeningsInterfere) {
-  EXPECT_EQ(error("0.000: (light auv1 w2 p1) [10.002]\n0.000: (observe auv0 w1 p1) [10]\n"),
-            "time 0.000: the start of (light auv1 w2 p1) and the start of (observe auv0 w1 p1) "
-            "happen together and interfere on (lit p1)");
-  EXPECT_EQ(
-      error("0.000: (light auv1 w2 p1) [10.002]\n0.0005: (observe auv0 w1 p1) [10]\n"),
-      "times 0.000 and 0.0005: the start of (light auv1 w2 p1) and the start of (observe auv0 "
-      "w1 p1) interfere on (lit p1) and are closer than the tolerance 0.001");
-  // A smaller tolerance accepts the same plan.
-  EXPECT_EQ(error("0.000: (light auv1 w2 p1) [10.002]\n0.0005: (observe auv0 w1 p1) [10]\n",
-                  {.tolerance = 0.0001}),
+// PDDL2.1 (Fox and Long 2003), as VAL reads it: an over-all condition holds on the open
+// interval between the start and the end, so the light may come on with the start of the
+// observation and go off with its end; the snaps of one happening must not interfere.
+TEST_F(Validator, OverAllHoldsOnTheOpenIntervalBetweenTheSnaps) {
+  EXPECT_EQ(error("0.000: (light auv1 w2 p1) [10]\n0.000: (observe auv0 w1 p1) [10]\n"), "");
+  EXPECT_EQ(error("0.000: (light auv1 w2 p1) [10.0005]\n0.0005: (observe auv0 w1 p1) [10]\n"), "");
+  EXPECT_EQ(error("0.000: (light auv1 w2 p1) [10]\n0.0005: (observe auv0 w1 p1) [10]\n"),
+            "plan line 2, (observe auv0 w1 p1) (from 0.0005 to 10.0005): over all condition "
+            "(lit ?p) is broken at time 10.000: (lit p1) is false");
+  EXPECT_EQ(error("0.0005: (light auv1 w2 p1) [10]\n0.000: (observe auv0 w1 p1) [10]\n"),
+            "plan line 2, (observe auv0 w1 p1) (from 0.000 to 10.000): over all condition "
+            "(lit ?p) is broken at time 0.000: (lit p1) is false");
+}
+
+TEST_F(Validator, SnapsOfOneHappeningMustNotInterfere) {
+  // The move's start deletes what the observation's start needs: at one time, a mutex.
+  EXPECT_EQ(error("0.000: (light auv1 w2 p1) [20]\n0.000: (observe auv0 w1 p1) [10]\n"
+                  "0.000: (move auv0 w1 w3) [5]\n"),
+            "time 0.000: the start of (observe auv0 w1 p1) and the start of (move auv0 w1 w3) "
+            "happen together and interfere on (at auv0 w1)");
+  // Events within a tenth of the tolerance are one happening (VAL's grouping).
+  EXPECT_EQ(error("0.000: (light auv1 w2 p1) [20]\n0.000: (observe auv0 w1 p1) [10]\n"
+                  "0.00005: (move auv0 w1 w3) [5]\n"),
+            "time 0.000: the start of (observe auv0 w1 p1) and the start of (move auv0 w1 w3) "
+            "happen together and interfere on (at auv0 w1)");
+  // The over-all condition (at ?v ?w) of the observation is no part of its end snap: the
+  // vehicle may leave as the observation ends (VAL alike), not before.
+  EXPECT_EQ(error("0.000: (light auv1 w2 p1) [20]\n0.000: (observe auv0 w1 p1) [10]\n"
+                  "10.000: (move auv0 w1 w3) [5]\n"),
             "");
+  // Further apart than a tenth of the tolerance they are two happenings in time order,
+  // however close.
+  EXPECT_EQ(error("0.000: (light auv1 w2 p1) [20]\n0.000: (observe auv0 w1 p1) [10]\n"
+                  "9.9995: (move auv0 w1 w3) [5]\n"),
+            "plan line 2, (observe auv0 w1 p1) (from 0.000 to 10.000): over all condition (at "
+            "?v ?w) is broken at time 9.9995: (at auv0 w1) is false");
 }
 
 TEST_F(Validator, ConditionsAtStartAndAtEnd) {
@@ -96,6 +120,43 @@ TEST_F(Validator, DurationsAgainstTheirConstraints) {
             "plan line 1, (light auv1 w2 p1): the duration must be positive, not 0.000");
   EXPECT_EQ(error("0.000: (light auv1 w2 p1)\n"),
             "plan line 1, (light auv1 w2 p1): a durative action needs a [duration]");
+}
+
+// Duration constraints (PDDL2.1 has no strict ones) and numeric conditions with VAL's
+// arithmetic, except that a strict comparison in a condition is strict (VAL reads > as >=).
+TEST(ValidatorArithmetic, DurationsAndComparisonsAsValReadsThem) {
+  Domain d = parseDomain(R"((define (domain dur) (:requirements :durative-actions :fluents
+      :duration-inequalities) (:predicates (done))
+    (:functions (x))
+    (:durative-action ge :parameters () :duration (>= ?duration 5) :condition ()
+      :effect (at end (done)))
+    (:durative-action le :parameters () :duration (<= ?duration 5) :condition ()
+      :effect (at end (done)))
+    (:durative-action eq :parameters () :duration (= ?duration 5) :condition ()
+      :effect (at end (done)))
+    (:action need-one :parameters () :precondition (>= (x) 1) :effect (done))
+    (:action need-more :parameters () :precondition (> (x) 1) :effect (done))))",
+                         "dur.pddl");
+  auto problem = [&](double x) {
+    return parseProblem("(define (problem p) (:domain dur) (:init (= (x) " + std::to_string(x) +
+                            ")) (:goal (done)))",
+                        d, "p.pddl");
+  };
+  Problem one = problem(1);
+  auto valid = [&](const std::string& plan, const Problem& p) {
+    return validate(d, p, parsePlan(plan, "plan")).valid;
+  };
+  EXPECT_TRUE(valid("0: (ge) [4.9995]", one));
+  EXPECT_FALSE(valid("0: (ge) [4.998]", one));
+  EXPECT_TRUE(valid("0: (le) [5.0009]", one));
+  EXPECT_FALSE(valid("0: (le) [5.002]", one));
+  EXPECT_TRUE(valid("0: (eq) [5.0009]", one));
+  EXPECT_FALSE(valid("0: (eq) [5.0011]", one));
+  // A bound met within 0.0001 holds (>=, <=, =), as in VAL; > is strict.
+  EXPECT_TRUE(valid("0: (need-one)", problem(0.99995)));
+  EXPECT_FALSE(valid("0: (need-one)", problem(0.9998)));
+  EXPECT_FALSE(valid("0: (need-more)", one));
+  EXPECT_TRUE(valid("0: (need-more)", problem(1.00001)));
 }
 
 TEST_F(Validator, StepsThatDoNotGround) {

@@ -53,6 +53,25 @@ const pddl::PlanStep* find(const pddl::Plan& p, const std::string& action,
   return nullptr;
 }
 
+// rc2: b's end needs q, which only a gives, and a needs r, which only b's start gives. Taken
+// as a whole (every condition before any effect), b is unreachable and the problem looks
+// unsolvable; over snap actions (b's start at once, its end once q holds) it is solved by
+// running a inside b.
+TEST(Planner, AnEndThatNeedsWhatAnEnclosedActionGivesIsPlanned) {
+  auto f = load("rc2_domain.pddl", "rc2_problem.pddl");
+  auto g = planner::ground(f.domain, f.problem);
+  EXPECT_EQ(g.unsolvableReason, "");
+  EXPECT_EQ(g.task.actions.size(), 2u);
+  auto r = solve(f);
+  ASSERT_EQ(r.status, planner::PlanStatus::Solved) << r.reason;
+  ASSERT_EQ(r.plan->steps.size(), 2u);
+  const auto* b = find(*r.plan, "b");
+  const auto* a = find(*r.plan, "a");
+  ASSERT_TRUE(a && b);
+  EXPECT_LT(b->time, a->time);
+  EXPECT_LE(a->time + *a->duration, b->time + *b->duration);
+}
+
 TEST(Planner, IndependentVehiclesDriveAtOnceAndTheShortestRouteIsFound) {
   auto r = solve(load("rovers_domain.pddl", "rovers_two.pddl"));
   ASSERT_EQ(r.status, planner::PlanStatus::Solved) << r.reason;

@@ -1,5 +1,6 @@
 #pragma once
-// Checking a temporal plan against its domain and problem, with the semantics VAL uses.
+// Checking a temporal plan against its domain and problem: PDDL2.1's semantics, as VAL reads
+// them.
 #include <optional>
 #include <string>
 #include <vector>
@@ -10,9 +11,10 @@
 namespace ontoplan::pddl {
 
 struct ValidationOptions {
-  /// Happenings closer than this (but not simultaneous) must not interfere, as in VAL's -t.
-  /// POPF-family planners separate dependent happenings by 0.001. Durations may also differ
-  /// from their constraints by this much (planners print them rounded).
+  /// VAL's -t: events less than a tenth of it apart are one happening (and must not
+  /// interfere); durations may miss their constraints by less than it (planners print them
+  /// rounded). POPF-family planners separate dependent happenings by 0.001; VAL's default of
+  /// 0.01 would merge them, so ours is 0.001.
   double tolerance = 0.001;
 };
 
@@ -25,13 +27,19 @@ struct ValidationResult {
   std::size_t happenings = 0;
 };
 
-/// Runs the plan: happenings in time order (the starts and ends of durative actions, the
-/// instantaneous actions, the timed initial literals); at each, the at-start, at-end and
-/// instantaneous conditions against the state before it, then all its effects together
-/// (numeric updates read the state before); over-all conditions of every action in progress
-/// after each happening inside its interval; duration constraints against the state at the
-/// start; no interference between the events of one happening, nor between happenings closer
-/// than the tolerance; the goal in the final state; the metric with total-time = makespan.
+/// Runs the plan with PDDL2.1's semantics (Fox and Long 2003) as VAL implements them. A durative
+/// action is a start snap (its at-start conditions and effects), an end snap (its at-end ones)
+/// and an invariant (its over-all conditions) that must hold on the open interval between them.
+/// Happenings in time order (the snaps, instantaneous actions and timed initial literals; events
+/// within tolerance/10 of a happening's first event belong to it): at each, the conditions of
+/// its snaps against the state before it, no interference between two of its snaps (one
+/// changes what the other reads or changes the other way; increases and decreases of one fluent
+/// commute), then all its effects together (numeric updates read the state before); after it,
+/// the invariants of the actions open across it; duration constraints against the state at the
+/// start; the goal in the final state; the metric with total-time = makespan (the last start,
+/// end or instantaneous action; timed literals do not count).
+/// Numeric >=, <= and = hold within 0.0001 (VAL's evaluateAtPointError); unlike VAL, > and <
+/// are strict.
 ValidationResult validate(const Domain& domain, const Problem& problem, const Plan& plan,
                           const ValidationOptions& options = {});
 

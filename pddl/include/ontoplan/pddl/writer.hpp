@@ -16,6 +16,8 @@ std::string writeProblem(const Problem& problem);
 std::string toString(const Expr& e);
 std::string toString(const Condition& c);
 std::string toString(const Atom& a);
+/// "<", "<=", "=", ">=" or ">".
+const char* toString(Comparison op);
 
 /// A number the way PDDL files carry it: integers without a point, others with the shortest
 /// decimal form that reads back exactly.

@@ -1,0 +1,6 @@
+(define (domain rc2) (:requirements :durative-actions) (:predicates (r) (q) (done))
+  (:durative-action b :parameters () :duration (= ?duration 10)
+    :condition (at end (q))
+    :effect (and (at start (r)) (at end (not (r))) (at end (done))))
+  (:durative-action a :parameters () :duration (= ?duration 3)
+    :condition (at start (r)) :effect (at end (q))))

@@ -1,0 +1,1 @@
+(define (problem rc2p) (:domain rc2) (:init) (:goal (done)))
