@@ -16,3 +16,6 @@ target_include_directories(circle_accuracy PRIVATE ${ONTOPLAN_SOURCE_DIR}/tests/
 add_executable(geometry_bench geometry/geometry_bench.cpp)
 target_link_libraries(geometry_bench PRIVATE ontoplan::geometry)
 target_include_directories(geometry_bench PRIVATE ${ONTOPLAN_SOURCE_DIR}/tests/geometry)
+
+add_executable(oracle_bench planner/oracle_bench.cpp)
+target_link_libraries(oracle_bench PRIVATE ontoplan::planner ontoplan::pddl ontoplan::oracle)

@@ -62,8 +62,10 @@ add_executable(planner_tests
   planner/planner_test.cpp
   planner/redundant_steps_test.cpp
   planner/temporal_rpg_test.cpp
+  planner/completeness_test.cpp
 )
-target_link_libraries(planner_tests PRIVATE ontoplan::planner ontoplan::pddl ontoplan::kb GTest::gtest_main)
+target_link_libraries(planner_tests PRIVATE ontoplan::planner ontoplan::pddl ontoplan::kb ontoplan::oracle
+  GTest::gtest_main)
 target_compile_definitions(planner_tests PRIVATE
   ONTOPLAN_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
   ONTOPLAN_SOURCE="${ONTOPLAN_SOURCE_DIR}")

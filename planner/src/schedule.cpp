@@ -18,13 +18,13 @@ Scheduler::Scheduler(const Task& task, double separation) : task_(task), eps_(se
   for (std::size_t a = 0; a < task.actions.size(); ++a) {
     const auto& g = task.actions[a];
     auto& e = ends_[a];
-    for (const auto* c : {&g.atEnd, &g.overAll}) {
-      e.reads.insert(e.reads.end(), c->positive.begin(), c->positive.end());
-      e.reads.insert(e.reads.end(), c->negative.begin(), c->negative.end());
-      for (auto i : c->numeric)
-        for (const auto* x : {&task.numConditions[i].lhs, &task.numConditions[i].rhs})
-          for (auto f : x->fluents()) e.fluentReads.push_back(f);
-    }
+    // The end snap reads its at-end conditions; the invariant is no part of it (PDDL2.1:
+    // it holds on the open interval), and nothing may change it while the action is open.
+    e.reads = g.atEnd.positive;
+    e.reads.insert(e.reads.end(), g.atEnd.negative.begin(), g.atEnd.negative.end());
+    for (auto i : g.atEnd.numeric)
+      for (const auto* x : {&task.numConditions[i].lhs, &task.numConditions[i].rhs})
+        for (auto f : x->fluents()) e.fluentReads.push_back(f);
     e.effects = g.endEffects.add;
     e.effects.insert(e.effects.end(), g.endEffects.del.begin(), g.endEffects.del.end());
     for (const auto& n : g.endEffects.numeric) {
@@ -92,10 +92,18 @@ void Scheduler::orderAfterDependencies(const std::deque<Node>& nodes, std::int64
   std::vector<char> fluentDone(fluents.size(), 0);
   std::size_t open = facts.size() + fluents.size() + (s.kind == StepKind::Start ? 1 : 0);
   bool selfOrdered = false;
-  auto edge = [&](std::uint32_t depth) {
-    for (auto& [from, gap] : s.after)
-      if (from == depth) return;
-    s.after.emplace_back(depth, eps_);
+  // This step at least `gap` after the step at `depth`: the separation where the two
+  // interfere, 0 where one only achieves or ends the other's invariant (they may coincide).
+  auto edge = [&](std::uint32_t depth, double gap) {
+    for (auto& [from, g] : s.after)
+      if (from == depth) {
+        g = std::max(g, gap);
+        return;
+      }
+    s.after.emplace_back(depth, gap);
+  };
+  auto plainRead = [](const Step& x, FactId f) {
+    return contains(x.reads, f) && !contains(x.invariantReads, f);
   };
   for (std::int64_t n = parent; n >= 0 && open > 0; n = nodes[n].parent) {
     const Node& node = nodes[n];
@@ -105,24 +113,31 @@ void Scheduler::orderAfterDependencies(const std::deque<Node>& nodes, std::int64
     // No self-overlap: a start follows the last end of the same action.
     if (s.kind == StepKind::Start && j.kind == StepKind::End && j.action == s.action &&
         !selfOrdered) {
-      edge(depth);
+      edge(depth, eps_);
       selfOrdered = true;
       --open;
     }
     for (auto f : j.changes)
       for (std::size_t i = 0; i < facts.size(); ++i)
         if (!factDone[i] && facts[i] == f) {
-          edge(depth);
+          edge(depth, contains(s.invariantReads, f) ? 0.0 : eps_);
           factDone[i] = 1;
           --open;
         }
-    // Since the last change of f: a change of f follows every read of it, and an effect on
-    // f that changes nothing (a touch) is kept apart from every read of f, either way.
-    for (auto f : j.reads)
-      if (contains(s.changes, f) ||
-          (contains(s.reads, f) && (contains(s.touches, f) || contains(j.touches, f))))
-        for (std::size_t i = 0; i < facts.size(); ++i)
-          if (!factDone[i] && facts[i] == f) edge(depth);
+    // Since the last change of f: a change of f follows every read of it (at once where the
+    // read was an invariant's), and an effect on f that changes nothing (a touch) is kept
+    // apart from every other condition or touch on f, either way.
+    for (auto f : j.reads) {
+      double gap = -1;
+      if (contains(s.changes, f))
+        gap = contains(j.invariantReads, f) ? 0.0 : eps_;
+      else if ((contains(s.touches, f) && plainRead(j, f)) ||
+               (contains(j.touches, f) && plainRead(s, f)))
+        gap = eps_;
+      if (gap < 0) continue;  // reads alone, or a touch beside an invariant: no interference
+      for (std::size_t i = 0; i < facts.size(); ++i)
+        if (!factDone[i] && facts[i] == f) edge(depth, gap);
+    }
     for (std::size_t i = 0; i < fluents.size(); ++i) {
       if (fluentDone[i]) continue;
       FluentId f = fluents[i];
@@ -130,13 +145,13 @@ void Scheduler::orderAfterDependencies(const std::deque<Node>& nodes, std::int64
       bool sAdds = contains(s.additiveWrites, f);
       bool sSets = contains(s.otherWrites, f);
       if (contains(j.otherWrites, f)) {
-        edge(depth);
+        edge(depth, eps_);
         fluentDone[i] = 1;
         --open;
         continue;
       }
-      if (contains(j.additiveWrites, f) && (sReads || sSets)) edge(depth);
-      if (contains(j.fluentReads, f) && (sAdds || sSets)) edge(depth);
+      if (contains(j.additiveWrites, f) && (sReads || sSets)) edge(depth, eps_);
+      if (contains(j.fluentReads, f) && (sAdds || sSets)) edge(depth, eps_);
     }
   }
 }
@@ -182,8 +197,8 @@ bool Scheduler::schedule(const std::deque<Node>& nodes, const std::vector<double
     for (const auto& o : child.state.open) {
       if (o.startStep == self || o.maxDuration == kInfinity || !mustEndBefore(s.action, o.action))
         continue;
-      s.beforeEndOf.emplace_back(o.startStep,
-                                 std::max(mine.minDuration, eps_) + eps_ - o.maxDuration);
+      // (its end may come with o's: o's end only ends what it needs over all)
+      s.beforeEndOf.emplace_back(o.startStep, std::max(mine.minDuration, eps_) - o.maxDuration);
     }
   }
   std::vector<std::uint32_t> raisedStarts;

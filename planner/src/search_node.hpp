@@ -67,6 +67,11 @@ struct Step {
   /// no support, but must not happen together with a step that reads the fact, PDDL2.1's
   /// "no moving targets" (an effect on a fact interferes with a condition on it).
   std::vector<FactId> touches;
+  /// Of `reads`, the facts read only as an invariant of the action (its over-all condition,
+  /// not a condition or an effect of this snap): PDDL2.1 asks it to hold on the open interval
+  /// between the snaps, so the step that achieves it may happen with the start, and the one
+  /// that ends it with the end.
+  std::vector<FactId> invariantReads;
   /// Fluents it reads; fluents it updates, additively (increase/decrease) or not.
   std::vector<FluentId> fluentReads, additiveWrites, otherWrites;
   /// Ordering: this step at least `gap` after step `from` (depth).

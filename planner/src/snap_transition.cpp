@@ -91,6 +91,18 @@ void SnapTransition::applyEffects(const EffectSet& e, const State& before, State
   std::erase_if(step.touches, changed);
 }
 
+void SnapTransition::noteInvariantReads(const ConditionSet& snapConditions,
+                                        const ConditionSet& overAll, Step& step) const {
+  auto in = [](const std::vector<FactId>& v, FactId f) {
+    return std::find(v.begin(), v.end(), f) != v.end();
+  };
+  for (const auto* list : {&overAll.positive, &overAll.negative})
+    for (auto f : *list)
+      if (in(step.reads, f) && !in(step.touches, f) && !in(snapConditions.positive, f) &&
+          !in(snapConditions.negative, f))
+        addUnique(step.invariantReads, f);
+}
+
 bool SnapTransition::apply(const State& state, StepKind kind, std::uint32_t id, std::uint32_t depth,
                            State& out, Step& step) const {
   step = Step{};
@@ -119,6 +131,7 @@ bool SnapTransition::apply(const State& state, StepKind kind, std::uint32_t id, 
       noteReads(a.atStart, step);
       noteReads(a.overAll, step);
       applyEffects(a.startEffects, state, out, step, lb);
+      noteInvariantReads(a.atStart, a.overAll, step);
       if (!holds(a.overAll, out)) return false;
       out.open.push_back({id, depth, lb, ub});
       break;
@@ -135,6 +148,7 @@ bool SnapTransition::apply(const State& state, StepKind kind, std::uint32_t id, 
       noteReads(a.overAll, step);
       out.open.erase(out.open.begin() + id);
       applyEffects(a.endEffects, state, out, step, o.minDuration);
+      noteInvariantReads(a.atEnd, a.overAll, step);
       break;
     }
     case StepKind::Instant: {

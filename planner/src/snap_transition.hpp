@@ -26,6 +26,9 @@ class SnapTransition {
   void applyEffects(const EffectSet& e, const State& before, State& after, Step& step,
                     double duration) const;
   void noteReads(const ConditionSet& c, Step& step) const;
+  /// Marks the facts of `overAll` that the snap reads only as the action's invariant.
+  void noteInvariantReads(const ConditionSet& snapConditions, const ConditionSet& overAll,
+                          Step& step) const;
   const Task& task_;
 };
 

@@ -76,31 +76,49 @@ std::optional<Linear> linearize(const NumExpr& e) {
 TemporalRpg::TemporalRpg(const Task& task, double separation) : task_(task), eps_(separation) {
   const auto nActions = task.actions.size();
   snaps_.resize(2 * nActions);
-  factUsers_.resize(task.facts.size());
-  conditionUsers_.resize(task.numConditions.size());
   fluentConditions_.resize(task.fluents.size());
   constantMinDuration_.assign(nActions, std::nan(""));  // filled below, once computed
   for (std::uint32_t a = 0; a < nActions; ++a) {
     const auto& g = task.actions[a];
     Snap& s = snaps_[2 * a];
+    Snap& e = snaps_[2 * a + 1];
+    // The plain relaxation: a start needs its at-start conditions, an end its at-end ones and
+    // the invariants (they held throughout, so by then). An invariant need not hold before the
+    // start: the start gives it, or a snap at the same time does (whose own invariant this
+    // start may give: two starts can support each other).
+    s.plainPre = g.atStart.positive;
+    s.plainNumPre = g.atStart.numeric;
+    e.plainPre = g.atEnd.positive;
+    e.plainPre.insert(e.plainPre.end(), g.overAll.positive.begin(), g.overAll.positive.end());
+    e.plainNumPre = g.atEnd.numeric;
+    e.plainNumPre.insert(e.plainNumPre.end(), g.overAll.numeric.begin(), g.overAll.numeric.end());
+    // The refined one, for guidance: a start also waits for the invariants it does not give
+    // itself (the light is on before the observation starts). An invariant its own start
+    // gives, or whose fluents its start updates, stays with the end.
     s.pre = g.atStart.positive;
-    s.pre.insert(s.pre.end(), g.overAll.positive.begin(), g.overAll.positive.end());
+    e.pre = g.atEnd.positive;
+    for (auto f : g.overAll.positive) {
+      const auto& own = g.startEffects.add;
+      (std::find(own.begin(), own.end(), f) == own.end() ? s.pre : e.pre).push_back(f);
+    }
     s.numPre = g.atStart.numeric;
-    s.numPre.insert(s.numPre.end(), g.overAll.numeric.begin(), g.overAll.numeric.end());
+    e.numPre = g.atEnd.numeric;
+    for (auto c : g.overAll.numeric) {
+      bool updated = false;
+      for (const auto* x : {&task.numConditions[c].lhs, &task.numConditions[c].rhs})
+        for (auto f : x->fluents())
+          for (const auto& n : g.startEffects.numeric) updated = updated || n.fluent == f;
+      (updated ? e.numPre : s.numPre).push_back(c);
+    }
     s.add = g.startEffects.add;
     s.numeric = &g.startEffects.numeric;
-    Snap& e = snaps_[2 * a + 1];
-    e.pre = g.atEnd.positive;
-    e.numPre = g.atEnd.numeric;
     e.add = g.endEffects.add;
     e.numeric = &g.endEffects.numeric;
-    for (std::uint32_t k = 2 * a; k <= 2 * a + 1; ++k) {
-      auto& p = snaps_[k].pre;
-      std::sort(p.begin(), p.end());
-      p.erase(std::unique(p.begin(), p.end()), p.end());
-      for (auto f : p) factUsers_[f].push_back(k);
-      for (auto c : snaps_[k].numPre) conditionUsers_[c].push_back(k);
-    }
+    for (std::uint32_t k = 2 * a; k <= 2 * a + 1; ++k)
+      for (auto* p : {&snaps_[k].pre, &snaps_[k].plainPre}) {
+        std::sort(p->begin(), p->end());
+        p->erase(std::unique(p->begin(), p->end()), p->end());
+      }
     bool constant = true;
     for (const auto& [op, bound] : g.duration)
       if (!bound.isConstant()) constant = false;
@@ -218,17 +236,27 @@ TemporalRpg::TemporalRpg(const Task& task, double separation) : task_(task), eps
     addBegin_.push_back(static_cast<std::uint32_t>(addList_.size()));
     addList_.insert(addList_.end(), snaps_[s].add.begin(), snaps_[s].add.end());
     hasNumeric_.push_back(!snaps_[s].numeric->empty());
-    initialPending_.push_back(
-        static_cast<std::uint32_t>(snaps_[s].pre.size() + snaps_[s].numPre.size()) +
-        (s % 2 == 1 ? 1u : 0u));
   }
   addBegin_.push_back(static_cast<std::uint32_t>(addList_.size()));
   for (const auto& g : task.actions) durative_.push_back(g.durative);
-  for (const auto& users : factUsers_) {
-    factUserBegin_.push_back(static_cast<std::uint32_t>(factUserList_.size()));
-    factUserList_.insert(factUserList_.end(), users.begin(), users.end());
+  for (bool refined : {true, false}) {
+    Wiring& w = refined ? refinedWiring_ : plainWiring_;
+    std::vector<std::vector<std::uint32_t>> factUsers(task.facts.size());
+    w.conditionUsers.resize(task.numConditions.size());
+    for (std::uint32_t k = 0; k < snaps_.size(); ++k) {
+      const auto& pre = refined ? snaps_[k].pre : snaps_[k].plainPre;
+      const auto& numPre = refined ? snaps_[k].numPre : snaps_[k].plainNumPre;
+      for (auto f : pre) factUsers[f].push_back(k);
+      for (auto c : numPre) w.conditionUsers[c].push_back(k);
+      w.initialPending.push_back(static_cast<std::uint32_t>(pre.size() + numPre.size()) +
+                                 (k % 2 == 1 ? 1u : 0u));
+    }
+    for (const auto& users : factUsers) {
+      w.factUserBegin.push_back(static_cast<std::uint32_t>(w.factUserList.size()));
+      w.factUserList.insert(w.factUserList.end(), users.begin(), users.end());
+    }
+    w.factUserBegin.push_back(static_cast<std::uint32_t>(w.factUserList.size()));
   }
-  factUserBegin_.push_back(static_cast<std::uint32_t>(factUserList_.size()));
   for (std::uint32_t c = 0; c < task.numConditions.size(); ++c) {
     const auto& nc = task.numConditions[c];
     NumExpr diff = nc.lhs;
@@ -387,7 +415,7 @@ void TemporalRpg::needFact(FactId f, const State& state) {
 }
 
 void TemporalRpg::ready(std::uint32_t s, double t, const State& state) {
-  if (incompatible_[s].empty()) return fire(s, t, state.values);
+  if (!refined_ || incompatible_[s].empty()) return fire(s, t, state.values);
   std::uint32_t unresolved = 0;
   for (auto p : watchedOf_[s]) {
     if (state.facts.test(p) && !heldByIncompatible(p, s, state)) continue;
@@ -405,6 +433,7 @@ void TemporalRpg::ready(std::uint32_t s, double t, const State& state) {
     }
   }
   if (!support_[s].empty() || unresolved > 0) touchedSnaps_.push_back(s);
+  if (unresolved > 0) blocked_ = true;
   unresolved_[s] = unresolved;
   if (unresolved == 0) fire(s, t, state.values);
 }
@@ -423,7 +452,7 @@ void TemporalRpg::addToPlan(std::uint32_t s, const State& state) {
   if (inPlan_[s]) return;
   inPlan_[s] = 1;
   plan_.push_back(s);
-  for (auto f : snaps_[s].pre) {
+  for (auto f : pre(s)) {
     auto it = std::find_if(support_[s].begin(), support_[s].end(),
                            [&](const auto& x) { return x.first == f; });
     if (it != support_[s].end())
@@ -431,16 +460,44 @@ void TemporalRpg::addToPlan(std::uint32_t s, const State& state) {
     else
       needFact(f, state);
   }
-  for (auto c : snaps_[s].numPre) needCondition(c, state);
+  for (auto c : numPre(s)) needCondition(c, state);
   std::uint32_t a = s / 2;
   if (!task_.actions[a].durative) return;
   if (s % 2 == 1 && !isOpen_[a]) addToPlan(s - 1, state);
   if (s % 2 == 0) addToPlan(s + 1, state);
 }
 
+bool TemporalRpg::waitedForAnInvariant() const {
+  for (std::uint32_t a = 0; a < task_.actions.size(); ++a) {
+    const std::uint32_t s = 2 * a;
+    if (pending_[s] == 0 || snaps_[s].pre.size() == snaps_[s].plainPre.size()) continue;
+    bool startConditionsMet = true;
+    for (auto f : snaps_[s].plainPre) startConditionsMet = startConditionsMet && factDone_[f];
+    for (auto c : snaps_[s].plainNumPre)
+      startConditionsMet = startConditionsMet && conditionDone_[c];
+    if (startConditionsMet) return true;
+  }
+  return false;
+}
+
 RpgResult TemporalRpg::evaluate(const State& state, const std::vector<double>& factTimes,
                                 const std::vector<double>& openStarts, bool firstGoalFirst,
                                 unsigned goalRank) {
+  refined_ = true;
+  RpgResult r = pass(state, factTimes, openStarts, firstGoalFirst, goalRank);
+  // The enclosures refused (incompatible_) are guidance, not proof: where they leave the goals
+  // unreachable, the plain relaxation decides (a dead end only if it is one there too).
+  if (std::isinf(r.h) && (blocked_ || waitedForAnInvariant())) {
+    refined_ = false;
+    r = pass(state, factTimes, openStarts, firstGoalFirst, goalRank);
+  }
+  return r;
+}
+
+RpgResult TemporalRpg::pass(const State& state, const std::vector<double>& factTimes,
+                            const std::vector<double>& openStarts, bool firstGoalFirst,
+                            unsigned goalRank) {
+  blocked_ = false;
   const auto F = static_cast<std::uint32_t>(task_.facts.size());
   const auto C = static_cast<std::uint32_t>(task_.numConditions.size());
   const auto S = static_cast<std::uint32_t>(snaps_.size());
@@ -482,7 +539,8 @@ RpgResult TemporalRpg::evaluate(const State& state, const std::vector<double>& f
   heap_.clear();
   plan_.clear();
 
-  pending_ = initialPending_;
+  const Wiring& w = refined_ ? refinedWiring_ : plainWiring_;
+  pending_ = w.initialPending;
   for (FactId f = 0; f < F; ++f)
     if (state.facts.test(f)) {
       factTime_[f] = factTimes[f];
@@ -551,8 +609,8 @@ RpgResult TemporalRpg::evaluate(const State& state, const std::vector<double>& f
         --goalsLeft;
         estimate_ = std::max(estimate_, std::fmod(t, kEnvelopeDelay) - eps_);
       }
-      for (std::uint32_t i = factUserBegin_[code], e = factUserBegin_[code + 1]; i < e; ++i)
-        release(factUserList_[i], t);
+      for (std::uint32_t i = w.factUserBegin[code], e = w.factUserBegin[code + 1]; i < e; ++i)
+        release(w.factUserList[i], t);
     } else if (code < F + C) {
       std::uint32_t c = code - F;
       if (conditionDone_[c] || t > conditionTime_[c]) continue;
@@ -561,7 +619,7 @@ RpgResult TemporalRpg::evaluate(const State& state, const std::vector<double>& f
         --goalsLeft;
         estimate_ = std::max(estimate_, std::fmod(t, kEnvelopeDelay) - eps_);
       }
-      for (auto s : conditionUsers_[c]) release(s, t);
+      for (auto s : w.conditionUsers[c]) release(s, t);
     } else {
       std::uint32_t a = code - F - C;
       std::uint32_t end = 2 * a + 1;
@@ -616,9 +674,9 @@ RpgResult TemporalRpg::evaluate(const State& state, const std::vector<double>& f
     bool end = s % 2 == 1;
     if (end && !isOpen_[a]) continue;
     bool now = true;
-    for (auto f : snaps_[s].pre)
+    for (auto f : pre(s))
       if (!state.facts.test(f)) now = false;
-    for (auto c : snaps_[s].numPre)
+    for (auto c : numPre(s))
       if (now) now = holds(task_.numConditions[c], state.values);
     if (now) r.helpful.push_back({a, end});
   }

@@ -49,11 +49,30 @@ class TemporalRpg {
 
  private:
   struct Snap {
-    std::vector<FactId> pre;
-    std::vector<std::uint32_t> numPre;
+    /// Conditions in the refined relaxation (a start also waits for the invariants it does
+    /// not give itself) and in the plain one (invariants are the end's).
+    std::vector<FactId> pre, plainPre;
+    std::vector<std::uint32_t> numPre, plainNumPre;
     std::vector<FactId> add;
     const std::vector<NumEffect>* numeric = nullptr;
   };
+  /// Who waits for what, laid out flat for the inner loop, in one relaxation: the snaps that
+  /// fact f releases are factUserList[factUserBegin[f] .. factUserBegin[f + 1]).
+  struct Wiring {
+    std::vector<std::uint32_t> factUserBegin, factUserList, initialPending;
+    std::vector<std::vector<std::uint32_t>> conditionUsers;
+  };
+  const std::vector<FactId>& pre(std::uint32_t s) const {
+    return refined_ ? snaps_[s].pre : snaps_[s].plainPre;
+  }
+  const std::vector<std::uint32_t>& numPre(std::uint32_t s) const {
+    return refined_ ? snaps_[s].numPre : snaps_[s].plainNumPre;
+  }
+  /// After a refined pass: a start had its at-start conditions and waited for an invariant.
+  bool waitedForAnInvariant() const;
+  /// One run of the graph: with the enclosures of incompatible_ refused (refined_) or not.
+  RpgResult pass(const State& state, const std::vector<double>& factTimes,
+                 const std::vector<double>& openStarts, bool firstGoalFirst, unsigned goalRank);
   bool satisfied(std::uint32_t condition) const;
   void fire(std::uint32_t snap, double t, const std::vector<double>& values);
   /// A start whose conditions are all reached: fires it, unless an invariant it needs has
@@ -77,11 +96,10 @@ class TemporalRpg {
   const Task& task_;
   double eps_;
   std::vector<Snap> snaps_;  // 2a: start (or the instantaneous action), 2a+1: end
-  // The parts of snaps_ the inner loop reads, laid out flat: adds of snap s are
-  // addList_[addBegin_[s] .. addBegin_[s + 1]).
-  std::vector<std::uint32_t> addBegin_, addList_, initialPending_;
+  // The adds of snap s, laid out flat: addList_[addBegin_[s] .. addBegin_[s + 1]).
+  std::vector<std::uint32_t> addBegin_, addList_;
   std::vector<char> durative_, hasNumeric_;
-  std::vector<std::uint32_t> factUserBegin_, factUserList_;
+  Wiring refinedWiring_, plainWiring_;
   // Enclosures the relaxation must not use: start snap of B -> actions A whose start adds
   // an over-all condition of B but whose invariant B's own effects delete (the vehicle that
   // keeps a light on by staying at a waypoint cannot also observe from it, since observing
@@ -92,7 +110,7 @@ class TemporalRpg {
   std::vector<std::vector<std::uint32_t>> achievers_, waiting_;
   std::vector<std::vector<std::pair<FactId, std::uint32_t>>> support_;
   std::vector<std::uint32_t> unresolved_, touchedFacts_, touchedSnaps_;
-  std::vector<std::vector<std::uint32_t>> factUsers_, conditionUsers_, fluentConditions_;
+  std::vector<std::vector<std::uint32_t>> fluentConditions_;
   std::vector<std::optional<Linear>> linear_;
   std::vector<double> constantMinDuration_;
   std::vector<double> envelopeDelay_, delay_;
@@ -105,6 +123,8 @@ class TemporalRpg {
   static constexpr double kEnvelopeDelay = 1e7;  // NaN when it depends on the state
 
   // Scratch of one evaluation.
+  bool refined_ = true;   // this pass refuses the enclosures of incompatible_
+  bool blocked_ = false;  // and a start waited for an achiever it could run inside
   std::vector<double> factTime_, conditionTime_, snapTime_, hi_, lo_;
   std::vector<std::int64_t> factAchiever_;
   /// Per fluent, the snaps that changed it in the relaxed graph and by how much.

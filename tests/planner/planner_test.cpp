@@ -88,14 +88,17 @@ TEST(Planner, RequiredConcurrencyMendsEachFuseWhileAMatchBurns) {
   auto r = solve(load("match_domain.pddl", "match_problem.pddl"));
   ASSERT_EQ(r.status, planner::PlanStatus::Solved) << r.reason;
   EXPECT_TRUE(r.exhausted);
-  // One light at a time, so: match 0-8 with a fuse 0.001-5.001, the second match from 8.001
-  // with the other fuse from 8.002 to 13.002; the second match burns until 16.001.
+  // One light at a time: match 0-8 with a fuse 0-5 (the mend's over-all (light) holds from
+  // the match's start on: PDDL2.1's open interval), the second match from 8.001 (its start
+  // adds what the first one's end deletes: apart) with the other fuse from 8.001 to 13.001; the
+  // second match burns until 16.001.
   EXPECT_NEAR(r.makespan, 16.001, 1e-6);
   for (const auto& s : r.plan->steps)
     if (s.action == "mend_fuse") {
       bool enclosed = false;
       for (const auto& m : r.plan->steps)
-        if (m.action == "light_match" && m.time < s.time && m.time + *m.duration > s.time + 5)
+        if (m.action == "light_match" && m.time <= s.time + 1e-9 &&
+            m.time + *m.duration >= s.time + 5 - 1e-9)
           enclosed = true;
       EXPECT_TRUE(enclosed) << "fuse " << s.args[0] << " at " << s.time;
     }
@@ -107,10 +110,12 @@ TEST(Planner, ChoosesADurationLongEnoughToEncloseTheWork) {
   const auto* cover = find(*r.plan, "cover");
   const auto* work = find(*r.plan, "work");
   ASSERT_TRUE(cover && work);
+  // The work's over-all (covered) holds on the open interval: the cover may start with the
+  // work and end with it (it used to be 0.001 before and after: 4.002).
   EXPECT_NEAR(cover->time, 0, 1e-9);
-  EXPECT_NEAR(work->time, 0.001, 1e-9);
-  EXPECT_NEAR(*cover->duration, 4.002, 1e-6);  // covers the work, ends 0.001 after it
-  EXPECT_NEAR(r.makespan, 4.002, 1e-6);
+  EXPECT_NEAR(work->time, 0, 1e-9);
+  EXPECT_NEAR(*cover->duration, 4, 1e-6);
+  EXPECT_NEAR(r.makespan, 4, 1e-6);
 }
 
 TEST(Planner, KeepsAnEffectThatChangesNothingApartFromAConditionOnTheSameFact) {
@@ -137,8 +142,9 @@ TEST(Planner, TimedLiteralsOpenAWindowTheActionMustFitIn) {
   auto r = solve(load("window_domain.pddl", "window_problem.pddl"));
   ASSERT_EQ(r.status, planner::PlanStatus::Solved) << r.reason;
   ASSERT_EQ(r.plan->steps.size(), 1u);
-  EXPECT_NEAR(r.plan->steps[0].time, 5.001, 1e-6);
-  EXPECT_NEAR(r.makespan, 8.001, 1e-6);
+  // The gate opens at 5: the pass, which needs it over all, may start then.
+  EXPECT_NEAR(r.plan->steps[0].time, 5, 1e-6);
+  EXPECT_NEAR(r.makespan, 8, 1e-6);
 }
 
 TEST(Planner, ProvesUnsolvableWhenTheWindowIsTooShort) {
