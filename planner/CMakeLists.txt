@@ -2,6 +2,7 @@
 # temporal relaxed planning graph heuristic, anytime improvement. Works on the pddl/ AST alone.
 add_library(ontoplan_planner
   src/task.cpp
+  src/stop_check.cpp
   src/normal_form.cpp
   src/grounder.cpp
   src/snap_transition.cpp

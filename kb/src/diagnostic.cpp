@@ -30,8 +30,22 @@ std::string joinDiagnostics(const std::vector<Diagnostic>& ds) {
 }
 }  // namespace
 
+namespace {
+// An input with a million errors is reported by its first ones: the rest are counted.
+std::vector<Diagnostic> capped(std::vector<Diagnostic> ds) {
+  if (ds.size() <= InputError::kMaxShown) return ds;
+  Diagnostic more{ds[InputError::kMaxShown].file, 0, 0,
+                  "and " + std::to_string(ds.size() - InputError::kMaxShown) + " more errors"};
+  ds.resize(InputError::kMaxShown);
+  ds.push_back(std::move(more));
+  return ds;
+}
+}  // namespace
+
 InputError::InputError(std::vector<Diagnostic> diagnostics)
-    : std::runtime_error(joinDiagnostics(diagnostics)), diagnostics_(std::move(diagnostics)) {}
+    : std::runtime_error(""), diagnostics_(capped(std::move(diagnostics))) {
+  static_cast<std::runtime_error&>(*this) = std::runtime_error(joinDiagnostics(diagnostics_));
+}
 
 std::string readFile(const std::string& path) {
   return std::string(FileContents(path).view());

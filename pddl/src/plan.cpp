@@ -64,7 +64,12 @@ class LineReader {
     skip();
     double v = 0;
     auto r = std::from_chars(s_.data() + at, s_.data() + s_.size(), v);
-    if (r.ec != std::errc() || r.ptr == s_.data() + at) fail(std::string("expected ") + what);
+    if (r.ptr == s_.data() + at) fail(std::string("expected ") + what);
+    // from_chars also reads inf, infinity and nan: no time or duration (VAL would loop).
+    if (r.ec == std::errc::result_out_of_range) fail(std::string(what) + " too large for a double");
+    if (!std::isfinite(v))
+      fail(std::string(what) + " must be a finite number, not '" +
+           std::string(s_.substr(at, static_cast<std::size_t>(r.ptr - s_.data()) - at)) + "'");
     at = static_cast<std::size_t>(r.ptr - s_.data());
     return v;
   }

@@ -4,6 +4,7 @@
 
 #include <cctype>
 #include <charconv>
+#include <cmath>
 #include <cstdlib>
 
 namespace ontoplan::pddl::detail {
@@ -21,13 +22,6 @@ std::optional<Comparison> comparisonOf(std::string_view s) {
   if (s == ">=") return Comparison::GreaterEqual;
   if (s == ">") return Comparison::Greater;
   return std::nullopt;
-}
-
-// A number token as the lexer matched it (-?digits[.digits]).
-double toNumber(std::string_view s) {
-  double v = 0;
-  std::from_chars(s.data(), s.data() + s.size(), v);
-  return v;
 }
 
 bool equalsIgnoringCase(std::string_view s, std::string_view lowerCase) {
@@ -73,6 +67,16 @@ SourcePos Reader::positionOf(std::uint32_t offset) const {
   auto column = asciiLine_[k] ? static_cast<unsigned>(offset - start + 1)
                               : kb::columnOf(f_.text.substr(start), offset - start);
   return {static_cast<unsigned>(k + 1), column};
+}
+
+double Reader::number(Index i) const {
+  const auto t = text(i);
+  double v = 0;
+  auto r = std::from_chars(t.data(), t.data() + t.size(), v);
+  if (r.ec == std::errc::result_out_of_range || !std::isfinite(v))
+    fail(i, "the number " + std::string(t.size() > 40 ? t.substr(0, 40) : t) +
+                (t.size() > 40 ? "..." : "") + " is too large for a double");
+  return v;
 }
 
 void Reader::fail(Index i, std::string message) const {
@@ -205,7 +209,7 @@ Expr Reader::expr(Index i) const {
   if (n.kind == SNode::Kind::Number) {
     e.kind = Expr::Kind::Number;
     e.numberText = std::string(text(i));
-    e.number = toNumber(text(i));
+    e.number = number(i);
     return e;
   }
   if (n.kind == SNode::Kind::Variable) {
@@ -532,7 +536,7 @@ InitElement Reader::initElement(Index i) const {
           e.kind = InitElement::Kind::FluentValue;
           e.atom = atom(second, false);
           e.valueText = std::string(text(third));
-          e.value = toNumber(text(third));
+          e.value = number(third);
           return e;
         }
       }
@@ -558,13 +562,13 @@ InitElement Reader::initElement(Index i) const {
     e.atom = atom(items[1], false);
     if (node(items[2]).kind != SNode::Kind::Number) fail(items[2], "expected a number");
     e.valueText = std::string(text(items[2]));
-    e.value = toNumber(text(items[2]));
+    e.value = number(items[2]);
     return e;
   }
   if (head == "at" && items.size() == 3 && node(items[1]).kind == SNode::Kind::Number) {
     e.kind = InitElement::Kind::Timed;
     e.timeText = std::string(text(items[1]));
-    e.time = toNumber(text(items[1]));
+    e.time = number(items[1]);
     Index lit = items[2];
     if (!isList(lit)) fail(lit, "expected a fact after the time");
     auto parts = children(lit);

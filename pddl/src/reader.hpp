@@ -32,6 +32,8 @@ class Reader {
   std::vector<Index> children(Index list) const;
   SourcePos pos(Index i) const { return positionOf(node(i).offset); }
   [[noreturn]] void fail(Index i, std::string message) const;
+  /// The value of number token i (-?digits[.digits]); fails when no double holds it.
+  double number(Index i) const;
   void record(const kb::Diagnostic& d) { errors_.push_back(d); }
 
   std::string lower(std::string_view s) const;

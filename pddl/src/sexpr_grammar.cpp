@@ -82,8 +82,14 @@ SExprFile readSExpressions(std::string_view text, std::string_view file) {
       errors.push_back(
           kb::diagnosticAt(file, text, at, "unexpected character " + kb::quotedCharAt(text, at)));
   }
-  for (auto i : open)
-    errors.push_back(kb::diagnosticAt(file, text, nodes[i].offset, "'(' is never closed"));
+  // Each position costs a scan of the text before it: name the first few, count the rest.
+  constexpr std::size_t kUnclosedShown = 10;
+  for (std::size_t k = 0; k < open.size() && k < kUnclosedShown; ++k)
+    errors.push_back(kb::diagnosticAt(file, text, nodes[open[k]].offset, "'(' is never closed"));
+  if (open.size() > kUnclosedShown)
+    errors.push_back(kb::diagnosticAt(
+        file, text, nodes[open[kUnclosedShown]].offset,
+        "and " + std::to_string(open.size() - kUnclosedShown) + " more '(' never closed"));
   if (!errors.empty()) throw kb::InputError(std::move(errors));
   return out;
 }

@@ -1,6 +1,7 @@
 #include "ontoplan/planner/grounder.hpp"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <functional>
 #include <map>
@@ -12,6 +13,7 @@
 #include "ontoplan/kb/diagnostic.hpp"
 #include "ontoplan/pddl/check.hpp"
 #include "ontoplan/pddl/writer.hpp"
+#include "stop_check.hpp"
 
 namespace ontoplan::planner {
 namespace {
@@ -62,11 +64,33 @@ struct Variant {
   std::vector<std::size_t> matchOrder, startOrder;
 };
 
+/// A stop condition ended grounding (GroundingResult::stopped says which).
+struct Stopped {};
+
 class Grounder {
  public:
-  Grounder(const pddl::Domain& d, const pddl::Problem& p) : d_(d), p_(p) {}
+  Grounder(const pddl::Domain& d, const pddl::Problem& p, const StopConditions& stop)
+      : d_(d), p_(p), stop_(stop, std::chrono::steady_clock::now()) {}
 
   GroundingResult run() {
+    try {
+      return ground();
+    } catch (const Stopped&) {
+      GroundingResult r;
+      r.stopped = stop_.status();
+      r.stopReason = "grounding stopped: " + stop_.reason() + " (" +
+                     std::to_string(task_.actions.size()) + " ground actions so far)";
+      return r;
+    }
+  }
+
+ private:
+  /// Every so many bindings tried: whether a stop condition holds (then throws Stopped).
+  void checkStop() {
+    if (++bindingsTried_ % 4096 == 0 && stop_.reached(0, 0)) throw Stopped{};
+  }
+
+  GroundingResult ground() {
     collectObjects();
     buildVariants();
     if (!errors_.empty()) throw kb::InputError(errors_);
@@ -86,11 +110,11 @@ class Grounder {
     std::sort(task_.initialFacts.begin(), task_.initialFacts.end());
     task_.initialFacts.erase(std::unique(task_.initialFacts.begin(), task_.initialFacts.end()),
                              task_.initialFacts.end());
-    GroundingResult result{std::move(task_), unsolvable_, undefinedDrops_, undefinedExample_};
+    GroundingResult result{std::move(task_),  unsolvable_,  undefinedDrops_,
+                           undefinedExample_, std::nullopt, {}};
     return result;
   }
 
- private:
   void error(const pddl::SourcePos& pos, const std::string& file, std::string message) {
     errors_.push_back({file, pos.line, pos.column, std::move(message)});
   }
@@ -313,6 +337,7 @@ class Grounder {
   void bindFree(Variant& v, std::size_t p, Binding& b,
                 const std::function<void(const Binding&)>& fn) {
     while (p < b.size() && b[p] != kUnbound) ++p;
+    checkStop();
     if (p == b.size()) return fn(b);
     for (auto o : objectsOf(v.action->parameters[p].types)) {
       b[p] = o;
@@ -633,12 +658,15 @@ class Grounder {
   std::string unsolvable_;
   std::string undefinedSeen_, undefinedExample_;
   std::size_t undefinedDrops_ = 0;
+  detail::StopCheck stop_;
+  std::size_t bindingsTried_ = 0;
 };
 
 }  // namespace
 
-GroundingResult ground(const pddl::Domain& domain, const pddl::Problem& problem) {
-  return Grounder(domain, problem).run();
+GroundingResult ground(const pddl::Domain& domain, const pddl::Problem& problem,
+                       const StopConditions& stop) {
+  return Grounder(domain, problem, stop).run();
 }
 
 }  // namespace ontoplan::planner

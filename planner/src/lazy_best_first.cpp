@@ -10,7 +10,7 @@
 
 namespace ontoplan::planner::detail {
 
-Search::Outcome Search::lazyBestFirst(bool anytime) {
+Search::Outcome Search::lazyBestFirst(bool anytime, bool exact) {
   keepOnlyTheRoot();
   // Lazy greedy search as in Fast Downward: an open entry is a parent and a snap, valued by the
   // parent's heuristic; the child is made and evaluated only when taken. Two open lists: every
@@ -78,6 +78,15 @@ Search::Outcome Search::lazyBestFirst(bool anytime) {
         same = it->second;
         dominated = nodes_[same].makespan <= kid.makespan + 1e-9;
       }
+    // Merging states whose futures may differ (actions open with a longest duration, timed
+    // literals to come: see State::timeIndependent) loses completeness: an exact search does
+    // not, and any other remembers that it did (its exhaustion then proves nothing).
+    if (dominated && !kid.state.timeIndependent(task_.timedLiterals.size())) {
+      if (!exact)
+        mergedTimedStates_ = true;
+      else
+        dominated = kid.state.open.empty() && frontierDominates(same, kid);
+    }
     if (dominated) continue;
     std::int64_t k = store(std::move(kid));
     if (same >= 0) {

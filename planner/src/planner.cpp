@@ -28,17 +28,18 @@ const char* toString(PlanStatus s) {
 PlanResult plan(const pddl::Domain& domain, const pddl::Problem& problem,
                 const PlannerOptions& options) {
   auto t0 = std::chrono::steady_clock::now();
-  GroundingResult g = ground(domain, problem);
+  GroundingResult g = ground(domain, problem, options.stop);
   double grounding = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   PlanResult r;
-  if (!g.unsolvableReason.empty()) {
+  if (g.stopped) {
+    r.status = *g.stopped;
+    r.stoppedBy = g.stopped;
+    r.reason = g.stopReason;
+  } else if (!g.unsolvableReason.empty()) {
     r.status = PlanStatus::Unsolvable;
     r.reason = g.unsolvableReason;
   } else {
-    PlannerOptions o = options;
-    if (o.stop.timeLimitSeconds > 0)
-      o.stop.timeLimitSeconds = std::max(0.001, o.stop.timeLimitSeconds - grounding);
-    detail::Search search(g.task, domain, problem, o);
+    detail::Search search(g.task, domain, problem, options, t0);
     r = search.run();
   }
   if (g.actionsWithUndefinedFluents > 0) {

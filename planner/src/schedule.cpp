@@ -201,6 +201,14 @@ bool Scheduler::schedule(const std::deque<Node>& nodes, const std::vector<double
       s.beforeEndOf.emplace_back(o.startStep, std::max(mine.minDuration, eps_) - o.maxDuration);
     }
   }
+  // A start that joins a happening giving a pending invariant happens with its first start.
+  if (const auto anchor = nodes[parent].state.groupAnchor; anchor != kNoGroup) {
+    if (t < child.times[anchor]) t = child.times[anchor];
+    child.times.back() = t;
+    child.makespan = std::max(child.makespan, t);
+    s.after.emplace_back(anchor, 0.0);
+    s.beforeEndOf.emplace_back(anchor, 0.0);
+  }
   std::vector<std::uint32_t> raisedStarts;
   if (s.kind == StepKind::End && s.maxDuration < kInfinity &&
       child.times[s.startStep] < t - s.maxDuration - 1e-9) {

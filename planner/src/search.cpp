@@ -9,8 +9,6 @@
 #include <cstring>
 #include <queue>
 
-#include <unistd.h>
-
 #include "ontoplan/pddl/validator.hpp"
 
 namespace ontoplan::planner::detail {
@@ -32,7 +30,15 @@ std::uint64_t State::hash() const {
   return h;
 }
 
+bool State::timeIndependent(std::size_t timedLiterals) const {
+  if (timedLiteralsDone < timedLiterals || groupAnchor != kNoGroup) return false;
+  for (const auto& o : open)
+    if (o.maxDuration < kInfinity) return false;
+  return true;
+}
+
 bool State::sameAs(const State& o) const {
+  if (groupAnchor != kNoGroup || o.groupAnchor != kNoGroup) return false;
   if (!(facts == o.facts) || timedLiteralsDone != o.timedLiteralsDone ||
       open.size() != o.open.size() || values.size() != o.values.size())
     return false;
@@ -47,14 +53,15 @@ bool State::sameAs(const State& o) const {
 }
 
 Search::Search(const Task& task, const pddl::Domain& domain, const pddl::Problem& problem,
-               const PlannerOptions& options)
+               const PlannerOptions& options, std::chrono::steady_clock::time_point callStarted)
     : task_(task),
       domain_(domain),
       problem_(problem),
       options_(options),
       transition_(task),
       scheduler_(task, options.separation),
-      rpg_(task, options.separation) {
+      rpg_(task, options.separation),
+      stopCheck_(options.stop, callStarted) {
   std::vector<std::size_t> uses(task.facts.size(), 0);
   for (const auto& a : task.actions)
     for (auto f : a.atStart.positive) ++uses[f];
@@ -76,39 +83,11 @@ Search::Search(const Task& task, const pddl::Domain& domain, const pddl::Problem
 }
 
 bool Search::stop() {
-  const auto& s = options_.stop;
-  double elapsed =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - started_).count();
-  if (s.cancel && s.cancel->load(std::memory_order_relaxed)) {
-    stopStatus_ = PlanStatus::Cancelled;
-    stopReason_ = "cancelled by the caller";
-    return true;
-  }
-  if (s.timeLimitSeconds > 0 && elapsed > s.timeLimitSeconds) {
-    stopStatus_ = PlanStatus::TimeLimit;
-    stopReason_ = "time limit of " + std::to_string(s.timeLimitSeconds) + " s reached";
-    return true;
-  }
-  if (s.nodeBudget > 0 && result_.stats.generated >= s.nodeBudget) {
-    stopStatus_ = PlanStatus::NodeBudget;
-    stopReason_ = "node budget of " + std::to_string(s.nodeBudget) + " reached";
-    return true;
-  }
-  // What the process really holds, read now and then (Linux), or else the search's own count.
-  if (s.memoryLimitMB > 0 && ++memoryChecks_ % 1024 == 0) {
-    if (std::FILE* f = std::fopen("/proc/self/statm", "r")) {
-      unsigned long pages = 0, resident = 0;
-      if (std::fscanf(f, "%lu %lu", &pages, &resident) == 2)
-        residentBytes_ = resident * static_cast<std::size_t>(sysconf(_SC_PAGESIZE));
-      std::fclose(f);
-    }
-  }
-  if (s.memoryLimitMB > 0 && std::max(bytes_, residentBytes_) / (1024 * 1024) >= s.memoryLimitMB) {
-    stopStatus_ = PlanStatus::MemoryLimit;
-    stopReason_ = "memory limit of " + std::to_string(s.memoryLimitMB) + " MB reached";
-    return true;
-  }
-  return false;
+  if (!stopCheck_.reached(result_.stats.generated, bytes_)) return false;
+  stopStatus_ = stopCheck_.status();
+  result_.stoppedBy = stopStatus_;
+  stopReason_ = stopCheck_.reason();
+  return true;
 }
 
 void Search::timesOf(std::int64_t i, std::vector<double>& out) const {
@@ -153,7 +132,7 @@ std::int64_t Search::store(Node&& n) {
   }
   bytes_ += nodeBytes(n);
   result_.stats.peakMemoryMB =
-      std::max(result_.stats.peakMemoryMB, std::max(bytes_, residentBytes_) / (1024 * 1024));
+      std::max(result_.stats.peakMemoryMB, stopCheck_.bytes(bytes_) / (1024 * 1024));
   nodes_.push_back(std::move(n));
   return static_cast<std::int64_t>(nodes_.size() - 1);
 }
@@ -367,6 +346,59 @@ std::int64_t Search::restoreIncumbentPrefix(std::uint32_t depth) {
   return depth;
 }
 
+Search::Frontier Search::frontierOf(std::int64_t parent, const Step& last,
+                                    const std::vector<double>& times) const {
+  constexpr double kNever = -kInfinity;
+  Frontier f{std::vector<double>(task_.facts.size(), kNever),
+             std::vector<double>(task_.facts.size(), kNever),
+             std::vector<double>(task_.fluents.size(), kNever),
+             std::vector<double>(task_.fluents.size(), kNever),
+             std::vector<double>(task_.actions.size(), kNever)};
+  // Newest first: the first change met is the last one; reads count until it.
+  std::vector<char> changed(task_.facts.size(), 0), written(task_.fluents.size(), 0);
+  auto visit = [&](const Step& s, double t) {
+    for (auto x : s.changes)
+      if (!changed[x]) {
+        changed[x] = 1;
+        f.factChange[x] = t;
+      }
+    for (auto x : s.reads)
+      if (!changed[x]) f.factRead[x] = std::max(f.factRead[x], t);
+    for (auto x : s.otherWrites)
+      if (!written[x]) {
+        written[x] = 1;
+        f.fluentWrite[x] = t;
+      }
+    for (auto x : s.additiveWrites)
+      if (!written[x]) f.fluentWrite[x] = std::max(f.fluentWrite[x], t);
+    for (auto x : s.fluentReads)
+      if (!written[x]) f.fluentRead[x] = std::max(f.fluentRead[x], t);
+    if (s.kind == StepKind::End) f.actionEnd[s.action] = std::max(f.actionEnd[s.action], t);
+  };
+  visit(last, times.back());
+  for (std::int64_t k = parent; k >= 0 && nodes_[k].depth > 0; k = nodes_[k].parent)
+    visit(nodes_[k].step, times[nodes_[k].depth - 1]);
+  return f;
+}
+
+bool Search::frontierDominates(std::int64_t a, const Node& kid) {
+  const Node& n = nodes_[a];
+  if (!n.state.open.empty()) return false;
+  if (n.depth == 0) return true;  // no step yet: no bound on any later one
+  std::vector<double> times;
+  timesOf(a, times);
+  const Frontier fa = frontierOf(n.parent, n.step, times);
+  const Frontier fk = frontierOf(kid.parent, kid.step, kid.times);
+  auto noLater = [](const std::vector<double>& x, const std::vector<double>& y) {
+    for (std::size_t i = 0; i < x.size(); ++i)
+      if (x[i] > y[i] + 1e-9) return false;
+    return true;
+  };
+  return noLater(fa.factChange, fk.factChange) && noLater(fa.factRead, fk.factRead) &&
+         noLater(fa.fluentWrite, fk.fluentWrite) && noLater(fa.fluentRead, fk.fluentRead) &&
+         noLater(fa.actionEnd, fk.actionEnd);
+}
+
 PlanResult Search::run() {
   started_ = std::chrono::steady_clock::now();
   Node root;
@@ -454,6 +486,17 @@ PlanResult Search::run() {
     o = lazyBestFirst(!options_.firstPlanOnly);
     phase("greedy best-first ended");
     if (o == Outcome::Stopped) return finish(stopStatus_, stopReason_);
+    if (!result_.plan && mergedTimedStates_) {
+      // No plan, but states with actions in progress were merged by their facts alone: only
+      // an exact search, which keeps them apart, can prove that none exists.
+      o = lazyBestFirst(false, true);
+      phase("exact best-first ended");
+      if (o == Outcome::Stopped)
+        return finish(stopStatus_, stopReason_ +
+                                       " (no plan in the search merging states by their facts; "
+                                       "the exact search, which would prove that none exists, did "
+                                       "not finish)");
+    }
     if (!result_.plan)
       return finish(PlanStatus::Unsolvable, "search space exhausted: no plan exists");
     if (o == Outcome::Found) return result_;

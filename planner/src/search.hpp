@@ -9,14 +9,16 @@
 #include "ontoplan/planner/planner.hpp"
 #include "schedule.hpp"
 #include "snap_transition.hpp"
+#include "stop_check.hpp"
 #include "temporal_rpg.hpp"
 
 namespace ontoplan::planner::detail {
 
 class Search {
  public:
+  /// `callStarted`: when the planning call began (its time limit counts grounding too).
   Search(const Task& task, const pddl::Domain& domain, const pddl::Problem& problem,
-         const PlannerOptions& options);
+         const PlannerOptions& options, std::chrono::steady_clock::time_point callStarted);
   PlanResult run();
 
  private:
@@ -81,7 +83,25 @@ class Search {
   std::int64_t restoreIncumbentPrefix(std::uint32_t depth);
   /// Lazy greedy best-first search with preferred snaps; with `anytime`, after each plan it
   /// goes on, pruning states that cannot beat the best makespan, until the space is exhausted.
-  Outcome lazyBestFirst(bool anytime);
+  /// States with the same facts are merged, unless `exact` where their futures may differ.
+  Outcome lazyBestFirst(bool anytime, bool exact = false);
+  /// A search merged states whose futures may differ: its exhaustion is no proof.
+  bool mergedTimedStates_ = false;
+  /// When the last steps touching each fact, fluent and action happened: every lower bound
+  /// the past puts on a later step comes from these (the last change of a fact, the latest
+  /// read of it since, the last end of an action, likewise for fluents).
+  struct Frontier {
+    std::vector<double> factChange, factRead, fluentWrite, fluentRead, actionEnd;
+  };
+  /// The frontier after `last` (the step of a child being made, with the whole schedule
+  /// `times`) and the steps of node `parent` and its ancestors.
+  Frontier frontierOf(std::int64_t parent, const Step& last,
+                      const std::vector<double>& times) const;
+  /// Whether stored node `a` (no action open) reaches every plan that `kid` (same facts, no
+  /// action open) reaches: no step of a's frontier is later than kid's. With nothing open,
+  /// the past bounds later steps only from below, so a's earlier frontier allows every
+  /// schedule kid's does, timed literals included.
+  bool frontierDominates(std::int64_t a, const Node& kid);
   static constexpr double kEvaluatePending = -1;
   /// A goal node: extract, validate and report its plan; true when it is a better one.
   bool accept(std::int64_t goal);
@@ -102,7 +122,8 @@ class Search {
   std::vector<std::uint32_t> factStamp_;
   std::uint32_t stamp_ = 0;
   std::chrono::steady_clock::time_point started_;
-  std::size_t bytes_ = 0, residentBytes_ = 0, memoryChecks_ = 0;
+  std::size_t bytes_ = 0;  // what the stored nodes hold, by nodeBytes
+  StopCheck stopCheck_;
   PlanResult result_;
   double bound_ = kInfinity;
   std::string stopReason_;

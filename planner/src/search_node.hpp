@@ -25,8 +25,13 @@ struct OpenAction {
   std::uint32_t action = 0;
   std::uint32_t startStep = 0;  // depth of its start step
   double minDuration = 0, maxDuration = kInfinity;
+  /// Its invariant does not hold yet: a start at the same time is to give it (two starts can
+  /// give each other's invariant, which no order of the two gives alone).
+  bool pending = false;
   bool operator==(const OpenAction&) const = default;
 };
+
+constexpr std::uint32_t kNoGroup = 0xFFFFFFFFu;
 
 /// The world after a sequence of snaps: facts, fluent values, open actions, timed literals
 /// already past.
@@ -35,10 +40,20 @@ struct State {
   std::vector<double> values;
   std::vector<OpenAction> open;  // in start order
   std::uint32_t timedLiteralsDone = 0;
+  /// While some open action's invariant is pending: the step of the first start of the
+  /// happening that is to give it (the next steps are starts at that same time), else
+  /// kNoGroup.
+  std::uint32_t groupAnchor = kNoGroup;
   std::uint64_t hash() const;
   /// Equal as a planning state: same facts, values, set of open actions (by action) and
-  /// timed literals. Where actions started does not count.
+  /// timed literals. Where actions started does not count. A state inside a happening is
+  /// equal to none.
   bool sameAs(const State& o) const;
+  /// Whether the state's future does not depend on when its past steps happened: no action
+  /// open with a longest duration and no timed literal to come (every constraint the past
+  /// puts on later steps is then a lower bound, and a schedule can always start later). Two
+  /// such states with the same facts reach the same plans; others may not.
+  bool timeIndependent(std::size_t timedLiterals) const;
 };
 
 /// The task's initial state: its initial facts and fluent values, nothing open.

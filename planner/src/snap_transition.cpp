@@ -14,6 +14,26 @@ void addUnique(std::vector<T>& v, T x) {
 
 }  // namespace
 
+SnapTransition::SnapTransition(const Task& task) : task_(task) {
+  startAdds_.assign(task.facts.size(), 0);
+  startDeletes_.assign(task.facts.size(), 0);
+  for (const auto& a : task.actions) {
+    if (!a.durative) continue;
+    for (auto f : a.startEffects.add) startAdds_[f] = 1;
+    for (auto f : a.startEffects.del) startDeletes_[f] = 1;
+  }
+}
+
+bool SnapTransition::givenAtOnce(const GroundAction& a, const State& s) const {
+  for (auto f : a.overAll.positive)
+    if (!s.facts.test(f) && !startAdds_[f]) return false;
+  for (auto f : a.overAll.negative)
+    if (s.facts.test(f) && !startDeletes_[f]) return false;
+  for (auto c : a.overAll.numeric)
+    if (!planner::holds(task_.numConditions[c], s.values)) return false;
+  return true;
+}
+
 bool SnapTransition::holds(const ConditionSet& c, const State& s) const {
   for (auto f : c.positive)
     if (!s.facts.test(f)) return false;
@@ -132,11 +152,13 @@ bool SnapTransition::apply(const State& state, StepKind kind, std::uint32_t id, 
       noteReads(a.overAll, step);
       applyEffects(a.startEffects, state, out, step, lb);
       noteInvariantReads(a.atStart, a.overAll, step);
-      if (!holds(a.overAll, out)) return false;
-      out.open.push_back({id, depth, lb, ub});
+      const bool pending = !holds(a.overAll, out);
+      if (pending && !givenAtOnce(a, out)) return false;
+      out.open.push_back({id, depth, lb, ub, pending});
       break;
     }
     case StepKind::End: {
+      if (state.groupAnchor != kNoGroup) return false;  // only starts join the happening
       const OpenAction o = state.open[id];
       const auto& a = task_.actions[o.action];
       if (!holds(a.atEnd, state)) return false;
@@ -152,6 +174,7 @@ bool SnapTransition::apply(const State& state, StepKind kind, std::uint32_t id, 
       break;
     }
     case StepKind::Instant: {
+      if (state.groupAnchor != kNoGroup) return false;
       const auto& a = task_.actions[id];
       if (!holds(a.atStart, state)) return false;
       step.action = id;
@@ -160,6 +183,7 @@ bool SnapTransition::apply(const State& state, StepKind kind, std::uint32_t id, 
       break;
     }
     case StepKind::TimedLiteral: {
+      if (state.groupAnchor != kNoGroup) return false;
       const auto& tl = task_.timedLiterals[id];
       step.action = id;
       EffectSet e;
@@ -169,8 +193,19 @@ bool SnapTransition::apply(const State& state, StepKind kind, std::uint32_t id, 
       break;
     }
   }
-  for (const auto& o : out.open)
-    if (!holds(task_.actions[o.action].overAll, out)) return false;
+  bool anyPending = false;
+  for (auto& o : out.open) {
+    if (holds(task_.actions[o.action].overAll, out)) {
+      o.pending = false;
+    } else if (!o.pending) {
+      return false;
+    } else {
+      anyPending = true;
+    }
+  }
+  out.groupAnchor = !anyPending                     ? kNoGroup
+                    : state.groupAnchor != kNoGroup ? state.groupAnchor
+                                                    : depth;
   return true;
 }
 

@@ -11,11 +11,13 @@ namespace ontoplan::planner::detail {
 
 class SnapTransition {
  public:
-  explicit SnapTransition(const Task& task) : task_(task) {}
+  explicit SnapTransition(const Task& task);
 
   /// Fills `out` and `step` and returns true when the snap may happen in `state`: its
   /// conditions hold, its duration bounds are consistent (a start), and every invariant of the
   /// actions left open holds afterwards. For an end, `id` is the index in state.open.
+  /// A start whose invariant another start could give is let in pending (OpenAction::pending):
+  /// then only starts follow, at the same time (the scheduler's part), until none is pending.
   bool apply(const State& state, StepKind kind, std::uint32_t id, std::uint32_t depth, State& out,
              Step& step) const;
 
@@ -29,7 +31,11 @@ class SnapTransition {
   /// Marks the facts of `overAll` that the snap reads only as the action's invariant.
   void noteInvariantReads(const ConditionSet& snapConditions, const ConditionSet& overAll,
                           Step& step) const;
+  /// Whether what `a`'s invariant lacks in `s` could be given by another start at the same
+  /// time (some start adds each missing fact, or deletes each fact it needs false).
+  bool givenAtOnce(const GroundAction& a, const State& s) const;
   const Task& task_;
+  std::vector<char> startAdds_, startDeletes_;  // per fact: some start adds / deletes it
 };
 
 }  // namespace ontoplan::planner::detail

@@ -32,7 +32,7 @@ planner::PlanResult Mission::planWithRetries(const pddl::Problem& problem) {
     po.stop.nodeBudget *= 2;
     planned = planner::plan(domain_, problem, po);
   }
-  if (options_.planNodes > 0 && planned.reason.starts_with("time limit")) {
+  if (options_.planNodes > 0 && planned.stoppedBy == planner::PlanStatus::TimeLimit) {
     const std::string note =
         "the time cap, not the node budget, ended this search: from here "
         "the mission depends on the machine's speed";

@@ -185,6 +185,37 @@ TEST(PddlParser, EveryErrorKindWithItsPosition) {
                                          "d.pddl:1:1: '(' is never closed"}));
 }
 
+// A number no double holds was read as 0, so a duration constraint changed silently.
+TEST(PddlParser, ANumberTooLargeForADoubleIsRefusedWithItsPosition) {
+  const std::string huge = "1" + std::string(400, '0');
+  auto e = errorsOf(kSmallDomain,
+                    "(define (problem p) (:domain t)\n  (:objects v1 - vehicle w1 "
+                    "w2 - waypoint)\n  (:init (at v1 w1) (= (d w1 w2) " +
+                        huge + "))\n  (:goal (at v1 w2)))");
+  ASSERT_EQ(e.size(), 1u);
+  EXPECT_EQ(e[0],
+            "p.pddl:3:34: the number 1000000000000000000000000000000000000000... is too "
+            "large for a double");
+  e = errorsOf(
+      "(define (domain t) (:requirements :durative-actions) (:predicates (p))\n"
+      "  (:durative-action a :parameters () :duration (= ?duration " +
+      huge + ") :condition (and) :effect (at end (p))))");
+  ASSERT_EQ(e.size(), 1u);
+  EXPECT_EQ(e[0].substr(0, 13), "d.pddl:2:61: ");
+}
+
+// N '(' never closed and a bad byte gave N errors, each rescanning the file for its position:
+// time grew with N squared. Now the first ten are named and the rest counted.
+TEST(PddlParser, ManyUnclosedBracketsGiveABoundedReport) {
+  const auto e = errorsOf(std::string(100000, '(') + "\x01");
+  ASSERT_EQ(e.size(), 13u);
+  EXPECT_EQ(e[0], "d.pddl:1:1001: lists nest deeper than 1000 (--max-nesting)");
+  EXPECT_EQ(e[1], "d.pddl:1:100001: unexpected character byte 0x01");
+  EXPECT_EQ(e[2], "d.pddl:1:1: '(' is never closed");
+  EXPECT_EQ(e[11], "d.pddl:1:10: '(' is never closed");
+  EXPECT_EQ(e[12], "d.pddl:1:11: and 99990 more '(' never closed");
+}
+
 TEST(PddlParser, AMalformedFluentValueInInitSaysWhatIsMissing) {
   const auto e = errorsOf(kSmallDomain, R"((define (problem p) (:domain t)
   (:objects v1 - vehicle w1 w2 - waypoint)

@@ -212,6 +212,23 @@ TEST(PlanFile, ReadsAndWritesTheFormatPlannersUse) {
   }
 }
 
+// inf, infinity and nan read as numbers made validation loop forever; 1e400 too large.
+TEST(PlanFile, RefusesTimesAndDurationsThatAreNotFiniteNumbers) {
+  try {
+    parsePlan("inf: (a x) [1]\n0: (a x) [nan]\n0: (b) [infinity]\n1e400: (c)\n", "p.plan");
+    FAIL();
+  } catch (const kb::InputError& e) {
+    ASSERT_EQ(e.diagnostics().size(), 4u);
+    EXPECT_EQ(e.diagnostics()[0].format(),
+              "p.plan:1:1: a start time must be a finite number, not 'inf'");
+    EXPECT_EQ(e.diagnostics()[1].format(),
+              "p.plan:2:11: a duration must be a finite number, not 'nan'");
+    EXPECT_EQ(e.diagnostics()[2].format(),
+              "p.plan:3:9: a duration must be a finite number, not 'infinity'");
+    EXPECT_EQ(e.diagnostics()[3].format(), "p.plan:4:1: a start time too large for a double");
+  }
+}
+
 TEST(PlanFile, LastPlanOfAPlannerLog) {
   Plan p = parseLastPlanInLog(
       "Initial heuristic = 3\n; Plan found with metric 20\n0.000: (a x) [20.000]\n\n"

@@ -34,7 +34,7 @@ TEST(PlannerCompleteness, FindsAPlanWheneverTheBruteForceOracleDoes) {
     auto p = pddl::parseProblem(oracle::problemText(task), d, "tiny-p.pddl");
     planner::PlannerOptions o;
     o.firstPlanOnly = true;
-    o.stop.nodeBudget = 20000;
+    o.stop.nodeBudget = 4000;  // every task the oracle solves takes far fewer
     o.stop.timeLimitSeconds = 20;
     auto r = planner::plan(d, p, o);
     const std::string label = "seed " + std::to_string(seed) + ": ";

@@ -72,6 +72,33 @@ TEST(Planner, AnEndThatNeedsWhatAnEnclosedActionGivesIsPlanned) {
   EXPECT_LE(a->time + *a->duration, b->time + *b->duration);
 }
 
+// 40 objects and one action over 6 of them: four billion bindings. Grounding once ran past
+// every limit (5.5 GB, no output); the stop conditions bound it as they bound search.
+TEST(Planner, GroundingStopsAtTheStopConditions) {
+  std::string objects;
+  for (int i = 0; i < 40; ++i) objects += " o" + std::to_string(i);
+  const auto d = pddl::parseDomain(
+      "(define (domain big) (:requirements :strips) (:predicates (p ?a ?b ?c ?d ?e ?f))\n"
+      "  (:action a :parameters (?a ?b ?c ?d ?e ?f) :precondition (and)\n"
+      "    :effect (p ?a ?b ?c ?d ?e ?f)))",
+      "big.pddl");
+  const auto p = pddl::parseProblem("(define (problem big-1) (:domain big) (:objects" + objects +
+                                        ") (:init) (:goal (p o1 o2 o3 o4 o5 o6)))",
+                                    d, "big-1.pddl");
+  std::atomic<bool> cancel{true};
+  planner::PlannerOptions o;
+  o.stop.cancel = &cancel;
+  auto r = planner::plan(d, p, o);
+  EXPECT_EQ(r.status, planner::PlanStatus::Cancelled);
+  EXPECT_TRUE(r.reason.starts_with("grounding stopped: cancelled by the caller")) << r.reason;
+  o.stop.cancel = nullptr;
+  o.stop.memoryLimitMB = 1;  // this process holds more than that already
+  r = planner::plan(d, p, o);
+  EXPECT_EQ(r.status, planner::PlanStatus::MemoryLimit);
+  EXPECT_TRUE(r.reason.starts_with("grounding stopped: memory limit of 1 MB reached")) << r.reason;
+  EXPECT_FALSE(r.plan);
+}
+
 TEST(Planner, IndependentVehiclesDriveAtOnceAndTheShortestRouteIsFound) {
   auto r = solve(load("rovers_domain.pddl", "rovers_two.pddl"));
   ASSERT_EQ(r.status, planner::PlanStatus::Solved) << r.reason;

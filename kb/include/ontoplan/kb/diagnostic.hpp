@@ -17,9 +17,11 @@ struct Diagnostic {
   std::string format() const;
 };
 
-/// Thrown when input is rejected; carries every diagnostic that was found.
+/// Thrown when input is rejected; carries the diagnostics that were found (the first
+/// kMaxShown of them, and a last one that counts the rest).
 class InputError : public std::runtime_error {
  public:
+  static constexpr std::size_t kMaxShown = 100;
   explicit InputError(std::vector<Diagnostic> diagnostics);
   const std::vector<Diagnostic>& diagnostics() const { return diagnostics_; }
 

@@ -60,6 +60,8 @@ struct PlanResult {
   /// Why there is no plan; with a plan, what stopped the search for a better one (empty when
   /// the search space was exhausted or only the first plan was asked for).
   std::string reason;
+  /// The stop condition that ended the search (with or without a plan), if one did.
+  std::optional<PlanStatus> stoppedBy;
   std::optional<pddl::Plan> plan;
   double makespan = 0;
   double metric = 0;

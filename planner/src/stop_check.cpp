@@ -1,0 +1,52 @@
+#include "stop_check.hpp"
+
+#include <cstdio>
+
+#include <unistd.h>
+
+#include "ontoplan/pddl/writer.hpp"
+
+namespace ontoplan::planner::detail {
+
+double StopCheck::elapsedSeconds() const {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - started_).count();
+}
+
+bool StopCheck::reached(std::size_t generated, std::size_t heldBytes) {
+  const auto now = std::chrono::steady_clock::now();
+  if (stop_->cancel && stop_->cancel->load(std::memory_order_relaxed)) {
+    status_ = PlanStatus::Cancelled;
+    reason_ = "cancelled by the caller";
+    return true;
+  }
+  if (stop_->timeLimitSeconds > 0 &&
+      std::chrono::duration<double>(now - started_).count() > stop_->timeLimitSeconds) {
+    status_ = PlanStatus::TimeLimit;
+    reason_ = "time limit of " + pddl::formatNumber(stop_->timeLimitSeconds) + " s reached";
+    return true;
+  }
+  if (stop_->nodeBudget > 0 && generated >= stop_->nodeBudget) {
+    status_ = PlanStatus::NodeBudget;
+    reason_ = "node budget of " + std::to_string(stop_->nodeBudget) + " reached";
+    return true;
+  }
+  if (stop_->memoryLimitMB == 0) return false;
+  // What the process really holds (Linux), read now and then; else the caller's own count.
+  if (now - lastRead_ > std::chrono::milliseconds(5)) {
+    lastRead_ = now;
+    if (std::FILE* f = std::fopen("/proc/self/statm", "r")) {
+      unsigned long pages = 0, resident = 0;
+      if (std::fscanf(f, "%lu %lu", &pages, &resident) == 2)
+        resident_ = resident * static_cast<std::size_t>(sysconf(_SC_PAGESIZE));
+      std::fclose(f);
+    }
+  }
+  if (bytes(heldBytes) / (1024 * 1024) >= stop_->memoryLimitMB) {
+    status_ = PlanStatus::MemoryLimit;
+    reason_ = "memory limit of " + std::to_string(stop_->memoryLimitMB) + " MB reached";
+    return true;
+  }
+  return false;
+}
+
+}  // namespace ontoplan::planner::detail
