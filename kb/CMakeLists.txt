@@ -11,6 +11,7 @@ add_library(ontoplan_kb
   src/store.cpp
   src/diagnostic.cpp
   src/limits.cpp
+  src/memory.cpp
   src/file_contents.cpp
   src/ntriples_parse.cpp
   src/turtle_parse.cpp

@@ -10,8 +10,9 @@
 
 namespace ontoplan::planner::detail {
 
-Search::Outcome Search::lazyBestFirst(bool anytime, bool exact) {
+Search::Outcome Search::lazyBestFirst(bool anytime, bool exact, std::size_t slice) {
   keepOnlyTheRoot();
+  const std::size_t generatedBefore = result_.stats.generated;
   // Lazy greedy search as in Fast Downward: an open entry is a parent and a snap, valued by the
   // parent's heuristic; the child is made and evaluated only when taken. Two open lists: every
   // snap, and the snaps the parent's relaxed plan starts with (preferred), taken more often
@@ -59,6 +60,7 @@ Search::Outcome Search::lazyBestFirst(bool anytime, bool exact) {
   expand(0);
   while (!all.empty() || !preferred.empty()) {
     if (stop()) return Outcome::Stopped;
+    if (slice > 0 && result_.stats.generated - generatedBefore >= slice) return Outcome::Paused;
     ++pops;
     bool fromPreferred = !preferred.empty() && (boost > 0 || all.empty() || pops % 2 == 0);
     Queue& q = fromPreferred ? preferred : all;

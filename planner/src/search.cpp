@@ -453,38 +453,48 @@ PlanResult Search::run() {
     o = climbBoth(PlateauOrder::Estimate);
     if (o == Outcome::Stopped) return finish(stopStatus_, stopReason_);
   }
-  // Then, where climbing toward the goals found a plan, climbs toward the goals again, each
-  // taking now and then another goal than the one the relaxed graph reaches first, under the
-  // best makespan, until kRestartMisses in a row find nothing better. Every other restart
-  // keeps a prefix of the best plan (of a length drawn from the restart's number) and climbs
-  // from its end: on large problems, where a climb from the start takes seconds, that gives
-  // more tries at the part of the plan that makes it long.
-  for (std::uint64_t seed = 1, misses = 0;
-       goalsFoundAPlan && !options_.firstPlanOnly && misses < kRestartMisses; ++seed) {
-    const auto depth = static_cast<std::uint32_t>(incumbent_.size() - 1);
-    const std::uint32_t keep =
-        seed % 2 == 1 ? 0
-                      : static_cast<std::uint32_t>((seed * 0x9e3779b97f4a7c15ull >> 33) %
-                                                   std::max<std::uint32_t>(depth, 1));
-    const std::int64_t from = restoreIncumbentPrefix(keep);
-    restartSeed_ = seed;
-    o = hillClimb(PlateauOrder::Estimate, true, from);
-    restartSeed_ = 0;
-    if (o == Outcome::Stopped) return finish(stopStatus_, stopReason_);
-    misses = o == Outcome::Found ? 0 : misses + 1;
-  }
-  phase("restarts toward the goals ended");
-  // Then the climb on the heuristic alone, which the climbs after the first plan left out
-  // there: on some problems it is what finds the shorter plan (DriverlogShift).
-  for (o = Outcome::Found; goalsFoundAPlan && !options_.firstPlanOnly && o == Outcome::Found;) {
-    keepOnlyTheRoot();
-    o = hillClimb(PlateauOrder::Estimate, false);
-    phase(o == Outcome::Found ? "hill-climbing found a plan" : "hill-climbing ended");
-    if (o == Outcome::Stopped) return finish(stopStatus_, stopReason_);
-  }
-  if (!result_.plan || !options_.firstPlanOnly) {
-    o = lazyBestFirst(!options_.firstPlanOnly);
-    phase("greedy best-first ended");
+  // Then, where climbing toward the goals found a plan, rounds while time remains: restarts
+  // toward the goals, the climb on the heuristic alone, and a slice of lazy best-first search
+  // twice as long as the last (the restarts improve large problems, the systematic search
+  // small ones, and neither knows beforehand which this is).
+  std::uint64_t seed = 1;
+  std::size_t slice = 0;
+  for (;;) {
+    // Restarts toward the goals, each taking now and then another goal than the one the
+    // relaxed graph reaches first, under the best makespan, until kRestartMisses in a row find
+    // nothing better. Every other restart keeps a prefix of the best plan (of a length drawn
+    // from the restart's number) and climbs from its end: on large problems, where a climb
+    // from the start takes seconds, that gives more tries at the part of the plan that makes
+    // it long.
+    for (std::uint64_t misses = 0;
+         goalsFoundAPlan && !options_.firstPlanOnly && misses < kRestartMisses; ++seed) {
+      const auto depth = static_cast<std::uint32_t>(incumbent_.size() - 1);
+      const std::uint32_t keep =
+          seed % 2 == 1 ? 0
+                        : static_cast<std::uint32_t>((seed * 0x9e3779b97f4a7c15ull >> 33) %
+                                                     std::max<std::uint32_t>(depth, 1));
+      const std::int64_t from = restoreIncumbentPrefix(keep);
+      restartSeed_ = seed;
+      o = hillClimb(PlateauOrder::Estimate, true, from);
+      restartSeed_ = 0;
+      if (o == Outcome::Stopped) return finish(stopStatus_, stopReason_);
+      misses = o == Outcome::Found ? 0 : misses + 1;
+    }
+    phase("restarts toward the goals ended");
+    // Then the climb on the heuristic alone, which the climbs after the first plan left out
+    // there: on some problems it is what finds the shorter plan (DriverlogShift).
+    for (o = Outcome::Found; goalsFoundAPlan && !options_.firstPlanOnly && o == Outcome::Found;) {
+      keepOnlyTheRoot();
+      o = hillClimb(PlateauOrder::Estimate, false);
+      phase(o == Outcome::Found ? "hill-climbing found a plan" : "hill-climbing ended");
+      if (o == Outcome::Stopped) return finish(stopStatus_, stopReason_);
+    }
+    if (result_.plan && options_.firstPlanOnly) break;
+    const bool rounds = goalsFoundAPlan && result_.plan && !options_.firstPlanOnly;
+    if (rounds) slice = slice == 0 ? kFirstSlice : 2 * slice;
+    o = lazyBestFirst(!options_.firstPlanOnly, false, rounds ? slice : 0);
+    phase(o == Outcome::Paused ? "greedy best-first paused" : "greedy best-first ended");
+    if (o == Outcome::Paused) continue;
     if (o == Outcome::Stopped) return finish(stopStatus_, stopReason_);
     if (!result_.plan && mergedTimedStates_) {
       // No plan, but states with actions in progress were merged by their facts alone: only
@@ -500,6 +510,7 @@ PlanResult Search::run() {
     if (!result_.plan)
       return finish(PlanStatus::Unsolvable, "search space exhausted: no plan exists");
     if (o == Outcome::Found) return result_;
+    break;
   }
   if (options_.firstPlanOnly) return result_;
   result_.exhausted = true;

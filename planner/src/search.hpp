@@ -22,7 +22,7 @@ class Search {
   PlanResult run();
 
  private:
-  enum class Outcome { Found, Exhausted, Stopped };
+  enum class Outcome { Found, Exhausted, Stopped, Paused };
 
   void evaluate(std::int64_t i);
   /// A snap that may be applicable in a node: an end (id = index in open), a timed literal,
@@ -76,6 +76,9 @@ class Search {
   bool towardGoals_ = false;       // evaluations extract the first goal's part first
   std::uint64_t restartSeed_ = 0;  // > 0: a restart, which varies the first goal
   static constexpr std::uint64_t kRestartMisses = 30;
+  /// Nodes of the first slice of lazy best-first search between rounds of restarts (each next
+  /// slice twice as many): small, since on large problems the restarts are what improves.
+  static constexpr std::size_t kFirstSlice = 5000;
   /// The nodes from the root to the goal node of the best plan (their relaxed plans dropped):
   /// a restart keeps a prefix of them and climbs again from its end.
   std::vector<Node> incumbent_;
@@ -84,7 +87,8 @@ class Search {
   /// Lazy greedy best-first search with preferred snaps; with `anytime`, after each plan it
   /// goes on, pruning states that cannot beat the best makespan, until the space is exhausted.
   /// States with the same facts are merged, unless `exact` where their futures may differ.
-  Outcome lazyBestFirst(bool anytime, bool exact = false);
+  /// With a `slice`, it pauses (Outcome::Paused) once it has generated that many nodes.
+  Outcome lazyBestFirst(bool anytime, bool exact = false, std::size_t slice = 0);
   /// A search merged states whose futures may differ: its exhaustion is no proof.
   bool mergedTimedStates_ = false;
   /// When the last steps touching each fact, fluent and action happened: every lower bound

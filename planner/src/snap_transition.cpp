@@ -15,22 +15,45 @@ void addUnique(std::vector<T>& v, T x) {
 }  // namespace
 
 SnapTransition::SnapTransition(const Task& task) : task_(task) {
-  startAdds_.assign(task.facts.size(), 0);
-  startDeletes_.assign(task.facts.size(), 0);
-  for (const auto& a : task.actions) {
-    if (!a.durative) continue;
-    for (auto f : a.startEffects.add) startAdds_[f] = 1;
-    for (auto f : a.startEffects.del) startDeletes_[f] = 1;
+  startAdders_.resize(task.facts.size());
+  startDeleters_.resize(task.facts.size());
+  for (std::uint32_t a = 0; a < task.actions.size(); ++a) {
+    const auto& g = task.actions[a];
+    if (!g.durative) continue;
+    for (auto f : g.startEffects.add) startAdders_[f].push_back(a);
+    for (auto f : g.startEffects.del) startDeleters_[f].push_back(a);
   }
 }
 
-bool SnapTransition::givenAtOnce(const GroundAction& a, const State& s) const {
+bool SnapTransition::standsAlone(const GroundAction& c, const State& s) const {
+  auto in = [](const std::vector<FactId>& v, FactId f) {
+    return std::find(v.begin(), v.end(), f) != v.end();
+  };
+  for (auto f : c.overAll.positive)
+    if (!in(c.startEffects.add, f) && (!s.facts.test(f) || in(c.startEffects.del, f))) return false;
+  for (auto f : c.overAll.negative)
+    if (!in(c.startEffects.del, f) && (s.facts.test(f) || in(c.startEffects.add, f))) return false;
+  return true;
+}
+
+bool SnapTransition::givenAtOnce(std::uint32_t id, const State& before, const State& after) const {
+  const auto& a = task_.actions[id];
+  // A start that could start now but not alone (its own invariant needs this one): with it,
+  // the two form a happening no order of them forms. One that stands alone is simply put
+  // first in the sequence, at the same time.
+  auto helper = [&](const std::vector<std::uint32_t>& starts) {
+    for (auto c : starts) {
+      const auto& g = task_.actions[c];
+      if (c != id && holds(g.atStart, before) && !standsAlone(g, before)) return true;
+    }
+    return false;
+  };
   for (auto f : a.overAll.positive)
-    if (!s.facts.test(f) && !startAdds_[f]) return false;
+    if (!after.facts.test(f) && !helper(startAdders_[f])) return false;
   for (auto f : a.overAll.negative)
-    if (s.facts.test(f) && !startDeletes_[f]) return false;
+    if (after.facts.test(f) && !helper(startDeleters_[f])) return false;
   for (auto c : a.overAll.numeric)
-    if (!planner::holds(task_.numConditions[c], s.values)) return false;
+    if (!planner::holds(task_.numConditions[c], after.values)) return false;
   return true;
 }
 
@@ -153,7 +176,7 @@ bool SnapTransition::apply(const State& state, StepKind kind, std::uint32_t id, 
       applyEffects(a.startEffects, state, out, step, lb);
       noteInvariantReads(a.atStart, a.overAll, step);
       const bool pending = !holds(a.overAll, out);
-      if (pending && !givenAtOnce(a, out)) return false;
+      if (pending && !givenAtOnce(id, state, out)) return false;
       out.open.push_back({id, depth, lb, ub, pending});
       break;
     }

@@ -31,11 +31,14 @@ class SnapTransition {
   /// Marks the facts of `overAll` that the snap reads only as the action's invariant.
   void noteInvariantReads(const ConditionSet& snapConditions, const ConditionSet& overAll,
                           Step& step) const;
-  /// Whether what `a`'s invariant lacks in `s` could be given by another start at the same
-  /// time (some start adds each missing fact, or deletes each fact it needs false).
-  bool givenAtOnce(const GroundAction& a, const State& s) const;
+  /// Whether what action `id`'s invariant lacks after its start (`after`) could be given at
+  /// the same time by the start of an action that can start in `before` but cannot keep its
+  /// own invariant alone (standsAlone false): only then is the start let in pending.
+  bool givenAtOnce(std::uint32_t id, const State& before, const State& after) const;
+  /// Whether c's invariant holds just after its start in s, with nothing else happening.
+  bool standsAlone(const GroundAction& c, const State& s) const;
   const Task& task_;
-  std::vector<char> startAdds_, startDeletes_;  // per fact: some start adds / deletes it
+  std::vector<std::vector<std::uint32_t>> startAdders_, startDeleters_;  // per fact: starts
 };
 
 }  // namespace ontoplan::planner::detail

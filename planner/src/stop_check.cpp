@@ -1,9 +1,6 @@
 #include "stop_check.hpp"
 
-#include <cstdio>
-
-#include <unistd.h>
-
+#include "ontoplan/kb/memory.hpp"
 #include "ontoplan/pddl/writer.hpp"
 
 namespace ontoplan::planner::detail {
@@ -34,12 +31,7 @@ bool StopCheck::reached(std::size_t generated, std::size_t heldBytes) {
   // What the process really holds (Linux), read now and then; else the caller's own count.
   if (now - lastRead_ > std::chrono::milliseconds(5)) {
     lastRead_ = now;
-    if (std::FILE* f = std::fopen("/proc/self/statm", "r")) {
-      unsigned long pages = 0, resident = 0;
-      if (std::fscanf(f, "%lu %lu", &pages, &resident) == 2)
-        resident_ = resident * static_cast<std::size_t>(sysconf(_SC_PAGESIZE));
-      std::fclose(f);
-    }
+    resident_ = kb::residentBytes();
   }
   if (bytes(heldBytes) / (1024 * 1024) >= stop_->memoryLimitMB) {
     status_ = PlanStatus::MemoryLimit;

@@ -79,6 +79,23 @@ check "plan: wrong type" "1 type.pddl:7:22: argument 2 of 'at' must be of type p
 out=$("$ontoplan" plan "$d" "$data/planner/rovers_one_key.pddl" 2>&1 | tail -1); rc=$(rc_of "$ontoplan" plan "$d" "$data/planner/rovers_one_key.pddl")
 check "plan: a problem with no solution" "2 ontoplan: unsolvable: search space exhausted: no plan exists" "$rc $out"
 
+python3 -c "open('unclosed.pddl', 'w').write('(' * 100000 + '\\x01')"
+out=$("$ontoplan" plan unclosed.pddl "$p" 2>&1); rc=$?
+check "plan: 100,000 '(' never closed" "1 13 unclosed.pddl:1:11: and 99990 more '(' never closed" "$rc $(wc -l <<<"$out") $(tail -1 <<<"$out")"
+python3 -c "
+import re
+open('huge-number.pddl', 'w').write(re.sub(r'\(= \(speed r1\) [0-9.]+\)', '(= (speed r1) 1' + '0' * 400 + ')', open('$p').read()))"
+run "$ontoplan" plan "$d" huge-number.pddl
+check "plan: a number no double holds" "1 huge-number.pddl:$(grep -n '(speed r1)' huge-number.pddl | cut -d: -f1):$(grep '(speed r1)' huge-number.pddl | awk '{print index($0, "1000")}'): the number 1000000000000000000000000000000000000000... is too large for a double" "$rc $out"
+printf 'inf: (drive r1 a c) [1.000]\n' > inf.plan
+run "$ontoplan" validate "$d" "$p" inf.plan
+check "validate: inf as a time" "1 inf.plan:1:1: a start time must be a finite number, not 'inf'" "$rc $out"
+objects=$(for i in $(seq 0 39); do printf ' o%d' "$i"; done)
+printf '(define (domain big) (:requirements :strips) (:predicates (p ?a ?b ?c ?d ?e ?f))\n  (:action a :parameters (?a ?b ?c ?d ?e ?f) :precondition (and) :effect (p ?a ?b ?c ?d ?e ?f)))\n' > big.pddl
+printf '(define (problem big-1) (:domain big) (:objects%s) (:init) (:goal (p o1 o2 o3 o4 o5 o6)))\n' "$objects" > big-1.pddl
+out=$("$ontoplan" plan big.pddl big-1.pddl --time-limit 1 2>&1 | tail -1); rc=$(rc_of "$ontoplan" plan big.pddl big-1.pddl --time-limit 1)
+check "plan: too big to ground within the time limit" "3 ontoplan: no plan found: grounding stopped: time limit of 1 s reached" "$rc $(sed 's/ (.*//' <<<"$out")"
+
 printf '0.000: (drive r1 a c) [1.000]\n' > wrong.plan
 out=$("$ontoplan" validate "$d" "$p" wrong.plan 2>&1); rc=$?
 check "validate: a plan that does not validate" "2 ontoplan: plan invalid: plan line 1, (drive r1 a c), time 0.000: the duration 1.000 breaks (= ?duration (/ (length ?a ?b) (speed ?r))), which is 20 here" "$rc $out"

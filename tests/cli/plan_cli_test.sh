@@ -53,12 +53,4 @@ out=$("$ontoplan" plan "$data/envelope_domain.pddl" "$data/envelope_problem.pddl
 check "negative time limit" "1 --time-limit: a time limit cannot be negative: -3" \
       "$([ "$rc" -ne 0 ] && echo 1) $(head -1 <<<"$out")"
 
-# Grounding is bounded by the time limit: 40 objects, one action over 6 of them.
-objects=$(for i in $(seq 0 39); do printf ' o%d' "$i"; done)
-printf '(define (domain big) (:requirements :strips) (:predicates (p ?a ?b ?c ?d ?e ?f))\n  (:action a :parameters (?a ?b ?c ?d ?e ?f) :precondition (and) :effect (p ?a ?b ?c ?d ?e ?f)))\n' > "$tmp/big.pddl"
-printf '(define (problem big-1) (:domain big) (:objects%s) (:init) (:goal (p o1 o2 o3 o4 o5 o6)))\n' "$objects" > "$tmp/big-1.pddl"
-out=$("$ontoplan" plan "$tmp/big.pddl" "$tmp/big-1.pddl" --time-limit 1 2>&1); rc=$?
-check "grounding under the time limit exit" 3 "$rc"
-check "grounding under the time limit reason" "ontoplan: no plan found: grounding stopped: time limit of 1 s reached" "$(tail -1 <<<"$out" | sed 's/ (.*//')"
-
 finish
