@@ -17,9 +17,10 @@ add_executable(ontoplan
   src/cmd_plan.cpp
   src/cmd_mission.cpp
   src/cmd_replay.cpp
+  src/cmd_rules.cpp
   src/rule_files.cpp
   src/repl_session.cpp
   src/line_input.cpp
 )
-target_link_libraries(ontoplan PRIVATE ontoplan::sim ontoplan::planner ontoplan::pddl ontoplan::reasoner ontoplan::rules ontoplan::kb CLI11::CLI11 PkgConfig::LIBEDIT)
+target_link_libraries(ontoplan PRIVATE ontoplan::sim ontoplan::planner ontoplan::pddl ontoplan::knowledge ontoplan::reasoner ontoplan::rules ontoplan::kb CLI11::CLI11 PkgConfig::LIBEDIT)
 target_compile_definitions(ontoplan PRIVATE ONTOPLAN_DATA_DIR="${ONTOPLAN_SOURCE_DIR}")

@@ -107,3 +107,19 @@ add_executable(log_crash_writer sim/log_crash_writer.cpp)
 target_link_libraries(log_crash_writer PRIVATE ontoplan::sim SQLite::SQLite3)
 add_dependencies(sim_tests log_crash_writer)
 gtest_discover_tests(sim_tests DISCOVERY_TIMEOUT 30 PROPERTIES TIMEOUT 600)
+
+add_executable(knowledge_tests knowledge/knowledge_base_test.cpp)
+target_link_libraries(knowledge_tests PRIVATE ontoplan::knowledge GTest::gtest_main)
+target_compile_definitions(knowledge_tests PRIVATE
+  ONTOPLAN_KB_WORKER="$<TARGET_FILE:kb_worker>"
+  ONTOPLAN_KB_KILL_WRITER="$<TARGET_FILE:kb_kill_writer>")
+add_dependencies(knowledge_tests kb_worker kb_kill_writer)
+gtest_discover_tests(knowledge_tests DISCOVERY_TIMEOUT 30 PROPERTIES TIMEOUT 300)
+# Processes for the multi-process tests: random changes, and changes killed with -9.
+add_executable(kb_worker knowledge/kb_worker.cpp)
+target_link_libraries(kb_worker PRIVATE ontoplan::knowledge)
+add_executable(kb_kill_writer knowledge/kb_kill_writer.cpp)
+target_link_libraries(kb_kill_writer PRIVATE ontoplan::knowledge)
+
+add_test(NAME cli_concurrency COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/concurrency_test.sh
+         $<TARGET_FILE:ontoplan>)

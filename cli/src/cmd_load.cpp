@@ -3,7 +3,7 @@
 
 #include "commands.hpp"
 #include "ontoplan/kb/rdf_io.hpp"
-#include "ontoplan/kb/sqlite_store.hpp"
+#include "ontoplan/knowledge/knowledge_base.hpp"
 
 namespace ontoplan::cli {
 
@@ -17,15 +17,20 @@ void addLoadCommand(CLI::App& app) {
   cmd->add_option("files", *files, "RDF files (.nt, .ttl)")->required()->check(CLI::ExistingFile);
   cmd->add_option("--db", *db, "SQLite database (created if missing)")->required();
   cmd->callback([files, db] {
-    kb::Store store;
-    kb::SqliteStore persisted(*db, store);
-    kb::RdfLoader loader(store);
-    for (const auto& f : *files) loader.addFile(f);
-    std::size_t parsed = loader.parsed();
-    auto change = loader.commit();
+    // One change: the triples and, where the database holds rules, what they derive. If
+    // another process writes the database meanwhile, the load runs again on what it wrote.
+    knowledge::KnowledgeBase base(*db);
+    std::size_t parsed = 0, added = 0;
+    base.change([&](kb::Store& store) {
+      kb::RdfLoader loader(store);
+      for (const auto& f : *files) loader.addFile(f);
+      parsed = loader.parsed();
+      added = loader.commit().added.size();
+    });
+    const auto& store = base.store();
     std::cout << "loaded " << parsed << " triples from " << files->size() << " file"
-              << (files->size() == 1 ? "" : "s") << " (" << change.added.size() << " new); " << *db
-              << " holds " << store.size() << " triples at revision " << store.revision() << '\n';
+              << (files->size() == 1 ? "" : "s") << " (" << added << " new); " << *db << " holds "
+              << store.size() << " triples at revision " << store.revision() << '\n';
   });
 }
 

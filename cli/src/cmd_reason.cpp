@@ -3,6 +3,7 @@
 #include <iostream>
 
 #include "commands.hpp"
+#include "ontoplan/kb/memory.hpp"
 #include "ontoplan/kb/rdf_io.hpp"
 #include "ontoplan/reasoner/reasoner.hpp"
 #include "rule_files.hpp"
@@ -26,6 +27,10 @@ void addReasonCommand(CLI::App& app) {
   cmd->add_option("-o,--output", *output, "output file (default: standard output)");
   cmd->add_flag("--derived-only", *derivedOnly, "write only the derived triples");
   cmd->add_option("--max-derived", *limit, "stop with an error past this many derived triples");
+  auto memory = std::make_shared<std::size_t>(kb::defaultMemoryLimitMB());
+  cmd->add_option("--memory", *memory,
+                  "stop with an error once the process holds this many MB (default: half the "
+                  "machine's memory)");
   cmd->callback([=] {
     rules::RuleSet all = loadRuleFiles(*rulesFiles);
     kb::Store store;
@@ -33,7 +38,7 @@ void addReasonCommand(CLI::App& app) {
     for (const auto& f : *dataFiles) loader.addFile(f);
     loader.commit();
     reasoner::Reasoner r(store, std::move(all), reasoner::BuiltinRegistry::standard(),
-                         {.maxDerived = *limit});
+                         {.maxDerived = *limit, .memoryLimitMB = *memory});
     auto st = r.materialize();
     std::cerr << "reason: " << store.graph(kb::Graph::Asserted).size() << " asserted, "
               << st.derivedAdded << " derived triples in " << st.seconds << " s (" << st.rounds

@@ -1,13 +1,35 @@
 // ontoplan repl [--db DB] [--rules FILE...]
+#include <signal.h>
 #include <unistd.h>
 
+#include <atomic>
 #include <iostream>
+
+#include "ontoplan/kb/memory.hpp"
 
 #include "commands.hpp"
 #include "line_input.hpp"
 #include "repl_session.hpp"
 
 namespace ontoplan::cli {
+
+namespace {
+
+// Ctrl-C on a terminal interrupts the running command (rolled back), not the session.
+std::atomic<bool> gInterrupt{false};
+extern "C" void onInterrupt(int) {
+  gInterrupt.store(true);
+}
+
+void catchInterrupts() {
+  struct sigaction sa {};
+  sa.sa_handler = onInterrupt;
+  sigemptyset(&sa.sa_mask);
+  sa.sa_flags = 0;  // no SA_RESTART: a read at the prompt returns
+  sigaction(SIGINT, &sa, nullptr);
+}
+
+}  // namespace
 
 void addReplCommand(CLI::App& app) {
   auto* cmd = app.add_subcommand(
@@ -22,24 +44,40 @@ void addReplCommand(CLI::App& app) {
   cmd->add_option("--data", *dataFiles, "data file to load first; repeat for more")
       ->check(CLI::ExistingFile);
   cmd->add_option("--max-derived", *limit, "stop reasoning with an error past this many triples");
+  auto memory = std::make_shared<std::size_t>(kb::defaultMemoryLimitMB());
+  cmd->add_option("--memory", *memory,
+                  "stop reasoning with an error once the process holds this many MB (default: "
+                  "half the machine's memory)");
   cmd->footer(
-      "Type help in the session for its commands. Reading from a pipe or a file, no prompt is "
-      "shown; the exit status is 1 if any command failed.");
+      "Type help in the session for its commands. Each command is all or nothing; on a terminal, "
+      "Ctrl-C interrupts the running command (rolled back) and the session goes on. Reading from "
+      "a pipe or a file, no prompt is shown; the exit status is 1 if any command failed.");
   cmd->callback([=] {
-    ReplSession session(std::cout, std::cerr, *limit);
+    const bool terminal = isatty(STDIN_FILENO) != 0;
+    if (terminal) catchInterrupts();
+    ReplSession session(
+        std::cout, std::cerr,
+        {.reasoning = {.maxDerived = *limit, .memoryLimitMB = *memory, .interrupt = &gInterrupt}});
     if (!db->empty()) session.openDatabase(*db);
     bool ok = true;
     for (const auto& f : *rulesFiles) ok = session.execute("load " + f) && ok;
     for (const auto& f : *dataFiles) ok = session.execute("load " + f) && ok;
     if (session.errors() > 0) throw CommandError{"could not load the files given"};
-    bool terminal = isatty(STDIN_FILENO) != 0;
     auto input = terminal ? editingTerminal([&session](std::string_view line, std::size_t start) {
       return session.completions(line, start);
     })
                           : streamInput(std::cin);
     if (terminal) std::cout << "ontoplan repl: type help for the commands, quit to leave\n";
     std::string pending;
-    while (auto line = input->read(pending.empty() ? "ontoplan> " : "    ...> ")) {
+    while (true) {
+      gInterrupt.store(false);
+      auto line = input->read(pending.empty() ? "ontoplan> " : "    ...> ");
+      if (!line && gInterrupt.load()) {  // Ctrl-C at the prompt: drop the line, go on
+        std::cout << '\n';
+        pending.clear();
+        continue;
+      }
+      if (!line) break;
       pending += *line;
       pending += '\n';
       if (ReplSession::needsMore(pending)) continue;

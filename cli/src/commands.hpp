@@ -15,6 +15,7 @@ void addPlanCommand(CLI::App& app);
 void addMissionCommand(CLI::App& app);
 void addExperimentCommand(CLI::App& app);
 void addReplayCommand(CLI::App& app);
+void addRulesCommand(CLI::App& app);
 
 /// Thrown by a subcommand to exit with `code` after printing `message` (one line).
 struct CommandError {

@@ -25,6 +25,7 @@ int main(int argc, char** argv) {
   ontoplan::cli::addMissionCommand(app);
   ontoplan::cli::addExperimentCommand(app);
   ontoplan::cli::addReplayCommand(app);
+  ontoplan::cli::addRulesCommand(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

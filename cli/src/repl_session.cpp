@@ -68,15 +68,16 @@ std::string plural(std::size_t n, const char* word) {
 
 }  // namespace
 
-ReplSession::ReplSession(std::ostream& out, std::ostream& err, std::size_t maxDerived)
-    : out_(out), err_(err), maxDerived_(maxDerived) {
-  rules_.prefixes = kb::PrefixMap::withStandardPrefixes();
+ReplSession::ReplSession(std::ostream& out, std::ostream& err,
+                         knowledge::KnowledgeBaseOptions options)
+    : out_(out),
+      err_(err),
+      options_(options),
+      kb_(std::make_unique<knowledge::KnowledgeBase>(":memory:", options)) {
   registerCommands();
 }
 
-ReplSession::~ReplSession() {
-  if (reasoner_) reasoner_->detach();
-}
+ReplSession::~ReplSession() = default;
 
 void ReplSession::registerCommands() {
   auto cmd = [this](std::string name, std::string usage, std::string help,
@@ -171,6 +172,7 @@ bool ReplSession::execute(std::string_view command) {
   if (!line.empty() && line.back() == '\\') line.remove_suffix(1);
   if (line.empty() || line.front() == '#') return true;
   try {
+    kb_->refresh();  // what other processes committed to the database since
     if (isSparql(line)) {
       sparql(line);
     } else if (line.front() == '(') {
@@ -201,49 +203,29 @@ bool ReplSession::execute(std::string_view command) {
 }
 
 void ReplSession::openDatabase(const std::string& path) {
-  db_ = std::make_unique<kb::SqliteStore>(path, store_);
+  kb_ = std::make_unique<knowledge::KnowledgeBase>(path, options_);
 }
 
 void ReplSession::loadRules(const std::string& path) {
-  if (std::find(ruleFiles_.begin(), ruleFiles_.end(), path) != ruleFiles_.end())
-    throw UsageError{path + " is already loaded"};
-  auto rs = rules::parseRuleFile(path);
-  rules::RuleSet next = rules_;
-  next.rules.insert(next.rules.end(), rs.rules.begin(), rs.rules.end());
-  auto previous = std::move(rules_);
-  rules_ = std::move(next);
-  std::size_t a = store_.graph(kb::Graph::Asserted).size();
-  std::size_t d = store_.graph(kb::Graph::Derived).size();
-  try {
-    rebuildReasoner();
-  } catch (...) {
-    rules_ = std::move(previous);
-    rebuildReasoner();  // the previous rules held before; they hold again
-    throw;
-  }
-  ruleFiles_.push_back(path);
-  out_ << "loaded " << plural(rs.rules.size(), "rule") << " from " << path << ": ";
+  for (const auto& f : kb_->ruleFiles())
+    if (!f.included && f.name == path) throw UsageError{path + " is already loaded"};
+  std::size_t a = store().graph(kb::Graph::Asserted).size();
+  std::size_t d = store().graph(kb::Graph::Derived).size();
+  std::size_t before = kb_->rules().rules.size();
+  kb_->addRuleFile(path);  // all or nothing: a limit leaves the previous rules in force
+  out_ << "loaded " << plural(kb_->rules().rules.size() - before, "rule") << " from " << path
+       << ": ";
   printChange(a, d);
 }
 
-void ReplSession::rebuildReasoner() {
-  if (reasoner_) reasoner_->detach();
-  reasoner_.reset();
-  if (rules_.rules.empty()) return;
-  auto r =
-      std::make_unique<reasoner::Reasoner>(store_, rules_, reasoner::BuiltinRegistry::standard(),
-                                           reasoner::ReasonerOptions{.maxDerived = maxDerived_});
-  r->materialize();
-  r->attach();
-  reasoner_ = std::move(r);
-}
-
 void ReplSession::loadData(const std::string& path) {
-  std::size_t a = store_.graph(kb::Graph::Asserted).size();
-  std::size_t d = store_.graph(kb::Graph::Derived).size();
-  kb::RdfLoader loader(store_);
-  loader.addFile(path);
-  loader.commit();
+  std::size_t a = store().graph(kb::Graph::Asserted).size();
+  std::size_t d = store().graph(kb::Graph::Derived).size();
+  kb_->change([&](kb::Store& s) {
+    kb::RdfLoader loader(s);
+    loader.addFile(path);
+    loader.commit();
+  });
   out_ << "loaded " << path << ": ";
   printChange(a, d);
 }
@@ -254,31 +236,31 @@ void ReplSession::printChange(std::size_t assertedBefore, std::size_t derivedBef
                                     : "-" + std::to_string(before - after);
     return s;
   };
-  out_ << delta(assertedBefore, store_.graph(kb::Graph::Asserted).size()) << " asserted, "
-       << delta(derivedBefore, store_.graph(kb::Graph::Derived).size()) << " derived (now "
-       << store_.graph(kb::Graph::Asserted).size() << " asserted, "
-       << store_.graph(kb::Graph::Derived).size() << " derived)\n";
+  out_ << delta(assertedBefore, store().graph(kb::Graph::Asserted).size()) << " asserted, "
+       << delta(derivedBefore, store().graph(kb::Graph::Derived).size()) << " derived (now "
+       << store().graph(kb::Graph::Asserted).size() << " asserted, "
+       << store().graph(kb::Graph::Derived).size() << " derived)\n";
 }
 
 void ReplSession::query(std::string_view text) {
   if (trim(text).empty()) throw UsageError{"query needs a pattern or a SELECT query"};
-  kb::Query q = kb::parsePattern(text, store_.prefixes(), store_.dictionary(), "query");
+  kb::Query q = kb::parsePattern(text, store().prefixes(), store().dictionary(), "query");
   std::size_t n = 0;
-  Table table = patternTable(store_, q, 0, n);
+  Table table = patternTable(store(), q, 0, n);
   if (!q.variables().empty()) table.print(out_);
   out_ << plural(n, "row") << '\n';
 }
 
 void ReplSession::sparql(std::string_view text) {
-  auto q = kb::parseSparqlSelect(text, store_.prefixes(), store_.dictionary(), "query");
-  auto result = kb::runSelect(store_, q);
+  auto q = kb::parseSparqlSelect(text, store().prefixes(), store().dictionary(), "query");
+  auto result = kb::runSelect(store(), q);
   std::vector<std::string> header;
   for (const auto& c : result.columns) header.push_back("?" + c);
   Table table(header);
   if (q.count) {
     if (result.count) table.addRow({std::to_string(*result.count)});
   } else {
-    for (const auto& row : result.rows) table.addRow(displayRow(store_, row));
+    for (const auto& row : result.rows) table.addRow(displayRow(store(), row));
   }
   table.print(out_);
   out_ << plural(table.rows(), "row") << '\n';
@@ -286,22 +268,25 @@ void ReplSession::sparql(std::string_view text) {
 
 void ReplSession::addOrRemove(std::string_view text, bool add) {
   const char* verb = add ? "add" : "remove";
-  auto triples = kb::parseTriples(text, store_.prefixes(), verb);
+  auto triples = kb::parseTriples(text, store().prefixes(), verb);
   if (triples.empty()) throw UsageError{std::string(verb) + " needs at least one triple"};
-  std::size_t a = store_.graph(kb::Graph::Asserted).size();
-  std::size_t d = store_.graph(kb::Graph::Derived).size();
-  auto tx = store_.begin();
-  if (add) {
-    for (const auto& t : triples) tx.add(t[0], t[1], t[2]);
-  } else {
+  std::size_t a = store().graph(kb::Graph::Asserted).size();
+  std::size_t d = store().graph(kb::Graph::Derived).size();
+  kb_->change([&](kb::Store& s) {
+    auto tx = s.begin();
+    if (add) {
+      for (const auto& t : triples) tx.add(t[0], t[1], t[2]);
+      tx.commit();
+      return;
+    }
     // All or nothing: every triple must be asserted.
     std::vector<std::string> problems;
     for (const auto& t : triples) {
-      kb::Triple id{store_.lookup(t[0]), store_.lookup(t[1]), store_.lookup(t[2])};
+      kb::Triple id{s.lookup(t[0]), s.lookup(t[1]), s.lookup(t[2])};
       bool known = id.s != kb::kNoTerm && id.p != kb::kNoTerm && id.o != kb::kNoTerm;
-      if (known && store_.isAsserted(id)) {
+      if (known && s.isAsserted(id)) {
         tx.remove(id);
-      } else if (known && store_.isDerived(id)) {
+      } else if (known && s.isDerived(id)) {
         problems.push_back(show(id) +
                            " is derived, not asserted: remove what it follows from (see why)");
       } else {
@@ -314,29 +299,30 @@ void ReplSession::addOrRemove(std::string_view text, bool add) {
       for (const auto& p : problems) msg += "\n  " + p;
       throw UsageError{msg};
     }
-  }
-  tx.commit();
+    tx.commit();
+  });
   out_ << (add ? "added: " : "removed: ");
   printChange(a, d);
 }
 
 std::string ReplSession::show(const kb::Triple& t) const {
-  return displayTerm(store_, t.s) + " " + displayTerm(store_, t.p) + " " + displayTerm(store_, t.o);
+  return displayTerm(store(), t.s) + " " + displayTerm(store(), t.p) + " " +
+         displayTerm(store(), t.o);
 }
 
 void ReplSession::why(std::string_view text) {
-  auto triples = kb::parseTriples(text, store_.prefixes(), "why");
+  auto triples = kb::parseTriples(text, store().prefixes(), "why");
   if (triples.size() != 1) throw UsageError{"why explains one triple at a time"};
   const auto& t = triples[0];
-  kb::Triple id{store_.lookup(t[0]), store_.lookup(t[1]), store_.lookup(t[2])};
+  kb::Triple id{store().lookup(t[0]), store().lookup(t[1]), store().lookup(t[2])};
   bool known = id.s != kb::kNoTerm && id.p != kb::kNoTerm && id.o != kb::kNoTerm;
-  if (!known || !store_.contains(id)) throw UsageError{"that triple is not in the store"};
-  if (store_.isAsserted(id)) {
+  if (!known || !store().contains(id)) throw UsageError{"that triple is not in the store"};
+  if (store().isAsserted(id)) {
     out_ << show(id) << "  (asserted)\n";
     return;
   }
-  if (!reasoner_) throw UsageError{"no rules are loaded, so nothing can be explained"};
-  auto steps = reasoner_->why(id);
+  if (!kb_->reasoner()) throw UsageError{"no rules are loaded, so nothing can be explained"};
+  auto steps = kb_->reasoner()->why(id);
   if (steps.empty()) throw UsageError{show(id) + " is derived but no loaded rule derives it now"};
   std::map<kb::Triple, const reasoner::Justification*> by;
   for (const auto& j : steps) by.emplace(j.conclusion, &j);
@@ -362,18 +348,20 @@ void ReplSession::stats() {
   auto row = [this](const char* item, const std::string& value) {
     out_ << item << std::string(18 - std::strlen(item), ' ') << value << '\n';
   };
-  row("asserted triples", std::to_string(store_.graph(kb::Graph::Asserted).size()));
-  row("derived triples", std::to_string(store_.graph(kb::Graph::Derived).size()));
-  row("terms", std::to_string(store_.dictionary().size()));
-  row("prefixes", std::to_string(store_.prefixes().entries().size()));
-  row("rules", std::to_string(rules_.rules.size()) + " from " + plural(ruleFiles_.size(), "file"));
-  row("revision", std::to_string(store_.revision()));
+  row("asserted triples", std::to_string(store().graph(kb::Graph::Asserted).size()));
+  row("derived triples", std::to_string(store().graph(kb::Graph::Derived).size()));
+  row("terms", std::to_string(store().dictionary().size()));
+  row("prefixes", std::to_string(store().prefixes().entries().size()));
+  std::size_t files = 0;
+  for (const auto& f : kb_->ruleFiles()) files += f.included ? 0 : 1;
+  row("rules", std::to_string(kb_->rules().rules.size()) + " from " + plural(files, "file"));
+  row("revision", std::to_string(store().revision()));
   char buf[160];
-  std::snprintf(buf, sizeof buf, "%.1f MiB", static_cast<double>(store_.memoryBytes()) / 1048576);
+  std::snprintf(buf, sizeof buf, "%.1f MiB", static_cast<double>(store().memoryBytes()) / 1048576);
   row("memory", buf);
-  row("database", db_ ? db_->path() : "none (in memory)");
-  if (reasoner_) {
-    const auto& st = reasoner_->lastStats();
+  row("database", kb_->inMemory() ? "none (in memory)" : kb_->path());
+  if (const auto* r = kb_->reasoner()) {
+    const auto& st = r->lastStats();
     std::snprintf(buf, sizeof buf, "+%zu -%zu derived in %.3f ms (%zu rounds)", st.derivedAdded,
                   st.derivedRemoved, st.seconds * 1e3, st.rounds);
     row("last reasoning", buf);
@@ -397,11 +385,11 @@ void ReplSession::exportTo(std::string_view args) {
   std::ofstream file(w[0], std::ios::binary);
   if (!file) throw UsageError{"cannot write " + w[0]};
   if (turtle)
-    kb::writeTurtle(store_, file);
+    kb::writeTurtle(store(), file);
   else
-    kb::writeNTriples(store_, file, graph);
+    kb::writeNTriples(store(), file, graph);
   if (!file.flush()) throw UsageError{"error writing " + w[0]};
-  std::size_t n = graph ? store_.graph(*graph).size() : store_.size();
+  std::size_t n = graph ? store().graph(*graph).size() : store().size();
   out_ << "wrote " << plural(n, "triple") << " to " << w[0] << '\n';
 }
 
@@ -411,19 +399,22 @@ void ReplSession::declarePrefix(std::string_view args) {
   rest = trim(rest);
   if (rest.size() < 2 || rest.front() != '<' || rest.back() != '>')
     throw UsageError{"usage: prefix NAME: <IRI>"};
-  auto tx = store_.begin();
-  tx.declarePrefix(std::string(name.substr(0, name.size() - 1)),
-                   std::string(rest.substr(1, rest.size() - 2)));
-  tx.commit();
+  kb_->change([&](kb::Store& s) {
+    auto tx = s.begin();
+    tx.declarePrefix(std::string(name.substr(0, name.size() - 1)),
+                     std::string(rest.substr(1, rest.size() - 2)));
+    tx.commit();
+  });
 }
 
 void ReplSession::listRules() {
   Table table({"rule", "body", "head", "source"});
-  for (const auto& r : rules_.rules)
+  const auto& rules = kb_->rules().rules;
+  for (const auto& r : rules)
     table.addRow({r.name.empty() ? "-" : r.name, std::to_string(r.body.size()),
                   std::to_string(r.head.size()), r.pos.file + ":" + std::to_string(r.pos.line)});
   table.print(out_);
-  out_ << plural(rules_.rules.size(), "rule") << '\n';
+  out_ << plural(rules.size(), "rule") << '\n';
 }
 
 void ReplSession::help(std::string_view topic) {
@@ -449,7 +440,7 @@ std::vector<std::string> ReplSession::completions(std::string_view line,
       if (!word.empty() && std::string_view(kw).starts_with(word)) out.push_back(kw);
     return out;
   }
-  for (const auto& [prefix, iri] : store_.prefixes().entries())
+  for (const auto& [prefix, iri] : store().prefixes().entries())
     if ((prefix + ":").starts_with(word)) out.push_back(prefix + ":");
   return out;
 }

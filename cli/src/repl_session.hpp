@@ -8,19 +8,18 @@
 #include <string_view>
 #include <vector>
 
-#include "ontoplan/kb/sqlite_store.hpp"
 #include "ontoplan/kb/store.hpp"
-#include "ontoplan/reasoner/reasoner.hpp"
-#include "ontoplan/rules/ast.hpp"
+#include "ontoplan/knowledge/knowledge_base.hpp"
 
 namespace ontoplan::cli {
 
-/// A knowledge base being explored by a person or a script: the store (kept in SQLite when a
-/// database is open), the rule files loaded so far, and the reasoner that keeps the derived
-/// graph up to date after every change. A command that fails prints why and changes nothing.
+/// A knowledge base being explored by a person or a script: a KnowledgeBase (a SQLite file,
+/// or memory) with the rule files loaded so far, whose reasoner keeps the derived graph up to
+/// date after every change. Each command is one change, all or nothing: one that fails prints
+/// why and changes nothing; a database another process wrote is read again first.
 class ReplSession {
  public:
-  ReplSession(std::ostream& out, std::ostream& err, std::size_t maxDerived);
+  ReplSession(std::ostream& out, std::ostream& err, knowledge::KnowledgeBaseOptions options);
   ~ReplSession();
 
   void openDatabase(const std::string& path);
@@ -42,7 +41,8 @@ class ReplSession {
   };
   void registerCommands();
   void loadData(const std::string& path);
-  void rebuildReasoner();
+  kb::Store& store() { return kb_->store(); }
+  const kb::Store& store() const { return kb_->store(); }
   void printChange(std::size_t assertedBefore, std::size_t derivedBefore);
   void query(std::string_view text);
   void sparql(std::string_view text);
@@ -57,12 +57,8 @@ class ReplSession {
 
   std::ostream& out_;
   std::ostream& err_;
-  std::size_t maxDerived_;
-  kb::Store store_;
-  std::unique_ptr<kb::SqliteStore> db_;
-  rules::RuleSet rules_;
-  std::vector<std::string> ruleFiles_;
-  std::unique_ptr<reasoner::Reasoner> reasoner_;
+  knowledge::KnowledgeBaseOptions options_;
+  std::unique_ptr<knowledge::KnowledgeBase> kb_;
   std::vector<Command> commands_;
   std::size_t errors_ = 0;
   bool quit_ = false;

@@ -10,7 +10,7 @@ namespace ontoplan::kb {
 
 namespace {
 
-constexpr int kSchemaVersion = 2;
+constexpr int kSchemaVersion = 3;  // 3: rule files; 2 opens and is upgraded
 
 constexpr const char* kSchema = R"sql(
 CREATE TABLE IF NOT EXISTS meta(key TEXT PRIMARY KEY, value TEXT NOT NULL);
@@ -27,6 +27,12 @@ CREATE TABLE IF NOT EXISTS triples(
   PRIMARY KEY(s, p, o)
 ) WITHOUT ROWID;
 CREATE TABLE IF NOT EXISTS prefixes(prefix TEXT PRIMARY KEY, iri TEXT NOT NULL);
+CREATE TABLE IF NOT EXISTS rule_files(
+  position INTEGER PRIMARY KEY,   -- the order they were loaded in
+  name TEXT NOT NULL,             -- as given when loaded
+  text TEXT NOT NULL,             -- the whole file: the derived triples are its closure
+  included INTEGER NOT NULL DEFAULT 0  -- 1: read for an @include of another file
+);
 CREATE VIEW IF NOT EXISTS terms_text(id, text) AS
   SELECT id, CASE kind
     WHEN 0 THEN '<' || value || '>'
@@ -83,7 +89,7 @@ class Statement {
 }  // namespace
 
 SqliteStore::SqliteStore(const std::string& path, Store& store, Durability durability)
-    : path_(path), store_(store) {
+    : path_(path), store_(&store) {
   if (store.size() != 0 || store.revision() != 0)
     throw std::logic_error("SqliteStore must be opened on an empty store");
   if (sqlite3_open_v2(path.c_str(), &db_, SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE, nullptr) !=
@@ -92,25 +98,31 @@ SqliteStore::SqliteStore(const std::string& path, Store& store, Durability durab
     sqlite3_close(db_);
     throw std::runtime_error(path + ": cannot open database: " + msg);
   }
-  sqlite3_busy_timeout(db_, 5000);
+  // A writer waits for the others (each holds the lock for one change); a reader never waits
+  // in WAL mode.
+  sqlite3_busy_timeout(db_, 60000);
   try {
     exec("PRAGMA journal_mode=WAL");
     exec(durability == Durability::Full ? "PRAGMA synchronous=FULL" : "PRAGMA synchronous=NORMAL");
-    exec("BEGIN");
-    exec(kSchema);
-    {
-      Statement version(db_, "SELECT value FROM meta WHERE key = 'schema_version'");
-      if (version.step()) {
-        if (std::stoi(version.text(0)) != kSchemaVersion)
-          throw std::runtime_error(path + ": unsupported schema version " + version.text(0));
-      } else {
-        Statement put(
-            db_, "INSERT INTO meta(key, value) VALUES ('schema_version', ?1), ('revision', '0')");
-        put.bind(1, std::to_string(kSchemaVersion));
-        put.run();
-      }
+    // The schema is written only when it is missing or old: opening to read takes no lock.
+    int version = 0;
+    if (sqlite3_table_column_metadata(db_, nullptr, "meta", "value", nullptr, nullptr, nullptr,
+                                      nullptr, nullptr) == SQLITE_OK) {
+      Statement v(db_, "SELECT value FROM meta WHERE key = 'schema_version'");
+      if (v.step()) version = std::stoi(v.text(0));
     }
-    exec("COMMIT");
+    if (version != 0 && version != kSchemaVersion && version != 2)
+      throw std::runtime_error(path + ": unsupported schema version " + std::to_string(version));
+    if (version != kSchemaVersion) {
+      exec("BEGIN IMMEDIATE");
+      exec(kSchema);
+      exec("INSERT OR IGNORE INTO meta(key, value) VALUES ('revision', '0')");
+      // Version 2 had no rule files: the table exists now, and the epoch that a change of
+      // rules moves starts at 0.
+      exec("INSERT OR IGNORE INTO meta(key, value) VALUES ('rules_epoch', '0')");
+      exec("INSERT OR REPLACE INTO meta(key, value) VALUES ('schema_version', '3')");
+      exec("COMMIT");
+    }
     load();
   } catch (const std::exception& e) {
     sqlite3_close(db_);
@@ -119,20 +131,80 @@ SqliteStore::SqliteStore(const std::string& path, Store& store, Durability durab
     if (what.rfind(path, 0) != 0) what = path + ": " + what;
     throw std::runtime_error(what);
   }
-  store_.setJournal(this);
+  store_->setJournal(this);
+}
+
+void SqliteStore::rebind(Store& fresh) {
+  if (fresh.size() != 0 || fresh.revision() != 0)
+    throw std::logic_error("SqliteStore::rebind needs an empty store");
+  store_->setJournal(nullptr);
+  inGroup_ = false;
+  store_ = &fresh;
+  load();
+  store_->setJournal(this);
 }
 
 SqliteStore::~SqliteStore() {
   try {
-    store_.setJournal(nullptr);  // writes an open group: the store in memory has its commits
+    store_->setJournal(nullptr);  // writes an open group: the store in memory has its commits
   } catch (...) {
   }
   if (db_) sqlite3_close(db_);
 }
 
+std::pair<Revision, std::int64_t> SqliteStore::databaseState() {
+  Statement rev(db_, "SELECT key, value FROM meta WHERE key IN ('revision', 'rules_epoch')");
+  Revision revision = 0;
+  std::int64_t epoch = 0;
+  while (rev.step()) {
+    if (rev.text(0) == "revision")
+      revision = std::stoull(rev.text(1));
+    else
+      epoch = std::stoll(rev.text(1));
+  }
+  return {revision, epoch};
+}
+
+bool SqliteStore::databaseMoved() {
+  return databaseState() != std::pair{knownRevision_, knownRulesEpoch_};
+}
+
+void SqliteStore::checkNotStale() {
+  const auto [revision, epoch] = databaseState();
+  if (revision == knownRevision_ && epoch == knownRulesEpoch_) return;
+  sqlite3_exec(db_, "ROLLBACK", nullptr, nullptr, nullptr);
+  throw StaleView(path_ + ": another process changed the database (revision " +
+                  std::to_string(revision) + ", this view has " + std::to_string(knownRevision_) +
+                  "): reload it and try again");
+}
+
 void SqliteStore::beginGroup() {
   exec("BEGIN IMMEDIATE");
+  checkNotStale();
   inGroup_ = true;
+}
+
+void SqliteStore::abortGroup() {
+  if (!inGroup_) return;
+  inGroup_ = false;
+  sqlite3_exec(db_, "ROLLBACK", nullptr, nullptr, nullptr);
+}
+
+void SqliteStore::setRuleFiles(std::vector<StoredRuleFile> files) {
+  if (!inGroup_) throw std::logic_error("SqliteStore::setRuleFiles needs an open commit group");
+  exec("DELETE FROM rule_files");
+  Statement put(db_,
+                "INSERT INTO rule_files(position, name, text, included) VALUES (?1, ?2, ?3, ?4)");
+  for (std::size_t i = 0; i < files.size(); ++i) {
+    put.bind(1, static_cast<std::int64_t>(i));
+    put.bind(2, files[i].name);
+    put.bind(3, files[i].text);
+    put.bind(4, std::int64_t{files[i].included});
+    put.run();
+  }
+  exec("UPDATE meta SET value = CAST(value AS INTEGER) + 1 WHERE key = 'rules_epoch'");
+  ++knownRulesEpoch_;
+  ruleFiles_ = std::move(files);
 }
 
 void SqliteStore::endGroup() {
@@ -155,7 +227,20 @@ void SqliteStore::exec(const char* sql) {
 }
 
 void SqliteStore::load() {
-  Dictionary& dict = store_.dictionary();
+  // One read transaction: the terms, triples and revision of one commit (in WAL mode a reader
+  // sees the database as of its first read, whatever writers do meanwhile).
+  exec("BEGIN");
+  try {
+    loadSnapshot();
+    exec("COMMIT");
+  } catch (...) {
+    sqlite3_exec(db_, "ROLLBACK", nullptr, nullptr, nullptr);
+    throw;
+  }
+}
+
+void SqliteStore::loadSnapshot() {
+  Dictionary& dict = store_->dictionary();
   Statement terms(db_, "SELECT id, kind, value, datatype, lang FROM terms ORDER BY id");
   while (terms.step()) {
     auto id = terms.integer(0);
@@ -192,17 +277,30 @@ void SqliteStore::load() {
   while (prefixes.step()) prefixMap.set(prefixes.text(0), prefixes.text(1));
   Statement rev(db_, "SELECT value FROM meta WHERE key = 'revision'");
   Revision revision = rev.step() ? std::stoull(rev.text(0)) : 0;
-  store_.restore(std::move(triples), std::move(derived), revision, std::move(prefixMap));
+  Statement epoch(db_, "SELECT value FROM meta WHERE key = 'rules_epoch'");
+  knownRulesEpoch_ = epoch.step() ? std::stoll(epoch.text(0)) : 0;
+  ruleFiles_.clear();
+  Statement rules(db_, "SELECT name, text, included FROM rule_files ORDER BY position");
+  while (rules.step()) ruleFiles_.push_back({rules.text(0), rules.text(1), rules.integer(2) != 0});
+  knownRevision_ = revision;
+  store_->restore(std::move(triples), std::move(derived), revision, std::move(prefixMap));
 }
 
 void SqliteStore::persist(const Store& store, const ChangeEvent& change) {
-  exec(inGroup_ ? "SAVEPOINT one_commit" : "BEGIN IMMEDIATE");
+  if (inGroup_) {
+    exec("SAVEPOINT one_commit");
+  } else {
+    exec("BEGIN IMMEDIATE");
+    checkNotStale();
+  }
   try {
     const Dictionary& dict = store.dictionary();
     if (change.firstNewTerm < dict.size()) {
+      // Plain INSERT: an id already taken means two views numbered terms apart (never silently
+      // replaced: a stale view is caught above).
       Statement put(db_,
-                    "INSERT OR REPLACE INTO terms(id, kind, value, datatype, lang) VALUES (?1, ?2, "
-                    "?3, ?4, ?5)");
+                    "INSERT INTO terms(id, kind, value, datatype, lang) VALUES (?1, ?2, ?3, ?4, "
+                    "?5)");
       std::string value;
       for (std::size_t id = change.firstNewTerm; id < dict.size(); ++id) {
         auto tid = static_cast<TermId>(id);
@@ -256,6 +354,7 @@ void SqliteStore::persist(const Store& store, const ChangeEvent& change) {
     rev.bind(1, std::to_string(change.revision));
     rev.run();
     exec(inGroup_ ? "RELEASE one_commit" : "COMMIT");
+    knownRevision_ = change.revision;
   } catch (...) {
     if (inGroup_)
       sqlite3_exec(db_, "ROLLBACK TO one_commit; RELEASE one_commit", nullptr, nullptr, nullptr);

@@ -99,7 +99,19 @@ CommitGroup::CommitGroup(Store& store) : store_(&store) {
 void CommitGroup::close() {
   if (!store_) return;
   Store* store = std::exchange(store_, nullptr);
-  if (--store->openGroups_ == 0 && store->journal_) store->journal_->endGroup();
+  if (--store->openGroups_ > 0) return;
+  const bool abandoned = std::exchange(store->groupAbandoned_, false);
+  if (!store->journal_) return;
+  if (abandoned)
+    store->journal_->abortGroup();
+  else
+    store->journal_->endGroup();
+}
+
+void CommitGroup::abandon() {
+  if (!store_) return;
+  store_->groupAbandoned_ = true;  // the outermost group, when it closes
+  close();
 }
 
 CommitGroup::~CommitGroup() {

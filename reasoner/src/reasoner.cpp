@@ -75,6 +75,7 @@ struct Reasoner::Impl {
     // gets one of the bound's size at once, on huge pages: no regrowth copies of millions of
     // conclusions, nor a page fault per 4 KiB of them.
     void maybeCompact() {
+      if ((++matches_ & 255) == 0) impl_.checkResources();
       if (items_.capacity() - items_.size() < kHeadroom && items_.capacity() < limit_ &&
           items_.size() >= kSmall)
         kb::detail::reserveHuge(items_, limit_ + kHeadroom);
@@ -100,7 +101,19 @@ struct Reasoner::Impl {
     static constexpr std::size_t kSmall = 1 << 14, kHeadroom = 64;
     std::vector<Triple> items_;
     std::size_t limit_ = 1 << 22;
+    std::size_t matches_ = 0;
   };
+
+  // Memory and interruption, asked every few hundred matches and every round.
+  void checkResources() const {
+    if (options.interrupt && options.interrupt->load(std::memory_order_relaxed))
+      throw ReasoningInterrupted("reasoning interrupted");
+    if (options.memoryLimitMB > 0 && kb::residentBytes() / (1024 * 1024) >= options.memoryLimitMB)
+      throw MemoryLimitExceeded(
+          "memory limit reached: the process holds more than " +
+          std::to_string(options.memoryLimitMB) +
+          " MB (a rule may build ever longer terms; --memory sets the limit)");
+  }
 
   void checkLimit(std::size_t derived) const {
     if (derived > options.maxDerived)
@@ -119,6 +132,7 @@ struct Reasoner::Impl {
     std::size_t added = 0;
     while (!delta.empty()) {
       ++rounds;
+      checkResources();
       TripleIndex deltaIndex;
       deltaIndex.assign(std::move(delta));
       Conclusions conclusions(*this, all);

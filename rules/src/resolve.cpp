@@ -22,7 +22,8 @@ namespace {
 
 class Resolver {
  public:
-  Resolver(RuleSet& out, std::vector<kb::Diagnostic>& errors) : out_(out), errors_(errors) {}
+  Resolver(RuleSet& out, std::vector<kb::Diagnostic>& errors, const IncludeReader& includes)
+      : out_(out), errors_(errors), includes_(includes) {}
 
   void document(std::string_view text, const std::string& name, const std::string& baseDir,
                 std::vector<std::string>& stack) {
@@ -67,15 +68,20 @@ class Resolver {
         return;
       }
     std::string text;
-    try {
-      text = kb::readFile(path.string());
-    } catch (const kb::InputError& e) {
-      error(d.iri.offset, "cannot include " + iri + ": " + e.diagnostics().front().message);
-      return;
+    if (auto given = includes_ ? includes_(path.string()) : std::nullopt) {
+      text = std::move(*given);
+    } else {
+      try {
+        text = kb::readFile(path.string());
+      } catch (const kb::InputError& e) {
+        error(d.iri.offset, "cannot include " + iri + ": " + e.diagnostics().front().message);
+        return;
+      }
     }
     stack.push_back(key);
     out_.files.push_back(path.string());
-    Resolver inner(out_, errors_);
+    out_.included.emplace_back(path.string(), text);
+    Resolver inner(out_, errors_, includes_);
     inner.document(text, path.string(), path.parent_path().string(), stack);
     stack.pop_back();
   }
@@ -233,6 +239,7 @@ class Resolver {
 
   RuleSet& out_;
   std::vector<kb::Diagnostic>& errors_;
+  const IncludeReader& includes_;
   std::string_view text_;
   std::string name_;
 };
@@ -240,7 +247,7 @@ class Resolver {
 }  // namespace
 
 RuleSet parseRuleText(std::string_view text, std::string_view name, const std::string& baseDir,
-                      const BuiltinCatalog& builtins) {
+                      const BuiltinCatalog& builtins, const IncludeReader& includes) {
   RuleSet out;
   out.prefixes = kb::PrefixMap::withStandardPrefixes();
   out.files.emplace_back(name);
@@ -249,7 +256,7 @@ RuleSet parseRuleText(std::string_view text, std::string_view name, const std::s
   std::error_code ec;
   auto self = fs::weakly_canonical(fs::path(std::string(name)), ec);
   stack.push_back(ec ? std::string(name) : self.string());
-  Resolver(out, errors).document(text, std::string(name), baseDir, stack);
+  Resolver(out, errors, includes).document(text, std::string(name), baseDir, stack);
   checkRules(out, builtins, errors);
   if (!errors.empty()) throw kb::InputError(std::move(errors));
   return out;

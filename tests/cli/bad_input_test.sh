@@ -59,6 +59,11 @@ out=$("$ontoplan" reason --rules chain.rules --data chain.ttl --max-derived 1000
 check "reason: a makeSkolem chain stops at the derivation limit" "3" "$rc"
 check "reason: the limit is named" "1" "$(grep -c 'derivation limit reached: more than 1000 derived triples' <<<"$out")"
 
+printf '@prefix ex: <http://ex.org/>.\n[d: (?x ex:v ?s) strConcat(?s, ?s, ?t) -> (?x ex:v ?t)]\n' > double.rules
+printf '@prefix ex: <http://ex.org/>.\nex:a ex:v "ab" .\n' > double.ttl
+out=$("$ontoplan" reason --rules double.rules --data double.ttl --memory 200 2>&1 >/dev/null); rc=$?
+check "reason: a rule that doubles a string stops at the memory limit" "3 ontoplan: memory limit reached: the process holds more than 200 MB (a rule may build ever longer terms; --memory sets the limit)" "$rc $out"
+
 d="$data/planner/rovers_domain.pddl"
 p="$data/planner/rovers_two.pddl"
 : > empty.pddl

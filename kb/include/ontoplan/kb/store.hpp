@@ -24,6 +24,8 @@ class CommitJournal {
   /// The commits persisted between these two calls reach the disk together (see CommitGroup).
   virtual void beginGroup() {}
   virtual void endGroup() {}
+  /// Discards the group's commits instead of writing them (see CommitGroup::abandon).
+  virtual void abortGroup() {}
 };
 
 /// A scope whose commits persist as one: while it is open the journal keeps every commit in one
@@ -39,6 +41,10 @@ class CommitGroup {
   CommitGroup(const CommitGroup&) = delete;
   CommitGroup& operator=(const CommitGroup&) = delete;
   void close();
+  /// Ends this group, and the outermost one when it closes, without writing: the journal drops
+  /// their commits. The store in memory keeps them (commits are applied one by one): the caller
+  /// replaces it with a fresh load.
+  void abandon();
 
  private:
   Store* store_;
@@ -168,6 +174,7 @@ class Store {
   std::size_t persistedTerms_ = 0;
   CommitJournal* journal_ = nullptr;
   std::size_t openGroups_ = 0;
+  bool groupAbandoned_ = false;  // a group in the open ones was abandoned
   std::vector<std::pair<SubscriptionId, Subscriber>> subscribers_;
   std::vector<std::pair<SubscriptionId, Subscriber>> hooks_;
   SubscriptionId nextSubscription_ = 1;

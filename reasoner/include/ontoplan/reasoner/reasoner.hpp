@@ -1,10 +1,12 @@
 #pragma once
 // Forward chaining over a store: materialisation, incremental maintenance, explanations.
+#include <atomic>
 #include <memory>
 #include <stdexcept>
 #include <string>
 #include <vector>
 
+#include "ontoplan/kb/memory.hpp"
 #include "ontoplan/kb/store.hpp"
 #include "ontoplan/reasoner/builtins.hpp"
 #include "ontoplan/rules/ast.hpp"
@@ -15,12 +17,27 @@ struct ReasonerOptions {
   /// Stops a closure that would grow past this many derived triples (makeSkolem chains can be
   /// infinite) with DerivationLimitExceeded.
   std::size_t maxDerived = 20'000'000;
+  /// Stops reasoning with MemoryLimitExceeded once the process holds this many MB (a rule that
+  /// doubles a string with strConcat passes any count of triples); 0: no limit.
+  std::size_t memoryLimitMB = kb::defaultMemoryLimitMB();
+  /// Set from elsewhere (another thread, a signal handler) to stop reasoning with
+  /// ReasoningInterrupted.
+  const std::atomic<bool>* interrupt = nullptr;
 };
 
-/// Thrown when the derivation limit is reached; the store is left as it was.
+/// Thrown when a limit stops reasoning (this class: the derivation limit); the store is left
+/// as it was.
 class DerivationLimitExceeded : public std::runtime_error {
  public:
   using std::runtime_error::runtime_error;
+};
+class MemoryLimitExceeded : public DerivationLimitExceeded {
+ public:
+  using DerivationLimitExceeded::DerivationLimitExceeded;
+};
+class ReasoningInterrupted : public DerivationLimitExceeded {
+ public:
+  using DerivationLimitExceeded::DerivationLimitExceeded;
 };
 
 struct ReasonerStats {

@@ -1,5 +1,7 @@
 #pragma once
 // Reading rule files in Apache Jena's rule syntax.
+#include <functional>
+#include <optional>
 #include <string>
 #include <string_view>
 
@@ -18,9 +20,14 @@ namespace ontoplan::rules {
 RuleSet parseRuleFile(const std::string& path,
                       const BuiltinCatalog& builtins = BuiltinCatalog::standard());
 
+/// Where an @include's text comes from: given the path the parser would read (relative ones
+/// joined to the including file's folder), its text, or nothing to read the file from disk.
+using IncludeReader = std::function<std::optional<std::string>(const std::string& path)>;
+
 /// The same for text; @include paths are relative to `baseDir`.
 RuleSet parseRuleText(std::string_view text, std::string_view name,
                       const std::string& baseDir = ".",
-                      const BuiltinCatalog& builtins = BuiltinCatalog::standard());
+                      const BuiltinCatalog& builtins = BuiltinCatalog::standard(),
+                      const IncludeReader& includes = {});
 
 }  // namespace ontoplan::rules
