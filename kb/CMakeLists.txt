@@ -5,6 +5,7 @@ find_package(SQLite3 REQUIRED)
 
 add_library(ontoplan_kb
   src/term.cpp
+  src/iri.cpp
   src/prefix_map.cpp
   src/dictionary.cpp
   src/triple_index.cpp

@@ -16,18 +16,24 @@ void addLoadCommand(CLI::App& app) {
   auto db = std::make_shared<std::string>();
   cmd->add_option("files", *files, "RDF files (.nt, .ttl)")->required()->check(CLI::ExistingFile);
   cmd->add_option("--db", *db, "SQLite database (created if missing)")->required();
-  cmd->callback([files, db] {
+  auto base = std::make_shared<std::string>();
+  cmd->add_option("--base", *base,
+                  "IRI that relative IRIs resolve against (default: each file's own file:// IRI)");
+  cmd->callback([files, db, base] {
     // One change: the triples and, where the database holds rules, what they derive. If
     // another process writes the database meanwhile, the load runs again on what it wrote.
-    knowledge::KnowledgeBase base(*db);
+    knowledge::KnowledgeBase knowledge(*db);
     std::size_t parsed = 0, added = 0;
-    base.change([&](kb::Store& store) {
+    std::vector<kb::Diagnostic> warnings;
+    knowledge.change([&](kb::Store& store) {
       kb::RdfLoader loader(store);
-      for (const auto& f : *files) loader.addFile(f);
+      for (const auto& f : *files) loader.addFile(f, std::nullopt, *base);
       parsed = loader.parsed();
+      warnings = loader.warnings();
       added = loader.commit().added.size();
     });
-    const auto& store = base.store();
+    for (const auto& w : warnings) std::cerr << "warning: " << w.format() << '\n';
+    const auto& store = knowledge.store();
     std::cout << "loaded " << parsed << " triples from " << files->size() << " file"
               << (files->size() == 1 ? "" : "s") << " (" << added << " new); " << *db << " holds "
               << store.size() << " triples at revision " << store.revision() << '\n';

@@ -221,11 +221,14 @@ void ReplSession::loadRules(const std::string& path) {
 void ReplSession::loadData(const std::string& path) {
   std::size_t a = store().graph(kb::Graph::Asserted).size();
   std::size_t d = store().graph(kb::Graph::Derived).size();
+  std::vector<kb::Diagnostic> warnings;
   kb_->change([&](kb::Store& s) {
     kb::RdfLoader loader(s);
     loader.addFile(path);
+    warnings = loader.warnings();
     loader.commit();
   });
+  for (const auto& w : warnings) err_ << "warning: " << w.format() << '\n';
   out_ << "loaded " << path << ": ";
   printChange(a, d);
 }

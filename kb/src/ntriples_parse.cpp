@@ -75,6 +75,40 @@ class LineParser {
     throw SyntaxError{at, std::move(msg)};
   }
 
+  // The code point of the \u or \U escape whose letter is raw[u] (raw starts at `base` in the
+  // line): two \u surrogates in a row (UTF-16's way to write one character) are one code
+  // point; a lone surrogate, or a code point past U+10FFFF, is an error. Returns how many
+  // characters after the letter it took.
+  std::size_t escapedCodePoint(std::string_view raw, std::size_t u, std::size_t base,
+                               std::uint32_t& cp) const {
+    const std::size_t at = base + u - 1;  // the backslash
+    auto hex = [&](std::size_t from, std::size_t n) {
+      if (from + n > raw.size()) failAt(at, "truncated \\u escape");
+      std::uint32_t v = 0;
+      for (std::size_t k = 0; k < n; ++k) {
+        int h = hexValue(raw[from + k]);
+        if (h < 0) failAt(at, "bad hex digit in \\u escape");
+        v = v * 16 + static_cast<std::uint32_t>(h);
+      }
+      return v;
+    };
+    const std::size_t n = raw[u] == 'u' ? 4 : 8;
+    cp = hex(u + 1, n);
+    if (cp >= 0xD800 && cp <= 0xDBFF && n == 4 && u + 11 <= raw.size() && raw[u + 5] == '\\' &&
+        raw[u + 6] == 'u') {
+      const std::uint32_t low = hex(u + 7, 4);
+      if (low >= 0xDC00 && low <= 0xDFFF) {
+        cp = 0x10000 + ((cp - 0xD800) << 10) + (low - 0xDC00);
+        return n + 6;
+      }
+    }
+    if (cp >= 0xD800 && cp <= 0xDFFF)
+      failAt(at,
+             "\\" + std::string(raw.substr(u, n + 1)) + " is a lone surrogate, not a character");
+    if (cp > 0x10FFFF) failAt(at, "code point out of range");
+    return n;
+  }
+
   // '<' IRI '>' ; returns the IRI text (unescaped).
   std::string_view iri(std::string& scratch) {
     std::size_t start = pos_;
@@ -107,17 +141,9 @@ class LineParser {
         std::size_t at = begin + i;
         if (i + 1 >= raw.size() || (raw[i + 1] != 'u' && raw[i + 1] != 'U'))
           failAt(at, "only \\u and \\U escapes are allowed in IRIs");
-        std::size_t n = raw[i + 1] == 'u' ? 4 : 8;
         std::uint32_t cp = 0;
-        if (i + 2 + n > raw.size()) failAt(at, "truncated \\u escape in IRI");
-        for (std::size_t k = 0; k < n; ++k) {
-          int h = hexValue(raw[i + 2 + k]);
-          if (h < 0) failAt(at, "bad hex digit in \\u escape");
-          cp = cp * 16 + static_cast<std::uint32_t>(h);
-        }
-        if (cp > 0x10FFFF) failAt(at, "code point out of range");
+        i += 1 + escapedCodePoint(raw, i + 1, begin, cp);  // i: the backslash
         appendUtf8(scratch, cp);
-        i += 1 + n;
       }
       value = scratch;
     }
@@ -212,17 +238,9 @@ class LineParser {
           break;
         case 'u':
         case 'U': {
-          std::size_t n = e == 'u' ? 4 : 8;
-          if (i + n >= raw.size()) failAt(at, "truncated \\u escape");
           std::uint32_t cp = 0;
-          for (std::size_t k = 1; k <= n; ++k) {
-            int h = hexValue(raw[i + k]);
-            if (h < 0) failAt(at, "bad hex digit in \\u escape");
-            cp = cp * 16 + static_cast<std::uint32_t>(h);
-          }
-          if (cp > 0x10FFFF) failAt(at, "code point out of range");
+          i += escapedCodePoint(raw, i, begin, cp);  // i: the letter
           appendUtf8(scratch, cp);
-          i += n;
           break;
         }
         default:

@@ -1,9 +1,13 @@
 #include <algorithm>
+#include <cctype>
+#include <cstring>
+#include <filesystem>
 
 #include "ontoplan/kb/file_contents.hpp"
 #include "ontoplan/kb/huge_pages.hpp"
 
 #include "ontoplan/kb/rdf_io.hpp"
+#include "ontoplan/kb/vocabulary.hpp"
 
 namespace ontoplan::kb {
 
@@ -34,7 +38,26 @@ std::string RdfLoader::nextBlankPrefix() {
   return "r" + std::to_string(store_.revision() + 1) + "d" + std::to_string(++documents_) + "_";
 }
 
-void RdfLoader::addFile(const std::string& path, std::optional<RdfSyntax> syntax) {
+std::string fileIri(const std::string& path) {
+  std::error_code ec;
+  std::string abs = std::filesystem::absolute(path, ec).lexically_normal().string();
+  if (ec) abs = path;
+  std::string out = "file://";
+  const char* hex = "0123456789ABCDEF";
+  for (unsigned char c : abs) {
+    if (std::isalnum(c) || std::strchr("/-._~!$&'()*+,;=:@", c)) {
+      out += static_cast<char>(c);
+    } else {
+      out += '%';
+      out += hex[c >> 4];
+      out += hex[c & 15];
+    }
+  }
+  return out;
+}
+
+void RdfLoader::addFile(const std::string& path, std::optional<RdfSyntax> syntax,
+                        std::string base) {
   if (!syntax) syntax = syntaxForPath(path);
   if (!syntax) {
     errors_.push_back({path, 0, 0, "unknown RDF syntax (expected a .nt or .ttl file name)"});
@@ -42,24 +65,81 @@ void RdfLoader::addFile(const std::string& path, std::optional<RdfSyntax> syntax
   }
   try {
     FileContents text(path);
-    addText(text.view(), *syntax, path);
+    addText(text.view(), *syntax, path, base.empty() ? fileIri(path) : std::move(base));
   } catch (const InputError& e) {
     errors_.insert(errors_.end(), e.diagnostics().begin(), e.diagnostics().end());
   }
 }
 
-void RdfLoader::addText(std::string_view text, RdfSyntax syntax, std::string_view name) {
+void RdfLoader::addText(std::string_view text, RdfSyntax syntax, std::string_view name,
+                        std::string base) {
   // RDF text is UTF-8; an ill-formed byte is an error here rather than a hazard later (serd's
   // writer reads past its buffer on one).
   if (auto bad = firstInvalidUtf8(text); bad != std::string_view::npos) {
     errors_.push_back(diagnosticAt(name, text, bad, "invalid UTF-8"));
     return;
   }
+  const std::size_t first = triples_.size();
   detail::reserveHuge(triples_, triples_.size() + text.size() / 90);  // ~100 bytes a line
-  ParseTarget target{store_.dictionary(), triples_, &prefixes_, nextBlankPrefix()};
+  ParseTarget target{store_.dictionary(), triples_, &prefixes_, nextBlankPrefix(), std::move(base)};
   auto errs = syntax == RdfSyntax::NTriples ? parseNTriples(text, name, target)
                                             : parseTurtle(text, name, target);
   errors_.insert(errors_.end(), errs.begin(), errs.end());
+  if (!errs.empty()) return;
+  // Ill-typed literals load as written; say where (the first place the lexical form is quoted).
+  const Dictionary& dict = store_.dictionary();
+  std::vector<TermId> reported;
+  for (std::size_t i = first; i < triples_.size() && warnings_.size() < 20; ++i) {
+    const TermId o = triples_[i].o;
+    if (dict.kind(o) != TermKind::Literal ||
+        std::find(reported.begin(), reported.end(), o) != reported.end())
+      continue;
+    const std::string_view dt = dict.datatype(o);
+    std::string lexical;
+    dict.appendValue(o, lexical);
+    if (validLexicalForm(lexical, dt)) continue;
+    reported.push_back(o);
+    std::size_t at = std::string_view::npos;
+    for (char q : {'"', '\''})
+      if (at == std::string_view::npos) at = text.find(q + lexical + q);
+    const std::string message =
+        "\"" + lexical + "\" is not a valid <" + std::string(dt) + "> (kept as written)";
+    warnings_.push_back(at == std::string_view::npos ? Diagnostic{std::string(name), 0, 0, message}
+                                                     : diagnosticAt(name, text, at, message));
+  }
+}
+
+bool validLexicalForm(std::string_view s, std::string_view dt) {
+  auto digits = [&](std::size_t& i) {
+    const std::size_t from = i;
+    while (i < s.size() && std::isdigit(static_cast<unsigned char>(s[i]))) ++i;
+    return i - from;
+  };
+  std::size_t i = 0;
+  auto sign = [&] {
+    if (i < s.size() && (s[i] == '+' || s[i] == '-')) ++i;
+  };
+  if (dt == vocab::kXsdBoolean) return s == "true" || s == "false" || s == "1" || s == "0";
+  if (dt == vocab::kXsdInteger) {
+    sign();
+    return digits(i) > 0 && i == s.size();
+  }
+  const bool isDouble = dt == vocab::kXsdDouble || dt == "http://www.w3.org/2001/XMLSchema#float";
+  if (dt != vocab::kXsdDecimal && !isDouble) return true;
+  if (isDouble && (s == "INF" || s == "-INF" || s == "+INF" || s == "NaN")) return true;
+  sign();
+  std::size_t n = digits(i);
+  if (i < s.size() && s[i] == '.') {
+    ++i;
+    n += digits(i);
+  }
+  if (n == 0) return false;
+  if (isDouble && i < s.size() && (s[i] == 'e' || s[i] == 'E')) {
+    ++i;
+    sign();
+    if (digits(i) == 0) return false;
+  }
+  return i == s.size();
 }
 
 ChangeEvent RdfLoader::commit() {

@@ -1,6 +1,6 @@
-#include <serd/serd.h>
-
 #include <algorithm>
+#include <cctype>
+#include <cstdio>
 #include <ostream>
 
 #include "ontoplan/kb/rdf_io.hpp"
@@ -53,61 +53,197 @@ void writeNTriples(const Store& store, std::ostream& out, std::optional<Graph> g
 
 namespace {
 
-std::size_t ostreamSink(const void* buf, std::size_t len, void* stream) {
-  static_cast<std::ostream*>(stream)->write(static_cast<const char*>(buf),
-                                            static_cast<std::streamsize>(len));
-  return len;
+bool isAlnum(char c) {
+  return std::isalnum(static_cast<unsigned char>(c)) != 0;
 }
 
-const std::uint8_t* u8(const std::string& s) {
-  return reinterpret_cast<const std::uint8_t*>(s.c_str());
+// Whether `lexical` reads back as a bare Turtle number or boolean of this datatype (INTEGER,
+// DECIMAL, DOUBLE, true/false): only then may it be written unquoted.
+bool bareForm(std::string_view lexical, std::string_view datatype) {
+  auto digits = [](std::string_view s, std::size_t& i) {
+    const std::size_t from = i;
+    while (i < s.size() && std::isdigit(static_cast<unsigned char>(s[i]))) ++i;
+    return i - from;
+  };
+  std::size_t i = 0;
+  if (datatype == vocab::kXsdBoolean) return lexical == "true" || lexical == "false";
+  if (i < lexical.size() && (lexical[i] == '+' || lexical[i] == '-')) ++i;
+  if (datatype == vocab::kXsdInteger) return digits(lexical, i) > 0 && i == lexical.size();
+  if (datatype == vocab::kXsdDecimal) {
+    digits(lexical, i);
+    if (i >= lexical.size() || lexical[i] != '.') return false;
+    ++i;
+    return digits(lexical, i) > 0 && i == lexical.size();
+  }
+  if (datatype == vocab::kXsdDouble) {
+    const std::size_t whole = digits(lexical, i);
+    std::size_t fraction = 0;
+    if (i < lexical.size() && lexical[i] == '.') {
+      ++i;
+      fraction = digits(lexical, i);
+    }
+    if (whole + fraction == 0 || i >= lexical.size() || (lexical[i] != 'e' && lexical[i] != 'E'))
+      return false;
+    ++i;
+    if (i < lexical.size() && (lexical[i] == '+' || lexical[i] == '-')) ++i;
+    return digits(lexical, i) > 0 && i == lexical.size();
+  }
+  return false;
 }
+
+// A local name that needs no escape in a prefixed name (a conservative subset of PN_LOCAL).
+bool plainLocalName(std::string_view local) {
+  if (local.empty()) return true;
+  if (!isAlnum(local.front()) && local.front() != '_') return false;
+  if (local.back() == '.') return false;
+  for (char c : local)
+    if (!isAlnum(c) && c != '_' && c != '-' && c != '.') return false;
+  return true;
+}
+
+// A prefix name every Turtle reader takes (ASCII: serd refuses some of PN_PREFIX's
+// non-ASCII characters, such as U+00B7); others are not used in the export.
+bool plainPrefix(std::string_view prefix) {
+  if (prefix.empty()) return true;
+  if (!std::isalpha(static_cast<unsigned char>(prefix.front())) || prefix.back() == '.')
+    return false;
+  for (char c : prefix)
+    if (!isAlnum(c) && c != '_' && c != '-' && c != '.') return false;
+  return true;
+}
+
+void appendString(std::string& out, std::string_view text) {
+  out += '"';
+  for (char c : text) {
+    switch (c) {
+      case '"':
+        out += "\\\"";
+        break;
+      case '\\':
+        out += "\\\\";
+        break;
+      case '\n':
+        out += "\\n";
+        break;
+      case '\r':
+        out += "\\r";
+        break;
+      case '\t':
+        out += "\\t";
+        break;
+      default:
+        if (static_cast<unsigned char>(c) < 0x20 || c == 0x7f) {
+          char buf[8];
+          std::snprintf(buf, sizeof buf, "\\u%04X", static_cast<unsigned char>(c));
+          out += buf;
+        } else {
+          out += c;
+        }
+    }
+  }
+  out += '"';
+}
+
+/// Writes terms as Turtle: prefixed names where a prefix covers an IRI and the rest is a
+/// plain local name, bare numbers and booleans only where their lexical form reads back as one.
+class TurtleTerms {
+ public:
+  TurtleTerms(const Dictionary& dict, const PrefixMap& prefixes) : dict_(dict) {
+    for (const auto& [prefix, iri] : prefixes.entries())
+      if (plainPrefix(prefix)) namespaces_.emplace_back(iri, prefix);
+    // The longest namespace first: the most specific prefix wins.
+    std::sort(namespaces_.begin(), namespaces_.end(), [](const auto& a, const auto& b) {
+      return a.first.size() != b.first.size() ? a.first.size() > b.first.size() : a < b;
+    });
+  }
+
+  void iri(std::string& out, std::string_view iri) const {
+    for (const auto& [ns, prefix] : namespaces_)
+      if (iri.starts_with(ns) && plainLocalName(iri.substr(ns.size()))) {
+        out += prefix;
+        out += ':';
+        out += iri.substr(ns.size());
+        return;
+      }
+    out += Term::iri(std::string(iri)).toNTriples();
+  }
+
+  void term(std::string& out, TermId id) const {
+    switch (dict_.kind(id)) {
+      case TermKind::Iri: {
+        std::string value;
+        dict_.appendValue(id, value);
+        iri(out, value);
+        return;
+      }
+      case TermKind::Blank:
+        out += dict_.toNTriples(id);
+        return;
+      case TermKind::Literal: {
+        std::string lexical;
+        dict_.appendValue(id, lexical);
+        const std::string_view lang = dict_.lang(id), dt = dict_.datatype(id);
+        if (lang.empty() && bareForm(lexical, dt)) {
+          out += lexical;
+          return;
+        }
+        appendString(out, lexical);
+        if (!lang.empty()) {
+          out += '@';
+          out += lang;
+        } else if (dt != vocab::kXsdString) {
+          out += "^^";
+          iri(out, dt);
+        }
+        return;
+      }
+    }
+  }
+
+ private:
+  const Dictionary& dict_;
+  std::vector<std::pair<std::string, std::string>> namespaces_;  // IRI, prefix
+};
 
 }  // namespace
 
 void writeTurtle(const Store& store, std::ostream& out) {
   const Dictionary& dict = store.dictionary();
-  SerdEnv* env = serd_env_new(nullptr);
-  SerdWriter* writer = serd_writer_new(
-      SERD_TURTLE, static_cast<SerdStyle>(SERD_STYLE_ABBREVIATED | SERD_STYLE_CURIED), env, nullptr,
-      ostreamSink, &out);
+  std::string text;
+  bool declared = false;
   for (const auto& [prefix, iri] : store.prefixes().entries()) {
-    SerdNode name = serd_node_from_string(SERD_LITERAL, u8(prefix));
-    SerdNode uri = serd_node_from_string(SERD_URI, u8(iri));
-    serd_writer_set_prefix(writer, &name, &uri);
+    if (!plainPrefix(prefix)) continue;
+    out << "@prefix " << prefix << ": " << Term::iri(iri).toNTriples() << " .\n";
+    declared = true;
   }
-  std::string sv, pv, ov, dt, lang;
-  auto node = [&](TermId id, std::string& buf) {
-    buf.clear();
-    dict.appendValue(id, buf);
-    switch (dict.kind(id)) {
-      case TermKind::Iri:
-        return serd_node_from_string(SERD_URI, u8(buf));
-      case TermKind::Blank:
-        return serd_node_from_string(SERD_BLANK, u8(buf));
-      case TermKind::Literal:
-        return serd_node_from_string(SERD_LITERAL, u8(buf));
+  if (declared) out << '\n';
+  const TurtleTerms terms(dict, store.prefixes());
+  const TermId rdfType = dict.find(Term::iri(std::string(vocab::kRdfType))).value_or(kNoTerm);
+  const auto triples = sortedForExport(store);
+  for (std::size_t i = 0; i < triples.size(); ++i) {
+    const Triple& t = triples[i];
+    text.clear();
+    const bool sameSubject = i > 0 && triples[i - 1].s == t.s;
+    const bool samePredicate = sameSubject && triples[i - 1].p == t.p;
+    if (!sameSubject) {
+      terms.term(text, t.s);
+      text += ' ';
+    } else if (samePredicate) {
+      text += ", ";
+    } else {
+      text += " ;\n    ";
     }
-    return SERD_NODE_NULL;
-  };
-  for (const auto& t : sortedForExport(store)) {
-    SerdNode s = node(t.s, sv), p = node(t.p, pv), o = node(t.o, ov);
-    SerdNode dtNode = SERD_NODE_NULL, langNode = SERD_NODE_NULL;
-    if (dict.kind(t.o) == TermKind::Literal) {
-      lang = std::string(dict.lang(t.o));
-      dt = std::string(dict.datatype(t.o));
-      if (!lang.empty()) {
-        langNode = serd_node_from_string(SERD_LITERAL, u8(lang));
-      } else if (dt != vocab::kXsdString) {
-        dtNode = serd_node_from_string(SERD_URI, u8(dt));
-      }
+    if (!samePredicate) {
+      if (t.p == rdfType)
+        text += 'a';
+      else
+        terms.term(text, t.p);
+      text += ' ';
     }
-    serd_writer_write_statement(writer, 0, nullptr, &s, &p, &o, dtNode.buf ? &dtNode : nullptr,
-                                langNode.buf ? &langNode : nullptr);
+    terms.term(text, t.o);
+    if (i + 1 == triples.size() || triples[i + 1].s != t.s) text += " .\n";
+    out << text;
   }
-  serd_writer_finish(writer);
-  serd_writer_free(writer);
-  serd_env_free(env);
   out.flush();
 }
 

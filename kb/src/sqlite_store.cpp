@@ -102,7 +102,17 @@ SqliteStore::SqliteStore(const std::string& path, Store& store, Durability durab
   // in WAL mode.
   sqlite3_busy_timeout(db_, 60000);
   try {
-    exec("PRAGMA journal_mode=WAL");
+    // Switching a new file to WAL needs it unlocked, and SQLite's busy handler does not wait
+    // for that: while another process creates the same database, try again.
+    for (int attempt = 0;; ++attempt) {
+      char* err = nullptr;
+      const int rc = sqlite3_exec(db_, "PRAGMA journal_mode=WAL", nullptr, nullptr, &err);
+      sqlite3_free(err);
+      if (rc == SQLITE_OK) break;
+      if ((rc != SQLITE_BUSY && rc != SQLITE_LOCKED) || attempt >= 6000)
+        throw std::runtime_error(std::string("sqlite: ") + sqlite3_errmsg(db_));
+      sqlite3_sleep(10);
+    }
     exec(durability == Durability::Full ? "PRAGMA synchronous=FULL" : "PRAGMA synchronous=NORMAL");
     // The schema is written only when it is missing or old: opening to read takes no lock.
     int version = 0;

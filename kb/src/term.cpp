@@ -4,6 +4,7 @@
 #include <charconv>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 
 #include "ontoplan/kb/vocabulary.hpp"
 
@@ -214,7 +215,16 @@ std::string Term::toNTriples() const {
     case TermKind::Iri:
       out.reserve(value.size() + 2);
       out += '<';
-      out += value;
+      for (char c : value) {
+        // What IRIREF does not allow as it is (a \u escape may have given it) is escaped.
+        if (static_cast<unsigned char>(c) <= 0x20 || std::strchr("<>\"{}|^`\\", c)) {
+          char buf[8];
+          std::snprintf(buf, sizeof buf, "\\u%04X", static_cast<unsigned char>(c));
+          out += buf;
+        } else {
+          out += c;
+        }
+      }
       out += '>';
       break;
     case TermKind::Blank:

@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <cstring>
 
+#include "ontoplan/kb/iri.hpp"
 #include "ontoplan/kb/limits.hpp"
 #include "ontoplan/kb/rdf_parse.hpp"
 
@@ -17,10 +18,11 @@ struct TurtleSink {
   std::string_view text;
   std::string fileName;
   ParseTarget* target;
-  SerdEnv* env;
+  SerdEnv* env;  // the document's prefixes (namespaces resolved here), no base
   std::vector<Diagnostic> errors;
   std::size_t maxErrors;
   std::string scratch;
+  std::string base;  // the current base IRI (RFC 3986 resolution is ours, not serd's)
 
   std::string nodeString(const SerdNode* n) {
     return std::string(reinterpret_cast<const char*>(n->buf), n->n_bytes);
@@ -29,7 +31,7 @@ struct TurtleSink {
   // Position of the first use of `curie` in the text, for the unknown-prefix message.
   Diagnostic locate(const std::string& token, std::string message) {
     for (std::size_t from = 0; (from = text.find(token, from)) != std::string_view::npos; ++from) {
-      bool boundary = from == 0 || std::strchr(" \t\r\n;,([{", text[from - 1]) != nullptr;
+      bool boundary = from == 0 || std::strchr(" \t\r\n;,([{^", text[from - 1]) != nullptr;
       if (boundary) return diagnosticAt(fileName, text, from, std::move(message));
     }
     return Diagnostic{fileName, 0, 0, std::move(message)};
@@ -37,8 +39,17 @@ struct TurtleSink {
 
   // Expands a URI or CURIE node to an absolute IRI; records an error and returns false if not.
   bool expand(const SerdNode* n, std::string& out) {
-    if (n->type == SERD_URI && serd_uri_string_has_scheme(n->buf)) {
-      out.assign(reinterpret_cast<const char*>(n->buf), n->n_bytes);
+    if (n->type == SERD_URI) {
+      const std::string ref = nodeString(n);
+      if (hasScheme(ref)) {
+        out = ref;
+        return true;
+      }
+      if (base.empty()) {
+        errors.push_back(locate("<" + ref + ">", "relative IRI <" + ref + "> with no base"));
+        return false;
+      }
+      out = resolveIri(base, ref);
       return true;
     }
     SerdNode full = serd_env_expand_node(env, n);
@@ -92,19 +103,21 @@ struct TurtleSink {
 
 SerdStatus onBase(void* handle, const SerdNode* uri) {
   auto* sink = static_cast<TurtleSink*>(handle);
-  return serd_env_set_base_uri(sink->env, uri);
+  std::string iri;
+  if (!sink->expand(uri, iri)) return SERD_SUCCESS;  // the error is recorded
+  sink->base = std::move(iri);
+  return SERD_SUCCESS;
 }
 
 SerdStatus onPrefix(void* handle, const SerdNode* name, const SerdNode* uri) {
   auto* sink = static_cast<TurtleSink*>(handle);
-  SerdStatus st = serd_env_set_prefix(sink->env, name, uri);
-  if (st == SERD_SUCCESS && sink->target->prefixes) {
-    SerdNode full = serd_env_expand_node(sink->env, uri);
-    std::string iri = full.buf ? std::string(reinterpret_cast<const char*>(full.buf), full.n_bytes)
-                               : sink->nodeString(uri);
-    if (full.buf) serd_node_free(&full);
+  std::string iri;
+  if (!sink->expand(uri, iri)) return SERD_SUCCESS;
+  SerdNode resolved = serd_node_from_substring(
+      SERD_URI, reinterpret_cast<const std::uint8_t*>(iri.data()), iri.size());
+  SerdStatus st = serd_env_set_prefix(sink->env, name, &resolved);
+  if (st == SERD_SUCCESS && sink->target->prefixes)
     sink->target->prefixes->set(sink->nodeString(name), iri);
-  }
   return st;
 }
 
@@ -141,40 +154,106 @@ SerdStatus onError(void* handle, const SerdError* error) {
   return SERD_SUCCESS;
 }
 
-/// Where blank-node property lists and collections first nest deeper than `limit` (serd reads
-/// them recursively), outside strings, IRIs and comments; npos when they do not.
-std::size_t tooDeepAt(std::string_view text, std::size_t limit) {
+/// What a pass over the text finds before serd reads it: where blank-node property lists and
+/// collections first nest deeper than the limit (serd reads them recursively); the first
+/// numeric escape that is no character (a lone UTF-16 surrogate such as \uD800, or past
+/// U+10FFFF: serd takes them); the first NUL byte outside a string (inside one it is a
+/// character, and is handed to serd escaped). Strings, IRIs and comments are skipped as
+/// Turtle reads them.
+struct Scan {
+  std::size_t tooDeep = std::string_view::npos, badEscape = std::string_view::npos,
+              strayNul = std::string_view::npos;
+  std::string escapeError;
+};
+
+int hexDigit(char c) {
+  if (c >= '0' && c <= '9') return c - '0';
+  if (c >= 'a' && c <= 'f') return c - 'a' + 10;
+  if (c >= 'A' && c <= 'F') return c - 'A' + 10;
+  return -1;
+}
+
+// A \u or \U escape at text[i] (the backslash): its code point, or -1 when malformed (serd
+// reports those itself).
+long escapedCodePoint(std::string_view text, std::size_t i, std::size_t& length) {
+  const std::size_t n = text[i + 1] == 'u' ? 4 : 8;
+  length = 2 + n;
+  if (i + 2 + n > text.size()) return -1;
+  long v = 0;
+  for (std::size_t k = 0; k < n; ++k) {
+    const int h = hexDigit(text[i + 2 + k]);
+    if (h < 0) return -1;
+    v = v * 16 + h;
+  }
+  return v;
+}
+
+void checkEscape(std::string_view text, std::size_t& i, Scan& scan) {
+  if (i + 1 >= text.size()) return;
+  const char e = text[i + 1];
+  if (e != 'u' && e != 'U') {
+    ++i;  // an escaped character: skip it (an escaped backslash ends here)
+    return;
+  }
+  std::size_t length = 0;
+  const long cp = escapedCodePoint(text, i, length);
+  if (cp >= 0xD800 && cp <= 0xDBFF && e == 'u' && text.substr(i + length, 2) == "\\u") {
+    std::size_t next = 0;
+    const long low = escapedCodePoint(text, i + length, next);
+    if (low >= 0xDC00 && low <= 0xDFFF) {  // a pair: one character
+      i += length + next - 1;
+      return;
+    }
+  }
+  if (scan.badEscape == std::string_view::npos && cp >= 0 &&
+      ((cp >= 0xD800 && cp <= 0xDFFF) || cp > 0x10FFFF)) {
+    scan.badEscape = i;
+    scan.escapeError = std::string(text.substr(i, length)) +
+                       (cp > 0x10FFFF ? " is past U+10FFFF" : " is a lone surrogate") +
+                       ", not a character";
+  }
+  i += length - 1;
+}
+
+Scan scanText(std::string_view text, std::size_t limit) {
+  Scan scan;
   std::size_t depth = 0;
   for (std::size_t i = 0; i < text.size(); ++i) {
     const char c = text[i];
     if (c == '#') {  // a comment to the end of the line
       while (i < text.size() && text[i] != '\n') ++i;
     } else if (c == '<') {  // an IRI
-      while (i + 1 < text.size() && text[i + 1] != '>' && text[i + 1] != '\n') ++i;
+      while (i + 1 < text.size() && text[i + 1] != '>' && text[i + 1] != '\n') {
+        ++i;
+        if (text[i] == '\\') checkEscape(text, i, scan);
+      }
     } else if (c == '"' || c == '\'') {
       const bool longString = text.substr(i, 3) == std::string(3, c);
       const std::string_view close = longString ? std::string_view(&text[i], 3) : text.substr(i, 1);
       i += longString ? 3 : 1;
       while (i < text.size() && text.substr(i, close.size()) != close) {
-        if (text[i] == '\\' && i + 1 < text.size()) ++i;  // an escaped character
+        if (text[i] == '\\') checkEscape(text, i, scan);
         if (!longString && text[i] == '\n') break;
         ++i;
       }
       i += close.size() - 1;
     } else if (c == '[' || c == '(') {
-      if (++depth > limit) return i;
+      if (++depth > limit && scan.tooDeep == std::string_view::npos) scan.tooDeep = i;
     } else if ((c == ']' || c == ')') && depth > 0) {
       --depth;
+    } else if (c == '\0' && scan.strayNul == std::string_view::npos) {
+      scan.strayNul = i;
     }
   }
-  return std::string_view::npos;
+  return scan;
 }
 
 }  // namespace
 
 std::vector<Diagnostic> parseTurtle(std::string_view text, std::string_view fileName,
                                     ParseTarget target, std::size_t maxErrors) {
-  TurtleSink sink{text, std::string(fileName), &target, serd_env_new(nullptr), {}, maxErrors, {}};
+  TurtleSink sink{
+      text, std::string(fileName), &target, serd_env_new(nullptr), {}, maxErrors, {}, target.base};
   SerdReader* reader =
       serd_reader_new(SERD_TURTLE, &sink, nullptr, onBase, onPrefix, onStatement, nullptr);
   serd_reader_set_strict(reader, true);
@@ -185,17 +264,26 @@ std::vector<Diagnostic> parseTurtle(std::string_view text, std::string_view file
   // serd applies the blank prefix itself; do not apply it twice.
   target.blankPrefix.clear();
 
-  const std::size_t deep = tooDeepAt(text, maxNesting());
-  const std::size_t nul = text.find('\0');
-  if (deep != std::string_view::npos) {
-    sink.errors.push_back(diagnosticAt(sink.fileName, text, deep,
+  const Scan scan = scanText(text, maxNesting());
+  if (scan.tooDeep != std::string_view::npos) {
+    sink.errors.push_back(diagnosticAt(sink.fileName, text, scan.tooDeep,
                                        "blank nodes and collections nest deeper than " +
                                            std::to_string(maxNesting()) + " (--max-nesting)"));
-  } else if (nul != std::string_view::npos) {
-    sink.errors.push_back(
-        diagnosticAt(sink.fileName, text, nul, "NUL byte in input (binary file?)"));
+  } else if (scan.badEscape != std::string_view::npos) {
+    sink.errors.push_back(diagnosticAt(sink.fileName, text, scan.badEscape, scan.escapeError));
+  } else if (scan.strayNul != std::string_view::npos) {
+    sink.errors.push_back(diagnosticAt(sink.fileName, text, scan.strayNul,
+                                       "NUL byte outside a string (binary file?)"));
   } else {
-    std::string copy(text);  // serd reads a NUL-terminated string
+    // serd stops at a NUL: one inside a string (Turtle allows it) is given to it escaped.
+    std::string copy;
+    copy.reserve(text.size());
+    for (char c : text) {
+      if (c == '\0')
+        copy += "\\u0000";
+      else
+        copy += c;
+    }
     FILE* f = fmemopen(copy.data(), copy.size(), "r");
     if (f) {
       SerdStatus st = serd_reader_read_file_handle(

@@ -3,6 +3,7 @@
 #include <sstream>
 
 #include "ontoplan/kb/diagnostic.hpp"
+#include "ontoplan/kb/iri.hpp"
 #include "ontoplan/kb/rdf_io.hpp"
 
 using namespace ontoplan::kb;
@@ -201,4 +202,93 @@ TEST(RdfIo, InvalidUtf8IsRejectedWithItsPosition) {
   EXPECT_EQ(firstInvalidUtf8("x\xed\xa0\x80"), 1u);     // a surrogate
   EXPECT_EQ(firstInvalidUtf8("0123456789\x80"), 10u);   // stray continuation byte
   EXPECT_EQ(firstInvalidUtf8("\xf4\x90\x80\x80"), 0u);  // beyond U+10FFFF
+}
+
+// Relative IRIs were stored as written (<a>) and exported so: invalid N-Triples.
+TEST(RdfIo, RelativeIrisResolveAgainstTheBaseByRfc3986) {
+  Store s;
+  RdfLoader loader(s);
+  loader.addText(
+      "<a> <http://ex.org/p> <../b/./c?q#f> .\n@base <http://other.org/x/> .\n"
+      "<#frag> <http://ex.org/p> <//host/y> .\n@prefix r: <rel/> .\nr:z <http://ex.org/p> <> .\n",
+      RdfSyntax::Turtle, "rel.ttl", "http://ex.org/dir/doc.ttl");
+  loader.commit();
+  EXPECT_EQ(ntriples(s),
+            "<http://ex.org/dir/a> <http://ex.org/p> <http://ex.org/b/c?q#f> .\n"
+            "<http://other.org/x/#frag> <http://ex.org/p> <http://host/y> .\n"
+            "<http://other.org/x/rel/z> <http://ex.org/p> <http://other.org/x/> .\n");
+  EXPECT_EQ(resolveIri("http://a/b/c/d;p?q", "../../../g"), "http://a/g");  // RFC 3986 5.4.2
+  EXPECT_EQ(resolveIri("http://a/b/c/d;p?q", "g;x=1/../y"), "http://a/b/c/y");
+  EXPECT_EQ(resolveIri("http://a/b/c/d;p?q", "?y"), "http://a/b/c/d;p?y");
+  EXPECT_EQ(resolveIri("http://a/b/c/d;p?q", "#s"), "http://a/b/c/d;p?q#s");
+  // A file's own IRI is the default base.
+  Store f;
+  loadText(f, "", RdfSyntax::Turtle, "x");
+  EXPECT_TRUE(fileIri("/tmp/a b.ttl") == "file:///tmp/a%20b.ttl");
+}
+
+// Turtle allows a NUL and other control characters in a string; they were refused as a
+// binary file. A numeric escape of a lone surrogate was accepted.
+TEST(RdfIo, ControlCharactersLoadAndSurrogateEscapesAreRefused) {
+  Store s;
+  const char text[] = "<http://a/s> <http://a/p> \"x\0y\x01z\" .\n";
+  loadText(s, std::string(text, sizeof text - 1), RdfSyntax::Turtle, "ctl.ttl");
+  EXPECT_EQ(ntriples(s), "<http://a/s> <http://a/p> \"x\\u0000y\\u0001z\" .\n");
+  Store again;
+  loadText(again, turtle(s), RdfSyntax::Turtle, "export.ttl");
+  EXPECT_EQ(ntriples(again), ntriples(s));
+  for (const char* bad : {"<http://a/s> <http://a/p> \"ab\\uD800\" .\n",
+                          "<http://a/s> <http://a/p> <http://a/\\uDFFF> .\n"}) {
+    Store t;
+    try {
+      loadText(t, bad, RdfSyntax::Turtle, "bad.ttl");
+      ADD_FAILURE() << bad;
+    } catch (const InputError& e) {
+      EXPECT_NE(e.diagnostics()[0].message.find("is a lone surrogate, not a character"),
+                std::string::npos);
+      EXPECT_EQ(e.diagnostics()[0].line, 1u);
+    }
+    EXPECT_EQ(t.size(), 0u);
+  }
+  Store nt;
+  EXPECT_THROW(
+      loadText(nt, "<http://a/s> <http://a/p> \"\\uD800\" .\n", RdfSyntax::NTriples, "b.nt"),
+      InputError);
+  // A surrogate pair is one character.
+  loadText(nt, "<http://a/s> <http://a/p> \"\\uD801\\uDC69\" .\n", RdfSyntax::NTriples, "p.nt");
+  EXPECT_EQ(ntriples(nt), "<http://a/s> <http://a/p> \"\xF0\x90\x91\xA9\" .\n");
+}
+
+// "abc"^^xsd:integer loaded silently and the Turtle export wrote a bare abc; "1"^^xsd:boolean
+// came back as an integer.
+TEST(RdfIo, IllTypedLiteralsAreKeptAsWrittenAndWarnedAbout) {
+  Store s;
+  RdfLoader loader(s);
+  loader.addText(
+      "@prefix xsd: <http://www.w3.org/2001/XMLSchema#> .\n"
+      "<http://a/s> <http://a/p> \"abc\"^^xsd:integer, \"1\"^^xsd:boolean, "
+      "\"1.\"^^xsd:decimal, \"2\"^^xsd:integer .\n",
+      RdfSyntax::Turtle, "typed.ttl");
+  ASSERT_EQ(loader.warnings().size(), 1u);
+  EXPECT_EQ(loader.warnings()[0].format(),
+            "typed.ttl:2:27: \"abc\" is not a valid <http://www.w3.org/2001/XMLSchema#integer> "
+            "(kept as written)");
+  loader.commit();
+  const std::string ttl = turtle(s);
+  EXPECT_NE(ttl.find("\"abc\"^^xsd:integer"), std::string::npos) << ttl;
+  EXPECT_NE(ttl.find("\"1\"^^xsd:boolean"), std::string::npos) << ttl;
+  EXPECT_NE(ttl.find(" 2"), std::string::npos) << ttl;  // a valid integer stays bare
+  Store again;
+  loadText(again, ttl, RdfSyntax::Turtle, "export.ttl");
+  EXPECT_EQ(ntriples(again), ntriples(s));
+}
+
+TEST(RdfIo, AnUndeclaredPrefixInADatatypeHasItsPosition) {
+  Store s;
+  try {
+    loadText(s, "<http://a/s> <http://a/p> \"1\"^^foo:double .\n", RdfSyntax::Turtle, "dt.ttl");
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.diagnostics()[0].format(), "dt.ttl:1:32: unknown prefix 'foo:' in foo:double");
+  }
 }

@@ -22,11 +22,18 @@ class RdfLoader {
  public:
   explicit RdfLoader(Store& store);
   ~RdfLoader();
-  void addFile(const std::string& path, std::optional<RdfSyntax> syntax = std::nullopt);
-  void addText(std::string_view text, RdfSyntax syntax, std::string_view name = "<input>");
+  /// `base`: what relative IRIs resolve against (default: the file's own file:// IRI).
+  void addFile(const std::string& path, std::optional<RdfSyntax> syntax = std::nullopt,
+               std::string base = {});
+  /// `base`: what relative IRIs resolve against (default: none, a relative IRI is an error).
+  void addText(std::string_view text, RdfSyntax syntax, std::string_view name = "<input>",
+               std::string base = {});
   /// Triples parsed so far (before de-duplication).
   std::size_t parsed() const { return triples_.size(); }
   const std::vector<Diagnostic>& diagnostics() const { return errors_; }
+  /// What loads but is worth knowing: a literal whose lexical form is not one of its XSD
+  /// datatype's ("abc"^^xsd:integer), kept exactly as written.
+  const std::vector<Diagnostic>& warnings() const { return warnings_; }
   /// Commits; returns the change (triples really added).
   ChangeEvent commit();
 
@@ -38,10 +45,17 @@ class RdfLoader {
   std::size_t mark_;
   std::vector<Triple> triples_;
   PrefixMap prefixes_;
-  std::vector<Diagnostic> errors_;
+  std::vector<Diagnostic> errors_, warnings_;
   std::size_t documents_ = 0;
   bool done_ = false;
 };
+
+/// Whether `lexical` is in the lexical space of XSD datatype `datatype` (integer, decimal,
+/// double, float, boolean; any other datatype: true).
+bool validLexicalForm(std::string_view lexical, std::string_view datatype);
+
+/// The file:// IRI of a path (made absolute, each segment percent-encoded where it must be).
+std::string fileIri(const std::string& path);
 
 /// Convenience: loads one file as one transaction.
 ChangeEvent loadFile(Store& store, const std::string& path,

@@ -20,6 +20,9 @@ struct ParseTarget {
   std::vector<Triple>& triples;
   PrefixMap* prefixes = nullptr;  // Turtle's @prefix declarations are recorded here
   std::string blankPrefix;
+  /// The IRI relative IRIs resolve against (RFC 3986) until the document's @base; empty:
+  /// a relative IRI is an error.
+  std::string base;
 };
 
 /// Parses N-Triples `text`. Interns terms and appends triples to the target; returns the
