@@ -65,8 +65,18 @@ int main(int argc, char** argv) {
   std::size_t nodes = 20000;
   oracle::OracleLimits limits;
   std::string val;
-  for (int i = 1; i + 1 < argc; i += 2) {
+  for (int i = 1; i < argc; i += 2) {
     std::string a = argv[i];
+    if (a == "-h" || a == "--help") {
+      std::printf(
+          "usage: oracle_bench [--tasks N] [--first-seed S] [--happenings H] [--nodes N] "
+          "[--val PATH]\n");
+      return 0;
+    }
+    if (i + 1 >= argc) {
+      std::fprintf(stderr, "option %s needs a value\n", a.c_str());
+      return 1;
+    }
     if (a == "--tasks")
       tasks = std::stoull(argv[i + 1]);
     else if (a == "--first-seed")

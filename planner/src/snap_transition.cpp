@@ -23,6 +23,67 @@ SnapTransition::SnapTransition(const Task& task) : task_(task) {
     for (auto f : g.startEffects.add) startAdders_[f].push_back(a);
     for (auto f : g.startEffects.del) startDeleters_[f].push_back(a);
   }
+  // A start can need another start at the same time only within a cycle of "its start gives
+  // my invariant": the strongly connected components (Tarjan, iterative) of that graph.
+  const auto n = static_cast<std::uint32_t>(task.actions.size());
+  auto helpers = [&](std::uint32_t b) {
+    std::vector<std::uint32_t> out;
+    const auto& g = task.actions[b];
+    for (auto f : g.overAll.positive)
+      out.insert(out.end(), startAdders_[f].begin(), startAdders_[f].end());
+    for (auto f : g.overAll.negative)
+      out.insert(out.end(), startDeleters_[f].begin(), startDeleters_[f].end());
+    std::erase(out, b);
+    return out;
+  };
+  mayBePending_.assign(n, 0);
+  std::vector<std::int64_t> index(n, -1), low(n, 0);
+  std::vector<char> onStack(n, 0);
+  std::vector<std::uint32_t> stack;
+  std::int64_t next = 0;
+  struct Frame {
+    std::uint32_t v;
+    std::vector<std::uint32_t> succ;
+    std::size_t i = 0;
+  };
+  for (std::uint32_t root = 0; root < n; ++root) {
+    if (index[root] >= 0 || !task.actions[root].durative) continue;
+    std::vector<Frame> frames;
+    frames.push_back({root, helpers(root)});
+    index[root] = low[root] = next++;
+    stack.push_back(root);
+    onStack[root] = 1;
+    while (!frames.empty()) {
+      Frame& f = frames.back();
+      if (f.i < f.succ.size()) {
+        const auto w = f.succ[f.i++];
+        if (index[w] < 0) {
+          index[w] = low[w] = next++;
+          stack.push_back(w);
+          onStack[w] = 1;
+          frames.push_back({w, helpers(w)});
+        } else if (onStack[w]) {
+          low[f.v] = std::min(low[f.v], index[w]);
+        }
+        continue;
+      }
+      const auto v = f.v;
+      if (low[v] == index[v]) {
+        std::vector<std::uint32_t> component;
+        std::uint32_t w = 0;
+        do {
+          w = stack.back();
+          stack.pop_back();
+          onStack[w] = 0;
+          component.push_back(w);
+        } while (w != v);
+        if (component.size() > 1)
+          for (auto w : component) mayBePending_[w] = 1;
+      }
+      frames.pop_back();
+      if (!frames.empty()) low[frames.back().v] = std::min(low[frames.back().v], low[v]);
+    }
+  }
 }
 
 bool SnapTransition::standsAlone(const GroundAction& c, const State& s) const {
@@ -37,6 +98,7 @@ bool SnapTransition::standsAlone(const GroundAction& c, const State& s) const {
 }
 
 bool SnapTransition::givenAtOnce(std::uint32_t id, const State& before, const State& after) const {
+  if (!mayBePending_[id]) return false;
   const auto& a = task_.actions[id];
   // A start that could start now but not alone (its own invariant needs this one): with it,
   // the two form a happening no order of them forms. One that stands alone is simply put

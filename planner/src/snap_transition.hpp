@@ -39,6 +39,9 @@ class SnapTransition {
   bool standsAlone(const GroundAction& c, const State& s) const;
   const Task& task_;
   std::vector<std::vector<std::uint32_t>> startAdders_, startDeleters_;  // per fact: starts
+  /// Per action: on a cycle of starts that give each other's invariants (only such a start
+  /// can need another at the same time).
+  std::vector<char> mayBePending_;
 };
 
 }  // namespace ontoplan::planner::detail
