@@ -19,6 +19,7 @@ add_executable(ontoplan
   src/cmd_replay.cpp
   src/cmd_rules.cpp
   src/rule_files.cpp
+  src/usage_check.cpp
   src/repl_session.cpp
   src/line_input.cpp
 )

@@ -124,3 +124,10 @@ target_link_libraries(kb_kill_writer PRIVATE ontoplan::knowledge)
 
 add_test(NAME cli_concurrency COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/concurrency_test.sh
          $<TARGET_FILE:ontoplan>)
+
+add_test(NAME cli_repl_interrupt COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/repl_interrupt_test.sh
+         $<TARGET_FILE:ontoplan>)
+
+add_test(NAME cli_exit_codes COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/exit_codes_test.sh
+         $<TARGET_FILE:ontoplan> ${CMAKE_CURRENT_SOURCE_DIR}/data)
+set_tests_properties(cli_exit_codes PROPERTIES ENVIRONMENT "ONTOPLAN_SOURCE=${ONTOPLAN_SOURCE_DIR}")

@@ -6,6 +6,7 @@
 #include "commands.hpp"
 #include "ontoplan/kb/rdf_io.hpp"
 #include "ontoplan/kb/sqlite_store.hpp"
+#include "ontoplan/pddl/check.hpp"
 #include "ontoplan/pddl/kb_compiler.hpp"
 #include "ontoplan/pddl/parser.hpp"
 #include "ontoplan/reasoner/reasoner.hpp"
@@ -55,6 +56,9 @@ void addPddlCommand(CLI::App& app) {
     }
     auto compiled = pddl::compileProblem(store, d, mapping, *name);
     for (const auto& w : compiled.warnings) std::cerr << "warning: " << w << '\n';
+    if (pddl::hasEmptyGoal(compiled.problem))
+      std::cerr << "warning: no goal pattern of the mapping matched, so the goal is empty (were "
+                   "the rules given with --rules?)\n";
     std::cerr << "pddl: " << compiled.problem.objects.size() << " objects, "
               << compiled.problem.init.size() << " init facts and values\n";
     if (output->empty()) {

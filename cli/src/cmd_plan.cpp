@@ -34,7 +34,7 @@ void addPlanCommand(CLI::App& app) {
   struct Args {
     std::string domain, problem, output;
     double timeLimit = 10;
-    bool first = false, printTask = false;
+    bool first = false, printTask = false, allowEmptyGoal = false;
     std::size_t nodes = 0, memory = 2048;
   };
   auto a = std::make_shared<Args>();
@@ -58,6 +58,9 @@ void addPlanCommand(CLI::App& app) {
                   "improvement)");
   cmd->add_option("--nodes", a->nodes, "stop after generating this many search nodes (0: none)");
   cmd->add_option("--memory", a->memory, "stop when the search holds this many MB (default 2048)");
+  cmd->add_flag("--allow-empty-goal", a->allowEmptyGoal,
+                "plan for a problem whose goal is empty (refused otherwise: the empty plan "
+                "achieves it)");
   cmd->add_flag("--print-task", a->printTask,
                 "print the ground task (facts, init, goal, ground actions) and stop");
   cmd->footer(
@@ -70,6 +73,10 @@ void addPlanCommand(CLI::App& app) {
     auto more = pddl::checkProblem(p, d);
     problems.insert(problems.end(), more.begin(), more.end());
     if (!problems.empty()) throw kb::InputError(problems);
+    if (!a->allowEmptyGoal && pddl::hasEmptyGoal(p))
+      throw CommandError{a->problem +
+                         ": the goal is empty, so the empty plan achieves it (a problem compiled "
+                         "with no goal pattern matching?); --allow-empty-goal plans anyway"};
     if (a->printTask) {
       auto g = planner::ground(d, p);
       std::cout << planner::describe(g.task);

@@ -17,10 +17,8 @@ void addReplayCommand(CLI::App& app) {
   };
   auto a = std::make_shared<Args>();
   cmd->add_option("log", a->log, "the mission log (SQLite)")->required()->check(CLI::ExistingFile);
-  cmd->add_option("--kind", a->kinds,
-                  "show only events of this kind (ping, plan, dispatch, success, failure, "
-                  "timeout, cancelled, replan, goal unreachable, goals deferred, survey, end); "
-                  "repeat for more");
+  cmd->add_option("--kind", a->kinds, "show only events of this kind; repeat for more")
+      ->check(CLI::IsMember(sim::missionEventKinds()));
   cmd->callback([a] {
     const auto events = sim::readMissionLog(a->log);
     const std::set<std::string> kinds(a->kinds.begin(), a->kinds.end());

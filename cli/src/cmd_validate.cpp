@@ -27,11 +27,15 @@ void addValidateCommand(CLI::App& app) {
                   "may miss their constraints by less (default 0.001; VAL's is 0.01)")
       ->check(CLI::PositiveNumber);
   cmd->add_flag("--from-log", *fromLog, "the plan file is a planner's log: check its last plan");
+  auto which = std::make_shared<std::size_t>(0);
+  cmd->add_option("--plan", *which, "with --from-log: check plan N of the log (1 the first)")
+      ->check(CLI::PositiveNumber);
   cmd->footer("Exit status: 0 valid, 2 invalid (the reason is printed), 1 unreadable input.");
   cmd->callback([=] {
     auto d = pddl::parseDomainFile(*domain);
     auto p = pddl::parseProblemFile(*problem, d);
-    auto steps = *fromLog ? pddl::parseLastPlanInLog(kb::readFile(*plan), *plan)
+    if (*which > 0 && !*fromLog) throw CommandError{"--plan N needs --from-log"};
+    auto steps = *fromLog ? pddl::parsePlanInLog(kb::readFile(*plan), *plan, *which)
                           : pddl::parsePlanFile(*plan);
     auto r = pddl::validate(d, p, steps, {.tolerance = *tolerance});
     if (!r.valid) throw CommandError{"plan invalid: " + r.error, 2};

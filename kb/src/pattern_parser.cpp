@@ -37,6 +37,22 @@ class PatternParser {
       }
       in_.accept(',');
     }
+    // A test on a variable no triple pattern binds would silently reject every row.
+    if (errors_.empty()) {
+      std::vector<bool> bound(query_.variables().size(), false);
+      for (const auto& a : query_.atoms())
+        for (const QueryTerm* t : {&a.s, &a.p, &a.o})
+          if (t->isVariable) bound[t->var] = true;
+      for (const auto& [var, at] : testedVariables_)
+        if (!bound[var]) {
+          try {
+            in_.fail(at,
+                     "?" + query_.variables()[var] + " is tested but no triple pattern binds it");
+          } catch (const Diagnostic& d) {
+            errors_.push_back(d);
+          }
+        }
+    }
     if (!errors_.empty()) throw InputError(errors_);
     return std::move(query_);
   }
@@ -75,7 +91,9 @@ class PatternParser {
     in_.expect('(', "'('");
     std::vector<QueryTerm> args;
     while (in_.peek() != ')' && !in_.atEnd()) {
+      const std::size_t argAt = in_.here();
       args.push_back(in_.term(query_));
+      if (args.back().isVariable) testedVariables_.emplace_back(args.back().var, argAt);
       in_.accept(',');
     }
     in_.expect(')', "')' to close the builtin call");
@@ -87,6 +105,7 @@ class PatternParser {
   QueryTextReader in_;
   Query query_;
   std::vector<Diagnostic> errors_;
+  std::vector<std::pair<std::uint32_t, std::size_t>> testedVariables_;  // (variable, offset)
 };
 
 /// Reads ground triples for add/remove/why, collecting every error.

@@ -396,4 +396,14 @@ std::vector<kb::Diagnostic> checkProblem(const Problem& problem, const Domain& d
   return Checker(domain, problem.file).problem(problem);
 }
 
+bool hasEmptyGoal(const Problem& problem) {
+  std::function<bool(const Condition&)> empty = [&](const Condition& c) {
+    if (c.kind != Condition::Kind::And) return false;
+    for (const auto& k : c.children)
+      if (!empty(k)) return false;
+    return true;
+  };
+  return !problem.goal || empty(*problem.goal);
+}
+
 }  // namespace ontoplan::pddl

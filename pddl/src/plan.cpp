@@ -136,24 +136,53 @@ bool looksLikeStep(std::string_view line) {
 
 }  // namespace
 
-Plan parseLastPlanInLog(std::string_view log, std::string_view file) {
+namespace {
+
+// A line that announces a plan in a planner's log: ontoplan's "; plan: makespan ...", POPF's and
+// OPTIC's "; Plan found with metric ...", or a bare "Plan found".
+bool announcesPlan(std::string_view line) {
+  const auto first = line.find_first_not_of(" \t;");
+  if (first == std::string_view::npos) return false;
+  line.remove_prefix(first);
+  return line.starts_with("plan:") || line.starts_with("Plan found") ||
+         line.starts_with("plan found");
+}
+
+}  // namespace
+
+std::vector<std::pair<std::size_t, std::size_t>> planBlocksInLog(std::string_view log) {
   auto lines = kb::splitLines(log);
-  // The last block: step lines, with comments and blank lines between them.
-  std::size_t begin = 0, end = 0;
-  bool found = false;
-  for (std::size_t i = lines.size(); i-- > 0;) {
+  // A block: step lines, with comments and blank lines between them; a line that announces a
+  // plan, or any other text, ends it.
+  std::vector<std::pair<std::size_t, std::size_t>> blocks;
+  bool open = false;
+  for (std::size_t i = 0; i < lines.size(); ++i) {
     if (looksLikeStep(lines[i])) {
-      if (!found) end = i + 1;
-      found = true;
-      begin = i;
-    } else if (found) {
-      std::size_t first = lines[i].find_first_not_of(" \t\r");
-      bool filler = first == std::string_view::npos || lines[i][first] == ';';
-      if (!filler) break;
+      if (!open) blocks.emplace_back(i, i + 1);
+      blocks.back().second = i + 1;
+      open = true;
+      continue;
     }
+    const std::size_t first = lines[i].find_first_not_of(" \t\r");
+    const bool filler = first == std::string_view::npos || lines[i][first] == ';';
+    if (!filler || announcesPlan(lines[i])) open = false;
   }
-  if (!found) throw kb::InputError({{std::string(file), 1, 1, "the log holds no plan"}});
-  return parseLines(lines, begin, end, file);
+  return blocks;
+}
+
+Plan parsePlanInLog(std::string_view log, std::string_view file, std::size_t n) {
+  const auto blocks = planBlocksInLog(log);
+  if (blocks.empty()) throw kb::InputError({{std::string(file), 1, 1, "the log holds no plan"}});
+  if (n > blocks.size())
+    throw kb::InputError({{std::string(file), 0, 0,
+                           "the log holds " + std::to_string(blocks.size()) + " plan" +
+                               (blocks.size() == 1 ? "" : "s") + ", not " + std::to_string(n)}});
+  const auto [begin, end] = blocks[n == 0 ? blocks.size() - 1 : n - 1];
+  return parseLines(kb::splitLines(log), begin, end, file);
+}
+
+Plan parseLastPlanInLog(std::string_view log, std::string_view file) {
+  return parsePlanInLog(log, file, 0);
 }
 
 std::string formatTime(double t) {

@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "ontoplan/kb/diagnostic.hpp"
+#include "ontoplan/pddl/writer.hpp"
 
 namespace ontoplan::sim {
 namespace {
@@ -167,6 +168,13 @@ Scenario parseScenario(std::string_view text, std::string_view file) {
       c.number(t, "y", p.centre.y());
       c.number(t, "radius", p.radius, 0.05, 50);
       c.number(t, "top", p.top);
+      // The whole pillar stands inside the site (else it fails later, far from its cause).
+      if (t.get("x") && t.get("y") &&
+          (p.centre.x() - p.radius < s.siteMin.x() || p.centre.x() + p.radius > s.siteMax.x() ||
+           p.centre.y() - p.radius < s.siteMin.y() || p.centre.y() + p.radius > s.siteMax.y()))
+        c.error(node, "the pillar at (" + pddl::formatNumber(p.centre.x()) + ", " +
+                          pddl::formatNumber(p.centre.y()) + ") radius " +
+                          pddl::formatNumber(p.radius) + " is not inside the site");
       s.pillars.push_back(p);
     }
   if (const auto* walls = c.tables(root, "wall"))
@@ -195,6 +203,8 @@ Scenario parseScenario(std::string_view text, std::string_view file) {
           v.name = *name;
         else
           c.error(*n, "a vehicle name must be a non-empty word");
+        for (const auto& other : s.vehicles)
+          if (name && other.name == *name) c.error(*n, "two vehicles are named " + *name);
       }
       if (!t.get("start")) c.error(node, "a vehicle needs start = [x, y]");
       c.vector<2>(t, "start", v.start);

@@ -37,7 +37,7 @@ check "bad query exits non-zero" 1 "$rc"
 check "bad query message" "pattern:1:5: unknown prefix 'zz:'" "$out"
 
 out=$("$ontoplan" export --db "$tmp/missing.db" 2>&1); rc=$?
-check "missing database is an error" 105 "$rc"
+check "missing database is an error" 1 "$rc"
 [ -e "$tmp/missing.db" ] && { echo "FAIL: export created a database"; fails=$((fails + 1)); }
 
 "$ontoplan" export --db "$db" --format ttl > "$tmp/out.ttl"

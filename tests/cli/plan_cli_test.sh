@@ -50,7 +50,7 @@ out=$("$ontoplan" plan "$data/envelope_domain.pddl" "$data/envelope_problem.pddl
 check "print task" "0 facts 3, fluents 0, actions 2" "$rc $(head -1 <<<"$out")"
 
 out=$("$ontoplan" plan "$data/envelope_domain.pddl" "$data/envelope_problem.pddl" --time-limit -3 2>&1); rc=$?
-check "negative time limit" "1 --time-limit: a time limit cannot be negative: -3" \
+check "negative time limit" "1 ontoplan: --time-limit: a time limit cannot be negative: -3 (see --help)" \
       "$([ "$rc" -ne 0 ] && echo 1) $(head -1 <<<"$out")"
 
 finish

@@ -278,7 +278,8 @@ TEST(KnowledgeBase, SeveralProcessesOnOneDatabaseEqualTheSerialReplay) {
               result.store().graph(kb::Graph::Derived).size());
 }
 
-// kill -9 in the middle of changes with rules: the database always holds asserted triples and
+// kill -9 in the middle of changes with rules (additions, and removals that take away what they
+// supported): the database always holds asserted triples and
 // exactly their closure (never a fact without its consequences, nor a consequence whose
 // support is gone), and every acknowledged change.
 TEST(KnowledgeBase, AKilledWriterLeavesTheFactsAndExactlyTheirClosure) {

@@ -159,6 +159,17 @@ TEST(ValidatorArithmetic, DurationsAndComparisonsAsValReadsThem) {
   EXPECT_TRUE(valid("0: (need-more)", problem(1.00001)));
 }
 
+// The makespan is the last start, end or instantaneous action: a timed initial literal after it
+// does not count (the validator said 10, the planner 8: one definition now).
+TEST(ValidatorMakespan, ATimedLiteralAfterTheLastActionDoesNotCount) {
+  const std::string planner = std::string(ONTOPLAN_TEST_DATA) + "/planner/";
+  Domain d = parseDomainFile(planner + "window_domain.pddl");
+  Problem p = parseProblemFile(planner + "window_problem.pddl", d);
+  auto r = validate(d, p, parsePlan("5: (pass) [3]", "plan"));
+  EXPECT_TRUE(r.valid) << r.error;
+  EXPECT_DOUBLE_EQ(r.makespan, 8);
+}
+
 TEST_F(Validator, StepsThatDoNotGround) {
   EXPECT_EQ(error("0.000: (fly auv1 w2)\n"), "plan line 1: the domain has no action 'fly'");
   EXPECT_EQ(error("0.000: (light auv1 w2) [1]\n"),

@@ -37,11 +37,7 @@ planner::PlanResult solve(const Files& f, planner::PlannerOptions o = {}) {
   if (r.plan) {
     auto v = pddl::validate(f.domain, f.problem, *r.plan);
     EXPECT_TRUE(v.valid) << v.error;
-    bool timedLiterals = false;
-    for (const auto& e : f.problem.init) timedLiterals |= e.kind == pddl::InitElement::Kind::Timed;
-    if (!timedLiterals) {
-      EXPECT_NEAR(v.makespan, r.makespan, 1e-6);
-    }
+    EXPECT_NEAR(v.makespan, r.makespan, 1e-6);  // one definition: timed literals do not count
   }
   return r;
 }

@@ -17,6 +17,10 @@ std::vector<kb::Diagnostic> checkDomain(const Domain& domain);
 /// fluent values, goal, metric.
 std::vector<kb::Diagnostic> checkProblem(const Problem& problem, const Domain& domain);
 
+/// Whether the problem asks for nothing: no goal, or a conjunction with no part (the empty
+/// plan achieves it).
+bool hasEmptyGoal(const Problem& problem);
+
 /// Whether type `sub` is `super` or below it (every type is below `object`).
 bool isSubtype(const Domain& domain, const std::string& sub, const std::string& super);
 

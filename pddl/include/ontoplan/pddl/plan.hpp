@@ -3,6 +3,7 @@
 #include <optional>
 #include <string>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 namespace ontoplan::pddl {
@@ -26,9 +27,15 @@ struct Plan {
 Plan parsePlan(std::string_view text, std::string_view file = "<plan>");
 Plan parsePlanFile(const std::string& path);
 
-/// The last plan in a planner's log (POPF and OPTIC print search progress and one plan per
-/// improvement): the last run of step lines, comments and blank lines allowed between them.
-/// Line numbers stay those of the log. Throws kb::InputError when the log holds no step.
+/// The plans in a planner's log (POPF, OPTIC and `ontoplan plan` print one per improvement):
+/// runs of step lines, comments and blank lines allowed between them, each ended by a line that
+/// announces the next plan ("; plan: ...", "; Plan found ...") or by other text; their line
+/// ranges [begin, end).
+std::vector<std::pair<std::size_t, std::size_t>> planBlocksInLog(std::string_view log);
+/// Plan `n` of the log (1 the first; 0 the last). Line numbers stay those of the log. Throws
+/// kb::InputError when the log holds no plan, or fewer than n.
+Plan parsePlanInLog(std::string_view log, std::string_view file, std::size_t n);
+/// The last plan in a planner's log.
 Plan parseLastPlanInLog(std::string_view log, std::string_view file = "<log>");
 
 /// Writes a plan, steps in the given order, times and durations with at least three decimals

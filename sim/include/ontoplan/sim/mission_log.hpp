@@ -15,6 +15,27 @@ struct LoggedEvent {
   std::string kind, vehicle, detail;
 };
 
+/// The kinds of event a mission logs (LoggedEvent::kind).
+inline const std::vector<std::string>& missionEventKinds() {
+  static const std::vector<std::string> kinds = {"ping",
+                                                 "plan",
+                                                 "dispatch",
+                                                 "success",
+                                                 "failure",
+                                                 "timeout",
+                                                 "cancelled",
+                                                 "retreat",
+                                                 "waypoint",
+                                                 "replan",
+                                                 "goal unreachable",
+                                                 "goals deferred",
+                                                 "goal readmitted",
+                                                 "survey",
+                                                 "note",
+                                                 "end"};
+  return kinds;
+}
+
 /// Every event of the log at `path`, in order. Throws std::runtime_error when the file cannot
 /// be read as a mission log.
 std::vector<LoggedEvent> readMissionLog(const std::string& path);
