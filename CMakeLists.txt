@@ -36,6 +36,9 @@ endif()
 
 # Shared across the project: where the shipped data files live, for tests and the demo.
 set(ONTOPLAN_SOURCE_DIR ${CMAKE_CURRENT_SOURCE_DIR})
+include(cmake/OntoplanPackage.cmake)
+# Where the installed binary finds its data, relative to the prefix (share/ontoplan).
+set(ONTOPLAN_INSTALL_DATADIR ${CMAKE_INSTALL_DATADIR}/ontoplan)
 
 add_subdirectory(kb)
 add_subdirectory(rules)
@@ -49,6 +52,7 @@ add_subdirectory(cli)
 if(ONTOPLAN_FUZZ)
   add_subdirectory(fuzz)
 endif()
+include(cmake/OntoplanInstall.cmake)
 
 if(ONTOPLAN_BUILD_TESTS OR ONTOPLAN_BUILD_BENCH)
   add_subdirectory(tests/oracle)
@@ -60,3 +64,4 @@ endif()
 if(ONTOPLAN_BUILD_BENCH)
   add_subdirectory(bench)
 endif()
+include(cmake/OntoplanDocs.cmake)

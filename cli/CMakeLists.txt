@@ -20,8 +20,13 @@ add_executable(ontoplan
   src/cmd_rules.cpp
   src/rule_files.cpp
   src/usage_check.cpp
+  src/data_dir.cpp
   src/repl_session.cpp
   src/line_input.cpp
 )
 target_link_libraries(ontoplan PRIVATE ontoplan::sim ontoplan::planner ontoplan::pddl ontoplan::knowledge ontoplan::reasoner ontoplan::rules ontoplan::kb CLI11::CLI11 PkgConfig::LIBEDIT)
-target_compile_definitions(ontoplan PRIVATE ONTOPLAN_DATA_DIR="${ONTOPLAN_SOURCE_DIR}")
+# The data is found next to the installed binary (../share/ontoplan), or in the source tree.
+target_compile_definitions(ontoplan PRIVATE ONTOPLAN_BUILD_DATA_DIR="${ONTOPLAN_SOURCE_DIR}"
+                                            ONTOPLAN_INSTALL_DATADIR="${ONTOPLAN_INSTALL_DATADIR}"
+                                            ONTOPLAN_VERSION="${PROJECT_VERSION}")
+install(TARGETS ontoplan RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR} COMPONENT runtime)

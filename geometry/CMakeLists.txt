@@ -24,9 +24,8 @@ add_library(ontoplan_geometry
   src/visibility.cpp
   $<TARGET_OBJECTS:ontoplan_geometry_cgal>
 )
-target_include_directories(ontoplan_geometry PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+ontoplan_library(ontoplan_geometry geometry PC_REQUIRES eigen3 octomap ompl PC_LIBS -lgmp -lmpfr)
 target_include_directories(ontoplan_geometry SYSTEM PRIVATE ${OCTOMAP_INCLUDE_DIRS} ${OMPL_INCLUDE_DIRS})
 target_link_libraries(ontoplan_geometry
   PUBLIC Eigen3::Eigen
   PRIVATE ${OCTOMAP_LIBRARIES} ${OMPL_LIBRARIES} gmp mpfr)  # gmp, mpfr: CGAL's exact fallback
-add_library(ontoplan::geometry ALIAS ontoplan_geometry)

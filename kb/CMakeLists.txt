@@ -25,6 +25,5 @@ add_library(ontoplan_kb
   src/select.cpp
   src/sqlite_store.cpp
 )
-target_include_directories(ontoplan_kb PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+ontoplan_library(ontoplan_kb kb PC_REQUIRES serd-0 sqlite3)
 target_link_libraries(ontoplan_kb PRIVATE PkgConfig::SERD SQLite::SQLite3)
-add_library(ontoplan::kb ALIAS ontoplan_kb)

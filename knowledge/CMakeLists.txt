@@ -3,6 +3,5 @@
 add_library(ontoplan_knowledge
   src/knowledge_base.cpp
 )
-target_include_directories(ontoplan_knowledge PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+ontoplan_library(ontoplan_knowledge knowledge PC_REQUIRES ontoplan-reasoner ontoplan-rules ontoplan-kb)
 target_link_libraries(ontoplan_knowledge PUBLIC ontoplan::reasoner ontoplan::rules ontoplan::kb)
-add_library(ontoplan::knowledge ALIAS ontoplan_knowledge)

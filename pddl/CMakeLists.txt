@@ -13,6 +13,5 @@ add_library(ontoplan_pddl
   src/kb_mapping.cpp
   src/kb_compiler.cpp
 )
-target_include_directories(ontoplan_pddl PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+ontoplan_library(ontoplan_pddl pddl PC_REQUIRES ontoplan-kb)
 target_link_libraries(ontoplan_pddl PUBLIC ontoplan::kb PRIVATE Boost::boost)
-add_library(ontoplan::pddl ALIAS ontoplan_pddl)

@@ -16,6 +16,5 @@ add_library(ontoplan_planner
   src/lazy_best_first.cpp
   src/planner.cpp
 )
-target_include_directories(ontoplan_planner PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+ontoplan_library(ontoplan_planner planner PC_REQUIRES ontoplan-pddl ontoplan-kb)
 target_link_libraries(ontoplan_planner PUBLIC ontoplan::pddl)
-add_library(ontoplan::planner ALIAS ontoplan_planner)

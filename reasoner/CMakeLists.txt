@@ -5,6 +5,5 @@ add_library(ontoplan_reasoner
   src/compiled_rule.cpp
   src/reasoner.cpp
 )
-target_include_directories(ontoplan_reasoner PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+ontoplan_library(ontoplan_reasoner reasoner PC_REQUIRES ontoplan-rules ontoplan-kb)
 target_link_libraries(ontoplan_reasoner PUBLIC ontoplan::rules ontoplan::kb)
-add_library(ontoplan::reasoner ALIAS ontoplan_reasoner)

@@ -8,6 +8,5 @@ add_library(ontoplan_rules
   src/strata.cpp
   src/builtin_catalog.cpp
 )
-target_include_directories(ontoplan_rules PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+ontoplan_library(ontoplan_rules rules PC_REQUIRES ontoplan-kb)
 target_link_libraries(ontoplan_rules PUBLIC ontoplan::kb PRIVATE Boost::boost)
-add_library(ontoplan::rules ALIAS ontoplan_rules)

@@ -9,7 +9,7 @@ packages=(
   libsqlite3-dev sqlite3 libcgal-dev libgmp-dev libmpfr-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   libserd-dev serdi libcli11-dev libedit-dev libtomlplusplus-dev
-  tmux
+  tmux librsvg2-bin doxygen
 )
 
 missing=()

@@ -17,10 +17,13 @@ add_library(ontoplan_sim
   src/mission_planning.cpp
   src/mission_dispatch.cpp
   src/svg_report.cpp
+  src/svg_map.cpp
+  src/svg_gantt.cpp
+  src/svg_canvas.cpp
+  src/svg_layout.cpp
 )
-target_include_directories(ontoplan_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+ontoplan_library(ontoplan_sim sim PC_REQUIRES ontoplan-geometry ontoplan-planner ontoplan-pddl ontoplan-reasoner ontoplan-rules ontoplan-kb tomlplusplus sqlite3)
 target_link_libraries(ontoplan_sim
   PUBLIC ontoplan::geometry ontoplan::planner ontoplan::pddl ontoplan::reasoner ontoplan::rules
          ontoplan::kb
   PRIVATE PkgConfig::TOMLPP SQLite::SQLite3)
-add_library(ontoplan::sim ALIAS ontoplan_sim)

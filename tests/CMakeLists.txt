@@ -100,6 +100,7 @@ add_executable(sim_tests
   sim/vehicle_model_test.cpp
   sim/mission_log_crash_test.cpp
   sim/perception_test.cpp
+  sim/svg_report_test.cpp
 )
 target_link_libraries(sim_tests PRIVATE ontoplan::sim ontoplan::kb SQLite::SQLite3 GTest::gtest_main)
 target_compile_definitions(sim_tests PRIVATE ONTOPLAN_SOURCE="${ONTOPLAN_SOURCE_DIR}"
@@ -131,3 +132,13 @@ add_test(NAME cli_repl_interrupt COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/re
 add_test(NAME cli_exit_codes COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/exit_codes_test.sh
          $<TARGET_FILE:ontoplan> ${CMAKE_CURRENT_SOURCE_DIR}/data)
 set_tests_properties(cli_exit_codes PROPERTIES ENVIRONMENT "ONTOPLAN_SOURCE=${ONTOPLAN_SOURCE_DIR}")
+add_test(NAME cli_report COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/report_test.sh
+         $<TARGET_FILE:ontoplan> $<TARGET_FILE:sim_tests>)
+
+# The installed package: examples/embed built against a temporary prefix (the sanitised build's
+# libraries would need the sanitisers in the example too, so only the plain builds run it).
+if(NOT ONTOPLAN_SANITIZE)
+  add_test(NAME package_embed COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/package/embed_test.sh
+           ${PROJECT_BINARY_DIR} ${ONTOPLAN_SOURCE_DIR})
+  set_tests_properties(package_embed PROPERTIES TIMEOUT 600)
+endif()

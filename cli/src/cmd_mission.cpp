@@ -6,18 +6,13 @@
 #include <numeric>
 
 #include "commands.hpp"
+#include "data_dir.hpp"
 #include "ontoplan/sim/mission.hpp"
 #include "ontoplan/sim/scenario.hpp"
 #include "ontoplan/sim/svg_report.hpp"
 
 namespace ontoplan::cli {
 namespace {
-
-std::string dataDir(const std::string& given) {
-  if (!given.empty()) return given;
-  if (const char* env = std::getenv("ONTOPLAN_DATA")) return env;
-  return ONTOPLAN_DATA_DIR;
-}
 
 sim::Scenario scenarioFrom(const std::string& path) {
   if (path.empty()) return sim::parseScenario(sim::defaultScenarioText(), "<default scenario>");
@@ -74,7 +69,7 @@ void addMissionCommand(CLI::App& app) {
     sim::MissionOptions options;
     options.pillarKnowledge = !a->noPillars;
     if (seed->count()) options.seed = a->seed;
-    options.dataDir = dataDir(a->data);
+    options.dataDir = dataDirectory(a->data);
     options.logPath = a->log;
     options.kbPath = a->kb;
     options.planTimeLimit = a->planTime;
@@ -87,7 +82,7 @@ void addMissionCommand(CLI::App& app) {
     printSummary(result);
     if (!a->svg.empty()) {
       std::ofstream out(a->svg);
-      out << sim::svgReport(scenario, result);
+      out << sim::svgReport(scenario, options, result);
       if (!out) throw CommandError{"cannot write " + a->svg};
       std::printf("wrote %s\n", a->svg.c_str());
     }
@@ -115,7 +110,7 @@ void addExperimentCommand(CLI::App& app) {
   addPlanningOptions(cmd, a->planNodes, a->planTime);
   cmd->add_option("--data-dir", a->data, "folder with rules/auv, pddl/domains and sim/scenarios");
   cmd->callback([a] {
-    const std::string dir = dataDir(a->data);
+    const std::string dir = dataDirectory(a->data);
     std::ofstream csv;
     if (!a->csv.empty()) {
       csv.open(a->csv);
@@ -140,7 +135,6 @@ void addExperimentCommand(CLI::App& app) {
           options.seed = seed;
           options.dataDir = dir;
           options.planTimeLimit = a->planTime;
-          options.planNodes = a->planNodes;
           options.planNodes = a->planNodes;
           const auto r = sim::runMission(scenario, options);
           std::size_t replans = 0;

@@ -3,6 +3,7 @@
 #include <map>
 
 #include "commands.hpp"
+#include "data_dir.hpp"
 #include "ontoplan/kb/diagnostic.hpp"
 #include "ontoplan/kb/limits.hpp"
 #include "ontoplan/reasoner/reasoner.hpp"
@@ -11,7 +12,18 @@
 int main(int argc, char** argv) {
   CLI::App app{"ontoplan: a knowledge engine that couples an ontology with a temporal planner"};
   app.require_subcommand(1);
-  app.set_version_flag("--version", "ontoplan 0.1.0");
+  app.set_version_flag(
+      "--version",
+      [] {
+        std::string data;
+        try {
+          data = ontoplan::cli::dataDirectory("");
+        } catch (const ontoplan::cli::CommandError& e) {
+          data = e.message;
+        }
+        return std::string("ontoplan ") + ONTOPLAN_VERSION + "\ndata: " + data;
+      },
+      "print the version and the data folder in use, and exit");
   app.add_option_function<std::size_t>(
          "--max-nesting", [](std::size_t depth) { ontoplan::kb::setMaxNesting(depth); },
          "deepest nesting of brackets the parsers accept (default 1000)")

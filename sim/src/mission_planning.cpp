@@ -172,6 +172,7 @@ bool Mission::replan(const std::string& reason) {
   }
   if (!reason.empty()) {
     ++result_.replans[reason.substr(0, reason.find(':'))];
+    result_.replanEvents.push_back({now_, reason});
     log_.event(now_, "replan", "", reason);
     say("[" + fmt(now_) + " s] replan: " + reason);
   }

@@ -7,7 +7,7 @@
 
 namespace ontoplan::kb {
 
-/// A set of prefix declarations, as in Turtle's @prefix. The empty prefix is allowed (":x").
+/// A set of prefix declarations, as in Turtle's `@prefix`. The empty prefix is allowed (":x").
 /// Example: with ex: -> http://example.org/, expand("ex:a") is "http://example.org/a".
 class PrefixMap {
  public:

@@ -20,7 +20,7 @@ struct ParseTarget {
   std::vector<Triple>& triples;
   PrefixMap* prefixes = nullptr;  // Turtle's @prefix declarations are recorded here
   std::string blankPrefix;
-  /// The IRI relative IRIs resolve against (RFC 3986) until the document's @base; empty:
+  /// The IRI relative IRIs resolve against (RFC 3986) until the document's `@base`; empty:
   /// a relative IRI is an error.
   std::string base;
 };

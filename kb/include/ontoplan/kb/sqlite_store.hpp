@@ -16,7 +16,7 @@ namespace ontoplan::kb {
 /// was loaded) and its whole text.
 struct StoredRuleFile {
   std::string name, text;
-  /// Read for an @include of another file, not loaded by itself.
+  /// Read for an `@include` of another file, not loaded by itself.
   bool included = false;
   bool operator==(const StoredRuleFile&) const = default;
 };

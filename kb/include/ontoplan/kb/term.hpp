@@ -51,7 +51,7 @@ struct Term {
   /// The numeric value if this is a well-formed numeric literal.
   std::optional<Number> number() const;
 
-  /// The N-Triples form: <iri>, _:label, "lex"^^<dt>, "lex"@lang, "lex".
+  /// The N-Triples form: `<iri>`, `_:label`, `"lex"^^<dt>`, `"lex"@lang`, `"lex"`.
   std::string toNTriples() const;
 
   friend bool operator==(const Term&, const Term&) = default;
@@ -68,7 +68,7 @@ std::optional<Number> parseNumber(std::string_view lexical, std::string_view dat
 /// Formats a number as the lexical form of its datatype ("3", "2.5", "1.5E0").
 std::string formatNumber(const Number& n);
 
-/// Appends `text` to `out` with N-Triples string escapes (\" \\ \n \r \t).
+/// Appends `text` to `out` with N-Triples string escapes (`\" \\ \n \r \t`).
 void appendEscaped(std::string& out, std::string_view text);
 
 }  // namespace ontoplan::kb

@@ -12,6 +12,7 @@ namespace ontoplan::pddl {
 
 /// How a domain's objects, facts, fluents, goals and metric come out of the store, as a
 /// text file of lines (`#` comments, `\` continues a line):
+/// ```
 ///   @prefix auv: <http://ontoplan.org/auv#>.
 ///   object vehicle (?x rdf:type auv:Vehicle)          one PDDL type, a pattern binding ?x
 ///   fact (at ?v ?w) (?v auv:at ?w)                     an atom, a pattern binding its variables
@@ -20,6 +21,7 @@ namespace ontoplan::pddl {
 ///   goal (>= (observed ?ip) 1) (?ip rdf:type auv:InspectionGoal)
 ///   metric minimize (total-time)
 ///   name rdfs:label                                    object names from this property
+/// ```
 /// Patterns are rule bodies (kb/pattern_parser.hpp); templates use the domain's names.
 struct KbMapping {
   struct Entry {

@@ -48,7 +48,7 @@ struct RuleSet {
   std::vector<Rule> rules;
   kb::PrefixMap prefixes;
   std::vector<std::string> files;  // the file and its includes, in load order
-  /// The text of each file read for an @include, by the path it was read from (as in
+  /// The text of each file read for an `@include`, by the path it was read from (as in
   /// `files`): with the main text, all that is needed to read the rules again (IncludeReader).
   std::vector<std::pair<std::string, std::string>> included;
 };

@@ -11,20 +11,21 @@
 
 namespace ontoplan::rules {
 
-/// Reads a rule file and its @include files: @prefix p: <iri>. , @include <file>. , comments
-/// (# and //), rules [name: body -> head] and the unbracketed form body -> head . Terms: ?vars,
-/// <iri>, prefix:local, 'text', "text", numbers, 'v'^^xsd:double, "t"@en. The rules are then
-/// checked (unknown builtins, wrong arity, unbound head variables, variables a test uses but
-/// nothing binds, negation that is not stratifiable). Throws kb::InputError with every error of
-/// every file, each as file:line:column: message.
+/// Reads a rule file and the files it includes: `@prefix p: <iri>` and `@include <file>`
+/// (each ended by a period), comments (`#` and `//`), rules `[name: body -> head]` and the
+/// unbracketed form `body -> head` ended by a period. Terms: `?vars`, `<iri>`, `prefix:local`,
+/// strings in single or double quotes, typed `"v"^^xsd:double` or tagged `"t"@en`, numbers. The
+/// rules are then checked (unknown builtins, wrong arity, unbound head variables, variables a test
+/// uses but nothing binds, negation that is not stratifiable). Throws kb::InputError with every
+/// error of every file, each as file:line:column: message.
 RuleSet parseRuleFile(const std::string& path,
                       const BuiltinCatalog& builtins = BuiltinCatalog::standard());
 
-/// Where an @include's text comes from: given the path the parser would read (relative ones
+/// Where an `@include`'s text comes from: given the path the parser would read (relative ones
 /// joined to the including file's folder), its text, or nothing to read the file from disk.
 using IncludeReader = std::function<std::optional<std::string>(const std::string& path)>;
 
-/// The same for text; @include paths are relative to `baseDir`.
+/// The same for text; `@include` paths are relative to `baseDir`.
 RuleSet parseRuleText(std::string_view text, std::string_view name,
                       const std::string& baseDir = ".",
                       const BuiltinCatalog& builtins = BuiltinCatalog::standard(),

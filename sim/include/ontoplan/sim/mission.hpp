@@ -47,6 +47,12 @@ struct ExecutedAction {
   bool success = true;
 };
 
+/// A decision to plan again, when and why (the reason's text as the log writes it).
+struct ReplanEvent {
+  double time = 0;
+  std::string reason;
+};
+
 struct MissionResult {
   double missionTime = 0;
   std::size_t actions = 0;
@@ -55,6 +61,8 @@ struct MissionResult {
   std::size_t goalsUnreachable = 0;
   /// Replans by reason ("failure", "plan invalidated", "new goals", ...).
   std::map<std::string, std::size_t> replans;
+  /// Every replan in time order, with its full reason.
+  std::vector<ReplanEvent> replanEvents;
   std::size_t plans = 0;
   double planningSeconds = 0;
   std::vector<ExecutedAction> executed;
