@@ -30,3 +30,5 @@ target_compile_definitions(ontoplan PRIVATE ONTOPLAN_BUILD_DATA_DIR="${ONTOPLAN_
                                             ONTOPLAN_INSTALL_DATADIR="${ONTOPLAN_INSTALL_DATADIR}"
                                             ONTOPLAN_VERSION="${PROJECT_VERSION}")
 install(TARGETS ontoplan RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR} COMPONENT runtime)
+# CLI11 is header-only and every subcommand's file includes it: parse it once.
+target_precompile_headers(ontoplan PRIVATE <CLI/CLI.hpp>)

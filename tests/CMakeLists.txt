@@ -142,3 +142,8 @@ if(NOT ONTOPLAN_SANITIZE)
            ${PROJECT_BINARY_DIR} ${ONTOPLAN_SOURCE_DIR})
   set_tests_properties(package_embed PROPERTIES TIMEOUT 600)
 endif()
+
+# GoogleTest and the common standard headers, parsed once per test executable.
+foreach(t kb_tests reasoner_tests pddl_tests planner_tests geometry_tests sim_tests knowledge_tests)
+  target_precompile_headers(${t} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/test_pch.hpp)
+endforeach()

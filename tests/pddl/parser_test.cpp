@@ -207,7 +207,10 @@ TEST(PddlParser, ANumberTooLargeForADoubleIsRefusedWithItsPosition) {
 // N '(' never closed and a bad byte gave N errors, each rescanning the file for its position:
 // time grew with N squared. Now the first ten are named and the rest counted.
 TEST(PddlParser, ManyUnclosedBracketsGiveABoundedReport) {
-  const auto e = errorsOf(std::string(100000, '(') + "\x01");
+  std::string text(100000, '(');
+  text.push_back(
+      '\x01');  // appended, not concatenated: GCC 12 misreads the latter (-Warray-bounds)
+  const auto e = errorsOf(text);
   ASSERT_EQ(e.size(), 13u);
   EXPECT_EQ(e[0], "d.pddl:1:1001: lists nest deeper than 1000 (--max-nesting)");
   EXPECT_EQ(e[1], "d.pddl:1:100001: unexpected character byte 0x01");
