@@ -21,6 +21,7 @@ add_executable(ontoplan
   src/rule_files.cpp
   src/usage_check.cpp
   src/data_dir.cpp
+  src/reasoning_limits.cpp
   src/repl_session.cpp
   src/line_input.cpp
 )

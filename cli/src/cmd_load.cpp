@@ -4,6 +4,7 @@
 #include "commands.hpp"
 #include "ontoplan/kb/rdf_io.hpp"
 #include "ontoplan/knowledge/knowledge_base.hpp"
+#include "reasoning_limits.hpp"
 
 namespace ontoplan::cli {
 
@@ -19,10 +20,11 @@ void addLoadCommand(CLI::App& app) {
   auto base = std::make_shared<std::string>();
   cmd->add_option("--base", *base,
                   "IRI that relative IRIs resolve against (default: each file's own file:// IRI)");
-  cmd->callback([files, db, base] {
+  auto limits = addReasoningLimits(cmd);
+  cmd->callback([files, db, base, limits] {
     // One change: the triples and, where the database holds rules, what they derive. If
     // another process writes the database meanwhile, the load runs again on what it wrote.
-    knowledge::KnowledgeBase knowledge(*db);
+    knowledge::KnowledgeBase knowledge(*db, {.reasoning = *limits});
     std::size_t parsed = 0, added = 0;
     std::vector<kb::Diagnostic> warnings;
     knowledge.change([&](kb::Store& store) {

@@ -3,6 +3,7 @@
 
 #include "commands.hpp"
 #include "ontoplan/knowledge/knowledge_base.hpp"
+#include "reasoning_limits.hpp"
 #include "table.hpp"
 
 namespace ontoplan::cli {
@@ -13,18 +14,17 @@ void addRulesCommand(CLI::App& app) {
   auto db = std::make_shared<std::string>();
   auto load = std::make_shared<std::vector<std::string>>();
   auto clear = std::make_shared<bool>(false);
-  auto limit = std::make_shared<std::size_t>(reasoner::ReasonerOptions{}.maxDerived);
   cmd->add_option("--db", *db, "SQLite database")->required()->check(CLI::ExistingFile);
   cmd->add_option("--load", *load, "rule file to add (its closure is derived at once)")
       ->check(CLI::ExistingFile);
   cmd->add_flag("--clear", *clear, "take every rule away, and what they derived");
-  cmd->add_option("--max-derived", *limit, "stop reasoning with an error past this many triples");
+  auto limits = addReasoningLimits(cmd);
   cmd->footer(
       "Every command that changes the database (load, repl, rules) keeps the derived triples the "
       "closure of these rules. Exit status: 0 ok, 1 bad input, 3 a limit stopped reasoning (the "
       "database is unchanged).");
   cmd->callback([=] {
-    knowledge::KnowledgeBase base(*db, {.reasoning = {.maxDerived = *limit}});
+    knowledge::KnowledgeBase base(*db, {.reasoning = *limits});
     if (*clear) base.clearRules();
     for (const auto& f : *load) base.addRuleFile(f);
     Table table({"file", "rules", "kind"});

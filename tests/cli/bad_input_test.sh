@@ -63,6 +63,16 @@ printf '@prefix ex: <http://ex.org/>.\n[d: (?x ex:v ?s) strConcat(?s, ?s, ?t) ->
 printf '@prefix ex: <http://ex.org/>.\nex:a ex:v "ab" .\n' > double.ttl
 out=$("$ontoplan" reason --rules double.rules --data double.ttl --memory 200 2>&1 >/dev/null); rc=$?
 check "reason: a rule that doubles a string stops at the memory limit" "3 ontoplan: memory limit reached: the process holds more than 200 MB (a rule may build ever longer terms; --memory sets the limit)" "$rc $out"
+# The same rule kept in a database: the load that would feed it stops at --memory, and the
+# database stays as it was.
+"$ontoplan" load ok.nt --db d.db > /dev/null
+"$ontoplan" rules --db d.db --load double.rules > /dev/null
+before=$("$ontoplan" export --db d.db | md5sum)
+out=$("$ontoplan" load double.ttl --db d.db --memory 200 2>&1); rc=$?
+check "load: a database rule that doubles a string stops at the memory limit" "3" "$rc"
+check "load: the database is unchanged" "$before" "$("$ontoplan" export --db d.db | md5sum)"
+out=$("$ontoplan" rules --db d.db --clear --load double.rules --memory 200 --max-derived 7 2>&1); rc=$?
+check "rules: --max-derived and --memory are taken" "0" "$rc"
 
 d="$data/planner/rovers_domain.pddl"
 p="$data/planner/rovers_two.pddl"
