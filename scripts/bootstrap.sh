@@ -8,7 +8,7 @@ packages=(
   libeigen3-dev liboctomap-dev libompl-dev libboost-dev libboost-filesystem-dev
   libsqlite3-dev sqlite3 libcgal-dev libgmp-dev libmpfr-dev
   libgtest-dev libgmock-dev libbenchmark-dev
-  libserd-dev serdi libcli11-dev libedit-dev libtomlplusplus-dev
+  libserd-dev serdi libcli11-dev libedit-dev libtomlplusplus-dev libpcre2-dev
   tmux librsvg2-bin doxygen
 )
 

@@ -26,6 +26,7 @@ target_link_libraries(kb_crash_writer PRIVATE ontoplan::kb)
 
 add_executable(reasoner_tests
   rules/parser_test.cpp
+  rules/java_regex_test.cpp
   reasoner/reasoner_test.cpp
   reasoner/auv_rules_test.cpp
   reasoner/jena_golden_test.cpp

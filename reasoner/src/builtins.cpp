@@ -1,11 +1,13 @@
 #include "ontoplan/reasoner/builtins.hpp"
 
 #include <cmath>
-#include <regex>
+#include <map>
+#include <optional>
 
 #include "ontoplan/kb/query.hpp"
 #include "ontoplan/kb/triple.hpp"
 #include "ontoplan/kb/vocabulary.hpp"
+#include "ontoplan/rules/java_regex.hpp"
 
 namespace ontoplan::reasoner {
 
@@ -288,22 +290,25 @@ BuiltinRegistry BuiltinRegistry::standard() {
     return output(c, 0, c.dict.internBlank(label));
   });
   r.add(sig("regex"), [](BuiltinCall& c) {
-    static thread_local std::map<std::string, std::regex> cache;
+    // Java's syntax, the whole text (Jena's regex). A constant pattern was checked when the
+    // rules were read; one bound from the data that does not compile matches nothing.
+    static thread_local std::map<std::string, std::optional<rules::JavaRegex>> cache;
     std::string pattern = c.dict.value(c.args[1]);
     auto it = cache.find(pattern);
     if (it == cache.end()) {
+      std::optional<rules::JavaRegex> compiled;
       try {
-        it = cache.emplace(pattern, std::regex(pattern, std::regex::ECMAScript)).first;
-      } catch (const std::regex_error&) {
-        return false;
+        compiled.emplace(pattern);
+      } catch (const rules::RegexError&) {
       }
+      it = cache.emplace(pattern, std::move(compiled)).first;
     }
-    std::string text = c.dict.value(c.args[0]);
-    std::smatch m;
-    if (!std::regex_match(text, m, it->second)) return false;
+    if (!it->second) return false;
+    std::vector<std::string> groups;
+    if (!it->second->matches(c.dict.value(c.args[0]), &groups)) return false;
     for (std::size_t i = 2; i < c.args.size(); ++i) {
-      std::size_t g = i - 1;
-      TermId v = c.dict.internLiteral(g < m.size() ? m[g].str() : std::string(), {});
+      const std::size_t g = i - 2;
+      TermId v = c.dict.internLiteral(g < groups.size() ? groups[g] : std::string(), {});
       if (!output(c, i, v)) return false;
     }
     return true;

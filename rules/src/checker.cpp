@@ -2,6 +2,7 @@
 
 #include <set>
 
+#include "ontoplan/rules/java_regex.hpp"
 #include "ontoplan/rules/strata.hpp"
 
 namespace ontoplan::rules {
@@ -42,6 +43,15 @@ void checkRule(const Rule& r, const BuiltinCatalog& builtins, std::vector<kb::Di
                                      (sig->maxArgs == 1 ? "" : "s") + ", got " +
                                      std::to_string(n)));
       continue;
+    }
+    if (sig->role == BuiltinRole::Regex && !c.args[1].isVariable) {
+      try {
+        JavaRegex(c.args[1].constant.value);
+      } catch (const RegexError& e) {
+        errors.push_back(at(c.args[1].pos, "invalid regular expression (at character " +
+                                               std::to_string(e.offset()) +
+                                               " of the pattern): " + e.what()));
+      }
     }
     pending.push_back({&c, sig});
   }
