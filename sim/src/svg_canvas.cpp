@@ -1,18 +1,11 @@
 #include "svg_canvas.hpp"
 
-#include <cstdio>
-
 #include "svg_layout.hpp"
 
 namespace ontoplan::sim::detail {
 
 std::string num(double v) {
-  char buffer[32];
-  std::snprintf(buffer, sizeof buffer, "%.2f", v);
-  std::string s = buffer;
-  s.erase(s.find_last_not_of('0') + 1);
-  if (s.back() == '.') s.pop_back();
-  return s == "-0" ? "0" : s;
+  return trimmed(v, 2);
 }
 
 void Canvas::text(double x, double y, std::string_view text, double size, Anchor anchor,

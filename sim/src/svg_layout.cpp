@@ -29,8 +29,12 @@ std::vector<double> roundTicks(double from, double to, int maxTicks) {
 }
 
 std::string tickLabel(double v) {
-  char buffer[32];
-  std::snprintf(buffer, sizeof buffer, "%.6f", v);
+  return trimmed(v, 6);
+}
+
+std::string trimmed(double v, int decimals) {
+  char buffer[48];
+  std::snprintf(buffer, sizeof buffer, "%.*f", decimals, v);
   std::string s = buffer;
   s.erase(s.find_last_not_of('0') + 1);
   if (s.back() == '.') s.pop_back();

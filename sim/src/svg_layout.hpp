@@ -18,6 +18,8 @@ std::vector<double> roundTicks(double from, double to, int maxTicks);
 double roundStep(double span, int maxTicks);
 /// A tick value written without trailing zeros ("5", "2.5", "0.25").
 std::string tickLabel(double v);
+/// `v` with at most `decimals` decimals, without trailing zeros ("-0" is "0").
+std::string trimmed(double v, int decimals);
 
 /// `text` with &, <, >, " escaped for XML.
 std::string xmlEscape(std::string_view text);
