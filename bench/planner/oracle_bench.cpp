@@ -21,6 +21,8 @@
 #include "ontoplan/planner/planner.hpp"
 #include "tiny_task.hpp"
 
+#include <unistd.h>
+
 using namespace ontoplan;
 
 namespace {
@@ -29,6 +31,14 @@ std::vector<oracle::OracleStep> toOracle(const pddl::Plan& plan) {
   std::vector<oracle::OracleStep> out;
   for (const auto& s : plan.steps)
     out.push_back({std::stoi(s.action.substr(1)), s.time, s.duration.value_or(0)});
+  return out;
+}
+
+/// The oracle's plan in the planners' format (actions a0, a1, ... as the task's domain names them).
+pddl::Plan fromOracle(const std::vector<oracle::OracleStep>& plan) {
+  pddl::Plan out;
+  for (const auto& s : plan)
+    out.steps.push_back({s.start, "a" + std::to_string(s.action), {}, s.duration, 0});
   return out;
 }
 
@@ -92,7 +102,9 @@ int main(int argc, char** argv) {
       return 1;
     }
   }
-  const auto dir = std::filesystem::temp_directory_path() / "ontoplan-oracle-bench";
+  // One folder per process: two runs at once must not check each other's files with VAL.
+  const auto dir = std::filesystem::temp_directory_path() /
+                   ("ontoplan-oracle-bench-" + std::to_string(::getpid()));
   std::filesystem::create_directories(dir);
   std::size_t both = 0, neither = 0, onlyPlanner = 0, unsolvable = 0, oracleConcurrent = 0,
               oracleUndecided = 0, valChecked = 0, valRefused = 0;
@@ -127,10 +139,15 @@ int main(int argc, char** argv) {
       }
     }
     if (r.stats.invalidPlans > 0) failures.push_back(label + "invalid plan: " + r.invalidPlan);
-    if (o.plan && !r.plan)
+    if (o.plan && !r.plan) {
+      // Kept for a reproduction: the task and the oracle's plan, by seed.
+      const auto stem = dir / ("seed-" + std::to_string(seed));
+      std::ofstream(stem.string() + "-domain.pddl") << oracle::domainText(task);
+      std::ofstream(stem.string() + "-problem.pddl") << oracle::problemText(task);
+      std::ofstream(stem.string() + "-oracle.plan") << pddl::writePlan(fromOracle(*o.plan));
       failures.push_back(label + "oracle finds a plan, planner: " + planner::toString(r.status) +
-                         ": " + r.reason);
-    else if (o.plan)
+                         ": " + r.reason + " (task and oracle plan in " + stem.string() + "-*)");
+    } else if (o.plan)
       ++both;
     else if (r.plan)
       ++onlyPlanner;

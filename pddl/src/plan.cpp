@@ -186,6 +186,7 @@ Plan parseLastPlanInLog(std::string_view log, std::string_view file) {
 }
 
 std::string formatTime(double t) {
+  if (t == 0) t = 0;  // -0 (an oracle's or a computation's) is written 0.000
   char buf[64];
   std::snprintf(buf, sizeof buf, "%.3f", t);
   if (std::strtod(buf, nullptr) == t) return buf;

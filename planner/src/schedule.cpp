@@ -105,6 +105,18 @@ void Scheduler::orderAfterDependencies(const std::deque<Node>& nodes, std::int64
   auto plainRead = [](const Step& x, FactId f) {
     return contains(x.reads, f) && !contains(x.invariantReads, f);
   };
+  // Whether f is a condition of the snap x (its own or its action's invariant), not only the
+  // fact an effect of it leaves as it was.
+  auto isCondition = [&](const Step& x, FactId f) {
+    if (x.kind == StepKind::TimedLiteral) return false;
+    const auto& a = task_.actions[x.action];
+    const auto in = [f](const std::vector<FactId>& v) {
+      return std::find(v.begin(), v.end(), f) != v.end();
+    };
+    const auto& own = x.kind == StepKind::End ? a.atEnd : a.atStart;
+    if (in(own.positive) || in(own.negative)) return true;
+    return x.kind != StepKind::Instant && (in(a.overAll.positive) || in(a.overAll.negative));
+  };
   for (std::int64_t n = parent; n >= 0 && open > 0; n = nodes[n].parent) {
     const Node& node = nodes[n];
     if (node.depth == 0) break;
@@ -120,7 +132,12 @@ void Scheduler::orderAfterDependencies(const std::deque<Node>& nodes, std::int64
     for (auto f : j.changes)
       for (std::size_t i = 0; i < facts.size(); ++i)
         if (!factDone[i] && facts[i] == f) {
-          edge(depth, contains(s.invariantReads, f) ? 0.0 : eps_);
+          // An effect of s that changes nothing after j's change of f is j's effect again
+          // (both add f, or both delete it): PDDL2.1 lets the two happen together, unless one
+          // of them also has f as a condition (j's reads no longer list what j changed).
+          const bool sameEffect =
+              contains(s.touches, f) && !isCondition(s, f) && !isCondition(j, f);
+          edge(depth, contains(s.invariantReads, f) || sameEffect ? 0.0 : eps_);
           factDone[i] = 1;
           --open;
         }

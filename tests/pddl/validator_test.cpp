@@ -211,6 +211,7 @@ TEST(PlanFile, ReadsAndWritesTheFormatPlannersUse) {
             "0.000: (light auv1 w2 p1) [10.002]\n0.001: (observe auv0 w1 p1) [10.000]\n"
             "5.000: (recharge auv0)\n");
   EXPECT_EQ(formatTime(1.0 / 3), "0.3333333333333333");
+  EXPECT_EQ(formatTime(-0.0), "0.000");  // not "-0.000"
   try {
     parsePlan("0.000 (a)\nx: (b)\n1: (c\n2: (d) [-1]\n", "p.plan");
     FAIL();

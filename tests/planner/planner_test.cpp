@@ -170,6 +170,19 @@ TEST(Planner, TimedLiteralsOpenAWindowTheActionMustFitIn) {
   EXPECT_NEAR(r.makespan, 8, 1e-6);
 }
 
+// Oracle seed 7878 (bench/planner/oracle_bench, 20,000 tasks): "unsolvable: search space
+// exhausted" for a solvable task. Each start gives the other's invariant, so they must happen
+// together; the second start's add of p1, already true, was kept 0.001 after the first's add
+// of it, and the happening could never form.
+TEST(Planner, TwoStartsThatBothAddAFactCanHappenTogether) {
+  auto f = load("mutual_domain.pddl", "mutual_problem.pddl");
+  auto r = solve(f);
+  ASSERT_TRUE(r.plan) << planner::toString(r.status) << ": " << r.reason;
+  ASSERT_EQ(r.plan->steps.size(), 2u);
+  EXPECT_EQ(r.plan->steps[0].time, r.plan->steps[1].time);
+  EXPECT_NEAR(r.makespan, 7.0, 1e-9);
+}
+
 TEST(Planner, ProvesUnsolvableWhenTheWindowIsTooShort) {
   auto r = solve(load("window_domain.pddl", "window_too_short.pddl"));
   EXPECT_EQ(r.status, planner::PlanStatus::Unsolvable) << r.reason;

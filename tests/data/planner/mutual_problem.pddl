@@ -1,0 +1,1 @@
+(define (problem mutual-p) (:domain mutual) (:init) (:goal (p1)))
