@@ -1,9 +1,9 @@
 #include <algorithm>
 #include <cctype>
-#include <cstdio>
 #include <ostream>
 
 #include "ontoplan/kb/rdf_io.hpp"
+#include "ontoplan/kb/term.hpp"
 #include "ontoplan/kb/vocabulary.hpp"
 
 namespace ontoplan::kb {
@@ -114,33 +114,7 @@ bool plainPrefix(std::string_view prefix) {
 
 void appendString(std::string& out, std::string_view text) {
   out += '"';
-  for (char c : text) {
-    switch (c) {
-      case '"':
-        out += "\\\"";
-        break;
-      case '\\':
-        out += "\\\\";
-        break;
-      case '\n':
-        out += "\\n";
-        break;
-      case '\r':
-        out += "\\r";
-        break;
-      case '\t':
-        out += "\\t";
-        break;
-      default:
-        if (static_cast<unsigned char>(c) < 0x20 || c == 0x7f) {
-          char buf[8];
-          std::snprintf(buf, sizeof buf, "\\u%04X", static_cast<unsigned char>(c));
-          out += buf;
-        } else {
-          out += c;
-        }
-    }
-  }
+  appendEscaped(out, text);  // the N-Triples escapes (term.hpp), valid in Turtle too
   out += '"';
 }
 
