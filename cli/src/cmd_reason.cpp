@@ -3,9 +3,9 @@
 #include <iostream>
 
 #include "commands.hpp"
-#include "ontoplan/kb/memory.hpp"
 #include "ontoplan/kb/rdf_io.hpp"
 #include "ontoplan/reasoner/reasoner.hpp"
+#include "reasoning_limits.hpp"
 #include "rule_files.hpp"
 
 namespace ontoplan::cli {
@@ -17,7 +17,6 @@ void addReasonCommand(CLI::App& app) {
   auto dataFiles = std::make_shared<std::vector<std::string>>();
   auto output = std::make_shared<std::string>();
   auto derivedOnly = std::make_shared<bool>(false);
-  auto limit = std::make_shared<std::size_t>(reasoner::ReasonerOptions{}.maxDerived);
   cmd->add_option("--rules", *rulesFiles, "rule file (Jena syntax); repeat for more")
       ->required()
       ->check(CLI::ExistingFile);
@@ -26,19 +25,14 @@ void addReasonCommand(CLI::App& app) {
       ->check(CLI::ExistingFile);
   cmd->add_option("-o,--output", *output, "output file (default: standard output)");
   cmd->add_flag("--derived-only", *derivedOnly, "write only the derived triples");
-  cmd->add_option("--max-derived", *limit, "stop with an error past this many derived triples");
-  auto memory = std::make_shared<std::size_t>(kb::defaultMemoryLimitMB());
-  cmd->add_option("--memory", *memory,
-                  "stop with an error once the process holds this many MB (default: half the "
-                  "machine's memory)");
+  auto limits = addReasoningLimits(cmd);
   cmd->callback([=] {
     rules::RuleSet all = loadRuleFiles(*rulesFiles);
     kb::Store store;
     kb::RdfLoader loader(store);
     for (const auto& f : *dataFiles) loader.addFile(f);
     loader.commit();
-    reasoner::Reasoner r(store, std::move(all), reasoner::BuiltinRegistry::standard(),
-                         {.maxDerived = *limit, .memoryLimitMB = *memory});
+    reasoner::Reasoner r(store, std::move(all), reasoner::BuiltinRegistry::standard(), *limits);
     auto st = r.materialize();
     std::cerr << "reason: " << store.graph(kb::Graph::Asserted).size() << " asserted, "
               << st.derivedAdded << " derived triples in " << st.seconds << " s (" << st.rounds

@@ -5,10 +5,9 @@
 #include <atomic>
 #include <iostream>
 
-#include "ontoplan/kb/memory.hpp"
-
 #include "commands.hpp"
 #include "line_input.hpp"
+#include "reasoning_limits.hpp"
 #include "repl_session.hpp"
 
 namespace ontoplan::cli {
@@ -37,17 +36,12 @@ void addReplCommand(CLI::App& app) {
   auto db = std::make_shared<std::string>();
   auto rulesFiles = std::make_shared<std::vector<std::string>>();
   auto dataFiles = std::make_shared<std::vector<std::string>>();
-  auto limit = std::make_shared<std::size_t>(reasoner::ReasonerOptions{}.maxDerived);
   cmd->add_option("--db", *db, "SQLite database to open (created if missing); changes persist");
   cmd->add_option("--rules", *rulesFiles, "rule file to load first; repeat for more")
       ->check(CLI::ExistingFile);
   cmd->add_option("--data", *dataFiles, "data file to load first; repeat for more")
       ->check(CLI::ExistingFile);
-  cmd->add_option("--max-derived", *limit, "stop reasoning with an error past this many triples");
-  auto memory = std::make_shared<std::size_t>(kb::defaultMemoryLimitMB());
-  cmd->add_option("--memory", *memory,
-                  "stop reasoning with an error once the process holds this many MB (default: "
-                  "half the machine's memory)");
+  auto limits = addReasoningLimits(cmd);
   cmd->footer(
       "Type help in the session for its commands. Each command is all or nothing; on a terminal, "
       "Ctrl-C interrupts the running command (rolled back) and the session goes on. Reading from "
@@ -55,9 +49,9 @@ void addReplCommand(CLI::App& app) {
   cmd->callback([=] {
     const bool terminal = isatty(STDIN_FILENO) != 0;
     if (terminal) catchInterrupts();
-    ReplSession session(
-        std::cout, std::cerr,
-        {.reasoning = {.maxDerived = *limit, .memoryLimitMB = *memory, .interrupt = &gInterrupt}});
+    reasoner::ReasonerOptions reasoning = *limits;
+    reasoning.interrupt = &gInterrupt;
+    ReplSession session(std::cout, std::cerr, {.reasoning = reasoning});
     if (!db->empty()) session.openDatabase(*db);
     bool ok = true;
     for (const auto& f : *rulesFiles) ok = session.execute("load " + f) && ok;
