@@ -2,6 +2,7 @@
 # incremental maintenance (DRed), provenance. Includes no parser header.
 add_library(ontoplan_reasoner
   src/builtins.cpp
+  src/jena_builtins.cpp
   src/compiled_rule.cpp
   src/reasoner.cpp
 )

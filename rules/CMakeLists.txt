@@ -5,7 +5,17 @@ find_package(PkgConfig REQUIRED)
 # flags such as (?i), no look-behind, no possessive quantifiers.
 pkg_check_modules(PCRE2 REQUIRED IMPORTED_TARGET libpcre2-8)
 
+# The rule sets `@include <RDFS>.` and `<OWL>.` read, compiled in.
+set(rule_texts ${CMAKE_CURRENT_BINARY_DIR}/generated/standard_rule_texts.hpp)
+add_custom_command(OUTPUT ${rule_texts}
+  COMMAND ${CMAKE_COMMAND} -DDIR=${CMAKE_CURRENT_SOURCE_DIR}/std -DOUT=${rule_texts}
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/embed_rule_texts.cmake
+  DEPENDS std/jena_rdfs.rules std/jena_owl.rules embed_rule_texts.cmake
+  COMMENT "Embedding rules/std rule sets")
+
 add_library(ontoplan_rules
+  ${rule_texts}
+  src/standard_rule_sets.cpp
   src/grammar.cpp
   src/resolve.cpp
   src/checker.cpp
@@ -15,3 +25,4 @@ add_library(ontoplan_rules
 )
 ontoplan_library(ontoplan_rules rules PC_REQUIRES ontoplan-kb libpcre2-8)
 target_link_libraries(ontoplan_rules PUBLIC ontoplan::kb PRIVATE Boost::boost PkgConfig::PCRE2)
+target_include_directories(ontoplan_rules PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)

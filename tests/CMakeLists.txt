@@ -30,6 +30,7 @@ add_executable(reasoner_tests
   reasoner/reasoner_test.cpp
   reasoner/auv_rules_test.cpp
   reasoner/jena_golden_test.cpp
+  reasoner/jena_features_test.cpp
 )
 target_link_libraries(reasoner_tests PRIVATE ontoplan::reasoner ontoplan::rules ontoplan::kb GTest::gtest_main)
 target_compile_definitions(reasoner_tests PRIVATE

@@ -1,5 +1,7 @@
 #include "ontoplan/reasoner/builtins.hpp"
 
+#include "jena_builtins.hpp"
+
 #include <cmath>
 #include <map>
 #include <optional>
@@ -313,6 +315,9 @@ BuiltinRegistry BuiltinRegistry::standard() {
     }
     return true;
   });
+  addJenaBuiltins(
+      std, [&](rules::BuiltinSignature s, BuiltinFn fn) { r.add(std::move(s), std::move(fn)); });
+  r.numeric_.insert("addOne");
   return r;
 }
 

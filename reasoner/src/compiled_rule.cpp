@@ -48,6 +48,7 @@ void builtinIo(const Builtin& b, std::vector<std::uint32_t>& in, std::vector<std
       last = 1;
       break;
     case rules::BuiltinRole::Regex:
+    case rules::BuiltinRole::Decompose:
       first = 2;
       break;
     default:
@@ -173,6 +174,7 @@ std::vector<CompiledRule> compileRules(const rules::RuleSet& rules, kb::Store& s
           builtins.isNumeric(cl.builtin) && store.dictionary().size() < NumberScratch::kBase;
       for (const auto& a : cl.args) b.args.push_back(comp.slot(a));
       if (b.role == rules::BuiltinRole::Negation) c.hasNegation = true;
+      if (sig && sig->readsGraph) c.readsGraph = true;
       c.builtins.push_back(std::move(b));
     }
     for (const auto& cl : r.head)

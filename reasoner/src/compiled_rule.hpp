@@ -52,6 +52,7 @@ struct CompiledRule {
   /// for naive evaluation (no delta).
   std::vector<std::vector<Step>> plans;
   bool hasNegation = false;
+  bool readsGraph = false;  // a builtin reads facts beyond its arguments (list builtins)
   /// Variables that occur in the head or in a body atom: interned before a match is reported.
   std::vector<std::uint32_t> reportedVars;
   /// atomVar[v]: variable v occurs in a body atom (binding it narrows the join).
@@ -114,10 +115,23 @@ class FactView {
 /// that a conclusion about a Skolem node can be traced back to the bindings that produced it.
 using SkolemOrigins = std::unordered_map<kb::TermId, std::vector<kb::TermId>>;
 
+/// A FactView as the FactSource that graph-reading builtins see.
+class FactViewSource : public FactSource {
+ public:
+  explicit FactViewSource(const FactView& view) : view_(view) {}
+  void match(const kb::TriplePattern& q,
+             const std::function<bool(const kb::Triple&)>& fn) const override {
+    view_.forEach(q, fn);
+  }
+
+ private:
+  const FactView& view_;
+};
+
 class Joiner {
  public:
   Joiner(kb::Dictionary& dict, const FactView& all, SkolemOrigins* origins = nullptr)
-      : dict_(dict), all_(all), origins_(origins) {}
+      : dict_(dict), all_(all), source_(all), origins_(origins) {}
 
   template <typename OnMatch>
   void run(const CompiledRule& rule, const kb::TripleIndex* delta, std::size_t deltaAtom,
@@ -262,7 +276,7 @@ class Joiner {
       if (!b.numeric) args[i] = scratch_.intern(dict_, args[i]);
     }
     std::size_t mark = scratch_.mark();
-    BuiltinCall call{dict_, args, b.numeric ? &scratch_ : nullptr};
+    BuiltinCall call{dict_, args, b.numeric ? &scratch_ : nullptr, &source_};
     if (!(*b.fn)(call)) {
       scratch_.release(mark);
       return;
@@ -300,6 +314,7 @@ class Joiner {
 
   kb::Dictionary& dict_;
   const FactView& all_;
+  FactViewSource source_;
   std::vector<Probe> probes_;  // per plan step: the last probe and its matches
   NumberScratch scratch_;
   SkolemOrigins* origins_;

@@ -464,7 +464,11 @@ struct Reasoner::Impl {
   // Follow-up of a commit.
   ReasonerStats onCommit(const kb::ChangeEvent& ev) {
     auto t0 = std::chrono::steady_clock::now();
-    ReasonerStats st = update(ev);
+    // A builtin that reads lists sees facts its rule's atoms do not name: the incremental
+    // update cannot tell which of its results a change touches, so the closure is recomputed.
+    bool readsGraph = std::any_of(compiled.begin(), compiled.end(),
+                                  [](const CompiledRule& r) { return r.readsGraph; });
+    ReasonerStats st = readsGraph ? materialize() : update(ev);
     st.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     return st;
   }

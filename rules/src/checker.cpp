@@ -34,7 +34,10 @@ void checkRule(const Rule& r, const BuiltinCatalog& builtins, std::vector<kb::Di
     }
     const BuiltinSignature* sig = builtins.find(c.builtin);
     if (!sig) {
-      errors.push_back(at(c.pos, "unknown builtin '" + c.builtin + "'"));
+      auto reason = refusedBuiltinReason(c.builtin);
+      errors.push_back(at(c.pos, reason.empty() ? "unknown builtin '" + c.builtin + "'"
+                                                : "Jena's builtin " + c.builtin +
+                                                      " is refused: " + std::string(reason)));
       continue;
     }
     int n = static_cast<int>(c.args.size());
@@ -73,6 +76,7 @@ void checkRule(const Rule& r, const BuiltinCatalog& builtins, std::vector<kb::Di
           lastOut = 1;
           break;
         case BuiltinRole::Regex:
+        case BuiltinRole::Decompose:
           firstOut = 2;
           break;
         default:
@@ -104,8 +108,13 @@ void checkRule(const Rule& r, const BuiltinCatalog& builtins, std::vector<kb::Di
   }
   for (const auto& c : r.head) {
     if (c.kind == Clause::Kind::Builtin) {
-      errors.push_back(at(c.pos, "builtin " + c.builtin + " in the head of " + r.label() +
-                                     ": heads hold triple patterns only"));
+      auto reason = refusedBuiltinReason(c.builtin);
+      errors.push_back(
+          at(c.pos, reason.empty()
+                        ? "builtin " + c.builtin + " in the head of " + r.label() +
+                              ": heads hold triple patterns, print, table and "
+                              "tableAll only"
+                        : "Jena's builtin " + c.builtin + " is refused: " + std::string(reason)));
       continue;
     }
     for (const RuleTerm* t : {&c.s, &c.p, &c.o})
@@ -123,9 +132,13 @@ void checkRules(const RuleSet& rules, const BuiltinCatalog& builtins,
   if (strata.cycleThroughRule) {
     const Rule& r = rules.rules[*strata.cycleThroughRule];
     SourcePos pos = r.pos;
+    std::string what = "noValue";
     for (const auto& c : r.body)
-      if (c.kind == Clause::Kind::Builtin && c.builtin == "noValue") pos = c.pos;
-    errors.push_back(at(pos, "negation is not stratifiable: the noValue of " + r.label() +
+      if (c.kind == Clause::Kind::Builtin && readsBeyondItsArguments(c)) {
+        pos = c.pos;
+        what = c.builtin;
+      }
+    errors.push_back(at(pos, "negation is not stratifiable: the " + what + " of " + r.label() +
                                  " depends on its own conclusions"));
   }
 }

@@ -50,7 +50,15 @@ const auto blankTok = x3::lexeme["_:" >> +nameChar];
 const auto nameTok = x3::lexeme[alpha >> *(alnum | x3::char_('_'))];
 const auto ruleNameTok = x3::lexeme[+nameChar];
 
-const auto termTok = x3::raw[varTok | iriTok | literalTok | numberTok | blankTok | pnameTok];
+// `true` and `false` alone (not the start of a name such as `trueValue` or `true:x`).
+const auto boolTok = x3::lexeme[(x3::lit("true") | x3::lit("false")) >>
+                                !(nameChar | x3::char_(':') | x3::char_('('))];
+const auto plainTermTok =
+    x3::raw[varTok | iriTok | literalTok | numberTok | blankTok | boolTok | pnameTok];
+// A functor, Jena's structured value: name(term, ...); its arguments do not nest.
+const auto functorHead = x3::lexeme[(pnameTok | nameTok) >> '('];
+const auto functorTok = x3::raw[functorHead >> -(plainTermTok % -x3::lit(',')) >> ')'];
+const auto termTok = x3::raw[functorTok | plainTermTok];
 
 // Semantic actions.
 const auto pushTerm = [](auto& ctx) { x3::_val(ctx).terms.push_back(tokenOf(x3::_attr(ctx))); };
@@ -128,6 +136,25 @@ std::string describe(const std::string& which) {
 }
 
 }  // namespace
+
+std::optional<Functor> splitFunctor(const Token& tok) {
+  const Iterator saved = gBegin;
+  gBegin = std::string_view(tok.text).begin();
+  Functor f;
+  auto setFunctorName = [&](auto& ctx) { f.name = tokenOf(x3::_attr(ctx)); };
+  auto pushArg = [&](auto& ctx) { f.args.push_back(tokenOf(x3::_attr(ctx))); };
+  std::string_view text(tok.text);
+  Iterator it = text.begin();
+  bool ok = x3::phrase_parse(it, text.end(),
+                             x3::raw[pnameTok | nameTok][setFunctorName] >> '(' >>
+                                 -(plainTermTok[pushArg] % -x3::lit(',')) >> ')' >> x3::eoi,
+                             skipper);
+  gBegin = saved;
+  if (!ok) return std::nullopt;
+  f.name.offset += tok.offset;
+  for (auto& a : f.args) a.offset += tok.offset;
+  return f;
+}
 
 Document parseDocument(std::string_view text) {
   Document doc;

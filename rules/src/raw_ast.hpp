@@ -2,6 +2,7 @@
 // The syntax tree straight out of the grammar (internal to rules/): tokens as text with their
 // byte offsets; the resolver turns it into the checked ast.hpp form.
 #include <cstddef>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -48,6 +49,14 @@ struct Document {
   std::vector<Item> items;
   std::vector<SyntaxError> errors;
 };
+
+/// A functor token `name(arg, ...)` split into its name and argument tokens (offsets stay those
+/// of the document); empty when `tok` is not a functor.
+struct Functor {
+  Token name;
+  std::vector<Token> args;
+};
+std::optional<Functor> splitFunctor(const Token& tok);
 
 /// Parses a rule file's text; syntax errors are collected (the parser resynchronises after
 /// each), never thrown.

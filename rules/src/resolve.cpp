@@ -7,6 +7,7 @@
 #include "ontoplan/kb/diagnostic.hpp"
 #include "ontoplan/kb/vocabulary.hpp"
 #include "ontoplan/rules/parser.hpp"
+#include "ontoplan/rules/standard_rule_sets.hpp"
 #include "raw_ast.hpp"
 
 namespace ontoplan::rules {
@@ -57,8 +58,31 @@ class Resolver {
       out_.prefixes.set(prefix, iri);
       return;
     }
-    // @include <file>: relative to the including file.
+    // @include <RDFS> (and OWL, OWLMicro, OWLMini, any case): the rule sets Jena builds in.
+    if (auto set = standardRuleSet(iri)) {
+      std::string key = "<" + set->name + ">";
+      for (const auto& open : stack)
+        if (open == key) return;  // already being read
+      for (const auto& f : out_.files)
+        if (f == key) return;  // included once
+      stack.push_back(key);
+      out_.files.push_back(key);
+      Resolver inner(out_, errors_, includes_);
+      inner.document(set->text, key, baseDir, stack);
+      stack.pop_back();
+      return;
+    }
+    // @include <file>, <file:path> or <file:///path>: relative to the including file, or (as
+    // Jena reads it, a URL against the working folder) to the current folder.
+    if (iri.rfind("file://", 0) == 0)
+      iri = iri.substr(7);
+    else if (iri.rfind("file:", 0) == 0)
+      iri = iri.substr(5);
     fs::path path = fs::path(iri).is_absolute() ? fs::path(iri) : fs::path(baseDir) / iri;
+    std::error_code exists;
+    if (!fs::path(iri).is_absolute() && !fs::exists(path, exists) && fs::exists(iri, exists) &&
+        !(includes_ && includes_(path.string())))
+      path = fs::path(iri);
     std::error_code ec;
     fs::path canonical = fs::weakly_canonical(path, ec);
     std::string key = ec ? path.string() : canonical.string();
@@ -91,6 +115,11 @@ class Resolver {
     t.pos = posAt(tok.offset);
     const std::string& s = tok.text;
     char c = s.front();
+    if (s.back() == ')') return functor(tok, std::move(t));
+    if (s == "true" || s == "false") {
+      t.constant = kb::Term::literal(s, std::string(kb::vocab::kXsdBoolean));
+      return t;
+    }
     if (c == '?') {
       t.isVariable = true;
       t.var = s.substr(1);
@@ -117,6 +146,31 @@ class Resolver {
     auto iri = expand(s, tok.offset);
     if (!iri) return std::nullopt;
     t.constant = kb::Term::iri(*iri);
+    return t;
+  }
+
+  std::optional<RuleTerm> functor(const raw::Token& tok, RuleTerm t) {
+    auto f = raw::splitFunctor(tok);
+    if (!f) {
+      error(tok.offset, "malformed functor");
+      return std::nullopt;
+    }
+    t.isFunctor = true;
+    t.functor = f->name.text;
+    if (t.functor.find(':') != std::string::npos) {
+      auto iri = expand(t.functor, f->name.offset);
+      if (!iri) return std::nullopt;
+      t.functor = *iri;
+    }
+    bool ok = true;
+    for (const auto& a : f->args) {
+      auto arg = term(a);
+      if (arg)
+        t.functorArgs.push_back(std::move(*arg));
+      else
+        ok = false;
+    }
+    if (!ok) return std::nullopt;
     return t;
   }
 
@@ -189,12 +243,24 @@ class Resolver {
     }
     if (!ok) return std::nullopt;
     if (c.builtin) {
+      for (std::size_t i = 0; i < terms.size(); ++i)
+        if (terms[i].isFunctor) {
+          error(c.terms[i].offset, "a functor cannot be the argument of a builtin");
+          return std::nullopt;
+        }
       out.kind = Clause::Kind::Builtin;
       out.builtin = c.name.text;
       out.args = std::move(terms);
       return out;
     }
     out.kind = Clause::Kind::Triple;
+    for (int i : {0, 1})
+      if (terms[i].isFunctor) {
+        error(c.terms[i].offset, std::string("a functor cannot be the ") +
+                                     (i == 0 ? "subject" : "predicate") +
+                                     " of a triple pattern (Jena allows them as objects only)");
+        return std::nullopt;
+      }
     out.s = terms[0];
     out.p = terms[1];
     out.o = terms[2];
@@ -210,31 +276,127 @@ class Resolver {
   }
 
   void rule(const raw::Rule& r) {
-    if (r.backward) {
-      error(r.offset,
-            "backward rules (<-) are not supported: ontoplan's reasoner is forward "
-            "chaining; write the rule as body -> head");
-      return;
-    }
     Rule out;
     out.name = r.name.text;
     out.pos = posAt(r.offset);
     bool ok = true;
-    for (const auto& c : r.body) {
+    // A backward rule `head <- body` is materialised like `body -> head` (README: Jena's
+    // hybrid engine keeps its conclusions from the forward rules; here they see them).
+    const auto& body = r.backward ? r.head : r.body;
+    const auto& head = r.backward ? r.body : r.head;
+    for (const auto& c : body) {
       auto cl = clause(c);
       if (cl)
         out.body.push_back(std::move(*cl));
       else
         ok = false;
     }
-    for (const auto& c : r.head) {
+    for (const auto& c : head) {
       auto cl = clause(c);
       if (cl)
         out.head.push_back(std::move(*cl));
       else
         ok = false;
     }
-    if (ok) out_.rules.push_back(std::move(out));
+    if (!ok) return;
+    if (desugar(out)) out_.rules.push_back(std::move(out));
+  }
+
+  // Jena's forms that are other forms here: functor values become builtins that build or take
+  // apart a functor literal; makeTemp and makeInstance become makeSkolem (a node per rule
+  // instance, the same node for the same arguments); head actions that only act when the rule
+  // fires (print) move to the end of the body; tabling directives, which only steer Jena's
+  // backward engine, are dropped. False when the rule is refused.
+  bool desugar(Rule& r) {
+    std::vector<Clause> extra;
+    auto freshVar = [&](const SourcePos& pos) {
+      RuleTerm v;
+      v.isVariable = true;
+      v.var = "#functor" + std::to_string(++functorCount_);  // no variable of a file has '#'
+      v.pos = pos;
+      return v;
+    };
+    auto nameTerm = [](const RuleTerm& f) {
+      RuleTerm n;
+      n.constant = kb::Term::literal(f.functor);
+      n.pos = f.pos;
+      return n;
+    };
+    for (auto& c : r.body) {
+      if (c.kind != Clause::Kind::Triple || !c.o.isFunctor) continue;
+      RuleTerm f = std::move(c.o);
+      c.o = freshVar(f.pos);
+      Clause take;
+      take.kind = Clause::Kind::Builtin;
+      take.builtin = std::string(kFunctorMatch);
+      take.pos = f.pos;
+      take.args.push_back(c.o);
+      take.args.push_back(nameTerm(f));
+      for (auto& a : f.functorArgs) take.args.push_back(std::move(a));
+      extra.push_back(std::move(take));
+    }
+    std::vector<Clause> head;
+    for (auto& c : r.head) {
+      if (c.kind == Clause::Kind::Triple && c.o.isFunctor) {
+        RuleTerm f = std::move(c.o);
+        c.o = freshVar(f.pos);
+        Clause make;
+        make.kind = Clause::Kind::Builtin;
+        make.builtin = std::string(kFunctorMake);
+        make.pos = f.pos;
+        make.args.push_back(nameTerm(f));
+        for (auto& a : f.functorArgs) make.args.push_back(std::move(a));
+        make.args.push_back(c.o);
+        extra.push_back(std::move(make));
+      } else if (c.kind == Clause::Kind::Builtin &&
+                 (c.builtin == "table" || c.builtin == "tableAll")) {
+        continue;
+      } else if (c.kind == Clause::Kind::Builtin && c.builtin == "print") {
+        extra.push_back(std::move(c));
+        continue;
+      }
+      head.push_back(std::move(c));
+    }
+    r.head = std::move(head);
+    std::vector<Clause> body;
+    std::vector<RuleTerm> atomVars;
+    std::set<std::string> seen;
+    for (const auto& c : r.body)
+      if (c.kind == Clause::Kind::Triple)
+        for (const RuleTerm* t : {&c.s, &c.p, &c.o})
+          if (t->isVariable && seen.insert(t->var).second) atomVars.push_back(*t);
+    int tempIndex = 0;
+    for (auto& c : r.body) {
+      if (c.kind == Clause::Kind::Builtin && (c.builtin == "table" || c.builtin == "tableAll"))
+        continue;
+      if (c.kind == Clause::Kind::Builtin && c.builtin == "makeTemp" && c.args.size() == 1) {
+        // A fresh node per rule instance: named by the rule, the call and the whole binding.
+        RuleTerm tag;
+        std::string where = r.name.empty() ? fs::path(r.pos.file).filename().string() + ":" +
+                                                 std::to_string(r.pos.line) + ":" +
+                                                 std::to_string(r.pos.column)
+                                           : r.name;
+        tag.constant = kb::Term::literal("makeTemp " + where + "#" + std::to_string(++tempIndex));
+        tag.pos = c.pos;
+        c.builtin = "makeSkolem";
+        c.args.push_back(tag);
+        for (const auto& v : atomVars) c.args.push_back(v);
+      } else if (c.kind == Clause::Kind::Builtin && c.builtin == "makeInstance" &&
+                 (c.args.size() == 3 || c.args.size() == 4)) {
+        // makeInstance(?x, ?p, [?t,] ?v): one node per (x, p[, t]).
+        RuleTerm tag;
+        tag.constant = kb::Term::literal("makeInstance");
+        tag.pos = c.pos;
+        std::vector<RuleTerm> args{c.args.back(), tag};
+        args.insert(args.end(), c.args.begin(), c.args.end() - 1);
+        c.builtin = "makeSkolem";
+        c.args = std::move(args);
+      }
+      body.push_back(std::move(c));
+    }
+    for (auto& c : extra) body.push_back(std::move(c));
+    r.body = std::move(body);
+    return true;
   }
 
   RuleSet& out_;
@@ -242,6 +404,7 @@ class Resolver {
   const IncludeReader& includes_;
   std::string_view text_;
   std::string name_;
+  int functorCount_ = 0;
 };
 
 }  // namespace

@@ -32,13 +32,28 @@ Key keyOf(const RuleTerm& p, const RuleTerm* o) {
   return k;
 }
 
-std::optional<Key> negatedKey(const Clause& c) {
-  if (c.kind != Clause::Kind::Builtin || c.builtin != "noValue" || c.args.size() < 2)
-    return std::nullopt;
-  return keyOf(c.args[1], c.args.size() >= 3 ? &c.args[2] : nullptr);
+bool isListBuiltin(const std::string& name) {
+  return name == "listContains" || name == "listNotContains" || name == "listEqual" ||
+         name == "listNotEqual" || name == "listLength" || name == "listEntry";
+}
+
+// What a builtin reads beyond its arguments, to be settled before it runs: noValue's pattern,
+// the list builtins' rdf:first and rdf:rest, countLiteralValues' predicate.
+std::vector<Key> negatedKeys(const Clause& c) {
+  if (c.kind != Clause::Kind::Builtin) return {};
+  if (c.builtin == "noValue" && c.args.size() >= 2)
+    return {keyOf(c.args[1], c.args.size() >= 3 ? &c.args[2] : nullptr)};
+  if (isListBuiltin(c.builtin))
+    return {Key{std::string(kb::vocab::kRdfFirst), {}}, Key{std::string(kb::vocab::kRdfRest), {}}};
+  if (c.builtin == "countLiteralValues" && c.args.size() == 3) return {keyOf(c.args[1], nullptr)};
+  return {};
 }
 
 }  // namespace
+
+bool readsBeyondItsArguments(const Clause& c) {
+  return !negatedKeys(c).empty();
+}
 
 Stratification stratify(const RuleSet& rules) {
   std::map<Key, int> level;
@@ -46,7 +61,7 @@ Stratification stratify(const RuleSet& rules) {
     for (const auto* clauses : {&r.head, &r.body})
       for (const auto& c : *clauses) {
         if (c.kind == Clause::Kind::Triple) level[keyOf(c.p, &c.o)] = 0;
-        if (auto k = negatedKey(c)) level[*k] = 0;
+        for (const auto& k : negatedKeys(c)) level[k] = 0;
       }
   }
   // A read of `k` needs every key whose writes may produce facts of k, or that k's reads cover.
@@ -67,7 +82,7 @@ Stratification stratify(const RuleSet& rules) {
       int need = 0;
       for (const auto& c : r.body) {
         if (c.kind == Clause::Kind::Triple) need = std::max(need, readLevel(keyOf(c.p, &c.o)));
-        if (auto k = negatedKey(c)) need = std::max(need, readLevel(*k) + 1);
+        for (const auto& k : negatedKeys(c)) need = std::max(need, readLevel(k) + 1);
       }
       ruleLevel[i] = need;
       for (const auto& c : r.head) {

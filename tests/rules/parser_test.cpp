@@ -43,11 +43,12 @@ TEST(RuleParser, EveryErrorKindWithItsPosition) {
     std::vector<std::string> want = {
         f + ":7:18: expected ')'",
         f + ":5:10: unknown prefix 'zz:'",
-        f + ":11:1: backward rules (<-) are not supported: ontoplan's reasoner is forward "
-            "chaining; write the rule as body -> head",
         f + ":3:31: unbound head variable ?c in rule 'r1'",
         f + ":4:19: lessThan takes 2 arguments, got 1",
         f + ":6:19: unknown builtin 'frobnicate'",
+        f + ":11:22: Jena's builtin remove is refused: deletes facts when a rule fires: "
+            "ontoplan's derived graph is a function of the asserted one, the same whatever the "
+            "order rules fire in; retract the fact instead",
         f + ":12:43: variable ?d is used by lessThan but no clause of the body binds it",
         f + ":10:19: negation is not stratifiable: the noValue of rule 'r7' depends on its own "
             "conclusions",

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "ontoplan/kb/dictionary.hpp"
+#include "ontoplan/kb/query.hpp"
 #include "ontoplan/kb/term.hpp"
 #include "ontoplan/kb/triple.hpp"
 #include "ontoplan/rules/builtin_catalog.hpp"
@@ -54,10 +55,21 @@ class NumberScratch {
 /// result there. Returning false rejects the current binding. A builtin registered as numeric
 /// reads arguments with number() and writes with outputNumber() only, and may then see scratch
 /// ids; any other builtin sees dictionary ids only.
+/// The facts a builtin that reads the graph sees (declared with `readsGraph`: the list
+/// builtins, countLiteralValues).
+class FactSource {
+ public:
+  virtual ~FactSource() = default;
+  /// Calls `fn` for each fact that matches `q` until it returns false.
+  virtual void match(const kb::TriplePattern& q,
+                     const std::function<bool(const kb::Triple&)>& fn) const = 0;
+};
+
 struct BuiltinCall {
   kb::Dictionary& dict;
   std::span<kb::TermId> args;
   NumberScratch* scratch = nullptr;
+  const FactSource* facts = nullptr;
 
   std::optional<kb::Number> number(std::size_t i) const;
   /// Writes `n` to output argument i, or checks it equals (by value) the bound argument.

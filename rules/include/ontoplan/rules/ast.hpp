@@ -15,12 +15,17 @@ struct SourcePos {
   unsigned column = 0;
 };
 
-/// A variable (?x) or a constant term, resolved: CURIEs are already expanded.
+/// A variable (?x) or a constant term, resolved: CURIEs are already expanded. A functor such as
+/// `f(?a, 'x')` (Jena's structured value) appears in the reader's output only: the resolver
+/// rewrites it into a variable and a builtin that builds or takes apart the functor literal.
 struct RuleTerm {
   bool isVariable = false;
   std::string var;    // without '?'
   kb::Term constant;  // when not a variable
   SourcePos pos;
+  bool isFunctor = false;
+  std::string functor;                // its name
+  std::vector<RuleTerm> functorArgs;  // plain terms (functors do not nest)
   std::string text() const { return isVariable ? "?" + var : constant.toNTriples(); }
 };
 

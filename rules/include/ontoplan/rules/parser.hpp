@@ -13,8 +13,10 @@ namespace ontoplan::rules {
 
 /// Reads a rule file and the files it includes: `@prefix p: <iri>` and `@include <file>`
 /// (each ended by a period), comments (`#` and `//`), rules `[name: body -> head]` and the
-/// unbracketed form `body -> head` ended by a period. Terms: `?vars`, `<iri>`, `prefix:local`,
-/// strings in single or double quotes, typed `"v"^^xsd:double` or tagged `"t"@en`, numbers. The
+/// unbracketed form `body -> head` ended by a period, backward rules `[head <- body]` (run
+/// forward). Terms: `?vars`, `<iri>`, `prefix:local`, strings in single or double quotes, typed
+/// `"v"^^xsd:double` or tagged `"t"@en`, numbers, `true`/`false`, functors `f(?a, 'x')` as
+/// objects. An include of the names RDFS, OWL, OWLMicro and OWLMini reads rules/std/. The
 /// rules are then checked (unknown builtins, wrong arity, unbound head variables, variables a test
 /// uses but nothing binds, negation that is not stratifiable). Throws kb::InputError with every
 /// error of every file, each as file:line:column: message.

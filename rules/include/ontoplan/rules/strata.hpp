@@ -20,4 +20,8 @@ struct Stratification {
 
 Stratification stratify(const RuleSet& rules);
 
+/// Whether a body clause reads facts its arguments do not name (noValue, the list builtins,
+/// countLiteralValues): the rule then runs after every rule that may produce them.
+bool readsBeyondItsArguments(const Clause& c);
+
 }  // namespace ontoplan::rules
