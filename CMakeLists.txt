@@ -44,6 +44,7 @@ include(cmake/OntoplanPackage.cmake)
 set(ONTOPLAN_INSTALL_DATADIR ${CMAKE_INSTALL_DATADIR}/ontoplan)
 
 add_subdirectory(kb)
+add_subdirectory(sparql)
 add_subdirectory(rules)
 add_subdirectory(reasoner)
 add_subdirectory(knowledge)

@@ -3,7 +3,7 @@ add_executable(kb_bench kb_bench.cpp)
 target_link_libraries(kb_bench PRIVATE ontoplan::kb)
 
 add_executable(reasoner_bench reasoner_bench.cpp)
-target_link_libraries(reasoner_bench PRIVATE ontoplan::reasoner ontoplan::rules ontoplan::kb)
+target_link_libraries(reasoner_bench PRIVATE ontoplan::sparql ontoplan::reasoner ontoplan::rules ontoplan::kb)
 target_compile_definitions(reasoner_bench PRIVATE ONTOPLAN_SOURCE="${ONTOPLAN_SOURCE_DIR}")
 
 add_executable(pddl_bench pddl_bench.cpp)

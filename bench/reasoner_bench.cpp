@@ -13,9 +13,10 @@
 #include <string>
 
 #include "ontoplan/kb/rdf_io.hpp"
-#include "ontoplan/kb/sparql.hpp"
 #include "ontoplan/reasoner/reasoner.hpp"
 #include "ontoplan/rules/parser.hpp"
+#include "ontoplan/sparql/evaluate.hpp"
+#include "ontoplan/sparql/parser.hpp"
 
 using namespace ontoplan;
 using Clock = std::chrono::steady_clock;
@@ -248,10 +249,9 @@ void lubm(const std::string& dir, const std::string& file) {
   while (std::getline(in, line)) {
     if (line.empty() || line[0] != 'Q') continue;
     auto tab = line.find('\t');
-    auto query = kb::parseSparqlSelect(line.substr(tab + 1), prefixes, store.dictionary(),
-                                       line.substr(0, tab));
+    auto query = sparql::parseQuery(line.substr(tab + 1), prefixes, line.substr(0, tab));
     auto t0 = Clock::now();
-    std::size_t n = kb::runSelect(store, query).rows.size();
+    std::size_t n = sparql::runQuery(store, query).rows.size();
     double secs = since(t0);
     counts += " Q" + std::to_string(q + 1) + "=" + std::to_string(n) + " (" +
               std::to_string(static_cast<int>(secs * 1e6)) + " us)";

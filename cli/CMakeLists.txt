@@ -7,6 +7,7 @@ add_executable(ontoplan
   src/main.cpp
   src/term_format.cpp
   src/table.cpp
+  src/query_result_table.cpp
   src/cmd_load.cpp
   src/cmd_export.cpp
   src/cmd_query.cpp
@@ -25,7 +26,7 @@ add_executable(ontoplan
   src/repl_session.cpp
   src/line_input.cpp
 )
-target_link_libraries(ontoplan PRIVATE ontoplan::sim ontoplan::planner ontoplan::pddl ontoplan::knowledge ontoplan::reasoner ontoplan::rules ontoplan::kb CLI11::CLI11 PkgConfig::LIBEDIT)
+target_link_libraries(ontoplan PRIVATE ontoplan::sim ontoplan::planner ontoplan::pddl ontoplan::knowledge ontoplan::sparql ontoplan::reasoner ontoplan::rules ontoplan::kb CLI11::CLI11 PkgConfig::LIBEDIT)
 # The data is found next to the installed binary (../share/ontoplan), or in the source tree.
 target_compile_definitions(ontoplan PRIVATE ONTOPLAN_BUILD_DATA_DIR="${ONTOPLAN_SOURCE_DIR}"
                                             ONTOPLAN_INSTALL_DATADIR="${ONTOPLAN_INSTALL_DATADIR}"

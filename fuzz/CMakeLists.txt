@@ -6,7 +6,7 @@ foreach(target fuzz_rules fuzz_pddl fuzz_query fuzz_rdf fuzz_plan fuzz_planner f
 endforeach()
 target_link_libraries(fuzz_rules PRIVATE ontoplan::reasoner ontoplan::rules ontoplan::kb)
 target_link_libraries(fuzz_pddl PRIVATE ontoplan::pddl ontoplan::kb)
-target_link_libraries(fuzz_query PRIVATE ontoplan::kb)
+target_link_libraries(fuzz_query PRIVATE ontoplan::sparql ontoplan::kb)
 target_link_libraries(fuzz_rdf PRIVATE ontoplan::kb)
 target_link_libraries(fuzz_plan PRIVATE ontoplan::pddl ontoplan::kb)
 target_link_libraries(fuzz_planner PRIVATE ontoplan::planner ontoplan::pddl ontoplan::kb)

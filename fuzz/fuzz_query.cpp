@@ -5,7 +5,8 @@
 
 #include "ontoplan/kb/diagnostic.hpp"
 #include "ontoplan/kb/pattern_parser.hpp"
-#include "ontoplan/kb/sparql.hpp"
+#include "ontoplan/sparql/evaluate.hpp"
+#include "ontoplan/sparql/parser.hpp"
 
 namespace {
 ontoplan::kb::Store& smallStore() {
@@ -35,9 +36,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   std::string_view text(reinterpret_cast<const char*>(data), size);
   auto& store = smallStore();
   try {
-    auto q = kb::parseSparqlSelect(text, store.prefixes(), store.dictionary(), "fuzz");
-    kb::runSelect(store, q);
-  } catch (const kb::InputError&) {
+    auto q = sparql::parseQuery(text, store.prefixes(), "fuzz");
+    sparql::runQuery(store, q);
+  } catch (const std::runtime_error&) {  // InputError, or a feature the engine refuses
   }
   try {
     auto q = kb::parsePattern(text, store.prefixes(), store.dictionary(), "fuzz");

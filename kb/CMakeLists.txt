@@ -21,8 +21,6 @@ add_library(ontoplan_kb
   src/query.cpp
   src/query_text_reader.cpp
   src/pattern_parser.cpp
-  src/sparql_parser.cpp
-  src/select.cpp
   src/sqlite_store.cpp
 )
 ontoplan_library(ontoplan_kb kb PC_REQUIRES serd-0 sqlite3)

@@ -7,7 +7,6 @@ add_executable(kb_tests
   kb/triple_index_test.cpp
   kb/store_test.cpp
   kb/query_test.cpp
-  kb/sparql_test.cpp
   kb/rdf_io_test.cpp
   kb/sqlite_store_test.cpp
   kb/w3c_rdf_test.cpp
@@ -23,6 +22,15 @@ gtest_discover_tests(kb_tests DISCOVERY_TIMEOUT 30)
 # A process that commits transactions until it is killed (for the crash test).
 add_executable(kb_crash_writer kb/crash_writer.cpp)
 target_link_libraries(kb_crash_writer PRIVATE ontoplan::kb)
+
+add_executable(sparql_tests
+  sparql/sparql_engine_test.cpp
+  sparql/w3c_sparql_test.cpp
+  sparql/result_readers.cpp
+)
+target_link_libraries(sparql_tests PRIVATE ontoplan::sparql ontoplan::kb GTest::gtest_main)
+target_compile_definitions(sparql_tests PRIVATE ONTOPLAN_SOURCE="${ONTOPLAN_SOURCE_DIR}")
+gtest_discover_tests(sparql_tests DISCOVERY_TIMEOUT 30)
 
 add_executable(reasoner_tests
   rules/parser_test.cpp
@@ -146,6 +154,6 @@ if(NOT ONTOPLAN_SANITIZE)
 endif()
 
 # GoogleTest and the common standard headers, parsed once per test executable.
-foreach(t kb_tests reasoner_tests pddl_tests planner_tests geometry_tests sim_tests knowledge_tests)
+foreach(t kb_tests sparql_tests reasoner_tests pddl_tests planner_tests geometry_tests sim_tests knowledge_tests)
   target_precompile_headers(${t} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/test_pch.hpp)
 endforeach()

@@ -11,8 +11,10 @@
 #include "ontoplan/kb/diagnostic.hpp"
 #include "ontoplan/kb/pattern_parser.hpp"
 #include "ontoplan/kb/rdf_io.hpp"
-#include "ontoplan/kb/sparql.hpp"
 #include "ontoplan/rules/parser.hpp"
+#include "ontoplan/sparql/evaluate.hpp"
+#include "ontoplan/sparql/parser.hpp"
+#include "query_result_table.hpp"
 #include "table.hpp"
 #include "term_format.hpp"
 
@@ -55,11 +57,24 @@ struct UsageError {
 
 // SPARQL text, as opposed to the REPL's own `prefix NAME: <IRI>` command.
 bool isSparql(std::string_view text) {
-  if (!kb::looksLikeSparql(text)) return false;
-  if (!text.starts_with("prefix ")) return true;
+  // A SPARQL query starts with a query form, or with PREFIX/BASE declarations followed by one;
+  // `load` and `prefix ex: <iri>` alone are the REPL's own commands.
+  if (!sparql::looksLikeSparql(text)) return false;
   std::string lower(text);
   for (auto& c : lower) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  return lower.find("select") != std::string::npos;
+  std::vector<std::string> words;
+  std::string w;
+  for (char c : lower + " ") {
+    if (std::isalpha(static_cast<unsigned char>(c))) {
+      w += c;
+    } else if (!w.empty()) {
+      words.push_back(w);
+      w.clear();
+    }
+  }
+  for (const auto& word : words)
+    if (word == "select" || word == "ask" || word == "construct" || word == "describe") return true;
+  return false;
 }
 
 std::string plural(std::size_t n, const char* word) {
@@ -255,18 +270,9 @@ void ReplSession::query(std::string_view text) {
 }
 
 void ReplSession::sparql(std::string_view text) {
-  auto q = kb::parseSparqlSelect(text, store().prefixes(), store().dictionary(), "query");
-  auto result = kb::runSelect(store(), q);
-  std::vector<std::string> header;
-  for (const auto& c : result.columns) header.push_back("?" + c);
-  Table table(header);
-  if (q.count) {
-    if (result.count) table.addRow({std::to_string(*result.count)});
-  } else {
-    for (const auto& row : result.rows) table.addRow(displayRow(store(), row));
-  }
-  table.print(out_);
-  out_ << plural(table.rows(), "row") << '\n';
+  auto q = sparql::parseQuery(text, store().prefixes(), "query");
+  auto result = sparql::runQuery(store(), q);
+  printQueryResult(store(), result, 0, out_);
 }
 
 void ReplSession::addOrRemove(std::string_view text, bool add) {

@@ -36,6 +36,17 @@ std::string displayTerm(const kb::Store& store, kb::TermId id) {
   return {};
 }
 
+std::string displayTerm(const kb::Store& store, const std::optional<kb::Term>& t) {
+  if (!t) return "";
+  if (auto id = store.dictionary().find(*t)) return displayTerm(store, *id);
+  if (t->isIri()) {
+    if (auto curie = store.prefixes().shorten(t->value)) return *curie;
+  } else if (t->isLiteral() && t->lang.empty() && t->number()) {
+    return t->value;
+  }
+  return t->toNTriples();
+}
+
 std::vector<std::string> displayRow(const kb::Store& store, std::span<const kb::TermId> row) {
   std::vector<std::string> cells;
   cells.reserve(row.size());
