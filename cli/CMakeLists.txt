@@ -11,6 +11,7 @@ add_executable(ontoplan
   src/cmd_load.cpp
   src/cmd_export.cpp
   src/cmd_query.cpp
+  src/cmd_update.cpp
   src/cmd_reason.cpp
   src/cmd_repl.cpp
   src/cmd_validate.cpp

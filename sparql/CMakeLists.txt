@@ -18,6 +18,8 @@ add_library(ontoplan_sparql
   src/numbers.cpp
   src/scope.cpp
   src/results.cpp
+  src/parse_update.cpp
+  src/update.cpp
 )
 ontoplan_library(ontoplan_sparql sparql PC_REQUIRES ontoplan-kb libpcre2-8)
 target_link_libraries(ontoplan_sparql PUBLIC ontoplan::kb PRIVATE PkgConfig::PCRE2)

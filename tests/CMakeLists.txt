@@ -25,10 +25,11 @@ target_link_libraries(kb_crash_writer PRIVATE ontoplan::kb)
 
 add_executable(sparql_tests
   sparql/sparql_engine_test.cpp
+  sparql/sparql_update_test.cpp
   sparql/w3c_sparql_test.cpp
   sparql/result_readers.cpp
 )
-target_link_libraries(sparql_tests PRIVATE ontoplan::sparql ontoplan::kb GTest::gtest_main)
+target_link_libraries(sparql_tests PRIVATE ontoplan::sparql ontoplan::knowledge ontoplan::kb GTest::gtest_main)
 target_compile_definitions(sparql_tests PRIVATE ONTOPLAN_SOURCE="${ONTOPLAN_SOURCE_DIR}")
 gtest_discover_tests(sparql_tests DISCOVERY_TIMEOUT 30)
 

@@ -7,6 +7,7 @@ namespace ontoplan::cli {
 void addLoadCommand(CLI::App& app);
 void addExportCommand(CLI::App& app);
 void addQueryCommand(CLI::App& app);
+void addUpdateCommand(CLI::App& app);
 void addReasonCommand(CLI::App& app);
 void addReplCommand(CLI::App& app);
 void addValidateCommand(CLI::App& app);

@@ -31,6 +31,7 @@ int main(int argc, char** argv) {
   ontoplan::cli::addLoadCommand(app);
   ontoplan::cli::addExportCommand(app);
   ontoplan::cli::addQueryCommand(app);
+  ontoplan::cli::addUpdateCommand(app);
   ontoplan::cli::addReasonCommand(app);
   ontoplan::cli::addReplCommand(app);
   ontoplan::cli::addValidateCommand(app);

@@ -14,6 +14,7 @@
 #include "ontoplan/rules/parser.hpp"
 #include "ontoplan/sparql/evaluate.hpp"
 #include "ontoplan/sparql/parser.hpp"
+#include "ontoplan/sparql/update.hpp"
 #include "query_result_table.hpp"
 #include "table.hpp"
 #include "term_format.hpp"
@@ -75,6 +76,28 @@ bool isSparql(std::string_view text) {
   for (const auto& word : words)
     if (word == "select" || word == "ask" || word == "construct" || word == "describe") return true;
   return false;
+}
+
+// A SPARQL Update request; `load FILE` and `add TRIPLE` stay the REPL's own commands (SPARQL's
+// LOAD takes an <IRI>, its ADD a graph: DEFAULT, GRAPH or SILENT).
+bool isSparqlUpdate(std::string_view text) {
+  if (!sparql::looksLikeUpdate(text)) return false;
+  std::string lower(text.substr(0, 32));
+  for (auto& c : lower) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  auto rest = [&](std::size_t n) {
+    std::size_t i = n;
+    while (i < lower.size() && lower[i] == ' ') ++i;
+    return lower.substr(i);
+  };
+  if (lower.starts_with("load ")) {
+    auto r = rest(5);
+    return r.starts_with("<") || r.starts_with("silent");
+  }
+  if (lower.starts_with("add ")) {
+    auto r = rest(4);
+    return r.starts_with("default") || r.starts_with("graph") || r.starts_with("silent");
+  }
+  return true;
 }
 
 std::string plural(std::size_t n, const char* word) {
@@ -150,6 +173,16 @@ bool ReplSession::needsMore(std::string_view text) {
   if (text.size() >= 2 && text.substr(text.size() - 2) == "\n\n") return false;  // blank line
   if (t.back() == '\\') return true;
   if (isSparql(t) && t.find('{') == std::string_view::npos) return true;
+  // Upper-case PREFIX or BASE opens SPARQL text (the REPL's own command is `prefix`).
+  if ((t.starts_with("PREFIX") || t.starts_with("BASE")) && !isSparql(t) && !isSparqlUpdate(t))
+    return true;
+  // INSERT, DELETE and WITH go on to a { block; LOAD, CLEAR, DROP... are one line.
+  if (isSparqlUpdate(t) && t.find('{') == std::string_view::npos) {
+    std::string lower(t);
+    for (auto& c : lower) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    for (const char* w : {"insert", "delete", "with"})
+      if (lower.find(w) != std::string::npos) return true;
+  }
   int depth = 0;
   char quote = 0;
   for (std::size_t i = 0; i < text.size(); ++i) {
@@ -190,6 +223,8 @@ bool ReplSession::execute(std::string_view command) {
     kb_->refresh();  // what other processes committed to the database since
     if (isSparql(line)) {
       sparql(line);
+    } else if (isSparqlUpdate(line)) {
+      update(line);
     } else if (line.front() == '(') {
       query(line);
     } else {
@@ -273,6 +308,15 @@ void ReplSession::sparql(std::string_view text) {
   auto q = sparql::parseQuery(text, store().prefixes(), "query");
   auto result = sparql::runQuery(store(), q);
   printQueryResult(store(), result, 0, out_);
+}
+
+void ReplSession::update(std::string_view text) {
+  auto request = sparql::parseUpdate(text, store().prefixes(), "update");
+  std::size_t a = store().graph(kb::Graph::Asserted).size();
+  std::size_t d = store().graph(kb::Graph::Derived).size();
+  kb_->change([&](kb::Store& s) { sparql::applyUpdate(s, request); });
+  out_ << "updated: ";
+  printChange(a, d);
 }
 
 void ReplSession::addOrRemove(std::string_view text, bool add) {

@@ -46,6 +46,7 @@ class ReplSession {
   void printChange(std::size_t assertedBefore, std::size_t derivedBefore);
   void query(std::string_view text);
   void sparql(std::string_view text);
+  void update(std::string_view text);
   void addOrRemove(std::string_view text, bool add);
   void why(std::string_view text);
   void stats();

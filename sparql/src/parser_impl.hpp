@@ -10,6 +10,7 @@
 #include "lexer.hpp"
 #include "ontoplan/kb/prefix_map.hpp"
 #include "ontoplan/sparql/ast.hpp"
+#include "ontoplan/sparql/update.hpp"
 
 namespace ontoplan::sparql::detail {
 
@@ -26,6 +27,7 @@ class Parser {
       : toks_(std::move(tokens)), prefixes_(std::move(prefixes)), base_(std::move(base)) {}
 
   Query query();
+  UpdateRequest update();
 
  private:
   friend struct PatternParser;
@@ -52,6 +54,16 @@ class Parser {
   kb::Term literal();
   bool atLiteral() const;
   Node varOrTerm();
+
+  // parse_update.cpp
+  UpdateOperation updateOperation();
+  void quadPattern(std::vector<TriplePattern>& out, std::string& unsupported, bool ground);
+  std::map<std::string, std::size_t> dataLabels_;  // INSERT DATA blank labels -> operation
+  std::size_t operationIndex_ = 0;
+  std::string graphRefAll();
+  std::string graphOrDefault();
+  void checkGround(const std::vector<TriplePattern>& triples, bool allowBlanks,
+                   const std::string& what, std::size_t offset) const;
 
   // parse_query.cpp
   void prologue();

@@ -46,6 +46,26 @@ db2="$tmp/kb2.db"
 check "Turtle export reloads to the same N-Triples" "$(md5sum < "$tmp/before.nt" | cut -c1-8)" \
   "$("$ontoplan" export --db "$db2" | sed 's/_:r1d1_r1d1_/_:r1d1_/g' | md5sum | cut -c1-8)"
 
+# SPARQL from the command line: the same question as the pattern above, in each format.
+q='SELECT ?c ?r WHERE { ?c a ex:Circle ; ex:radius ?r FILTER(?r < 2) } ORDER BY ?c'
+check "sparql table" "$expected" "$("$ontoplan" query --db "$db" "$q")"
+check "sparql csv" "$(printf 'c,r\r\nhttp://ontoplan.org/example#circle1,0.5\r\nhttp://ontoplan.org/example#circle2,1.8\r')" \
+  "$("$ontoplan" query --db "$db" "$q" --format csv)"
+out=$("$ontoplan" query --db "$db" "$q" --format json)
+check "sparql json names both rows" 2 "$(printf '%s\n' "$out" | grep -c '"c": { "type": "uri"')"
+check "sparql ask" "yes" "$("$ontoplan" query --db "$db" 'ASK { ex:circle1 ex:radius 0.5 }')"
+out=$("$ontoplan" query --db "$db" 'SELECT ?x WHERE { ?x ex:radius ?r FILTER(?r < ) }' 2>&1); rc=$?
+check "bad sparql exits 1 with its position" "1 query:1:47: expected an expression, found ')'" "$rc $out"
+
+# SPARQL Update: one transaction; a failing request changes nothing.
+out=$("$ontoplan" update --db "$db" 'DELETE { ?c ex:radius ?r } INSERT { ?c ex:radius 9 } WHERE { ?c ex:radius ?r FILTER(?r < 1) }' 2>&1); rc=$?
+check "update exit code" 0 "$rc"
+check "update changed one radius" "ex:circle1  9" "$("$ontoplan" query --db "$db" 'SELECT ?c ?r WHERE { ?c ex:radius ?r FILTER(?r = 9) }' | sed -n 3p)"
+"$ontoplan" export --db "$db" > "$tmp/before_bad.nt"
+out=$("$ontoplan" update --db "$db" 'INSERT DATA { ex:n ex:p 1 } ; CLEAR GRAPH <http://nowhere/>' 2>&1); rc=$?
+check "failing update exits 1" 1 "$rc"
+check "failing update left the database as it was" "$(md5sum < "$tmp/before_bad.nt")" "$("$ontoplan" export --db "$db" | md5sum)"
+
 out=$("$ontoplan" load --help); rc=$?
 check "help works" 0 "$rc"
 

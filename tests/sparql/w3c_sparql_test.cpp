@@ -10,12 +10,15 @@
 #include <iostream>
 #include <map>
 #include <set>
+#include <sstream>
 
 #include "ontoplan/kb/diagnostic.hpp"
 #include "ontoplan/kb/rdf_io.hpp"
 #include "ontoplan/kb/vocabulary.hpp"
 #include "ontoplan/sparql/evaluate.hpp"
 #include "ontoplan/sparql/parser.hpp"
+#include "ontoplan/sparql/results.hpp"
+#include "ontoplan/sparql/update.hpp"
 #include "result_readers.hpp"
 
 using namespace ontoplan;
@@ -28,6 +31,7 @@ const std::string kMf = "http://www.w3.org/2001/sw/DataAccess/tests/test-manifes
 const std::string kQt = "http://www.w3.org/2001/sw/DataAccess/tests/test-query#";
 const std::string kDawgt = "http://www.w3.org/2001/sw/DataAccess/tests/test-dawg#";
 const std::string kRs = "http://www.w3.org/2001/sw/DataAccess/tests/result-set#";
+const std::string kUt = "http://www.w3.org/2009/sparql/tests/test-update#";
 
 // Folders whose tests need more than one default graph and a query: named graphs and
 // datasets, federation, entailment regimes, the HTTP protocols.
@@ -44,6 +48,7 @@ const std::set<std::string> kOutOfScope = {"dataset",
 struct Entry {
   std::string name, type, query, result;
   std::vector<std::string> data, graphData;
+  std::vector<std::string> resultData;  // update tests: the default graph after the request
   bool withdrawn = false;
 };
 
@@ -123,8 +128,15 @@ std::vector<Entry> readManifest(const fs::path& file) {
           for (auto q : g.objects(a, kQt + "query")) e.query = pathOf(g.value(q));
           for (auto d : g.objects(a, kQt + "data")) e.data.push_back(pathOf(g.value(d)));
           for (auto d : g.objects(a, kQt + "graphData")) e.graphData.push_back(pathOf(g.value(d)));
+          for (auto q : g.objects(a, kUt + "request")) e.query = pathOf(g.value(q));
+          for (auto d : g.objects(a, kUt + "data")) e.data.push_back(pathOf(g.value(d)));
+          for (auto d : g.objects(a, kUt + "graphData")) e.graphData.push_back(g.value(d));
         }
-        for (auto r : g.objects(t, kMf + "result")) e.result = pathOf(g.value(r));
+        for (auto r : g.objects(t, kMf + "result")) {
+          if (g.store().dictionary().kind(r) == kb::TermKind::Iri) e.result = pathOf(g.value(r));
+          for (auto d : g.objects(r, kUt + "data")) e.resultData.push_back(pathOf(g.value(d)));
+          for (auto d : g.objects(r, kUt + "graphData")) e.graphData.push_back(g.value(d));
+        }
         out.push_back(std::move(e));
       }
   return out;
@@ -251,8 +263,84 @@ Outcome runEvaluation(const Entry& e) {
   return {false, why};
 }
 
+Outcome runUpdate(const Entry& e) {
+  kb::Store store;
+  {
+    kb::RdfLoader loader(store);
+    for (const auto& d : e.data) loader.addFile(d);
+    loader.commit();
+  }
+  auto request =
+      sparql::parseUpdate(kb::readFile(e.query), store.prefixes(), e.query, kb::fileIri(e.query));
+  sparql::applyUpdate(store, request);
+  kb::Store expected;
+  {
+    kb::RdfLoader loader(expected);
+    for (const auto& d : e.resultData) loader.addFile(d);
+    loader.commit();
+  }
+  if (graphAsText(store) == graphAsText(expected)) return {true, {}};
+  return {false, "a different default graph (" + std::to_string(store.size()) +
+                     " triples, expected " + std::to_string(expected.size()) + ")"};
+}
+
+// The CSV writer against the expected file: the header line, then the rows as a multiset,
+// blank node labels alike.
+Outcome runCsv(const Entry& e) {
+  kb::Store store;
+  {
+    kb::RdfLoader loader(store);
+    for (const auto& d : e.data) loader.addFile(d);
+    loader.commit();
+  }
+  auto q =
+      sparql::parseQuery(kb::readFile(e.query), store.prefixes(), e.query, kb::fileIri(e.query));
+  std::ostringstream out;
+  sparql::writeResult(sparql::runQuery(store, q), sparql::ResultFormat::Csv, out);
+  auto lines = [](const std::string& text) {
+    std::vector<std::string> rows;
+    std::string line;
+    std::istringstream in(text);
+    while (std::getline(in, line)) {
+      if (!line.empty() && line.back() == '\r') line.pop_back();
+      std::string norm;
+      for (std::size_t i = 0; i < line.size(); ++i) {
+        if (line.compare(i, 2, "_:") == 0) {
+          norm += "_:";
+          i += 2;
+          while (i < line.size() && line[i] != ',') ++i;
+          --i;
+          continue;
+        }
+        norm += line[i];
+      }
+      rows.push_back(norm);
+    }
+    return rows;
+  };
+  auto got = lines(out.str()), want = lines(kb::readFile(e.result));
+  if (got.empty() || want.empty() || got[0] != want[0]) return {false, "a different header"};
+  std::multiset<std::string> a(got.begin() + 1, got.end()), b(want.begin() + 1, want.end());
+  if (a == b) return {true, {}};
+  return {false, "different rows"};
+}
+
 Outcome runOne(const Entry& e) {
   try {
+    if (e.type == "PositiveUpdateSyntaxTest11") {
+      sparql::parseUpdate(kb::readFile(e.query), {}, e.query, kb::fileIri(e.query));
+      return {true, {}};
+    }
+    if (e.type == "NegativeUpdateSyntaxTest11") {
+      try {
+        sparql::parseUpdate(kb::readFile(e.query), {}, e.query, kb::fileIri(e.query));
+      } catch (const kb::InputError&) {
+        return {true, {}};
+      }
+      return {false, "accepted an update the grammar refuses"};
+    }
+    if (e.type == "UpdateEvaluationTest") return runUpdate(e);
+    if (e.type == "CSVResultFormatTest") return runCsv(e);
     if (e.type == "PositiveSyntaxTest" || e.type == "PositiveSyntaxTest11") {
       sparql::parseQuery(kb::readFile(e.query), {}, e.query, kb::fileIri(e.query));
       return {true, {}};
@@ -266,7 +354,7 @@ Outcome runOne(const Entry& e) {
       return {false, "accepted a query the grammar refuses"};
     }
     if (e.type == "QueryEvaluationTest") return runEvaluation(e);
-    return {false, "SPARQL Update is not implemented yet"};
+    return {false, "unknown test type " + e.type};
   } catch (const kb::InputError& err) {
     return {false, err.what()};
   } catch (const std::exception& err) {
@@ -280,7 +368,7 @@ TEST(W3cSparql, QueryAndSyntaxSuites) {
   if (!fs::exists(kSuites))
     GTEST_SKIP() << "no " << kSuites << " (the W3C suites are in ../shared)";
   std::map<std::string, std::pair<int, int>> byKind;  // type -> (passed, run)
-  int outOfScope = 0, withdrawn = 0;
+  int outOfScope = 0, namedGraphData = 0, withdrawn = 0;
   std::ofstream report("w3c_sparql_failures.txt");
   for (const char* suite : {"sparql10", "sparql11"}) {
     std::vector<fs::path> manifests;
@@ -294,15 +382,20 @@ TEST(W3cSparql, QueryAndSyntaxSuites) {
           ++withdrawn;
           continue;
         }
-        if (kOutOfScope.count(folder) || !e.graphData.empty()) {
+        if (kOutOfScope.count(folder)) {
           ++outOfScope;
+          continue;
+        }
+        if (!e.graphData.empty()) {
+          ++namedGraphData;
           continue;
         }
         std::string kind =
             e.type.find("Syntax") != std::string::npos
                 ? (e.type.find("Update") != std::string::npos ? "update syntax" : "syntax")
-            : e.type == "QueryEvaluationTest" ? "query evaluation"
-                                              : "update evaluation";
+            : e.type == "QueryEvaluationTest" || e.type == "CSVResultFormatTest"
+                ? "query evaluation"
+                : "update evaluation";
         Outcome o = runOne(e);
         auto& [passed, run] = byKind[kind];
         ++run;
@@ -320,9 +413,12 @@ TEST(W3cSparql, QueryAndSyntaxSuites) {
     passed += pr.first;
     run += pr.second;
   }
-  std::cout << "W3C SPARQL: " << passed << " of " << run << " pass (" << outOfScope
-            << " out of scope: named graphs, federation, entailment, protocols; " << withdrawn
-            << " withdrawn); failures in w3c_sparql_failures.txt\n";
-  EXPECT_GT(run, 500);
-  EXPECT_GE(passed, 0);  // the floor is raised as the engine grows (README: the measured count)
+  std::cout << "W3C SPARQL: " << passed << " of " << run << " pass; out of scope: " << outOfScope
+            << " in the folders of datasets, named graphs, federation, entailment and the HTTP "
+               "protocols, "
+            << namedGraphData << " more whose data has named graphs; " << withdrawn
+            << " withdrawn; failures in w3c_sparql_failures.txt\n";
+  EXPECT_GT(run, 800);
+  EXPECT_GE(passed, 829);  // measured (README); a lower count is a regression
+  EXPECT_GE(passed * 100, run * 95);
 }
