@@ -10,6 +10,7 @@ add_executable(kb_tests
   kb/rdf_io_test.cpp
   kb/sqlite_store_test.cpp
   kb/w3c_rdf_test.cpp
+  kb/rdfxml_test.cpp
 )
 target_link_libraries(kb_tests PRIVATE ontoplan::kb GTest::gtest_main)
 target_compile_definitions(kb_tests PRIVATE

@@ -1,4 +1,4 @@
-// ontoplan export --db DB [--format nt|ttl] [-o FILE]
+// ontoplan export --db DB [--format nt|ttl|rdf] [-o FILE]
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -10,14 +10,14 @@
 namespace ontoplan::cli {
 
 void addExportCommand(CLI::App& app) {
-  auto* cmd =
-      app.add_subcommand("export", "Write a database's triples, sorted, as N-Triples or Turtle");
+  auto* cmd = app.add_subcommand(
+      "export", "Write a database's triples, sorted, as N-Triples, Turtle or RDF/XML");
   auto db = std::make_shared<std::string>();
   auto format = std::make_shared<std::string>("nt");
   auto output = std::make_shared<std::string>();
   cmd->add_option("--db", *db, "SQLite database")->required()->check(CLI::ExistingFile);
-  cmd->add_option("--format", *format, "nt (N-Triples) or ttl (Turtle)")
-      ->check(CLI::IsMember({"nt", "ttl"}));
+  cmd->add_option("--format", *format, "nt (N-Triples), ttl (Turtle) or rdf (RDF/XML)")
+      ->check(CLI::IsMember({"nt", "ttl", "rdf"}));
   cmd->add_option("-o,--output", *output, "output file (default: standard output)");
   cmd->callback([db, format, output] {
     kb::Store store;
@@ -25,6 +25,8 @@ void addExportCommand(CLI::App& app) {
     auto write = [&](std::ostream& out) {
       if (*format == "ttl")
         kb::writeTurtle(store, out);
+      else if (*format == "rdf")
+        kb::writeRdfXml(store, out);
       else
         kb::writeNTriples(store, out);
     };

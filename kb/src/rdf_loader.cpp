@@ -18,6 +18,9 @@ std::optional<RdfSyntax> syntaxForPath(std::string_view path) {
   for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
   if (ext == "nt" || ext == "ntriples") return RdfSyntax::NTriples;
   if (ext == "ttl" || ext == "turtle") return RdfSyntax::Turtle;
+  if (ext == "nq" || ext == "nquads") return RdfSyntax::NQuads;
+  if (ext == "trig") return RdfSyntax::TriG;
+  if (ext == "rdf" || ext == "owl" || ext == "xml") return RdfSyntax::RdfXml;
   return std::nullopt;
 }
 
@@ -60,7 +63,9 @@ void RdfLoader::addFile(const std::string& path, std::optional<RdfSyntax> syntax
                         std::string base) {
   if (!syntax) syntax = syntaxForPath(path);
   if (!syntax) {
-    errors_.push_back({path, 0, 0, "unknown RDF syntax (expected a .nt or .ttl file name)"});
+    errors_.push_back({path, 0, 0,
+                       "unknown RDF syntax (expected a file name ending in .nt, .ttl, .nq, .trig, "
+                       ".rdf, .owl or .xml)"});
     return;
   }
   try {
@@ -83,7 +88,8 @@ void RdfLoader::addText(std::string_view text, RdfSyntax syntax, std::string_vie
   detail::reserveHuge(triples_, triples_.size() + text.size() / 90);  // ~100 bytes a line
   ParseTarget target{store_.dictionary(), triples_, &prefixes_, nextBlankPrefix(), std::move(base)};
   auto errs = syntax == RdfSyntax::NTriples ? parseNTriples(text, name, target)
-                                            : parseTurtle(text, name, target);
+              : syntax == RdfSyntax::RdfXml ? parseRdfXml(text, name, target)
+                                            : parseTurtle(text, name, target, 20, syntax);
   errors_.insert(errors_.end(), errs.begin(), errs.end());
   if (!errs.empty()) return;
   // Ill-typed literals load as written; say where (the first place the lexical form is quoted).

@@ -121,11 +121,19 @@ SerdStatus onPrefix(void* handle, const SerdNode* name, const SerdNode* uri) {
   return st;
 }
 
-SerdStatus onStatement(void* handle, SerdStatementFlags, const SerdNode*, const SerdNode* subject,
-                       const SerdNode* predicate, const SerdNode* object, const SerdNode* datatype,
-                       const SerdNode* lang) {
+SerdStatus onStatement(void* handle, SerdStatementFlags, const SerdNode* graph,
+                       const SerdNode* subject, const SerdNode* predicate, const SerdNode* object,
+                       const SerdNode* datatype, const SerdNode* lang) {
   auto* sink = static_cast<TurtleSink*>(handle);
   if (sink->errors.size() >= sink->maxErrors) return SERD_FAILURE;
+  if (graph && graph->type != SERD_NOTHING) {
+    std::string name = sink->nodeString(graph);
+    std::string shown = graph->type == SERD_BLANK ? "_:" + name : "<" + name + ">";
+    if (graph->type == SERD_CURIE) shown = name;
+    sink->errors.push_back(sink->locate(shown, "a statement in the named graph " + shown +
+                                                   ": ontoplan loads the default graph only"));
+    return SERD_SUCCESS;
+  }
   TermId s, p, o;
   bool ok = sink->term(subject, nullptr, nullptr, s);
   ok = sink->term(predicate, nullptr, nullptr, p) && ok;
@@ -251,11 +259,13 @@ Scan scanText(std::string_view text, std::size_t limit) {
 }  // namespace
 
 std::vector<Diagnostic> parseTurtle(std::string_view text, std::string_view fileName,
-                                    ParseTarget target, std::size_t maxErrors) {
+                                    ParseTarget target, std::size_t maxErrors, RdfSyntax syntax) {
   TurtleSink sink{
       text, std::string(fileName), &target, serd_env_new(nullptr), {}, maxErrors, {}, target.base};
-  SerdReader* reader =
-      serd_reader_new(SERD_TURTLE, &sink, nullptr, onBase, onPrefix, onStatement, nullptr);
+  SerdReader* reader = serd_reader_new(syntax == RdfSyntax::TriG     ? SERD_TRIG
+                                       : syntax == RdfSyntax::NQuads ? SERD_NQUADS
+                                                                     : SERD_TURTLE,
+                                       &sink, nullptr, onBase, onPrefix, onStatement, nullptr);
   serd_reader_set_strict(reader, true);
   serd_reader_set_error_sink(reader, onError, &sink);
   if (!target.blankPrefix.empty())

@@ -150,7 +150,7 @@ std::string nowAsDateTime() {
   auto ms = duration_cast<milliseconds>(t.time_since_epoch()).count() % 1000;
   std::tm utc{};
   gmtime_r(&secs, &utc);
-  char buf[40];
+  char buf[64];
   std::snprintf(buf, sizeof buf, "%04d-%02d-%02dT%02d:%02d:%02d.%03dZ", utc.tm_year + 1900,
                 utc.tm_mon + 1, utc.tm_mday, utc.tm_hour, utc.tm_min, utc.tm_sec,
                 static_cast<int>(ms));
@@ -252,7 +252,7 @@ void addJenaBuiltins(const rules::BuiltinCatalog& catalog,
     std::string text;
     for (const auto& a : *args) text += "<urn:f> <urn:f> " + a + " .\n";
     std::vector<kb::Triple> parsed;
-    kb::ParseTarget target{c.dict, parsed};
+    kb::ParseTarget target{c.dict, parsed, nullptr, {}, {}};
     if (!kb::parseNTriples(text, "functor", target).empty() || parsed.size() != args->size())
       return false;
     for (std::size_t i = 0; i < parsed.size(); ++i)

@@ -115,7 +115,10 @@ Value Evaluator::compare(const std::string& op, kb::TermId a, kb::TermId b) {
   if (x.isLiteral() && y.isLiteral() && kb::isNumericDatatype(x.datatype) &&
       kb::isNumericDatatype(y.datatype)) {
     auto n = x.number(), m = y.number();
-    if (!n || !m) return std::nullopt;
+    if (!n || !m) {
+      if (x == y && (op == "=" || op == "!=")) return boolean(op == "=");
+      return std::nullopt;
+    }
     auto o = kb::compare(*n, *m);
     if (o == std::partial_ordering::unordered) return boolean(op == "!=");
     c = o < 0 ? -1 : o > 0 ? 1 : 0;
@@ -138,18 +141,20 @@ Value Evaluator::compare(const std::string& op, kb::TermId a, kb::TermId b) {
     c = x.value.compare(y.value);
     ordered = op == "=" || op == "!=";
   } else {
-    // RDF term equality: the same term is equal; two literals of types the evaluator does not
-    // know may still be equal values: an error. Other terms are different.
+    // RDF term equality (the operator table's fallback): the same term is equal; two
+    // different literals of types without a comparison here may still be equal values, so
+    // their (in)equality is an error; other different terms are unequal.
     ordered = false;
     if (op != "=" && op != "!=") return std::nullopt;
     bool same = x == y;
-    if (!same && x.isLiteral() && y.isLiteral() && !isStringLike(x) && !isStringLike(y) &&
-        !(kb::isNumericDatatype(x.datatype) && kb::isNumericDatatype(y.datatype)) &&
-        x.datatype != vocab::kXsdBoolean && y.datatype != vocab::kXsdBoolean)
-      return std::nullopt;
-    if (!same && x.isLiteral() && y.isLiteral() && x.datatype == y.datatype && !isStringLike(x) &&
-        x.datatype != vocab::kXsdBoolean && !kb::isNumericDatatype(x.datatype))
-      return std::nullopt;
+    auto known = [](const kb::Term& t) {
+      return isStringLike(t) || t.datatype == vocab::kXsdBoolean || instantOf(t) ||
+             (kb::isNumericDatatype(t.datatype) && t.number());
+    };
+    // A language-tagged string is never the value of a typed literal.
+    if (!same && x.isLiteral() && y.isLiteral() && isLangString(x) != isLangString(y))
+      return boolean(op == "!=");
+    if (!same && x.isLiteral() && y.isLiteral() && (!known(x) || !known(y))) return std::nullopt;
     return boolean((op == "=") == same);
   }
   if (!ordered && op != "=" && op != "!=") return std::nullopt;

@@ -122,8 +122,9 @@ Pattern Parser::groupGraphPattern() {
         while (acceptKeyword("UNION")) un.children.push_back(groupGraphPattern());
         u = std::move(un);
       }
-      // A nested group is joined as a unit (never merged into the enclosing BGP).
-      if (g.kind == Pattern::Kind::Empty) {
+      // A nested group is joined as a unit (never merged into the enclosing BGP, and its
+      // FILTER stays its own: OPTIONAL { { ... FILTER(...) } } is not OPTIONAL's filter).
+      if (g.kind == Pattern::Kind::Empty && u.kind != Pattern::Kind::Filter) {
         g = std::move(u);
       } else {
         Pattern j;

@@ -172,7 +172,11 @@ TEST(RdfIo, BinaryAndEmptyAndMissingInput) {
 TEST(RdfIo, SyntaxFromFileName) {
   EXPECT_EQ(syntaxForPath("a/b.nt"), RdfSyntax::NTriples);
   EXPECT_EQ(syntaxForPath("x.TTL"), RdfSyntax::Turtle);
-  EXPECT_FALSE(syntaxForPath("x.rdf"));
+  EXPECT_EQ(syntaxForPath("x.rdf"), RdfSyntax::RdfXml);
+  EXPECT_EQ(syntaxForPath("onto.OWL"), RdfSyntax::RdfXml);
+  EXPECT_EQ(syntaxForPath("d.nq"), RdfSyntax::NQuads);
+  EXPECT_EQ(syntaxForPath("d.trig"), RdfSyntax::TriG);
+  EXPECT_FALSE(syntaxForPath("x.json"));
   EXPECT_FALSE(syntaxForPath("noext"));
 }
 

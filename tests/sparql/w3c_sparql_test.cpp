@@ -419,6 +419,6 @@ TEST(W3cSparql, QueryAndSyntaxSuites) {
             << namedGraphData << " more whose data has named graphs; " << withdrawn
             << " withdrawn; failures in w3c_sparql_failures.txt\n";
   EXPECT_GT(run, 800);
-  EXPECT_GE(passed, 829);  // measured (README); a lower count is a regression
+  EXPECT_GE(passed, 850);  // measured (README); a lower count is a regression
   EXPECT_GE(passed * 100, run * 95);
 }

@@ -69,5 +69,8 @@ void writeNTriples(const Store& store, std::ostream& out,
                    std::optional<Graph> graph = std::nullopt);
 /// Turtle with the store's prefixes, grouped with ';' and ',' (serd writer).
 void writeTurtle(const Store& store, std::ostream& out);
+/// RDF/XML with the store's prefixes as namespaces (raptor2's rdfxml-abbrev writer), for
+/// Protégé and other RDF/XML tools.
+void writeRdfXml(const Store& store, std::ostream& out);
 
 }  // namespace ontoplan::kb

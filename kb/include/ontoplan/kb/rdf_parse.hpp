@@ -11,7 +11,9 @@
 
 namespace ontoplan::kb {
 
-enum class RdfSyntax { NTriples, Turtle };
+/// The syntaxes `load` reads. N-Quads and TriG load their default graph: a statement in a
+/// named graph is an error (ontoplan has one default graph).
+enum class RdfSyntax { NTriples, Turtle, NQuads, TriG, RdfXml };
 
 /// Where parsed triples go and how blank nodes are scoped: each blank label of the document is
 /// prefixed by `blankPrefix`, so that two documents' `_:b0` stay distinct nodes.
@@ -31,8 +33,16 @@ std::vector<Diagnostic> parseNTriples(std::string_view text, std::string_view fi
                                       ParseTarget target, std::size_t maxErrors = 20);
 
 /// Parses Turtle 1.1 `text` with serd (prefixes, base, `a`, `;`, `,`, collections, blank nodes,
-/// typed and language literals). Same contract as parseNTriples.
+/// typed and language literals); with `syntax` NQuads or TriG, those (default graph only).
+/// Same contract as parseNTriples.
 std::vector<Diagnostic> parseTurtle(std::string_view text, std::string_view fileName,
+                                    ParseTarget target, std::size_t maxErrors = 20,
+                                    RdfSyntax syntax = RdfSyntax::Turtle);
+
+/// Parses RDF/XML `text` with raptor2 (what Protégé saves: rdf:RDF, rdf:Description, typed
+/// nodes, rdf:parseType, xml:base, xml:lang). External entities and network access are off.
+/// Same contract as parseNTriples; errors carry raptor's line and column.
+std::vector<Diagnostic> parseRdfXml(std::string_view text, std::string_view fileName,
                                     ParseTarget target, std::size_t maxErrors = 20);
 
 }  // namespace ontoplan::kb
