@@ -2,6 +2,8 @@
 find_package(CLI11 REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(LIBEDIT REQUIRED IMPORTED_TARGET libedit)
+# cpp-httplib (Debian's libcpp-httplib: a kept, small HTTP/1.1 server) for `ontoplan serve`.
+pkg_check_modules(HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib)
 
 add_executable(ontoplan
   src/main.cpp
@@ -12,6 +14,8 @@ add_executable(ontoplan
   src/cmd_export.cpp
   src/cmd_query.cpp
   src/cmd_update.cpp
+  src/cmd_serve.cpp
+  src/sparql_endpoint.cpp
   src/cmd_reason.cpp
   src/cmd_repl.cpp
   src/cmd_validate.cpp
@@ -27,7 +31,7 @@ add_executable(ontoplan
   src/repl_session.cpp
   src/line_input.cpp
 )
-target_link_libraries(ontoplan PRIVATE ontoplan::sim ontoplan::planner ontoplan::pddl ontoplan::knowledge ontoplan::sparql ontoplan::reasoner ontoplan::rules ontoplan::kb CLI11::CLI11 PkgConfig::LIBEDIT)
+target_link_libraries(ontoplan PRIVATE ontoplan::sim ontoplan::planner ontoplan::pddl ontoplan::knowledge ontoplan::sparql ontoplan::reasoner ontoplan::rules ontoplan::kb CLI11::CLI11 PkgConfig::LIBEDIT PkgConfig::HTTPLIB)
 # The data is found next to the installed binary (../share/ontoplan), or in the source tree.
 target_compile_definitions(ontoplan PRIVATE ONTOPLAN_BUILD_DATA_DIR="${ONTOPLAN_SOURCE_DIR}"
                                             ONTOPLAN_INSTALL_DATADIR="${ONTOPLAN_INSTALL_DATADIR}"

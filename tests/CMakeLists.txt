@@ -53,6 +53,9 @@ add_test(NAME cli_kb COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/kb_cli_test.sh
 
 add_test(NAME format_check COMMAND bash ${ONTOPLAN_SOURCE_DIR}/scripts/check-format.sh)
 
+add_test(NAME cli_serve COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/serve_test.sh
+         $<TARGET_FILE:ontoplan>)
+set_tests_properties(cli_serve PROPERTIES TIMEOUT 120)
 add_test(NAME cli_repl COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/repl_test.sh
          $<TARGET_FILE:ontoplan> ${CMAKE_CURRENT_SOURCE_DIR}/cli ${ONTOPLAN_SOURCE_DIR}/rules)
 

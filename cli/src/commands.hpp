@@ -8,6 +8,7 @@ void addLoadCommand(CLI::App& app);
 void addExportCommand(CLI::App& app);
 void addQueryCommand(CLI::App& app);
 void addUpdateCommand(CLI::App& app);
+void addServeCommand(CLI::App& app);
 void addReasonCommand(CLI::App& app);
 void addReplCommand(CLI::App& app);
 void addValidateCommand(CLI::App& app);

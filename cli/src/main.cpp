@@ -32,6 +32,7 @@ int main(int argc, char** argv) {
   ontoplan::cli::addExportCommand(app);
   ontoplan::cli::addQueryCommand(app);
   ontoplan::cli::addUpdateCommand(app);
+  ontoplan::cli::addServeCommand(app);
   ontoplan::cli::addReasonCommand(app);
   ontoplan::cli::addReplCommand(app);
   ontoplan::cli::addValidateCommand(app);

@@ -32,11 +32,13 @@ Row merge(const Row& a, const Row& b) {
 
 namespace {
 
-Rows joinRows(const Rows& a, const Rows& b) {
+Rows joinRows(const Rows& a, const Rows& b, Evaluator& ev) {
   Rows out;
-  for (const auto& x : a)
+  for (const auto& x : a) {
+    ev.checkDeadline();
     for (const auto& y : b)
       if (compatible(x, y)) out.push_back(merge(x, y));
+  }
   return out;
 }
 
@@ -89,6 +91,7 @@ Rows Evaluator::bgp(const std::vector<TriplePattern>& triples, const Row& seed) 
     rows.push_back(seed);
   } else {
     kb::evaluate(store_, q, [&](std::span<const kb::TermId> r) {
+      checkDeadline();
       Row row = seed;
       for (std::size_t k = 0; k < back.size(); ++k) row[back[k]] = r[k];
       rows.push_back(std::move(row));
@@ -123,6 +126,7 @@ Rows Evaluator::bgp(const std::vector<TriplePattern>& triples, const Row& seed) 
 
 Rows Evaluator::pattern(const Pattern& p, const Row& seed) {
   using K = Pattern::Kind;
+  checkDeadline();
   switch (p.kind) {
     case K::Empty:
       return {seed};
@@ -132,7 +136,7 @@ Rows Evaluator::pattern(const Pattern& p, const Row& seed) {
       Rows rows = pattern(p.children[0], seed);
       for (std::size_t i = 1; i < p.children.size(); ++i) {
         Rows right = pattern(p.children[i], seed);
-        rows = joinRows(rows, right);
+        rows = joinRows(rows, right, *this);
       }
       return rows;
     }
@@ -141,6 +145,7 @@ Rows Evaluator::pattern(const Pattern& p, const Row& seed) {
       Rows right = pattern(p.children[1], seed);
       Rows out;
       for (const auto& a : left) {
+        checkDeadline();
         bool any = false;
         for (const auto& b : right) {
           if (!compatible(a, b)) continue;
@@ -339,11 +344,12 @@ Rows Evaluator::select(const Query& q, const Row& seed, std::vector<VarId>* colu
 
 }  // namespace detail
 
-QueryResult runQuery(const kb::Store& store, const Query& query) {
+QueryResult runQuery(const kb::Store& store, const Query& query, const QueryOptions& options) {
   if (!query.from.empty())
     throw std::runtime_error("FROM is not supported: ontoplan queries its one default graph");
   detail::Evaluator ev(store, query.variables);
   ev.setBase(query.base);
+  ev.setDeadline(options.deadline);
   QueryResult out;
   out.form = query.form;
   detail::Row empty(query.variables.size(), kb::kAny);

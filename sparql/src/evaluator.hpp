@@ -2,11 +2,13 @@
 // The SPARQL algebra over a store (internal to sparql/): solutions are rows of term ids, one
 // slot per query variable (kb::kAny: unbound). evaluator.cpp evaluates patterns and the query
 // forms, expressions.cpp expressions and functions, paths.cpp property paths.
+#include <chrono>
 #include <optional>
 #include <vector>
 
 #include "ontoplan/kb/store.hpp"
 #include "ontoplan/sparql/ast.hpp"
+#include "ontoplan/sparql/evaluate.hpp"
 #include "term_table.hpp"
 
 namespace ontoplan::sparql::detail {
@@ -25,6 +27,12 @@ class Evaluator {
 
   TermTable& terms() { return terms_; }
   void setBase(std::string base) { base_ = std::move(base); }
+  void setDeadline(std::chrono::steady_clock::time_point d) { deadline_ = d; }
+  /// Throws QueryTimeout past the deadline (checked every so often: the clock costs).
+  void checkDeadline() {
+    if (++ticks_ % 1024 == 0 && std::chrono::steady_clock::now() > deadline_)
+      throw QueryTimeout("the query ran past its time limit");
+  }
   const std::string& base() const { return base_; }
   const kb::Store& store() const { return store_; }
   std::size_t width() const { return width_; }
@@ -60,6 +68,8 @@ class Evaluator {
   const std::vector<std::string>& names_;
   std::size_t width_;
   std::string base_;
+  std::chrono::steady_clock::time_point deadline_ = std::chrono::steady_clock::time_point::max();
+  unsigned long ticks_ = 0;
   friend struct Functions;
 };
 

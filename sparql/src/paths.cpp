@@ -101,6 +101,7 @@ std::vector<std::pair<kb::TermId, kb::TermId>> Evaluator::pathPairs(const Path& 
         frontier.push_back(start);
         bool first = true;
         while (!frontier.empty()) {
+          checkDeadline();
           kb::TermId n = frontier.front();
           frontier.pop_front();
           for (const auto& [a, b] : pathPairs(path.parts[0], n, kb::kAny)) {

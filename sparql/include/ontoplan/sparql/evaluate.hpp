@@ -1,7 +1,9 @@
 #pragma once
 // Running a parsed SPARQL query over a store.
 #include <array>
+#include <chrono>
 #include <optional>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -21,9 +23,20 @@ struct QueryResult {
   std::vector<std::array<kb::Term, 3>> triples;            // CONSTRUCT, DESCRIBE
 };
 
+/// Thrown when a query runs past its deadline.
+class QueryTimeout : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+struct QueryOptions {
+  /// Stop with QueryTimeout once this time has passed (default: never).
+  std::chrono::steady_clock::time_point deadline = std::chrono::steady_clock::time_point::max();
+};
+
 /// Evaluates `query` over both graphs of `store` (the asserted and the derived triples) as one
 /// default graph, by SPARQL 1.1's algebra (section 18). Throws std::runtime_error for what
 /// the evaluator cannot do.
-QueryResult runQuery(const kb::Store& store, const Query& query);
+QueryResult runQuery(const kb::Store& store, const Query& query, const QueryOptions& options = {});
 
 }  // namespace ontoplan::sparql
