@@ -19,3 +19,6 @@ target_include_directories(geometry_bench PRIVATE ${ONTOPLAN_SOURCE_DIR}/tests/g
 
 add_executable(oracle_bench planner/oracle_bench.cpp)
 target_link_libraries(oracle_bench PRIVATE ontoplan::planner ontoplan::pddl ontoplan::oracle)
+
+add_executable(sparql_bench sparql_bench.cpp)
+target_link_libraries(sparql_bench PRIVATE ontoplan::sparql ontoplan::kb)

@@ -47,8 +47,6 @@ std::string_view refusedBuiltinReason(std::string_view name) {
     return "deletes facts when a rule fires: ontoplan's derived graph is a function of the "
            "asserted one, the same whatever the order rules fire in; retract the fact instead";
   if (name == "hide") return "hides a predicate from queries: every derived triple is visible here";
-  if (name == "listMapAsSubject" || name == "listMapAsObject" || name == "assertDisjointPairs")
-    return "a head action over a list's members is not supported yet";
   return {};
 }
 

@@ -21,6 +21,28 @@ std::string Rule::label() const {
 
 namespace {
 
+constexpr std::string_view kOntoplanNs = "http://ontoplan.org/ns#";
+
+// The rules behind Jena's list head actions: a rule's listMapAsObject(?s, ?p, ?l) asserts
+// (?l ontoplan:listMapAsObject listMapAsObject(?s, ?p)), and these walk the list from there
+// (so that the reasoner maintains them like any rule, DRed and explanations included).
+constexpr std::string_view kListActions = R"(
+@prefix ontoplan: <http://ontoplan.org/ns#>.
+[listMapAsObject-member: (?l ontoplan:listMapAsObject listMapAsObject(?s, ?p)) (?l rdf:first ?x)
+    -> (?s ?p ?x)]
+[listMapAsObject-rest: (?l ontoplan:listMapAsObject ?f) (?l rdf:rest ?r) notEqual(?r, rdf:nil)
+    -> (?r ontoplan:listMapAsObject ?f)]
+[listMapAsSubject-member: (?l ontoplan:listMapAsSubject listMapAsSubject(?p, ?o))
+    (?l rdf:first ?x) -> (?x ?p ?o)]
+[listMapAsSubject-rest: (?l ontoplan:listMapAsSubject ?f) (?l rdf:rest ?r) notEqual(?r, rdf:nil)
+    -> (?r ontoplan:listMapAsSubject ?f)]
+[assertDisjointPairs-rest: (?c ontoplan:assertDisjointPairs ?h) (?c rdf:rest ?r)
+    notEqual(?r, rdf:nil) -> (?r ontoplan:assertDisjointPairs ?h)]
+[assertDisjointPairs-pair: (?c ontoplan:assertDisjointPairs ?h) (?c rdf:first ?x)
+    (?d ontoplan:assertDisjointPairs ?h) (?d rdf:first ?y) notEqual(?x, ?y)
+    -> (?x owl:differentFrom ?y)]
+)";
+
 class Resolver {
  public:
   Resolver(RuleSet& out, std::vector<kb::Diagnostic>& errors, const IncludeReader& includes)
@@ -300,6 +322,16 @@ class Resolver {
     }
     if (!ok) return;
     if (desugar(out)) out_.rules.push_back(std::move(out));
+    if (needListActions_) {
+      needListActions_ = false;
+      const std::string key = "<ontoplan list actions>";
+      for (const auto& f : out_.files)
+        if (f == key) return;
+      out_.files.push_back(key);
+      std::vector<std::string> stack;
+      Resolver inner(out_, errors_, includes_);
+      inner.document(kListActions, key, ".", stack);
+    }
   }
 
   // Jena's forms that are other forms here: functor values become builtins that build or take
@@ -334,6 +366,34 @@ class Resolver {
       take.args.push_back(nameTerm(f));
       for (auto& a : f.functorArgs) take.args.push_back(std::move(a));
       extra.push_back(std::move(take));
+    }
+    // Head actions over a list's members become a triple that marks the list (its object a
+    // functor holding the action's arguments), walked by the helper rules of kListActions.
+    for (auto& c : r.head) {
+      if (c.kind != Clause::Kind::Builtin) continue;
+      const bool toObject = c.builtin == "listMapAsObject",
+                 toSubject = c.builtin == "listMapAsSubject";
+      const bool pairs = c.builtin == "assertDisjointPairs";
+      if (!((toObject || toSubject) && c.args.size() == 3) && !(pairs && c.args.size() == 1))
+        continue;
+      Clause t;
+      t.kind = Clause::Kind::Triple;
+      t.pos = c.pos;
+      t.p.constant = kb::Term::iri(std::string(kOntoplanNs) + c.builtin);
+      t.p.pos = c.pos;
+      if (pairs) {
+        t.s = c.args[0];
+        t.o = c.args[0];
+      } else {
+        t.s = toObject ? c.args[2] : c.args[0];
+        t.o.isFunctor = true;
+        t.o.pos = c.pos;
+        t.o.functor = c.builtin;
+        t.o.functorArgs = toObject ? std::vector<RuleTerm>{c.args[0], c.args[1]}
+                                   : std::vector<RuleTerm>{c.args[1], c.args[2]};
+      }
+      c = std::move(t);
+      needListActions_ = true;
     }
     std::vector<Clause> head;
     for (auto& c : r.head) {
@@ -405,6 +465,7 @@ class Resolver {
   std::string_view text_;
   std::string name_;
   int functorCount_ = 0;
+  bool needListActions_ = false;
 };
 
 }  // namespace

@@ -38,12 +38,14 @@ std::string canonical(const kb::Dictionary& dict, kb::TermId id) {
   return dict.toNTriples(id);
 }
 
-// The derived graph as text; functor-valued triples left out (Jena does not show them).
+// The derived graph as text; functor-valued triples and the internal ones of the list head
+// actions (predicates in ontoplan's namespace) left out: Jena does not show them.
 std::vector<Text> derivedOf(const kb::Store& store) {
   std::vector<Text> out;
   const auto& d = store.dictionary();
   for (const auto& t : store.triples(kb::Graph::Derived)) {
     if (d.kind(t.o) == kb::TermKind::Literal && d.datatype(t.o) == kb::vocab::kFunctor) continue;
+    if (d.value(t.p).rfind("http://ontoplan.org/ns#", 0) == 0) continue;
     out.push_back({canonical(d, t.s), canonical(d, t.p), canonical(d, t.o)});
   }
   return out;
@@ -105,7 +107,8 @@ INSTANTIATE_TEST_SUITE_P(Files, JenaFeature,
                          ::testing::Values(Case{"builtins", "builtins.ttl"},
                                            Case{"functors", "functors.ttl"},
                                            Case{"backward", "family.ttl"},
-                                           Case{"include_file", "family.ttl"}),
+                                           Case{"include_file", "family.ttl"},
+                                           Case{"list_actions", "list_actions.ttl"}),
                          [](const auto& info) { return info.param.rules; });
 
 TEST(JenaIncludes, RdfsIsJenasClosurePlusTheReflexiveTriplesItsForwardRulesDoNotSee) {
@@ -235,7 +238,7 @@ TEST(JenaBuiltins, StrlenCountsCharactersNotBytes) {
 }
 
 TEST(JenaBuiltins, RefusedBuiltinsSayWhyWithTheirPosition) {
-  for (const char* name : {"remove(0)", "drop(0)", "hide(ex:p)", "listMapAsObject(?a, ex:p, ?l)"}) {
+  for (const char* name : {"remove(0)", "drop(0)", "hide(ex:p)"}) {
     std::string text =
         "@prefix ex: <http://example.org/#>.\n[r: (?a ex:p ?l) -> " + std::string(name) + "]\n";
     try {
@@ -249,13 +252,11 @@ TEST(JenaBuiltins, RefusedBuiltinsSayWhyWithTheirPosition) {
   }
 }
 
-TEST(JenaBuiltins, ListRulesFollowChangesToTheListsAsARecomputationWould) {
-  // listLength reads rdf:first/rdf:rest beyond its rule's atoms: after each change the derived
-  // graph must equal the closure recomputed from scratch.
-  const std::string rulesText =
-      "@prefix ex: <http://example.org/#>.\n"
-      "[len: (?x ex:tags ?l) listLength(?l, ?n) -> (?x ex:count ?n)]\n"
-      "[red: (?x ex:tags ?l) listContains(?l, ex:red) -> (?x rdf:type ex:Red)]\n";
+namespace {
+
+// Loads a two-member list, cuts it after its first member, and checks that the derived graph
+// the reasoner maintained equals the closure recomputed from scratch; returns it.
+std::set<std::string> derivedAfterCuttingTheList(const std::string& rulesText) {
   kb::Store store;
   loadTurtle(store, "@prefix ex: <http://example.org/#>. ex:a ex:tags (ex:red ex:blue) .");
   reasoner::Reasoner r(store, rules::parseRuleText(rulesText, "t.rules"));
@@ -263,7 +264,6 @@ TEST(JenaBuiltins, ListRulesFollowChangesToTheListsAsARecomputationWould) {
   r.attach();
   auto& d = store.dictionary();
   auto iri = [&](const std::string& s) { return d.internIri(s); };
-  // Cut the list after its first member: ex:a now has one tag.
   kb::TermId head = kb::kNoTerm;
   for (const auto& t : store.triples(kb::Graph::Asserted))
     if (t.p == iri(kEx + "tags")) head = t.o;
@@ -278,7 +278,6 @@ TEST(JenaBuiltins, ListRulesFollowChangesToTheListsAsARecomputationWould) {
     tx.add({head, rest, nil}, kb::Graph::Asserted);
     tx.commit();
   }
-  auto incremental = store.triples(kb::Graph::Derived);
   kb::Store fresh;
   {
     auto tx = fresh.begin();
@@ -290,14 +289,39 @@ TEST(JenaBuiltins, ListRulesFollowChangesToTheListsAsARecomputationWould) {
   }
   reasoner::Reasoner again(fresh, rules::parseRuleText(rulesText, "t.rules"));
   again.materialize();
-  std::set<std::string> a, b;
-  for (const auto& t : incremental)
-    a.insert(d.toNTriples(t.s) + d.toNTriples(t.p) + d.toNTriples(t.o));
-  for (const auto& t : fresh.triples(kb::Graph::Derived))
-    b.insert(fresh.dictionary().toNTriples(t.s) + fresh.dictionary().toNTriples(t.p) +
-             fresh.dictionary().toNTriples(t.o));
-  EXPECT_EQ(a, b);
-  EXPECT_EQ(a.count("<http://example.org/#a><http://example.org/#count>\"1\"^^<http://www.w3.org/"
-                    "2001/XMLSchema#integer>"),
+  auto text = [](const kb::Store& st) {
+    std::set<std::string> out;
+    const auto& dd = st.dictionary();
+    for (const auto& t : st.triples(kb::Graph::Derived))
+      out.insert(dd.toNTriples(t.s) + dd.toNTriples(t.p) + dd.toNTriples(t.o));
+    return out;
+  };
+  EXPECT_EQ(text(store), text(fresh));
+  return text(store);
+}
+
+}  // namespace
+
+TEST(JenaBuiltins, ListRulesFollowChangesToTheListsAsARecomputationWould) {
+  // listLength reads rdf:first/rdf:rest beyond its rule's atoms.
+  auto derived = derivedAfterCuttingTheList(
+      "@prefix ex: <http://example.org/#>.\n"
+      "[len: (?x ex:tags ?l) listLength(?l, ?n) -> (?x ex:count ?n)]\n"
+      "[red: (?x ex:tags ?l) listContains(?l, ex:red) -> (?x rdf:type ex:Red)]\n");
+  EXPECT_EQ(derived.count("<http://example.org/#a><http://example.org/#count>\"1\"^^<http://"
+                          "www.w3.org/2001/XMLSchema#integer>"),
             1u);
+}
+
+TEST(JenaBuiltins, ListHeadActionsFollowChangesToTheLists) {
+  // listMapAsObject's helper rules are ordinary rules: DRed takes ex:blue away with the cell.
+  auto derived = derivedAfterCuttingTheList(
+      "@prefix ex: <http://example.org/#>.\n"
+      "[m: (?x ex:tags ?l) -> listMapAsObject(?x, ex:tag, ?l)]\n");
+  EXPECT_EQ(
+      derived.count("<http://example.org/#a><http://example.org/#tag><http://example.org/#red>"),
+      1u);
+  EXPECT_EQ(
+      derived.count("<http://example.org/#a><http://example.org/#tag><http://example.org/#blue>"),
+      0u);
 }
