@@ -79,12 +79,29 @@ const x3::rule<triple_class, Clause> triple = "triple pattern";
 const x3::rule<builtin_class, Clause> builtin = "builtin call";
 const x3::rule<clause_class, Clause> clause = "clause";
 
-const auto triple_def =
-    x3::lit('(')[startTriple] > termTok[pushTerm] > termTok[pushTerm] > termTok[pushTerm] > ')';
+struct nested_class;
+struct plain_clause_class;
+const x3::rule<nested_class, Clause> nestedRule = "backward rule in a head";
+const x3::rule<plain_clause_class, Clause> plainClause = "clause";
+
+// Jena accepts commas between a triple pattern's terms too: (?x, rdf:type, ?c).
+const auto triple_def = x3::lit('(')[startTriple] > termTok[pushTerm] >
+                        -x3::lit(',') > termTok[pushTerm] > -x3::lit(',') > termTok[pushTerm] > ')';
 const auto builtin_def = x3::raw[nameTok][startBuiltin] >> '(' >
                          -(termTok[pushTerm] % -x3::lit(',')) > ')';
-const auto clause_def = triple | builtin;
-BOOST_SPIRIT_DEFINE(triple, builtin, clause)
+const auto plainClause_def = triple | builtin;
+const auto plainClauses = *(plainClause >> -x3::lit(','));
+const auto startNested = [](auto& ctx) {
+  x3::_val(ctx).nested = true;
+  x3::_val(ctx).offset = offsetOf(x3::_where(ctx).begin());
+};
+const auto setNestedHead = [](auto& ctx) { x3::_val(ctx).nestedHead = x3::_attr(ctx); };
+const auto setNestedBody = [](auto& ctx) { x3::_val(ctx).nestedBody = x3::_attr(ctx); };
+const auto nestedRule_def =
+    x3::lit('[')[startNested] >> -(x3::lexeme[+nameChar] >> ':' >> !x3::lit(':')) >>
+    plainClauses[setNestedHead] >> x3::lit("<-") > plainClauses[setNestedBody] > ']';
+const auto clause_def = triple | builtin | nestedRule;
+BOOST_SPIRIT_DEFINE(triple, builtin, plainClause, nestedRule, clause)
 
 const auto clauses = *(clause >> -x3::lit(','));
 

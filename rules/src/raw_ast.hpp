@@ -18,6 +18,10 @@ struct Clause {
   Token name;  // builtin name
   std::vector<Token> terms;
   std::size_t offset = 0;
+  /// A backward rule in a forward rule's head, `-> [ head <- body ]` (Jena's hybrid form):
+  /// its clauses (plain ones: these do not nest further).
+  bool nested = false;
+  std::vector<Clause> nestedHead, nestedBody;
 };
 
 struct Rule {

@@ -307,13 +307,38 @@ class Resolver {
     const auto& body = r.backward ? r.head : r.body;
     const auto& head = r.backward ? r.body : r.head;
     for (const auto& c : body) {
+      if (c.nested) {
+        error(c.offset, "a backward rule [... <- ...] may stand in a head only");
+        ok = false;
+        continue;
+      }
       auto cl = clause(c);
       if (cl)
         out.body.push_back(std::move(*cl));
       else
         ok = false;
     }
+    // A backward rule in the head, `B -> [H <- B2]`, is the forward rule `B, B2 -> H` here.
+    std::vector<Rule> generated;
     for (const auto& c : head) {
+      if (c.nested) {
+        Rule g;
+        g.name = (out.name.empty() ? std::string("rule") : out.name) + "/" +
+                 std::to_string(generated.size() + 1);
+        g.pos = posAt(c.offset);
+        g.body = out.body;
+        for (const auto* part : {&c.nestedBody, &c.nestedHead})
+          for (const auto& inner : *part) {
+            auto cl = clause(inner);
+            if (!cl) {
+              ok = false;
+              continue;
+            }
+            (part == &c.nestedBody ? g.body : g.head).push_back(std::move(*cl));
+          }
+        generated.push_back(std::move(g));
+        continue;
+      }
       auto cl = clause(c);
       if (cl)
         out.head.push_back(std::move(*cl));
@@ -321,7 +346,11 @@ class Resolver {
         ok = false;
     }
     if (!ok) return;
-    if (desugar(out)) out_.rules.push_back(std::move(out));
+    // A rule whose head held only backward rules (and tabling) has nothing left of its own.
+    if (desugar(out) && (!out.head.empty() || generated.empty()))
+      out_.rules.push_back(std::move(out));
+    for (auto& g : generated)
+      if (desugar(g)) out_.rules.push_back(std::move(g));
     if (needListActions_) {
       needListActions_ = false;
       const std::string key = "<ontoplan list actions>";
@@ -474,6 +503,7 @@ RuleSet parseRuleText(std::string_view text, std::string_view name, const std::s
                       const BuiltinCatalog& builtins, const IncludeReader& includes) {
   RuleSet out;
   out.prefixes = kb::PrefixMap::withStandardPrefixes();
+  out.prefixes.set("rb", "http://jena.hpl.hp.com/2003/RuleReasoner#");  // Jena's, predefined
   out.files.emplace_back(name);
   std::vector<kb::Diagnostic> errors;
   std::vector<std::string> stack;

@@ -4,7 +4,11 @@
 // ontoplan reads Jena's syntax differently on purpose (README, "Jena rule files").
 #include <gtest/gtest.h>
 
+#include <unistd.h>
+
 #include <cstdio>
+#include <cstdlib>
+#include <filesystem>
 #include <map>
 #include <set>
 
@@ -324,4 +328,30 @@ TEST(JenaBuiltins, ListHeadActionsFollowChangesToTheLists) {
   EXPECT_EQ(
       derived.count("<http://example.org/#a><http://example.org/#tag><http://example.org/#blue>"),
       0u);
+}
+
+TEST(JenaIncludes, JenasOwnRdfsRuleFileLoadsUnchanged) {
+  // Jena's hybrid RDFS rules (etc/rdfs-fb.rules in Debian's jena-core.jar: axioms, tableAll,
+  // forward rules whose heads are backward rules), read from the jar when it is installed.
+  const std::string jar = "/usr/share/java/jena-core.jar";
+  if (!std::filesystem::exists(jar) || std::system("command -v unzip > /dev/null 2>&1") != 0)
+    GTEST_SKIP() << "needs " << jar << " and unzip (libapache-jena-java, as bench/jena does)";
+  auto dir =
+      std::filesystem::temp_directory_path() / ("ontoplan-jena-" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  std::string cmd = "unzip -qo " + jar + " etc/rdfs-fb.rules -d " + dir.string();
+  ASSERT_EQ(std::system(cmd.c_str()), 0);
+  kb::Store store;
+  kb::loadFile(store, kCases + "rdfs.ttl");
+  reasoner::Reasoner r(store, rules::parseRuleFile((dir / "etc" / "rdfs-fb.rules").string()));
+  r.materialize();
+  std::filesystem::remove_all(dir);
+  auto ours = derivedOf(store);
+  auto have = countOf(ours);
+  for (const auto& [t, n] : countOf(goldenOf("rdfs.jena.nt")))
+    EXPECT_TRUE(have.count(t)) << "Jena has: " << t;
+  auto jena = countOf(goldenOf("rdfs.jena.nt"));
+  for (const auto& t : ours)
+    if (!jena.count(t.line()))
+      EXPECT_TRUE(reflexiveSchemaTriple(t)) << "only ontoplan has: " << t.line();
 }
