@@ -25,6 +25,7 @@ add_executable(ontoplan
   src/cmd_replay.cpp
   src/cmd_rules.cpp
   src/rule_files.cpp
+  src/store_source.cpp
   src/usage_check.cpp
   src/data_dir.cpp
   src/reasoning_limits.cpp

@@ -15,7 +15,7 @@ add_library(ontoplan_sparql
   src/aggregates.cpp
   src/paths.cpp
   src/xpath_regex.cpp
-  src/numbers.cpp
+  src/literals.cpp
   src/scope.cpp
   src/results.cpp
   src/parse_update.cpp

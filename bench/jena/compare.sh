@@ -28,19 +28,7 @@ if [ ! -f /usr/share/java/jena-core.jar ] || ! command -v javac > /dev/null; the
     exit 1
   fi
 fi
-mkdir -p "$work/classes" "$work/overlay"
-# Debian's jena 4.5.0-2 looks for its relocated xerces message bundles under xerces/impl/...:
-# an overlay jar with the two folders at the expected place lets it start.
-if [ ! -f "$work/xerces-overlay.jar" ]; then
-  (cd "$work/overlay" &&
-   unzip -qo /usr/share/java/jena-core.jar 'org/apache/jena/ext/xerces/impl/msg/*' \
-     'org/apache/jena/ext/xerces/impl/xpath/regex/*' &&
-   mkdir -p xerces/impl/xpath &&
-   cp -r org/apache/jena/ext/xerces/impl/msg xerces/impl/ &&
-   cp -r org/apache/jena/ext/xerces/impl/xpath/regex xerces/impl/xpath/ &&
-   jar cf "$work/xerces-overlay.jar" xerces)
-fi
-cp="/usr/share/java/*:$work/xerces-overlay.jar:$work/classes"
+source "$here/jena_classpath.sh"
 javac -nowarn -cp "$cp" -d "$work/classes" "$here/JenaClosure.java"
 
 # Peak memory of each process (load included), when GNU time is there.

@@ -8,18 +8,7 @@ set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
 cases=$here/../../tests/data/jena/features
 work=${WORK:-/tmp/ontoplan-jena}
-mkdir -p "$work/classes" "$work/overlay"
-# Debian's jena 4.5.0-2 looks for its xerces message bundles elsewhere (as in compare.sh).
-if [ ! -f "$work/xerces-overlay.jar" ]; then
-  (cd "$work/overlay" &&
-   unzip -qo /usr/share/java/jena-core.jar 'org/apache/jena/ext/xerces/impl/msg/*' \
-     'org/apache/jena/ext/xerces/impl/xpath/regex/*' &&
-   mkdir -p xerces/impl/xpath &&
-   cp -r org/apache/jena/ext/xerces/impl/msg xerces/impl/ &&
-   cp -r org/apache/jena/ext/xerces/impl/xpath/regex xerces/impl/xpath/ &&
-   jar cf "$work/xerces-overlay.jar" xerces)
-fi
-cp="/usr/share/java/*:$work/xerces-overlay.jar:$work/classes"
+source "$here/jena_classpath.sh"
 javac -nowarn -cp "$cp" -d "$work/classes" "$here/JenaGolden.java"
 cd "$cases"
 data_of() {  # the data file of a case: CASE.ttl, or family.ttl

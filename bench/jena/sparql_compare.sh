@@ -12,14 +12,12 @@ lubm=${LUBM_DIR:-$root/../shared/benchmarks/lubm}
 work=${WORK:-/tmp/ontoplan-jena}
 reps=${REPS:-3}
 heap=${JENA_HEAP:-8g}
-mkdir -p "$work/classes"
 [ -f "$work/lubm10.nt" ] || xz -dc "$lubm/lubm10.nt.xz" > "$work/lubm10.nt"
 if [ ! -f "$work/lubm10-closure.nt" ]; then
   "$build/cli/ontoplan" reason --rules "$lubm/owl2rl-lubm.rules" --data "$lubm/univ-bench.nt" \
     --data "$work/lubm10.nt" -o "$work/lubm10-closure.nt"
 fi
-"$here/make_feature_goldens.sh" > /dev/null 2>&1 || true  # builds the overlay jar if missing
-cp="/usr/share/java/*:$work/xerces-overlay.jar:$work/classes"
+source "$here/jena_classpath.sh"
 javac -nowarn -cp "$cp" -d "$work/classes" "$here/ArqQueries.java"
 "$build/bench/sparql_bench" "$work/lubm10-closure.nt" "$lubm/lubm-queries.rq" "$reps" > "$work/ours.txt"
 java -Xmx"$heap" -cp "$cp" ArqQueries "$work/lubm10-closure.nt" "$lubm/lubm-queries.rq" "$reps" \

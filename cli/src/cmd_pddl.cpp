@@ -10,7 +10,7 @@
 #include "ontoplan/pddl/kb_compiler.hpp"
 #include "ontoplan/pddl/parser.hpp"
 #include "ontoplan/reasoner/reasoner.hpp"
-#include "rule_files.hpp"
+#include "store_source.hpp"
 
 namespace ontoplan::cli {
 
@@ -42,18 +42,7 @@ void addPddlCommand(CLI::App& app) {
     auto mapping = pddl::parseMappingFile(*map, d);
     kb::Store store;
     std::unique_ptr<kb::SqliteStore> persisted;
-    if (!db->empty()) {
-      persisted = std::make_unique<kb::SqliteStore>(*db, store);
-    } else {
-      kb::RdfLoader loader(store);
-      for (const auto& f : *data) loader.addFile(f);
-      loader.commit();
-    }
-    std::unique_ptr<reasoner::Reasoner> r;
-    if (!rulesFiles->empty()) {
-      r = std::make_unique<reasoner::Reasoner>(store, loadRuleFiles(*rulesFiles));
-      r->materialize();
-    }
+    openStore(store, persisted, *db, *data, *rulesFiles);
     auto compiled = pddl::compileProblem(store, d, mapping, *name);
     for (const auto& w : compiled.warnings) std::cerr << "warning: " << w << '\n';
     if (pddl::hasEmptyGoal(compiled.problem))

@@ -14,7 +14,7 @@
 #include "ontoplan/sparql/parser.hpp"
 #include "ontoplan/sparql/results.hpp"
 #include "query_result_table.hpp"
-#include "rule_files.hpp"
+#include "store_source.hpp"
 #include "table.hpp"
 #include "term_format.hpp"
 
@@ -73,14 +73,7 @@ void addQueryCommand(CLI::App& app) {
     if (text->empty() && file->empty()) throw CommandError{"give a query or --file"};
     kb::Store store;
     std::unique_ptr<kb::SqliteStore> persisted;
-    if (!db->empty()) {
-      persisted = std::make_unique<kb::SqliteStore>(*db, store);
-    } else {
-      kb::RdfLoader loader(store);
-      for (const auto& f : *data) loader.addFile(f);
-      loader.commit();
-      if (!rulesFiles->empty()) reasoner::Reasoner(store, loadRuleFiles(*rulesFiles)).materialize();
-    }
+    openStore(store, persisted, *db, *data, db->empty() ? *rulesFiles : std::vector<std::string>{});
     std::string source = file->empty() ? "query" : *file;
     std::string queryText = file->empty() ? *text : kb::readFile(*file);
     sparql::QueryResult result;

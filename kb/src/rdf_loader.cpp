@@ -41,6 +41,25 @@ std::string RdfLoader::nextBlankPrefix() {
   return "r" + std::to_string(store_.revision() + 1) + "d" + std::to_string(++documents_) + "_";
 }
 
+std::string pathOfFileIri(std::string_view iri) {
+  std::string_view p = iri;
+  if (p.rfind("file://", 0) == 0)
+    p.remove_prefix(7);
+  else if (p.rfind("file:", 0) == 0)
+    p.remove_prefix(5);
+  std::string out;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    auto hex = [](char c) { return std::isxdigit(static_cast<unsigned char>(c)) != 0; };
+    if (p[i] == '%' && i + 2 < p.size() && hex(p[i + 1]) && hex(p[i + 2])) {
+      out += static_cast<char>(std::stoi(std::string(p.substr(i + 1, 2)), nullptr, 16));
+      i += 2;
+    } else {
+      out += p[i];
+    }
+  }
+  return out;
+}
+
 std::string fileIri(const std::string& path) {
   std::error_code ec;
   std::string abs = std::filesystem::absolute(path, ec).lexically_normal().string();

@@ -22,17 +22,6 @@ std::optional<Number> num(BuiltinCall& c, std::size_t i) {
   return c.number(i);
 }
 
-// Writes `value` to the output argument, or compares it with a bound one (by value).
-bool output(BuiltinCall& c, std::size_t i, TermId value) {
-  if (c.args[i] == kb::kAny) {
-    c.args[i] = value;
-    return true;
-  }
-  if (c.args[i] == value) return true;
-  auto a = c.dict.number(c.args[i]), b = c.dict.number(value);
-  return a && b && kb::compare(*a, *b) == 0;
-}
-
 bool outputNumber(BuiltinCall& c, std::size_t i, const Number& n) {
   return c.outputNumber(i, n);
 }
@@ -194,6 +183,16 @@ std::optional<Number> BuiltinCall::number(std::size_t i) const {
   return dict.number(args[i]);
 }
 
+bool BuiltinCall::outputTerm(std::size_t i, TermId value) {
+  if (args[i] == kb::kAny) {
+    args[i] = value;
+    return true;
+  }
+  if (args[i] == value) return true;
+  auto a = dict.number(args[i]), b = dict.number(value);
+  return a && b && kb::compare(*a, *b) == 0;
+}
+
 bool BuiltinCall::outputNumber(std::size_t i, const Number& n) {
   if (args[i] == kb::kAny) {
     args[i] = scratch ? scratch->add(n) : internNumber(dict, n);
@@ -274,7 +273,7 @@ BuiltinRegistry BuiltinRegistry::standard() {
       std::string s;
       for (std::size_t i = 0; i + 1 < c.args.size(); ++i) c.dict.appendValue(c.args[i], s);
       TermId v = iri ? c.dict.internIri(s) : c.dict.internLiteral(s, {});
-      return output(c, c.args.size() - 1, v);
+      return c.outputTerm(c.args.size() - 1, v);
     };
   };
   r.add(sig("strConcat"), concat(false));
@@ -289,7 +288,7 @@ BuiltinRegistry BuiltinRegistry::standard() {
     }
     char label[24];
     std::snprintf(label, sizeof label, "sk%016llx", static_cast<unsigned long long>(h));
-    return output(c, 0, c.dict.internBlank(label));
+    return c.outputTerm(0, c.dict.internBlank(label));
   });
   r.add(sig("regex"), [](BuiltinCall& c) {
     // Java's syntax, the whole text (Jena's regex). A constant pattern was checked when the
@@ -311,7 +310,7 @@ BuiltinRegistry BuiltinRegistry::standard() {
     for (std::size_t i = 2; i < c.args.size(); ++i) {
       const std::size_t g = i - 2;
       TermId v = c.dict.internLiteral(g < groups.size() ? groups[g] : std::string(), {});
-      if (!output(c, i, v)) return false;
+      if (!c.outputTerm(i, v)) return false;
     }
     return true;
   });

@@ -18,17 +18,6 @@ using kb::Number;
 using kb::TermId;
 namespace vocab = kb::vocab;
 
-// Writes `value` to output argument i, or checks it against the bound one (numbers by value).
-bool output(BuiltinCall& c, std::size_t i, TermId value) {
-  if (c.args[i] == kb::kAny) {
-    c.args[i] = value;
-    return true;
-  }
-  if (c.args[i] == value) return true;
-  auto a = c.dict.number(c.args[i]), b = c.dict.number(value);
-  return a && b && kb::compare(*a, *b) == 0;
-}
-
 // Jena's sameValueAs: numbers by value, other terms by identity.
 bool sameValue(const kb::Dictionary& dict, TermId a, TermId b) {
   if (a == b) return true;
@@ -182,7 +171,7 @@ void addJenaBuiltins(const rules::BuiltinCatalog& catalog,
     return c.outputNumber(1, Number::ofInteger(n));
   });
   add(sig("now"), [](BuiltinCall& c) {
-    return output(c, 0, c.dict.internLiteral(nowAsDateTime(), vocab::kXsdDateTime));
+    return c.outputTerm(0, c.dict.internLiteral(nowAsDateTime(), vocab::kXsdDateTime));
   });
   auto dtype = [](bool want) {
     return [want](BuiltinCall& c) {
@@ -229,7 +218,7 @@ void addJenaBuiltins(const rules::BuiltinCatalog& catalog,
     if (!list || !i || i->kind != Number::Kind::Integer || i->integer < 0 ||
         i->integer >= static_cast<std::int64_t>(list->size()))
       return false;
-    return output(c, 2, (*list)[static_cast<std::size_t>(i->integer)]);
+    return c.outputTerm(2, (*list)[static_cast<std::size_t>(i->integer)]);
   });
   add(sig("countLiteralValues"), [](BuiltinCall& c) {
     if (!c.facts) return false;
@@ -242,7 +231,7 @@ void addJenaBuiltins(const rules::BuiltinCatalog& catalog,
   });
   add(sig(std::string(rules::kFunctorMake).c_str()), [](BuiltinCall& c) {
     std::string text = functorText(c, c.dict.value(c.args[0]), 1, c.args.size() - 1);
-    return output(c, c.args.size() - 1, c.dict.internLiteral(text, vocab::kFunctor));
+    return c.outputTerm(c.args.size() - 1, c.dict.internLiteral(text, vocab::kFunctor));
   });
   add(sig(std::string(rules::kFunctorMatch).c_str()), [](BuiltinCall& c) {
     if (!isFunctor(c.dict, c.args[0])) return false;
@@ -256,7 +245,7 @@ void addJenaBuiltins(const rules::BuiltinCatalog& catalog,
     if (!kb::parseNTriples(text, "functor", target).empty() || parsed.size() != args->size())
       return false;
     for (std::size_t i = 0; i < parsed.size(); ++i)
-      if (!output(c, i + 2, parsed[i].o)) return false;
+      if (!c.outputTerm(i + 2, parsed[i].o)) return false;
     return true;
   });
 }

@@ -3,7 +3,7 @@
 #include <set>
 
 #include "evaluator.hpp"
-#include "numbers.hpp"
+#include "literals.hpp"
 #include "ontoplan/kb/vocabulary.hpp"
 
 namespace ontoplan::sparql::detail {

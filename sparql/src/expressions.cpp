@@ -5,7 +5,7 @@
 #include <random>
 
 #include "evaluator.hpp"
-#include "numbers.hpp"
+#include "literals.hpp"
 #include "ontoplan/kb/vocabulary.hpp"
 #include "string_functions.hpp"
 
@@ -15,16 +15,6 @@ namespace {
 
 namespace vocab = kb::vocab;
 using kb::Number;
-
-bool isString(const kb::Term& t) {
-  return t.isLiteral() && t.datatype == vocab::kXsdString;
-}
-bool isLangString(const kb::Term& t) {
-  return t.isLiteral() && !t.lang.empty();
-}
-bool isStringLike(const kb::Term& t) {
-  return isString(t) || isLangString(t);
-}
 
 Number::Kind widest(const Number& a, const Number& b) {
   if (a.kind == Number::Kind::Double || b.kind == Number::Kind::Double) return Number::Kind::Double;

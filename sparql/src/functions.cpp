@@ -5,7 +5,7 @@
 #include <ctime>
 #include <random>
 
-#include "numbers.hpp"
+#include "literals.hpp"
 #include "ontoplan/kb/iri.hpp"
 #include "ontoplan/kb/vocabulary.hpp"
 #include "string_functions.hpp"
@@ -18,12 +18,6 @@ namespace {
 namespace vocab = kb::vocab;
 using kb::Number;
 
-bool isString(const kb::Term& t) {
-  return t.isLiteral() && t.datatype == vocab::kXsdString;
-}
-bool isStringLike(const kb::Term& t) {
-  return t.isLiteral() && (t.datatype == vocab::kXsdString || !t.lang.empty());
-}
 // Argument compatibility of two string arguments (17.4.3.1.2).
 bool compatibleArgs(const kb::Term& a, const kb::Term& b) {
   if (!isStringLike(a) || !isStringLike(b)) return false;

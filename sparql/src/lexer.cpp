@@ -5,6 +5,8 @@
 #include <cctype>
 #include <cstdint>
 
+#include "ontoplan/kb/term.hpp"
+
 namespace ontoplan::sparql::detail {
 
 namespace {
@@ -14,24 +16,6 @@ bool isNameStart(unsigned char c) {
 }
 bool isNameChar(unsigned char c) {
   return isNameStart(c) || std::isdigit(c) || c == '-' || c == 0xB7;
-}
-
-void appendUtf8(std::string& out, std::uint32_t cp) {
-  if (cp < 0x80) {
-    out += static_cast<char>(cp);
-  } else if (cp < 0x800) {
-    out += static_cast<char>(0xC0 | (cp >> 6));
-    out += static_cast<char>(0x80 | (cp & 0x3F));
-  } else if (cp < 0x10000) {
-    out += static_cast<char>(0xE0 | (cp >> 12));
-    out += static_cast<char>(0x80 | ((cp >> 6) & 0x3F));
-    out += static_cast<char>(0x80 | (cp & 0x3F));
-  } else {
-    out += static_cast<char>(0xF0 | (cp >> 18));
-    out += static_cast<char>(0x80 | ((cp >> 12) & 0x3F));
-    out += static_cast<char>(0x80 | ((cp >> 6) & 0x3F));
-    out += static_cast<char>(0x80 | (cp & 0x3F));
-  }
 }
 
 class Lexer {
@@ -100,7 +84,7 @@ class Lexer {
       fail(i_ - 1, "\\u escape of a surrogate or beyond Unicode");
       return false;
     }
-    appendUtf8(out, cp);
+    kb::appendUtf8(out, cp);
     i_ += n + 1;
     return true;
   }

@@ -186,7 +186,7 @@ Expr Parser::aggregate(const std::string& name) {
   VarId slot = variable("_:aggregate" + std::to_string(++fresh_));
   cur_->aggregates.push_back({slot, std::move(agg)});
   cur_->grouped = true;
-  return Expr{Expr::Kind::Leaf, Node::variable(slot)};
+  return Expr::leafOf(Node::variable(slot));
 }
 
 Expr Parser::builtinCall(const std::string& name) {
@@ -214,7 +214,7 @@ Expr Parser::builtinCall(const std::string& name) {
     const Token& v = advance();
     if (v.kind != Token::Kind::Var) failAt(v.offset, "BOUND takes a variable");
     expectPunct(")", "to close BOUND");
-    return call("BOUND", {Expr{Expr::Kind::Leaf, Node::variable(variable(v.text))}});
+    return call("BOUND", {Expr::leafOf(Node::variable(variable(v.text)))});
   }
   bool distinct = false;
   auto args = argList(false, distinct);
@@ -234,7 +234,7 @@ Expr Parser::primary() {
   if (isPunct("(")) return bracketed();
   if (t.kind == Token::Kind::Var) {
     advance();
-    return Expr{Expr::Kind::Leaf, Node::variable(variable(t.text))};
+    return Expr::leafOf(Node::variable(variable(t.text)));
   }
   if (atBuiltin()) return builtinCall(upper(t.text));
   if (atIri()) {
@@ -246,9 +246,9 @@ Expr Parser::primary() {
       e.distinct = distinct;
       return e;
     }
-    return Expr{Expr::Kind::Leaf, Node::constant(std::move(f))};
+    return Expr::leafOf(Node::constant(std::move(f)));
   }
-  if (atLiteral()) return Expr{Expr::Kind::Leaf, Node::constant(literal())};
+  if (atLiteral()) return Expr::leafOf(Node::constant(literal()));
   if (t.kind == Token::Kind::Name) fail("unknown function " + t.text);
   fail("expected an expression");
 }

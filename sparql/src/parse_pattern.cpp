@@ -225,8 +225,8 @@ Node Parser::graphNode(std::vector<TriplePattern>& out, bool allowPaths) {
     Node head = Node::constant(kb::Term::iri(std::string(v::kRdfNil)));
     for (std::size_t i = items.size(); i-- > 0;) {
       Node cell = Node::variable(freshVariable());
-      out.push_back({cell, Node::constant(kb::Term::iri(std::string(v::kRdfFirst))), items[i]});
-      out.push_back({cell, Node::constant(kb::Term::iri(std::string(v::kRdfRest))), head});
+      out.push_back({cell, Node::constant(kb::Term::iri(std::string(v::kRdfFirst))), items[i], {}});
+      out.push_back({cell, Node::constant(kb::Term::iri(std::string(v::kRdfRest))), head, {}});
       head = cell;
     }
     return head;

@@ -228,7 +228,7 @@ void Parser::solutionModifier(Query& q) {
     bool any = false;
     while (true) {
       if (peek().kind == Token::Kind::Var) {
-        q.groupBy.push_back(Expr{Expr::Kind::Leaf, Node::variable(variable(advance().text))});
+        q.groupBy.push_back(Expr::leafOf(Node::variable(variable(advance().text))));
         q.groupAs.push_back(std::nullopt);
       } else if (acceptPunct("(")) {
         q.groupBy.push_back(expression());
@@ -269,7 +269,7 @@ void Parser::solutionModifier(Query& q) {
         k.descending = true;
         k.expr = bracketed();
       } else if (peek().kind == Token::Kind::Var) {
-        k.expr = Expr{Expr::Kind::Leaf, Node::variable(variable(advance().text))};
+        k.expr = Expr::leafOf(Node::variable(variable(advance().text)));
       } else if (isPunct("(") || atBuiltin() || atIri()) {
         k.expr = constraint();
       } else {

@@ -96,20 +96,6 @@ Changes changesOf(const kb::Store& store, const UpdateRequest& r, const UpdateOp
   return c;
 }
 
-std::string pathOfFileIri(const std::string& iri) {
-  std::string p = iri.rfind("file://", 0) == 0 ? iri.substr(7) : iri;
-  std::string out;
-  for (std::size_t i = 0; i < p.size(); ++i) {
-    if (p[i] == '%' && i + 2 < p.size()) {
-      out += static_cast<char>(std::stoi(p.substr(i + 1, 2), nullptr, 16));
-      i += 2;
-    } else {
-      out += p[i];
-    }
-  }
-  return out;
-}
-
 }  // namespace
 
 UpdateStats applyUpdate(kb::Store& store, const UpdateRequest& request) {
@@ -129,7 +115,7 @@ UpdateStats applyUpdate(kb::Store& store, const UpdateRequest& request) {
         continue;
       }
       try {
-        kb::loadFile(store, pathOfFileIri(op.iri));
+        kb::loadFile(store, kb::pathOfFileIri(op.iri));
       } catch (const kb::InputError&) {
         if (!op.silent) throw;
       }

@@ -351,7 +351,8 @@ TEST(JenaIncludes, JenasOwnRdfsRuleFileLoadsUnchanged) {
   for (const auto& [t, n] : countOf(goldenOf("rdfs.jena.nt")))
     EXPECT_TRUE(have.count(t)) << "Jena has: " << t;
   auto jena = countOf(goldenOf("rdfs.jena.nt"));
-  for (const auto& t : ours)
-    if (!jena.count(t.line()))
-      EXPECT_TRUE(reflexiveSchemaTriple(t)) << "only ontoplan has: " << t.line();
+  for (const auto& t : ours) {
+    if (jena.count(t.line())) continue;
+    EXPECT_TRUE(reflexiveSchemaTriple(t)) << "only ontoplan has: " << t.line();
+  }
 }

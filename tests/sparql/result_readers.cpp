@@ -37,23 +37,7 @@ std::string decodeEntities(const std::string& s) {
     else if (!e.empty() && e[0] == '#') {
       unsigned long cp =
           e[1] == 'x' ? std::stoul(e.substr(2), nullptr, 16) : std::stoul(e.substr(1));
-      std::string u;
-      if (cp < 0x80)
-        u += static_cast<char>(cp);
-      else if (cp < 0x800) {
-        u += static_cast<char>(0xC0 | (cp >> 6));
-        u += static_cast<char>(0x80 | (cp & 0x3F));
-      } else if (cp < 0x10000) {
-        u += static_cast<char>(0xE0 | (cp >> 12));
-        u += static_cast<char>(0x80 | ((cp >> 6) & 0x3F));
-        u += static_cast<char>(0x80 | (cp & 0x3F));
-      } else {
-        u += static_cast<char>(0xF0 | (cp >> 18));
-        u += static_cast<char>(0x80 | ((cp >> 12) & 0x3F));
-        u += static_cast<char>(0x80 | ((cp >> 6) & 0x3F));
-        u += static_cast<char>(0x80 | (cp & 0x3F));
-      }
-      out += u;
+      kb::appendUtf8(out, static_cast<std::uint32_t>(cp));
     } else {
       out += "&" + e + ";";
     }
@@ -298,16 +282,7 @@ class JsonReader {
           case 'u': {
             unsigned cp = static_cast<unsigned>(std::stoul(t_.substr(i_ + 1, 4), nullptr, 16));
             i_ += 4;
-            if (cp < 0x80)
-              out += static_cast<char>(cp);
-            else if (cp < 0x800) {
-              out += static_cast<char>(0xC0 | (cp >> 6));
-              out += static_cast<char>(0x80 | (cp & 0x3F));
-            } else {
-              out += static_cast<char>(0xE0 | (cp >> 12));
-              out += static_cast<char>(0x80 | ((cp >> 6) & 0x3F));
-              out += static_cast<char>(0x80 | (cp & 0x3F));
-            }
+            kb::appendUtf8(out, cp);
             break;
           }
           default:

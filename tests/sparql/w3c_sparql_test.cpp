@@ -53,17 +53,7 @@ struct Entry {
 };
 
 std::string pathOf(const std::string& iri) {
-  std::string p = iri.rfind("file://", 0) == 0 ? iri.substr(7) : iri;
-  std::string out;
-  for (std::size_t i = 0; i < p.size(); ++i) {
-    if (p[i] == '%' && i + 2 < p.size()) {
-      out += static_cast<char>(std::stoi(p.substr(i + 1, 2), nullptr, 16));
-      i += 2;
-    } else {
-      out += p[i];
-    }
-  }
-  return out;
+  return kb::pathOfFileIri(iri);
 }
 
 class Graph {

@@ -56,6 +56,8 @@ bool validLexicalForm(std::string_view lexical, std::string_view datatype);
 
 /// The file:// IRI of a path (made absolute, each segment percent-encoded where it must be).
 std::string fileIri(const std::string& path);
+/// The path of a file: IRI (file:///a%20b is "/a b"); anything else is taken as a path.
+std::string pathOfFileIri(std::string_view iri);
 
 /// Convenience: loads one file as one transaction.
 ChangeEvent loadFile(Store& store, const std::string& path,

@@ -68,6 +68,9 @@ std::optional<Number> parseNumber(std::string_view lexical, std::string_view dat
 /// Formats a number as the lexical form of its datatype ("3", "2.5", "1.5E0").
 std::string formatNumber(const Number& n);
 
+/// Appends code point `cp` to `out` in UTF-8 (the caller has checked it is a character).
+void appendUtf8(std::string& out, std::uint32_t cp);
+
 /// Appends `text` to `out` with N-Triples string escapes (`\" \\ \n \r \t`).
 void appendEscaped(std::string& out, std::string_view text);
 

@@ -74,6 +74,9 @@ struct BuiltinCall {
   std::optional<kb::Number> number(std::size_t i) const;
   /// Writes `n` to output argument i, or checks it equals (by value) the bound argument.
   bool outputNumber(std::size_t i, const kb::Number& n);
+  /// Writes term `value` to output argument i, or checks it equals the bound argument (the
+  /// same term, or numbers of equal value).
+  bool outputTerm(std::size_t i, kb::TermId value);
 };
 using BuiltinFn = std::function<bool(BuiltinCall&)>;
 

@@ -39,6 +39,11 @@ struct Expr {
   bool distinct = false;             // aggregates
   bool star = false;                 // COUNT(*)
   std::string separator = " ";       // GROUP_CONCAT
+  static Expr leafOf(Node n) {
+    Expr e;
+    e.leaf = std::move(n);
+    return e;
+  }
 };
 
 /// A property path (SPARQL 1.1 section 9): an IRI, an inverse, a sequence, an alternative,

@@ -1,4 +1,4 @@
-#include "numbers.hpp"
+#include "literals.hpp"
 
 #include <cmath>
 #include <cstdio>
@@ -6,6 +6,16 @@
 #include "ontoplan/kb/vocabulary.hpp"
 
 namespace ontoplan::sparql::detail {
+
+bool isString(const kb::Term& t) {
+  return t.isLiteral() && t.lang.empty() && t.datatype == kb::vocab::kXsdString;
+}
+bool isLangString(const kb::Term& t) {
+  return t.isLiteral() && !t.lang.empty();
+}
+bool isStringLike(const kb::Term& t) {
+  return isString(t) || isLangString(t);
+}
 
 std::optional<Numeric> numericOf(const kb::Term& t) {
   if (!t.isLiteral() || !kb::isNumericDatatype(t.datatype)) return std::nullopt;
