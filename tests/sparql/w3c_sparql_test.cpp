@@ -1,7 +1,7 @@
 // The W3C SPARQL 1.0 and 1.1 test suites (../shared/benchmarks/w3c-sparql, absent on a user's
 // machine: the test then skips): every query evaluation and syntax test of each folder's
 // manifest, on one default graph. Prints the counts and writes every failure with its reason
-// to w3c_sparql_failures.txt in the working folder.
+// to w3c_sparql_failures.txt in the temporary folder.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -359,7 +359,8 @@ TEST(W3cSparql, QueryAndSyntaxSuites) {
     GTEST_SKIP() << "no " << kSuites << " (the W3C suites are in ../shared)";
   std::map<std::string, std::pair<int, int>> byKind;  // type -> (passed, run)
   int outOfScope = 0, namedGraphData = 0, withdrawn = 0;
-  std::ofstream report("w3c_sparql_failures.txt");
+  const fs::path reportPath = fs::temp_directory_path() / "w3c_sparql_failures.txt";
+  std::ofstream report(reportPath);
   for (const char* suite : {"sparql10", "sparql11"}) {
     std::vector<fs::path> manifests;
     for (const auto& d : fs::directory_iterator(kSuites / suite))
@@ -407,7 +408,7 @@ TEST(W3cSparql, QueryAndSyntaxSuites) {
             << " in the folders of datasets, named graphs, federation, entailment and the HTTP "
                "protocols, "
             << namedGraphData << " more whose data has named graphs; " << withdrawn
-            << " withdrawn; failures in w3c_sparql_failures.txt\n";
+            << " withdrawn; failures in " << reportPath.string() << "\n";
   EXPECT_GT(run, 800);
   EXPECT_GE(passed, 850);  // measured (README); a lower count is a regression
   EXPECT_GE(passed * 100, run * 95);
