@@ -45,7 +45,7 @@ set(CPACK_DEBIAN_RUNTIME_PACKAGE_SHLIBDEPS ON)
 set(CPACK_DEBIAN_DEV_PACKAGE_NAME ontoplan-dev)
 set(CPACK_DEBIAN_DEV_PACKAGE_SECTION libdevel)
 set(CPACK_DEBIAN_DEV_PACKAGE_DEPENDS
-    "ontoplan (= ${PROJECT_VERSION}), cmake (>= 3.25), pkg-config, libboost-dev (>= 1.74), libeigen3-dev, libsqlite3-dev, libserd-dev, libraptor2-dev, libtomlplusplus-dev, libpcre2-dev, liboctomap-dev, libompl-dev, libgmp-dev, libmpfr-dev")
+    "ontoplan (= ${PROJECT_VERSION}), cmake (>= 3.25), pkg-config, libboost-dev (>= 1.74), libeigen3-dev, libsqlite3-dev, libserd-dev, libraptor2-dev, libtomlplusplus-dev, libpcre2-dev, libssl-dev, liboctomap-dev, libompl-dev, libgmp-dev, libmpfr-dev")
 set(CPACK_COMPONENT_RUNTIME_DESCRIPTION
     "the ontoplan command: knowledge base, rules, PDDL compiler, temporal planner, mission")
 set(CPACK_COMPONENT_DEV_DESCRIPTION

@@ -2,6 +2,9 @@
 find_package(PkgConfig REQUIRED)
 # PCRE2 (as in rules/): REGEX and REPLACE read XPath's regular expressions, which PCRE2 covers.
 pkg_check_modules(PCRE2 REQUIRED IMPORTED_TARGET libpcre2-8)
+# libcrypto (OpenSSL) for MD5 and the SHA functions: Debian's libssl-dev, already needed by
+# cpp-httplib's Debian build.
+pkg_check_modules(LIBCRYPTO REQUIRED IMPORTED_TARGET libcrypto)
 
 add_library(ontoplan_sparql
   src/lexer.cpp
@@ -17,9 +20,10 @@ add_library(ontoplan_sparql
   src/xpath_regex.cpp
   src/literals.cpp
   src/scope.cpp
+  src/hash_functions.cpp
   src/results.cpp
   src/parse_update.cpp
   src/update.cpp
 )
-ontoplan_library(ontoplan_sparql sparql PC_REQUIRES ontoplan-kb libpcre2-8)
-target_link_libraries(ontoplan_sparql PUBLIC ontoplan::kb PRIVATE PkgConfig::PCRE2)
+ontoplan_library(ontoplan_sparql sparql PC_REQUIRES ontoplan-kb libpcre2-8 libcrypto)
+target_link_libraries(ontoplan_sparql PUBLIC ontoplan::kb PRIVATE PkgConfig::PCRE2 PkgConfig::LIBCRYPTO)

@@ -5,6 +5,7 @@
 #include <ctime>
 #include <random>
 
+#include "hash_functions.hpp"
 #include "literals.hpp"
 #include "ontoplan/kb/iri.hpp"
 #include "ontoplan/kb/vocabulary.hpp"
@@ -447,7 +448,12 @@ Value callFunction(Evaluator& ev, const Expr& e, const Row& row) {
                       (mm ? std::to_string(mm) + "M" : "");
     return make(kb::Term::literal(dur, "http://www.w3.org/2001/XMLSchema#dayTimeDuration"));
   }
-  // MD5, SHA1, SHA256, SHA384, SHA512: not computed (no hash library among the dependencies).
+  if (op == "MD5" || op == "SHA1" || op == "SHA256" || op == "SHA384" || op == "SHA512") {
+    if (!isString(a[0])) return std::nullopt;  // simple literals and xsd:string only
+    auto digest = hexDigest(op, a[0].value);
+    if (!digest) return std::nullopt;
+    return make(kb::Term::literal(*digest));
+  }
   return std::nullopt;
 }
 

@@ -110,6 +110,15 @@ TEST_F(Sparql, FunctionsOnStrings) {
             (std::vector<std::string>{"\"Ann!\" \"ell\""}));
 }
 
+TEST_F(Sparql, HashFunctionsGiveTheStandardTestVectors) {
+  // RFC 1321's MD5("abc") and FIPS 180's SHA-1("abc") and SHA-256("abc").
+  EXPECT_EQ(rows("SELECT (MD5('abc') AS ?m) (SHA1('abc') AS ?s) (SHA256('abc') AS ?t) {}"),
+            (std::vector<std::string>{
+                "\"900150983cd24fb0d6963f7d28e17f72\" \"a9993e364706816aba3e25717850c26c9cd0d89d\" "
+                "\"ba7816bf8f01cfea414140de5dae2223b00361a396177a9cb410ff61f20015ad\""}));
+  EXPECT_EQ(rows("SELECT (MD5(ex:a) AS ?m) {}"), (std::vector<std::string>{"-"}));  // an IRI: error
+}
+
 TEST_F(Sparql, AskConstructAndDescribe) {
   EXPECT_TRUE(run("ASK { ex:a ex:knows ex:b }").boolean);
   EXPECT_FALSE(run("ASK { ex:b ex:knows ex:a }").boolean);

@@ -410,6 +410,6 @@ TEST(W3cSparql, QueryAndSyntaxSuites) {
             << namedGraphData << " more whose data has named graphs; " << withdrawn
             << " withdrawn; failures in " << reportPath.string() << "\n";
   EXPECT_GT(run, 800);
-  EXPECT_GE(passed, 850);  // measured (README); a lower count is a regression
+  EXPECT_GE(passed, 860);  // measured (README); a lower count is a regression
   EXPECT_GE(passed * 100, run * 95);
 }
