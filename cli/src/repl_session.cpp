@@ -141,9 +141,10 @@ void ReplSession::registerCommands() {
   cmd("remove", "remove TRIPLE...",
       "Retract asserted triples; what they alone supported is retracted too.",
       [this](std::string_view args) { addOrRemove(args, false); });
-  cmd("query", "query PATTERN | query SELECT ...",
+  cmd("query", "query PATTERN | query SPARQL",
       "Match a pattern such as (?x a ex:Pillar) (?x ex:radius ?r) lessThan(?r, 2), or run a "
-      "SPARQL SELECT; a line that starts with '(', SELECT or PREFIX is a query too.",
+      "SPARQL 1.1 query; a line that starts with '(', SELECT, ASK, CONSTRUCT, DESCRIBE or PREFIX "
+      "is a query too, one that starts with INSERT, DELETE, CLEAR or LOAD <iri> a SPARQL update.",
       [this](std::string_view args) {
         if (isSparql(args))
           sparql(args);
