@@ -3,41 +3,17 @@
 
 #include <ostream>
 
+#include "ontoplan/kb/term.hpp"
 #include "ontoplan/kb/vocabulary.hpp"
 
 namespace ontoplan::sparql {
 
 namespace {
 
+// N-Triples' string escapes (\" \\ \n \r \t and \uXXXX for the other controls) are JSON's too.
 std::string jsonString(std::string_view s) {
   std::string out = "\"";
-  for (unsigned char c : s) {
-    switch (c) {
-      case '"':
-        out += "\\\"";
-        break;
-      case '\\':
-        out += "\\\\";
-        break;
-      case '\n':
-        out += "\\n";
-        break;
-      case '\r':
-        out += "\\r";
-        break;
-      case '\t':
-        out += "\\t";
-        break;
-      default:
-        if (c < 0x20) {
-          char buf[8];
-          std::snprintf(buf, sizeof buf, "\\u%04x", c);
-          out += buf;
-        } else {
-          out += static_cast<char>(c);
-        }
-    }
-  }
+  kb::appendEscaped(out, s);
   return out + "\"";
 }
 
