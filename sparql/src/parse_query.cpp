@@ -444,15 +444,7 @@ Query Parser::query() {
 
 Query parseQuery(std::string_view text, const kb::PrefixMap& prefixes, std::string_view source,
                  std::string base) {
-  std::size_t errorOffset = 0;
-  std::string error;
-  auto tokens = detail::tokenize(text, errorOffset, error);
-  if (!error.empty()) throw kb::InputError({kb::diagnosticAt(source, text, errorOffset, error)});
-  try {
-    return detail::Parser(std::move(tokens), prefixes, std::move(base)).query();
-  } catch (const detail::ParseError& e) {
-    throw kb::InputError({kb::diagnosticAt(source, text, e.offset, e.message)});
-  }
+  return detail::parseText(text, prefixes, source, std::move(base), &detail::Parser::query);
 }
 
 bool looksLikeSparql(std::string_view text) {

@@ -200,15 +200,7 @@ UpdateRequest Parser::update() {
 
 UpdateRequest parseUpdate(std::string_view text, const kb::PrefixMap& prefixes,
                           std::string_view source, std::string base) {
-  std::size_t errorOffset = 0;
-  std::string error;
-  auto tokens = detail::tokenize(text, errorOffset, error);
-  if (!error.empty()) throw kb::InputError({kb::diagnosticAt(source, text, errorOffset, error)});
-  try {
-    return detail::Parser(std::move(tokens), prefixes, std::move(base)).update();
-  } catch (const detail::ParseError& e) {
-    throw kb::InputError({kb::diagnosticAt(source, text, e.offset, e.message)});
-  }
+  return detail::parseText(text, prefixes, source, std::move(base), &detail::Parser::update);
 }
 
 bool looksLikeUpdate(std::string_view text) {

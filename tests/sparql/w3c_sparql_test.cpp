@@ -185,6 +185,13 @@ std::optional<test::ExpectedResult> readRdfResult(const std::string& file) {
   return r;
 }
 
+// Loads the files into the store as one transaction.
+void loadAll(kb::Store& store, const std::vector<std::string>& files) {
+  kb::RdfLoader loader(store);
+  for (const auto& f : files) loader.addFile(f);
+  loader.commit();
+}
+
 struct Outcome {
   bool pass = false;
   std::string why;
@@ -192,11 +199,7 @@ struct Outcome {
 
 Outcome runEvaluation(const Entry& e) {
   kb::Store store;
-  {
-    kb::RdfLoader loader(store);
-    for (const auto& d : e.data) loader.addFile(d);
-    loader.commit();
-  }
+  loadAll(store, e.data);
   sparql::Query q =
       sparql::parseQuery(kb::readFile(e.query), store.prefixes(), e.query, kb::fileIri(e.query));
   sparql::QueryResult got = sparql::runQuery(store, q);
@@ -255,20 +258,12 @@ Outcome runEvaluation(const Entry& e) {
 
 Outcome runUpdate(const Entry& e) {
   kb::Store store;
-  {
-    kb::RdfLoader loader(store);
-    for (const auto& d : e.data) loader.addFile(d);
-    loader.commit();
-  }
+  loadAll(store, e.data);
   auto request =
       sparql::parseUpdate(kb::readFile(e.query), store.prefixes(), e.query, kb::fileIri(e.query));
   sparql::applyUpdate(store, request);
   kb::Store expected;
-  {
-    kb::RdfLoader loader(expected);
-    for (const auto& d : e.resultData) loader.addFile(d);
-    loader.commit();
-  }
+  loadAll(expected, e.resultData);
   if (graphAsText(store) == graphAsText(expected)) return {true, {}};
   return {false, "a different default graph (" + std::to_string(store.size()) +
                      " triples, expected " + std::to_string(expected.size()) + ")"};
@@ -278,11 +273,7 @@ Outcome runUpdate(const Entry& e) {
 // blank node labels alike.
 Outcome runCsv(const Entry& e) {
   kb::Store store;
-  {
-    kb::RdfLoader loader(store);
-    for (const auto& d : e.data) loader.addFile(d);
-    loader.commit();
-  }
+  loadAll(store, e.data);
   auto q =
       sparql::parseQuery(kb::readFile(e.query), store.prefixes(), e.query, kb::fileIri(e.query));
   std::ostringstream out;
