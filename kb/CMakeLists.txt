@@ -7,6 +7,7 @@ find_package(SQLite3 REQUIRED)
 
 add_library(ontoplan_kb
   src/term.cpp
+  src/literal_text.cpp
   src/iri.cpp
   src/prefix_map.cpp
   src/dictionary.cpp

@@ -3,6 +3,7 @@ include(GoogleTest)
 
 add_executable(kb_tests
   kb/term_test.cpp
+  kb/literal_text_test.cpp
   kb/dictionary_test.cpp
   kb/triple_index_test.cpp
   kb/store_test.cpp

@@ -4,6 +4,7 @@
 #include <array>
 #include <cstring>
 
+#include "ontoplan/kb/literal_text.hpp"
 #include "ontoplan/kb/rdf_parse.hpp"
 
 namespace ontoplan::kb {
@@ -14,13 +15,6 @@ struct SyntaxError {
   std::size_t offset;  // byte offset within the line
   std::string message;
 };
-
-int hexValue(char c) {
-  if (c >= '0' && c <= '9') return c - '0';
-  if (c >= 'a' && c <= 'f') return c - 'a' + 10;
-  if (c >= 'A' && c <= 'F') return c - 'A' + 10;
-  return -1;
-}
 
 // Bytes that end the fast scan of an IRI: forbidden characters and the escape backslash.
 constexpr auto kIriSpecial = [] {
@@ -57,38 +51,15 @@ class LineParser {
     throw SyntaxError{at, std::move(msg)};
   }
 
-  // The code point of the \u or \U escape whose letter is raw[u] (raw starts at `base` in the
-  // line): two \u surrogates in a row (UTF-16's way to write one character) are one code
-  // point; a lone surrogate, or a code point past U+10FFFF, is an error. Returns how many
-  // characters after the letter it took.
-  std::size_t escapedCodePoint(std::string_view raw, std::size_t u, std::size_t base,
-                               std::uint32_t& cp) const {
-    const std::size_t at = base + u - 1;  // the backslash
-    auto hex = [&](std::size_t from, std::size_t n) {
-      if (from + n > raw.size()) failAt(at, "truncated \\u escape");
-      std::uint32_t v = 0;
-      for (std::size_t k = 0; k < n; ++k) {
-        int h = hexValue(raw[from + k]);
-        if (h < 0) failAt(at, "bad hex digit in \\u escape");
-        v = v * 16 + static_cast<std::uint32_t>(h);
-      }
-      return v;
-    };
-    const std::size_t n = raw[u] == 'u' ? 4 : 8;
-    cp = hex(u + 1, n);
-    if (cp >= 0xD800 && cp <= 0xDBFF && n == 4 && u + 11 <= raw.size() && raw[u + 5] == '\\' &&
-        raw[u + 6] == 'u') {
-      const std::uint32_t low = hex(u + 7, 4);
-      if (low >= 0xDC00 && low <= 0xDFFF) {
-        cp = 0x10000 + ((cp - 0xD800) << 10) + (low - 0xDC00);
-        return n + 6;
-      }
-    }
-    if (cp >= 0xD800 && cp <= 0xDFFF)
-      failAt(at,
-             "\\" + std::string(raw.substr(u, n + 1)) + " is a lone surrogate, not a character");
-    if (cp > 0x10FFFF) failAt(at, "code point out of range");
-    return n;
+  // Appends the character of the numeric escape whose backslash is raw[i] (raw starts at
+  // `base` in the line); returns how many bytes it took.
+  std::size_t numericEscape(std::string_view raw, std::size_t i, std::size_t base,
+                            std::string& out) const {
+    const NumericEscape e = readNumericEscape(raw, i);
+    if (e.problem != NumericEscapeProblem::None)
+      failAt(base + i, e.message(raw.substr(i, e.length)));
+    appendUtf8(out, e.codePoint);
+    return e.length;
   }
 
   // '<' IRI '>' ; returns the IRI text (unescaped).
@@ -120,12 +91,9 @@ class LineParser {
           scratch += raw[i];
           continue;
         }
-        std::size_t at = begin + i;
         if (i + 1 >= raw.size() || (raw[i + 1] != 'u' && raw[i + 1] != 'U'))
-          failAt(at, "only \\u and \\U escapes are allowed in IRIs");
-        std::uint32_t cp = 0;
-        i += 1 + escapedCodePoint(raw, i + 1, begin, cp);  // i: the backslash
-        appendUtf8(scratch, cp);
+          failAt(begin + i, "only \\u and \\U escapes are allowed in IRIs");
+        i += numericEscape(raw, i, begin, scratch) - 1;  // i: the escape's last byte
       }
       value = scratch;
     }
@@ -184,51 +152,7 @@ class LineParser {
     ++pos_;
     if (!escaped) return raw;
     scratch.clear();
-    for (std::size_t i = 0; i < raw.size(); ++i) {
-      char c = raw[i];
-      if (c != '\\') {
-        scratch += c;
-        continue;
-      }
-      std::size_t at = begin + i;
-      if (i + 1 >= raw.size()) failAt(at, "dangling backslash");
-      char e = raw[++i];
-      switch (e) {
-        case 't':
-          scratch += '\t';
-          break;
-        case 'b':
-          scratch += '\b';
-          break;
-        case 'n':
-          scratch += '\n';
-          break;
-        case 'r':
-          scratch += '\r';
-          break;
-        case 'f':
-          scratch += '\f';
-          break;
-        case '"':
-          scratch += '"';
-          break;
-        case '\'':
-          scratch += '\'';
-          break;
-        case '\\':
-          scratch += '\\';
-          break;
-        case 'u':
-        case 'U': {
-          std::uint32_t cp = 0;
-          i += escapedCodePoint(raw, i, begin, cp);  // i: the letter
-          appendUtf8(scratch, cp);
-          break;
-        }
-        default:
-          failAt(at, std::string("unknown escape \\") + e);
-      }
-    }
+    if (auto bad = appendUnescaped(raw, scratch)) failAt(begin + bad->offset, bad->message);
     return scratch;
   }
 

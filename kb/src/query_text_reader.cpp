@@ -2,6 +2,7 @@
 
 #include <cctype>
 
+#include "ontoplan/kb/literal_text.hpp"
 #include "ontoplan/kb/vocabulary.hpp"
 
 namespace ontoplan::kb {
@@ -111,21 +112,14 @@ QueryTerm QueryTextReader::term(Query& query) {
     return constant(Term::iri(iri));
   }
   if (c == '"' || c == '\'') {
+    const std::size_t close = closingQuote(text_, start);
+    const std::size_t lineEnd = text_.find('\n', start);
+    if (close == std::string_view::npos || lineEnd < close)
+      fail(start, "unterminated string literal");
     std::string lex;
-    ++pos_;
-    while (true) {
-      if (pos_ >= text_.size() || text_[pos_] == '\n') fail(start, "unterminated string literal");
-      char d = text_[pos_];
-      if (d == c) break;
-      if (d == '\\' && pos_ + 1 < text_.size()) {
-        char e = text_[++pos_];
-        lex += e == 'n' ? '\n' : e == 't' ? '\t' : e == 'r' ? '\r' : e;
-      } else {
-        lex += d;
-      }
-      ++pos_;
-    }
-    ++pos_;
+    if (auto bad = appendUnescaped(text_.substr(start + 1, close - start - 1), lex))
+      fail(start + 1 + bad->offset, bad->message);
+    pos_ = close + 1;
     if (text_.substr(pos_, 2) == "^^") {
       pos_ += 2;
       std::size_t at = pos_;
@@ -160,9 +154,7 @@ QueryTerm QueryTextReader::term(Query& query) {
       ++pos_;
     }
     std::string lex(text_.substr(start, pos_ - start));
-    bool exp = lex.find_first_of("eE") != std::string::npos;
-    bool dot = lex.find('.') != std::string::npos;
-    std::string dt(exp ? vocab::kXsdDouble : dot ? vocab::kXsdDecimal : vocab::kXsdInteger);
+    std::string dt(bareNumberDatatype(lex));
     if (!parseNumber(lex, dt)) fail(start, "malformed number '" + lex + "'");
     return constant(Term::literal(lex, dt));
   }

@@ -2,12 +2,14 @@
 // sink keeps a SerdEnv of the document's @base and @prefix and expands each node itself.
 #include <serd/serd.h>
 
+#include <algorithm>
 #include <cstdarg>
 #include <cstdio>
 #include <cstring>
 
 #include "ontoplan/kb/iri.hpp"
 #include "ontoplan/kb/limits.hpp"
+#include "ontoplan/kb/literal_text.hpp"
 #include "ontoplan/kb/rdf_parse.hpp"
 
 namespace ontoplan::kb {
@@ -174,28 +176,8 @@ struct Scan {
   std::string escapeError;
 };
 
-int hexDigit(char c) {
-  if (c >= '0' && c <= '9') return c - '0';
-  if (c >= 'a' && c <= 'f') return c - 'a' + 10;
-  if (c >= 'A' && c <= 'F') return c - 'A' + 10;
-  return -1;
-}
-
-// A \u or \U escape at text[i] (the backslash): its code point, or -1 when malformed (serd
-// reports those itself).
-long escapedCodePoint(std::string_view text, std::size_t i, std::size_t& length) {
-  const std::size_t n = text[i + 1] == 'u' ? 4 : 8;
-  length = 2 + n;
-  if (i + 2 + n > text.size()) return -1;
-  long v = 0;
-  for (std::size_t k = 0; k < n; ++k) {
-    const int h = hexDigit(text[i + 2 + k]);
-    if (h < 0) return -1;
-    v = v * 16 + h;
-  }
-  return v;
-}
-
+// The numeric escape whose backslash is text[i]: noted when it is no character (a malformed
+// one serd reports itself); i moves to its last byte.
 void checkEscape(std::string_view text, std::size_t& i, Scan& scan) {
   if (i + 1 >= text.size()) return;
   const char e = text[i + 1];
@@ -203,24 +185,14 @@ void checkEscape(std::string_view text, std::size_t& i, Scan& scan) {
     ++i;  // an escaped character: skip it (an escaped backslash ends here)
     return;
   }
-  std::size_t length = 0;
-  const long cp = escapedCodePoint(text, i, length);
-  if (cp >= 0xD800 && cp <= 0xDBFF && e == 'u' && text.substr(i + length, 2) == "\\u") {
-    std::size_t next = 0;
-    const long low = escapedCodePoint(text, i + length, next);
-    if (low >= 0xDC00 && low <= 0xDFFF) {  // a pair: one character
-      i += length + next - 1;
-      return;
-    }
-  }
-  if (scan.badEscape == std::string_view::npos && cp >= 0 &&
-      ((cp >= 0xD800 && cp <= 0xDFFF) || cp > 0x10FFFF)) {
+  const NumericEscape n = readNumericEscape(text, i);
+  const bool noCharacter = n.problem == NumericEscapeProblem::LoneSurrogate ||
+                           n.problem == NumericEscapeProblem::OutOfRange;
+  if (scan.badEscape == std::string_view::npos && noCharacter) {
     scan.badEscape = i;
-    scan.escapeError = std::string(text.substr(i, length)) +
-                       (cp > 0x10FFFF ? " is past U+10FFFF" : " is a lone surrogate") +
-                       ", not a character";
+    scan.escapeError = n.message(text.substr(i, n.length));
   }
-  i += length - 1;
+  i += std::min(n.length, text.size() - i) - 1;
 }
 
 Scan scanText(std::string_view text, std::size_t limit) {

@@ -5,6 +5,7 @@
 
 #include "checker.hpp"
 #include "ontoplan/kb/diagnostic.hpp"
+#include "ontoplan/kb/literal_text.hpp"
 #include "ontoplan/kb/vocabulary.hpp"
 #include "ontoplan/rules/parser.hpp"
 #include "ontoplan/rules/standard_rule_sets.hpp"
@@ -157,12 +158,7 @@ class Resolver {
     }
     if (c == '\'' || c == '"') return literal(tok, t);
     if ((c >= '0' && c <= '9') || c == '+' || c == '-') {
-      bool exp = s.find_first_of("eE") != std::string::npos;
-      bool dot = s.find('.') != std::string::npos;
-      std::string dt(exp   ? kb::vocab::kXsdDouble
-                     : dot ? kb::vocab::kXsdDecimal
-                           : kb::vocab::kXsdInteger);
-      t.constant = kb::Term::literal(s, dt);
+      t.constant = kb::Term::literal(s, std::string(kb::bareNumberDatatype(s)));
       return t;
     }
     auto iri = expand(s, tok.offset);
@@ -204,28 +200,11 @@ class Resolver {
 
   std::optional<RuleTerm> literal(const raw::Token& tok, RuleTerm t) {
     const std::string& s = tok.text;
-    char quote = s.front();
+    const std::size_t i = kb::closingQuote(s, 0);  // the grammar matched the closing quote
     std::string lex;
-    std::size_t i = 1;
-    for (; i < s.size() && s[i] != quote; ++i) {
-      if (s[i] == '\\' && i + 1 < s.size()) {
-        char e = s[++i];
-        switch (e) {
-          case 'n':
-            lex += '\n';
-            break;
-          case 't':
-            lex += '\t';
-            break;
-          case 'r':
-            lex += '\r';
-            break;
-          default:
-            lex += e;
-        }
-      } else {
-        lex += s[i];
-      }
+    if (auto bad = kb::appendUnescaped(std::string_view(s).substr(1, i - 1), lex)) {
+      error(tok.offset + 1 + bad->offset, bad->message);
+      return std::nullopt;
     }
     std::string rest = s.substr(i + 1);
     if (rest.rfind("^^", 0) == 0) {

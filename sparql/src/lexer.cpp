@@ -5,6 +5,7 @@
 #include <cctype>
 #include <cstdint>
 
+#include "ontoplan/kb/literal_text.hpp"
 #include "ontoplan/kb/term.hpp"
 
 namespace ontoplan::sparql::detail {
@@ -65,27 +66,16 @@ class Lexer {
     }
   }
 
-  // \uXXXX or \UXXXXXXXX at i_ (after the backslash has been seen at i_ - 1).
+  // The numeric escape whose backslash is at i_ - 1 (i_ at its letter): appended to out, i_
+  // past it.
   bool unicodeEscape(std::string& out) {
-    char u = peek();
-    std::size_t n = u == 'u' ? 4 : 8;
-    std::uint32_t cp = 0;
-    for (std::size_t k = 1; k <= n; ++k) {
-      char h = peek(k);
-      if (!std::isxdigit(static_cast<unsigned char>(h))) {
-        fail(i_ - 1, "bad \\u escape");
-        return false;
-      }
-      cp = cp * 16 + static_cast<std::uint32_t>(std::isdigit(static_cast<unsigned char>(h))
-                                                    ? h - '0'
-                                                    : (std::tolower(h) - 'a' + 10));
-    }
-    if ((cp >= 0xD800 && cp <= 0xDFFF) || cp > 0x10FFFF) {
-      fail(i_ - 1, "\\u escape of a surrogate or beyond Unicode");
+    const kb::NumericEscape e = kb::readNumericEscape(t_, i_ - 1);
+    if (e.problem != kb::NumericEscapeProblem::None) {
+      fail(i_ - 1, e.message(t_.substr(i_ - 1, e.length)));
       return false;
     }
-    kb::appendUtf8(out, cp);
-    i_ += n + 1;
+    kb::appendUtf8(out, e.codePoint);
+    i_ += e.length - 1;
     return true;
   }
 
@@ -126,67 +116,26 @@ class Lexer {
     char q = peek();
     bool longForm = peek(1) == q && peek(2) == q;
     i_ += longForm ? 3 : 1;
-    std::string value;
-    while (true) {
+    const std::size_t begin = i_;
+    while (true) {  // find the closing quote(s); escapes are read below
       if (i_ >= t_.size()) {
         fail(tok.offset, "unterminated string");
         return false;
       }
       char c = t_[i_];
-      if (longForm && c == q && peek(1) == q && peek(2) == q) {
-        i_ += 3;
-        break;
-      }
-      if (!longForm && c == q) {
-        ++i_;
-        break;
-      }
+      if (longForm ? c == q && peek(1) == q && peek(2) == q : c == q) break;
       if (!longForm && (c == '\n' || c == '\r')) {
         fail(i_, "line end inside a string (use a long string \"\"\"...\"\"\")");
         return false;
       }
-      if (c == '\\') {
-        ++i_;
-        char e = peek();
-        switch (e) {
-          case 't':
-            value += '\t';
-            break;
-          case 'b':
-            value += '\b';
-            break;
-          case 'n':
-            value += '\n';
-            break;
-          case 'r':
-            value += '\r';
-            break;
-          case 'f':
-            value += '\f';
-            break;
-          case '"':
-            value += '"';
-            break;
-          case '\'':
-            value += '\'';
-            break;
-          case '\\':
-            value += '\\';
-            break;
-          case 'u':
-          case 'U':
-            if (!unicodeEscape(value)) return false;
-            continue;
-          default:
-            fail(i_ - 1, std::string("unknown escape \\") + e + " in a string");
-            return false;
-        }
-        ++i_;
-        continue;
-      }
-      value += c;
-      ++i_;
+      i_ += c == '\\' ? 2 : 1;
     }
+    std::string value;
+    if (auto bad = kb::appendUnescaped(t_.substr(begin, i_ - begin), value)) {
+      fail(begin + bad->offset, bad->message + " in a string");
+      return false;
+    }
+    i_ += longForm ? 3 : 1;
     tok.kind = Token::Kind::String;
     tok.text = std::move(value);
     return true;

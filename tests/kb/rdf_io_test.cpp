@@ -104,7 +104,8 @@ TEST(RdfIo, BadNTriplesReportsEveryBadLineAndLoadsNothing) {
     EXPECT_EQ(d[0].format(), f + ":3:54: expected '.' at the end of the triple");
     EXPECT_EQ(d[1].format(), f + ":4:19: expected a predicate IRI");
     EXPECT_EQ(d[2].format(), f + ":5:1: relative IRI <relative> (N-Triples needs absolute IRIs)");
-    EXPECT_EQ(d[3].format(), f + ":6:42: unknown escape \\q");
+    EXPECT_EQ(d[3].format(), f + ":6:42: unknown escape \\q (a string's escapes: \\t \\b \\n \\r "
+                                 "\\f \\\" \\' \\\\ \\u \\U)");
     EXPECT_EQ(d[4].format(), f + ":7:57: unexpected text after '.'");
   }
   EXPECT_EQ(ntriples(store), before);

@@ -115,3 +115,25 @@ TEST(Stratification, TypesWithAConstantClassAreSeparateRelations) {
                                     "s.rules"),
                kb::InputError);
 }
+
+// A rule file's strings read the escapes Turtle and SPARQL read. (Jena 4.5 keeps the letter of
+// every escape but \" \' \\: it reads 'caf\u00e9' as "cafu00e9" and 'a\tb' as "atb", checked
+// with Debian's libapache-jena-java; ontoplan reads the characters and refuses unknown ones.)
+TEST(RuleParser, StringsReadEveryEscapeAndRefuseUnknownOnes) {
+  auto rs = rules::parseRuleText(
+      "[r: (?a <http://p> ?b) -> (?a <http://q> 'caf\\u00e9\\tx') (?a <http://r> \"say "
+      "\\\"hi\\\"\")]",
+      "s.rules");
+  ASSERT_EQ(rs.rules.size(), 1u);
+  ASSERT_EQ(rs.rules[0].head.size(), 2u);
+  EXPECT_EQ(rs.rules[0].head[0].o.constant, kb::Term::literal("caf\xc3\xa9\tx"));
+  EXPECT_EQ(rs.rules[0].head[1].o.constant, kb::Term::literal("say \"hi\""));
+  try {
+    rules::parseRuleText("[r: (?a <http://p> ?b)\n  -> (?a <http://q> 'x\\qy')]", "s.rules");
+    FAIL() << "expected an error";
+  } catch (const kb::InputError& e) {
+    ASSERT_EQ(e.diagnostics().size(), 1u) << e.what();
+    EXPECT_EQ(e.diagnostics()[0].format().rfind("s.rules:2:23: unknown escape \\q", 0), 0u)
+        << e.diagnostics()[0].format();
+  }
+}
