@@ -8,17 +8,6 @@ namespace ontoplan::kb {
 
 namespace {
 
-struct Builtin {
-  std::string_view name;
-  CompareOp op;
-};
-constexpr std::array<Builtin, 6> kBuiltins = {{{"equal", CompareOp::Equal},
-                                               {"notEqual", CompareOp::NotEqual},
-                                               {"lessThan", CompareOp::Less},
-                                               {"greaterThan", CompareOp::Greater},
-                                               {"le", CompareOp::LessEqual},
-                                               {"ge", CompareOp::GreaterEqual}}};
-
 /// Parses the rule-body form of a query: triple patterns in parentheses and comparison
 /// builtins, collecting every error.
 class PatternParser {
@@ -82,8 +71,8 @@ class PatternParser {
     if (name.empty()) in_.fail(start, "unexpected " + quotedCharAt(in_.text(), start));
     if (in_.peek() != '(')
       in_.fail(start, "expected '(' to start a triple pattern or a builtin call");
-    const Builtin* builtin = nullptr;
-    for (const auto& b : kBuiltins)
+    const NamedComparison* builtin = nullptr;
+    for (const auto& b : kNamedComparisons)
       if (b.name == name) builtin = &b;
     if (!builtin)
       in_.fail(start, "unknown builtin '" + std::string(name) +

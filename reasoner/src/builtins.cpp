@@ -217,12 +217,7 @@ BuiltinRegistry BuiltinRegistry::standard() {
   r.catalog_ = rules::BuiltinCatalog::standard();  // noValue has no function: evaluated inline
   const auto& std = rules::BuiltinCatalog::standard();
   auto sig = [&](const char* n) { return *std.find(n); };
-  r.add(sig("equal"), comparison(CompareOp::Equal));
-  r.add(sig("notEqual"), comparison(CompareOp::NotEqual));
-  r.add(sig("lessThan"), comparison(CompareOp::Less));
-  r.add(sig("greaterThan"), comparison(CompareOp::Greater));
-  r.add(sig("le"), comparison(CompareOp::LessEqual));
-  r.add(sig("ge"), comparison(CompareOp::GreaterEqual));
+  for (const auto& c : kb::kNamedComparisons) r.add(*std.find(c.name), comparison(c.op));
   r.add(sig("sum"), arithmetic('+'));
   r.add(sig("difference"), arithmetic('-'));
   r.add(sig("product"), arithmetic('*'));

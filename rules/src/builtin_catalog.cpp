@@ -1,13 +1,15 @@
 #include "ontoplan/rules/builtin_catalog.hpp"
 
+#include "ontoplan/kb/query.hpp"
+
 namespace ontoplan::rules {
 
 const BuiltinCatalog& BuiltinCatalog::standard() {
   static const BuiltinCatalog catalog = [] {
     BuiltinCatalog c;
     using R = BuiltinRole;
-    for (const char* n : {"equal", "notEqual", "lessThan", "greaterThan", "le", "ge"})
-      c.declare({n, 2, 2, R::Test});
+    for (const auto& comparison : kb::kNamedComparisons)
+      c.declare({std::string(comparison.name), 2, 2, R::Test});
     for (const char* n : {"isLiteral", "notLiteral", "isBNode", "notBNode"})
       c.declare({n, 1, 1, R::Test});
     for (const char* n : {"sum", "difference", "product", "quotient", "min", "max", "atan2"})

@@ -1,5 +1,6 @@
 #pragma once
 // Basic graph patterns with filters, and their evaluation over a store.
+#include <array>
 #include <compare>
 #include <cstdint>
 #include <functional>
@@ -28,6 +29,20 @@ struct QueryAtom {
 };
 
 enum class CompareOp { Equal, NotEqual, Less, Greater, LessEqual, GreaterEqual };
+
+/// A comparison's name in Jena's rule syntax, which the query patterns use too.
+struct NamedComparison {
+  std::string_view name;
+  CompareOp op;
+};
+/// Jena's six comparison builtins: equal, notEqual, lessThan, greaterThan, le, ge.
+inline constexpr std::array<NamedComparison, 6> kNamedComparisons = {
+    {{"equal", CompareOp::Equal},
+     {"notEqual", CompareOp::NotEqual},
+     {"lessThan", CompareOp::Less},
+     {"greaterThan", CompareOp::Greater},
+     {"le", CompareOp::LessEqual},
+     {"ge", CompareOp::GreaterEqual}}};
 
 /// Whether `order` (of a left against a right operand) satisfies `op`.
 bool holds(CompareOp op, std::partial_ordering order);
