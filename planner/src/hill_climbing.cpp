@@ -10,6 +10,7 @@
 #include <unordered_set>
 
 #include "search.hpp"
+#include "tolerances.hpp"
 
 namespace ontoplan::planner::detail {
 
@@ -114,13 +115,14 @@ std::int64_t Search::plateauSearch(std::int64_t current, PlateauOrder order, boo
                          ? "timed literal"
                          : task_.actions[nodes_[k].step.action].text().c_str(),
                      nodes_[k].h);
-      if (std::isinf(nodes_[k].h) || nodes_[k].estimate >= bound_ - 1e-6) continue;
+      if (std::isinf(nodes_[k].h) || nodes_[k].estimate >= bound_ - tolerance::kBoundMargin)
+        continue;
       if (nodes_[k].h < nodes_[current].h || transition_.goalReached(nodes_[k].state)) return k;
       // Toward the goals, as good a heuristic and nearer the goals (an observation made, its
       // vehicle now needing to correct its position: the relaxed plan is no shorter) is
       // progress too.
       if (towardGoals && nodes_[k].h <= nodes_[current].h &&
-          goalDistance(nodes_[k].state) < distance - 1e-9)
+          goalDistance(nodes_[k].state) < distance - tolerance::kRounding)
         return k;
       queue.emplace(nodes_[k].h, second(nodes_[k]), newest--, k);
     }
@@ -143,7 +145,7 @@ Search::Outcome Search::hillClimb(PlateauOrder order, bool towardGoals, std::int
   std::unordered_set<std::uint64_t> visited{nodes_[current].state.hash()};
   const char* trace = std::getenv("ONTOPLAN_PLANNER_TRACE");
   auto usable = [&](std::int64_t k) {
-    return !std::isinf(nodes_[k].h) && nodes_[k].estimate < bound_ - 1e-6;
+    return !std::isinf(nodes_[k].h) && nodes_[k].estimate < bound_ - tolerance::kBoundMargin;
   };
   auto moveTo = [&](std::int64_t k, const char* how) {  // how: nullptr, not traced
     if (trace && how)
@@ -168,7 +170,7 @@ Search::Outcome Search::hillClimb(PlateauOrder order, bool towardGoals, std::int
       evaluate(la);
       if (usable(la) &&
           (nodes_[la].h < nodes_[current].h || transition_.goalReached(nodes_[la].state) ||
-           (goalDistance(nodes_[la].state) < distance - 1e-9 &&
+           (goalDistance(nodes_[la].state) < distance - tolerance::kRounding &&
             visited.insert(nodes_[la].state.hash()).second))) {
         moveTo(la, "goal lookahead");
         continue;

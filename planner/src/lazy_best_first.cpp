@@ -7,6 +7,7 @@
 #include <unordered_map>
 
 #include "search.hpp"
+#include "tolerances.hpp"
 
 namespace ontoplan::planner::detail {
 
@@ -45,7 +46,7 @@ Search::Outcome Search::lazyBestFirst(bool anytime, bool exact, std::size_t slic
       Node kid;
       if (!makeChild(u, c.kind, c.id, kid)) continue;
       ++result_.stats.generated;
-      if (kid.makespan >= bound_ - 1e-6) continue;
+      if (kid.makespan >= bound_ - tolerance::kBoundMargin) continue;
       bytes_ += 2 * sizeof(Entry);
       bool isPreferred = c.kind == StepKind::End;
       if (c.kind == StepKind::Start || c.kind == StepKind::Instant)
@@ -67,8 +68,8 @@ Search::Outcome Search::lazyBestFirst(bool anytime, bool exact, std::size_t slic
     Entry top = q.top();
     q.pop();
     if (fromPreferred && boost > 0) --boost;
-    if (nodes_[top.parent].makespan >= bound_ - 1e-6) continue;
-    if (top.makespan >= bound_ - 1e-6) continue;
+    if (nodes_[top.parent].makespan >= bound_ - tolerance::kBoundMargin) continue;
+    if (top.makespan >= bound_ - tolerance::kBoundMargin) continue;
     prepareExpansion(top.parent);
     Node kid;
     if (!makeChild(top.parent, top.snap.kind, top.snap.id, kid)) continue;
@@ -78,7 +79,7 @@ Search::Outcome Search::lazyBestFirst(bool anytime, bool exact, std::size_t slic
     for (auto [it, end] = best.equal_range(h); it != end; ++it)
       if (nodes_[it->second].state.sameAs(kid.state)) {
         same = it->second;
-        dominated = nodes_[same].makespan <= kid.makespan + 1e-9;
+        dominated = nodes_[same].makespan <= kid.makespan + tolerance::kRounding;
       }
     // Merging states whose futures may differ (actions open with a longest duration, timed
     // literals to come: see State::timeIndependent) loses completeness: an exact search does
@@ -99,7 +100,7 @@ Search::Outcome Search::lazyBestFirst(bool anytime, bool exact, std::size_t slic
     }
     evaluate(k);
     const Node& n = nodes_[k];
-    if (std::isinf(n.h) || n.estimate >= bound_ - 1e-6) continue;
+    if (std::isinf(n.h) || n.estimate >= bound_ - tolerance::kBoundMargin) continue;
     if (n.h < bestH) {
       bestH = n.h;
       boost += 1000;

@@ -1,5 +1,6 @@
 // Removal of the steps a valid plan does not need.
 #include "redundant_steps.hpp"
+#include "tolerances.hpp"
 
 namespace ontoplan::planner::detail {
 
@@ -13,7 +14,8 @@ std::size_t removeRedundantSteps(const pddl::Domain& domain, const pddl::Problem
   const auto noWorse = [&](const pddl::ValidationResult& r) {
     const double before = current.metric.value_or(current.makespan);
     const double after = r.metric.value_or(r.makespan);
-    return minimize ? after <= before + 1e-9 : after >= before - 1e-9;
+    return minimize ? after <= before + tolerance::kRounding
+                    : after >= before - tolerance::kRounding;
   };
   std::size_t removed = 0;
   for (std::size_t k = plan.steps.size(); k-- > 0;) {

@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "temporal_rpg.hpp"
+#include "tolerances.hpp"
 
 namespace ontoplan::planner::detail {
 
@@ -45,7 +46,7 @@ bool TemporalRpg::satisfiableByRepeating(std::uint32_t c) const {
   if (!linear_[c]) return false;
   for (auto [f, coef] : linear_[c]->terms)
     for (auto [snap, amount] : fluentContributors_[f])
-      if (!oneShot_[snap / 2] && benefit(c, f, amount) > 1e-12) return true;
+      if (!oneShot_[snap / 2] && benefit(c, f, amount) > tolerance::kNegligibleBenefit) return true;
   return false;
 }
 
@@ -64,19 +65,19 @@ void TemporalRpg::needCondition(std::uint32_t c, const State& state) {
   for (auto [f, coef] : linear_[c]->terms)
     for (auto [snap, amount] : fluentContributors_[f]) {
       double b = benefit(c, f, amount);
-      if (b <= 1e-12) continue;
+      if (b <= tolerance::kNegligibleBenefit) continue;
       if (b > best && !oneShot_[snap / 2]) {
         best = b;
         bestSnap = snap;
       }
-      if (missing > 1e-9) {
+      if (missing > tolerance::kRounding) {
         missing -= b;
         addToPlan(snap, state);
       }
     }
-  if (missing > 1e-9 && best > 0) {
+  if (missing > tolerance::kRounding && best > 0) {
     addToPlan(bestSnap, state);
-    repeats_ += static_cast<std::size_t>(std::ceil(missing / best - 1e-9));
+    repeats_ += static_cast<std::size_t>(std::ceil(missing / best - tolerance::kRounding));
   }
 }
 

@@ -1,4 +1,5 @@
 #include "schedule.hpp"
+#include "tolerances.hpp"
 
 #include <algorithm>
 
@@ -193,7 +194,7 @@ bool Scheduler::schedule(const std::deque<Node>& nodes, const std::vector<double
   for (auto [from, gap] : s.after) t = std::max(t, child.times[from] + gap);
   if (s.kind == StepKind::TimedLiteral) {
     double fixed = task_.timedLiterals[s.action].time;
-    if (t > fixed + 1e-9) return false;
+    if (t > fixed + tolerance::kRounding) return false;
     t = fixed;
   }
   child.times.push_back(t);
@@ -228,12 +229,12 @@ bool Scheduler::schedule(const std::deque<Node>& nodes, const std::vector<double
   }
   std::vector<std::uint32_t> raisedStarts;
   if (s.kind == StepKind::End && s.maxDuration < kInfinity &&
-      child.times[s.startStep] < t - s.maxDuration - 1e-9) {
+      child.times[s.startStep] < t - s.maxDuration - tolerance::kRounding) {
     child.times[s.startStep] = t - s.maxDuration;
     raisedStarts.push_back(s.startStep);
   }
   for (auto [start, weight] : s.beforeEndOf)
-    if (child.times[start] < t + weight - 1e-9) {
+    if (child.times[start] < t + weight - tolerance::kRounding) {
       child.times[start] = t + weight;
       raisedStarts.push_back(start);
     }
@@ -263,7 +264,7 @@ bool Scheduler::propagate(const std::deque<Node>& nodes, std::int64_t parent, No
     std::uint32_t u = work.back();
     work.pop_back();
     for (auto [v, gap] : out[u]) {
-      if (times[u] + gap <= times[v] + 1e-9) continue;
+      if (times[u] + gap <= times[v] + tolerance::kRounding) continue;
       if (v == n - 1 || steps[v]->kind == StepKind::TimedLiteral) return false;
       if (++raised[v] > n) return false;
       times[v] = times[u] + gap;

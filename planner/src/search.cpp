@@ -10,6 +10,7 @@
 #include <queue>
 
 #include "ontoplan/pddl/validator.hpp"
+#include "tolerances.hpp"
 
 namespace ontoplan::planner::detail {
 
@@ -285,7 +286,7 @@ bool Search::accept(std::int64_t goal) {
     values.push_back(g.makespan);
     metric = planner::evaluate(*task_.metric, values);
   }
-  if (result_.plan && metric >= result_.metric - 1e-9) return false;
+  if (result_.plan && metric >= result_.metric - tolerance::kRounding) return false;
   pddl::ValidationOptions vo;
   vo.tolerance = options_.separation;
   // Times to the microsecond read better than 13.001999999999999; keep them when the plan
@@ -391,7 +392,7 @@ bool Search::frontierDominates(std::int64_t a, const Node& kid) {
   const Frontier fk = frontierOf(kid.parent, kid.step, kid.times);
   auto noLater = [](const std::vector<double>& x, const std::vector<double>& y) {
     for (std::size_t i = 0; i < x.size(); ++i)
-      if (x[i] > y[i] + 1e-9) return false;
+      if (x[i] > y[i] + tolerance::kRounding) return false;
     return true;
   };
   return noLater(fa.factChange, fk.factChange) && noLater(fa.factRead, fk.factRead) &&

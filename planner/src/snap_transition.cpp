@@ -1,4 +1,5 @@
 #include "snap_transition.hpp"
+#include "tolerances.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -231,7 +232,8 @@ bool SnapTransition::apply(const State& state, StepKind kind, std::uint32_t id, 
             op == pddl::Comparison::Less)
           ub = std::min(ub, v);
       }
-      if (lb > ub + 1e-9 || ub <= 0) return false;  // a durative action lasts a positive time
+      if (lb > ub + tolerance::kRounding || ub <= 0)
+        return false;  // a durative action lasts a positive time
       step.action = id;
       noteReads(a.atStart, step);
       noteReads(a.overAll, step);

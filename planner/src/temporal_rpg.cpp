@@ -5,6 +5,7 @@
 #include <functional>
 
 #include "mutex_groups.hpp"
+#include "tolerances.hpp"
 
 namespace ontoplan::planner::detail {
 
@@ -310,7 +311,7 @@ bool TemporalRpg::satisfied(std::uint32_t c) const {
     mn += coef > 0 ? coef * lo_[f] : coef * hi_[f];
   }
   if (std::isnan(mx) || std::isnan(mn)) return false;
-  constexpr double tol = 1e-9;
+  constexpr double tol = tolerance::kRounding;
   switch (task_.numConditions[c].op) {
     case pddl::Comparison::GreaterEqual:
       return mx >= -tol;
