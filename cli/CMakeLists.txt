@@ -38,5 +38,8 @@ target_compile_definitions(ontoplan PRIVATE ONTOPLAN_BUILD_DATA_DIR="${ONTOPLAN_
                                             ONTOPLAN_INSTALL_DATADIR="${ONTOPLAN_INSTALL_DATADIR}"
                                             ONTOPLAN_VERSION="${PROJECT_VERSION}")
 install(TARGETS ontoplan RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR} COMPONENT runtime)
+# cpp-httplib's header defines macros that break Eigen's when a batch of the unity build shares them.
+set_source_files_properties(src/cmd_serve.cpp src/sparql_endpoint.cpp
+                            PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
 # CLI11 is header-only and every subcommand's file includes it: parse it once.
 target_precompile_headers(ontoplan PRIVATE <CLI/CLI.hpp>)

@@ -19,7 +19,7 @@ const char* vehicleColour(std::size_t index) {
 namespace {
 
 constexpr double kMapSize = 600;  // the longer side of the site, px
-constexpr double kTick = 11, kLabel = 12;
+constexpr double kAxisTick = 11, kMapLabel = 12;
 
 // A legend entry: its sample drawn by `sample` in a 24x14 box at (x, y - 10).
 struct MapLegendEntry {
@@ -43,15 +43,15 @@ Extent drawMap(Canvas& c, const Scenario& scenario, const MissionResult& result,
   for (double x : roundTicks(scenario.siteMin.x(), scenario.siteMax.x(), 9)) {
     c.line(X(x), top, X(x), top + h, "#e3e3e3", 0.6);
     c.line(X(x), top + h, X(x), top + h + 4, "#666", 1);
-    c.text(X(x), top + h + 16, tickLabel(x), kTick, Canvas::Anchor::Middle, "#222", kTickClass);
+    c.text(X(x), top + h + 16, tickLabel(x), kAxisTick, Canvas::Anchor::Middle, "#222", kTickClass);
   }
   for (double y : roundTicks(scenario.siteMin.y(), scenario.siteMax.y(), 9)) {
     c.line(left, Y(y), left + w, Y(y), "#e3e3e3", 0.6);
     c.line(left - 4, Y(y), left, Y(y), "#666", 1);
-    c.text(left - 7, Y(y) + 4, tickLabel(y), kTick, Canvas::Anchor::End, "#222", kTickClass);
+    c.text(left - 7, Y(y) + 4, tickLabel(y), kAxisTick, Canvas::Anchor::End, "#222", kTickClass);
   }
-  c.text(left + w / 2, top + h + 34, "x (m)", kLabel, Canvas::Anchor::Middle);
-  c.text(left - 44, top + h / 2, "y (m)", kLabel, Canvas::Anchor::Middle, "#222",
+  c.text(left + w / 2, top + h + 34, "x (m)", kMapLabel, Canvas::Anchor::Middle);
+  c.text(left - 44, top + h / 2, "y (m)", kMapLabel, Canvas::Anchor::Middle, "#222",
          "transform=\"rotate(-90 " + num(left - 44) + " " + num(top + h / 2) + ")\"");
 
   // Roadmap, structures, estimates, inspection points, tracks.
@@ -98,12 +98,12 @@ Extent drawMap(Canvas& c, const Scenario& scenario, const MissionResult& result,
   // Scale bar: a round length near a fifth of the map, bottom left inside the map.
   const double bar = roundStep(std::max(dx, dy) / 5, 2);
   const double bx = left + 12, by = top + h - 14;
-  c.rect(bx - 4, by - 16, bar * s + 8 + textWidth(tickLabel(bar) + " m", kTick) + 6, 24, "white",
-         "none", 0);
+  c.rect(bx - 4, by - 16, bar * s + 8 + textWidth(tickLabel(bar) + " m", kAxisTick) + 6, 24,
+         "white", "none", 0);
   c.line(bx, by, bx + bar * s, by, "#222", 3);
   c.line(bx, by - 5, bx, by + 3, "#222", 1);
   c.line(bx + bar * s, by - 5, bx + bar * s, by + 3, "#222", 1);
-  c.text(bx + bar * s + 6, by + 4, tickLabel(bar) + " m", kTick);
+  c.text(bx + bar * s + 6, by + 4, tickLabel(bar) + " m", kAxisTick);
 
   // The legend of every symbol drawn, to the right of the map.
   if (!scenario.pillars.empty())
@@ -137,12 +137,12 @@ Extent drawMap(Canvas& c, const Scenario& scenario, const MissionResult& result,
                       }});
   const double lx = left + w + 28;
   double ly = top + 12, right = left + w;
-  c.text(lx, ly, "Map", kLabel + 1, Canvas::Anchor::Start, "#222", "font-weight=\"bold\"");
+  c.text(lx, ly, "Map", kMapLabel + 1, Canvas::Anchor::Start, "#222", "font-weight=\"bold\"");
   ly += 22;
   for (const auto& entry : legend) {
     entry.sample(c, lx, ly);
-    c.text(lx + 32, ly, entry.label, kLabel);
-    right = std::max(right, lx + 32 + textWidth(entry.label, kLabel));
+    c.text(lx + 32, ly, entry.label, kMapLabel);
+    right = std::max(right, lx + 32 + textWidth(entry.label, kMapLabel));
     ly += 22;
   }
   return {std::max(top + h + 40, ly), right};

@@ -11,8 +11,8 @@
 namespace ontoplan::geometry {
 namespace {
 
+using std::numbers::pi;
 using testing::arc;
-constexpr double pi = std::numbers::pi;
 
 TEST(CircleFit, ExactArcsGiveTheCircle) {
   std::mt19937 rng(1);

@@ -10,8 +10,8 @@
 namespace ontoplan::geometry {
 namespace {
 
+using std::numbers::pi;
 using testing::arc;
-constexpr double pi = std::numbers::pi;
 
 TEST(CircleMerger, ArcsFromSeveralSidesTightenOneEstimate) {
   std::mt19937 rng(21);

@@ -10,7 +10,7 @@ namespace {
 
 using testing::Scene;
 
-const std::vector<double> elevations = {-0.6, -0.4, -0.2, 0, 0.2, 0.4, 0.6};
+const std::vector<double> kRoadmapElevations = {-0.6, -0.4, -0.2, 0, 0.2, 0.4, 0.6};
 const Box volume{{-10, -10, -9}, {10, 10, -1}};
 
 Scene pillars() {
@@ -29,7 +29,7 @@ WorldModel survey(const Scene& scene, bool aimAtPillars) {
   for (const Eigen::Vector3d& origin :
        {Eigen::Vector3d(0, 0, -5), Eigen::Vector3d(8, 8, -5), Eigen::Vector3d(-8, 8, -5),
         Eigen::Vector3d(8, -8, -5), Eigen::Vector3d(-8, -8, -5)}) {
-    const auto p = testing::ping(scene, origin, 360, elevations, 12);
+    const auto p = testing::ping(scene, origin, 360, kRoadmapElevations, 12);
     world.insertScan(origin, p.hits, p.misses);
     if (!aimAtPillars) continue;
     const auto aimed =
@@ -108,7 +108,7 @@ TEST(Roadmap, IncrementalRevalidationEqualsAFullRecheck) {
   // A wall appears across the middle (the paper's Figure 6) and is seen from two places.
   scene.blocks.push_back({{-0.2, -6, -9.5}, {0.2, 6, -1}});
   for (const Eigen::Vector3d& origin : {Eigen::Vector3d(-3, 0, -5), Eigen::Vector3d(3, 0, -5)}) {
-    const auto p = testing::ping(scene, origin, 360, elevations, 12);
+    const auto p = testing::ping(scene, origin, 360, kRoadmapElevations, 12);
     world.insertScan(origin, p.hits, p.misses);
   }
   const auto changes = world.takeChanges();

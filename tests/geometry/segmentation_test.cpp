@@ -11,9 +11,9 @@
 namespace ontoplan::geometry {
 namespace {
 
+using std::numbers::pi;
 using testing::arc;
 using testing::wall;
-constexpr double pi = std::numbers::pi;
 
 void append(std::vector<Eigen::Vector2d>& to, const std::vector<Eigen::Vector2d>& from) {
   to.insert(to.end(), from.begin(), from.end());

@@ -12,7 +12,7 @@ namespace {
 
 using testing::Scene;
 
-const std::vector<double> elevations = {-0.4, -0.3, -0.2, -0.1, 0, 0.1, 0.2, 0.3, 0.4};
+const std::vector<double> kSonarElevations = {-0.4, -0.3, -0.2, -0.1, 0, 0.1, 0.2, 0.3, 0.4};
 
 Scene wallScene() {
   Scene scene;
@@ -23,7 +23,7 @@ Scene wallScene() {
 
 WorldModel mapOf(const Scene& scene, const Eigen::Vector3d& origin) {
   WorldModel world({0.1, 12});
-  const auto p = testing::ping(scene, origin, 720, elevations, 12);
+  const auto p = testing::ping(scene, origin, 720, kSonarElevations, 12);
   world.insertScan(origin, p.hits, p.misses);
   return world;
 }
@@ -195,7 +195,7 @@ TEST(WorldModel, ConfirmedPillarIsFilledAndCleaned) {
   Scene scene;
   scene.cylinders.push_back({{3, 0}, 0.5, -8, -2});
   WorldModel world({0.1, 12});
-  auto p = testing::ping(scene, {0, 0, -5}, 720, elevations, 12);
+  auto p = testing::ping(scene, {0, 0, -5}, 720, kSonarElevations, 12);
   p.hits.push_back({2.3, 0.05, -5.05});  // speckle 0.2 m in front of the surface
   world.insertScan({0, 0, -5}, p.hits, p.misses);
   ASSERT_EQ(world.at({2.3, 0.05, -5.05}), Occupancy::Occupied);
@@ -212,7 +212,7 @@ TEST(WorldModel, ConfirmedPillarIsFilledAndCleaned) {
 
 TEST(WorldModel, LonelyCellsAreSpeckle) {
   WorldModel world({0.1, 12});
-  const auto p = testing::ping(wallScene(), {0, 0, -5}, 720, elevations, 12);
+  const auto p = testing::ping(wallScene(), {0, 0, -5}, 720, kSonarElevations, 12);
   std::vector<Eigen::Vector3d> hits = p.hits;
   hits.push_back({1.55, 1.55, -5.55});
   world.insertScan({0, 0, -5}, hits, p.misses);

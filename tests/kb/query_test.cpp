@@ -12,7 +12,7 @@ using namespace ontoplan::kb;
 
 namespace {
 
-Term ex(const std::string& local) {
+Term site(const std::string& local) {
   return Term::iri("http://ex.org/" + local);
 }
 
@@ -21,16 +21,17 @@ Store siteStore() {
   auto tx = store.begin();
   tx.declarePrefix("ex", "http://ex.org/");
   auto type = Term::iri("http://www.w3.org/1999/02/22-rdf-syntax-ns#type");
-  tx.add(ex("c1"), type, ex("Circle"));
-  tx.add(ex("c1"), ex("radius"), Term::decimal(0.5));
-  tx.add(ex("c2"), type, ex("Circle"));
-  tx.add(ex("c2"), ex("radius"), Term::integer(2));
-  tx.add(ex("c3"), type, ex("Circle"));
-  tx.add(ex("c3"), ex("radius"), Term::real(3.5));
-  tx.add(ex("p1"), type, ex("Pillar"));
-  tx.add(ex("p1"), ex("radius"), Term::literal("2.0", "http://www.w3.org/2001/XMLSchema#decimal"));
-  tx.add(ex("c1"), ex("label"), Term::literal("north"));
-  tx.add(ex("c2"), ex("label"), Term::literal("south"));
+  tx.add(site("c1"), type, site("Circle"));
+  tx.add(site("c1"), site("radius"), Term::decimal(0.5));
+  tx.add(site("c2"), type, site("Circle"));
+  tx.add(site("c2"), site("radius"), Term::integer(2));
+  tx.add(site("c3"), type, site("Circle"));
+  tx.add(site("c3"), site("radius"), Term::real(3.5));
+  tx.add(site("p1"), type, site("Pillar"));
+  tx.add(site("p1"), site("radius"),
+         Term::literal("2.0", "http://www.w3.org/2001/XMLSchema#decimal"));
+  tx.add(site("c1"), site("label"), Term::literal("north"));
+  tx.add(site("c2"), site("label"), Term::literal("south"));
   tx.commit();
   return store;
 }
@@ -85,8 +86,8 @@ TEST(Query, UnknownConstantGivesNoRows) {
 TEST(Query, RepeatedVariableInOneAtom) {
   Store store;
   auto tx = store.begin();
-  tx.add(ex("a"), ex("p"), ex("a"));
-  tx.add(ex("a"), ex("p"), ex("b"));
+  tx.add(site("a"), site("p"), site("a"));
+  tx.add(site("a"), site("p"), site("b"));
   tx.commit();
   EXPECT_EQ(rowsOf(store, "(?x <http://ex.org/p> ?x)").size(), 1u);
 }
@@ -115,8 +116,9 @@ TEST(Query, RandomPatternsMatchNaiveEvaluation) {
   std::mt19937 rng(11);
   Store store;
   std::vector<TermId> ids;
-  for (int i = 0; i < 12; ++i) ids.push_back(store.intern(ex("n" + std::to_string(i))));
-  std::vector<TermId> preds = {store.intern(ex("p")), store.intern(ex("q")), store.intern(ex("r"))};
+  for (int i = 0; i < 12; ++i) ids.push_back(store.intern(site("n" + std::to_string(i))));
+  std::vector<TermId> preds = {store.intern(site("p")), store.intern(site("q")),
+                               store.intern(site("r"))};
   auto tx = store.begin();
   for (int i = 0; i < 150; ++i)
     tx.add(ids[rng() % ids.size()], preds[rng() % 3], ids[rng() % ids.size()]);
@@ -190,7 +192,7 @@ TEST(Pattern, GroundTriplesInBothForms) {
   prefixes.set("ex", "http://ex.org/");
   auto ts = parseTriples("(ex:a ex:p ex:b) ex:c ex:q 2.5 . ex:d a ex:E", prefixes);
   ASSERT_EQ(ts.size(), 3u);
-  EXPECT_EQ(ts[0][2], ex("b"));
+  EXPECT_EQ(ts[0][2], site("b"));
   EXPECT_EQ(ts[1][2], Term::literal("2.5", "http://www.w3.org/2001/XMLSchema#decimal"));
   EXPECT_EQ(ts[2][1], Term::iri("http://www.w3.org/1999/02/22-rdf-syntax-ns#type"));
   try {

@@ -10,7 +10,7 @@ using namespace ontoplan::kb;
 
 namespace {
 
-const std::string kData = ONTOPLAN_TEST_DATA;
+const std::string kKbData = ONTOPLAN_TEST_DATA;
 
 std::string ntriples(const Store& s) {
   std::ostringstream out;
@@ -34,14 +34,14 @@ std::string turtle(const Store& s) {
 
 TEST(RdfIo, TurtleRoundTripMatchesGoldenNTriples) {
   Store store;
-  loadFile(store, kData + "/roundtrip.ttl");
-  EXPECT_EQ(ntriples(store), readFile(kData + "/roundtrip.golden.nt"));
+  loadFile(store, kKbData + "/roundtrip.ttl");
+  EXPECT_EQ(ntriples(store), readFile(kKbData + "/roundtrip.golden.nt"));
   EXPECT_EQ(*store.prefixes().get("sp"), "http://ex.org/sparql-style#");
 }
 
 TEST(RdfIo, NTriplesExportLoadsBackToTheSameTriples) {
   Store a;
-  loadFile(a, kData + "/roundtrip.ttl");
+  loadFile(a, kKbData + "/roundtrip.ttl");
   std::string nt = ntriples(a);
   Store b;
   loadText(b, nt, RdfSyntax::NTriples, "export.nt");
@@ -54,7 +54,7 @@ TEST(RdfIo, NTriplesExportLoadsBackToTheSameTriples) {
 
 TEST(RdfIo, TurtleExportLoadsBackToTheSameGraph) {
   Store a;
-  loadFile(a, kData + "/roundtrip.ttl");
+  loadFile(a, kKbData + "/roundtrip.ttl");
   std::string ttl = turtle(a);
   EXPECT_NE(ttl.find("@prefix ex: <http://ex.org/> ."), std::string::npos);
   EXPECT_NE(ttl.find(" ;\n"), std::string::npos);  // grouped by subject
@@ -69,14 +69,14 @@ TEST(RdfIo, TurtleExportLoadsBackToTheSameGraph) {
 
 TEST(RdfIo, NTriplesFeatures) {
   Store store;
-  loadFile(store, kData + "/good.nt");
+  loadFile(store, kKbData + "/good.nt");
   EXPECT_EQ(store.size(), 5u);
   auto lit = store.lookup(Term::literal("tab\there \xc3\xa9 \xf0\x9f\x98\x80"));
   EXPECT_NE(lit, kNoTerm);
   EXPECT_NE(store.lookup(Term::iri("http://ex.org/caf\xc3\xa9")), kNoTerm);
   EXPECT_NE(store.lookup(Term::langLiteral("x", "en-us")), kNoTerm);
   Store crlf;
-  loadFile(crlf, kData + "/crlf_noeol.nt");
+  loadFile(crlf, kKbData + "/crlf_noeol.nt");
   EXPECT_EQ(crlf.size(), 2u);
 }
 
@@ -91,16 +91,16 @@ TEST(RdfIo, BlankNodesOfTwoDocumentsStayDistinct) {
 
 TEST(RdfIo, BadNTriplesReportsEveryBadLineAndLoadsNothing) {
   Store store;
-  loadFile(store, kData + "/good.nt");
+  loadFile(store, kKbData + "/good.nt");
   auto before = ntriples(store);
   auto terms = store.dictionary().size();
   try {
-    loadFile(store, kData + "/bad.nt");
+    loadFile(store, kKbData + "/bad.nt");
     FAIL() << "expected an InputError";
   } catch (const InputError& e) {
     const auto& d = e.diagnostics();
     ASSERT_EQ(d.size(), 5u) << e.what();
-    std::string f = kData + "/bad.nt";
+    std::string f = kKbData + "/bad.nt";
     EXPECT_EQ(d[0].format(), f + ":3:54: expected '.' at the end of the triple");
     EXPECT_EQ(d[1].format(), f + ":4:19: expected a predicate IRI");
     EXPECT_EQ(d[2].format(), f + ":5:1: relative IRI <relative> (N-Triples needs absolute IRIs)");
@@ -116,13 +116,13 @@ TEST(RdfIo, BadNTriplesReportsEveryBadLineAndLoadsNothing) {
 TEST(RdfIo, BadTurtleIsRejectedWithPosition) {
   Store store;
   try {
-    loadFile(store, kData + "/bad_syntax.ttl");
+    loadFile(store, kKbData + "/bad_syntax.ttl");
     FAIL();
   } catch (const InputError& e) {
     ASSERT_FALSE(e.diagnostics().empty());
     EXPECT_EQ(e.diagnostics()[0].line, 3u) << e.what();
     EXPECT_GT(e.diagnostics()[0].column, 0u);
-    EXPECT_EQ(e.diagnostics()[0].file, kData + "/bad_syntax.ttl");
+    EXPECT_EQ(e.diagnostics()[0].file, kKbData + "/bad_syntax.ttl");
   }
   EXPECT_EQ(store.size(), 0u);
   EXPECT_EQ(store.dictionary().size(), 0u);
@@ -131,12 +131,12 @@ TEST(RdfIo, BadTurtleIsRejectedWithPosition) {
 TEST(RdfIo, UnknownTurtlePrefixIsAnErrorWithPosition) {
   Store store;
   try {
-    loadFile(store, kData + "/bad_prefix.ttl");
+    loadFile(store, kKbData + "/bad_prefix.ttl");
     FAIL();
   } catch (const InputError& e) {
     ASSERT_EQ(e.diagnostics().size(), 1u) << e.what();
     EXPECT_EQ(e.diagnostics()[0].format(),
-              kData + "/bad_prefix.ttl:3:7: unknown prefix 'nope:' in nope:b");
+              kKbData + "/bad_prefix.ttl:3:7: unknown prefix 'nope:' in nope:b");
   }
   EXPECT_EQ(store.size(), 0u);
 }
@@ -144,8 +144,8 @@ TEST(RdfIo, UnknownTurtlePrefixIsAnErrorWithPosition) {
 TEST(RdfIo, OneBadFileRejectsTheWholeBatch) {
   Store store;
   RdfLoader loader(store);
-  loader.addFile(kData + "/good.nt");
-  loader.addFile(kData + "/bad_prefix.ttl");
+  loader.addFile(kKbData + "/good.nt");
+  loader.addFile(kKbData + "/bad_prefix.ttl");
   EXPECT_THROW(loader.commit(), InputError);
   EXPECT_EQ(store.size(), 0u);
 }
@@ -166,7 +166,7 @@ TEST(RdfIo, BinaryAndEmptyAndMissingInput) {
   RdfLoader binNt(store);
   binNt.addText(binary, RdfSyntax::NTriples, "bin.nt");
   EXPECT_THROW(binNt.commit(), InputError);
-  EXPECT_THROW(loadFile(store, kData + "/does-not-exist.nt"), InputError);
+  EXPECT_THROW(loadFile(store, kKbData + "/does-not-exist.nt"), InputError);
   EXPECT_EQ(store.size(), 0u);
 }
 

@@ -32,7 +32,7 @@ struct TempDb {
   static inline int counter = 0;
 };
 
-std::string ntriples(const Store& s) {
+std::string sortedNTriples(const Store& s) {
   std::ostringstream out;
   writeNTriples(s, out);
   return out.str();
@@ -56,7 +56,7 @@ TEST(SqliteStore, ReopenGivesTheIdenticalStore) {
             store.intern(Term::iri("http://ex.org/d")), store.intern(Term::integer(1))},
            Graph::Derived);
     tx.commit();
-    before = ntriples(store);
+    before = sortedNTriples(store);
     ids = store.triples();
     EXPECT_EQ(store.revision(), 3u);
   }
@@ -65,7 +65,7 @@ TEST(SqliteStore, ReopenGivesTheIdenticalStore) {
   EXPECT_EQ(again.revision(), 3u);
   EXPECT_EQ(again.triples(), ids);  // same ids too
   EXPECT_EQ(again.triples(Graph::Derived).size(), 1u);
-  EXPECT_EQ(ntriples(again), before);
+  EXPECT_EQ(sortedNTriples(again), before);
   EXPECT_EQ(*again.prefixes().get("sp"), "http://ex.org/sparql-style#");
   // Keeps working after reopening.
   auto tx = again.begin();
@@ -116,7 +116,7 @@ TEST(SqliteStore, ACommitGroupReachesTheDiskAsOne) {
   EXPECT_EQ(onDisk(), (Seen{4, 6}));
   Store again;
   SqliteStore reopened(db.path.string(), again);
-  EXPECT_EQ(ntriples(again), ntriples(store));
+  EXPECT_EQ(sortedNTriples(again), sortedNTriples(store));
 }
 
 // A store on disk that goes away inside a group writes what the group committed so far: the

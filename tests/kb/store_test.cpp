@@ -5,7 +5,7 @@
 using namespace ontoplan::kb;
 
 namespace {
-Term ex(const std::string& local) {
+Term node(const std::string& local) {
   return Term::iri("http://ex.org/" + local);
 }
 
@@ -20,9 +20,9 @@ TEST(Store, CommitPublishesOneEventWithTheRealChange) {
   store.subscribe([&](const ChangeEvent& e) { events.push_back(e); });
   {
     auto tx = store.begin();
-    tx.add(ex("a"), ex("p"), ex("b"));
-    tx.add(ex("a"), ex("p"), ex("c"));
-    tx.add(ex("a"), ex("p"), ex("b"));  // duplicate within the batch
+    tx.add(node("a"), node("p"), node("b"));
+    tx.add(node("a"), node("p"), node("c"));
+    tx.add(node("a"), node("p"), node("b"));  // duplicate within the batch
     tx.commit();
   }
   ASSERT_EQ(events.size(), 1u);
@@ -34,17 +34,17 @@ TEST(Store, CommitPublishesOneEventWithTheRealChange) {
 
   {
     auto tx = store.begin();
-    tx.add(ex("a"), ex("p"), ex("b"));     // already present: no change
-    tx.remove(ex("a"), ex("p"), ex("c"));  // present: removed
-    tx.remove(ex("x"), ex("p"), ex("y"));  // never existed: no change
-    tx.add(ex("d"), ex("p"), ex("e"));
+    tx.add(node("a"), node("p"), node("b"));     // already present: no change
+    tx.remove(node("a"), node("p"), node("c"));  // present: removed
+    tx.remove(node("x"), node("p"), node("y"));  // never existed: no change
+    tx.add(node("d"), node("p"), node("e"));
     tx.commit();
   }
   ASSERT_EQ(events.size(), 2u);
   EXPECT_EQ(events[1].revision, 2u);
   ASSERT_EQ(events[1].added.size(), 1u);
   ASSERT_EQ(events[1].removed.size(), 1u);
-  EXPECT_EQ(store.dictionary().term(events[1].removed[0].o), ex("c"));
+  EXPECT_EQ(store.dictionary().term(events[1].removed[0].o), node("c"));
   EXPECT_EQ(store.size(), 2u);
 }
 
@@ -53,9 +53,9 @@ TEST(Store, NoOpCommitKeepsRevisionAndPublishesNothing) {
   int events = 0;
   store.subscribe([&](const ChangeEvent&) { ++events; });
   auto tx = store.begin();
-  tx.add(ex("a"), ex("p"), ex("b"));
+  tx.add(node("a"), node("p"), node("b"));
   tx.commit();
-  tx.add(ex("a"), ex("p"), ex("b"));
+  tx.add(node("a"), node("p"), node("b"));
   tx.commit();
   EXPECT_EQ(events, 1);
   EXPECT_EQ(store.revision(), 1u);
@@ -64,13 +64,13 @@ TEST(Store, NoOpCommitKeepsRevisionAndPublishesNothing) {
 TEST(Store, LastOperationOnATripleWins) {
   Store store;
   auto tx = store.begin();
-  tx.add(ex("a"), ex("p"), ex("b"));
-  tx.remove(ex("a"), ex("p"), ex("b"));
+  tx.add(node("a"), node("p"), node("b"));
+  tx.remove(node("a"), node("p"), node("b"));
   tx.commit();
   EXPECT_EQ(store.size(), 0u);
-  tx.add(ex("a"), ex("p"), ex("b"));
+  tx.add(node("a"), node("p"), node("b"));
   tx.commit();
-  auto t = Triple{store.lookup(ex("a")), store.lookup(ex("p")), store.lookup(ex("b"))};
+  auto t = Triple{store.lookup(node("a")), store.lookup(node("p")), store.lookup(node("b"))};
   tx.remove(t);
   tx.add(t);
   auto ev = tx.commit();
@@ -82,20 +82,20 @@ TEST(Store, LastOperationOnATripleWins) {
 TEST(Store, FailingJournalLeavesStoreUnchanged) {
   Store store;
   auto tx = store.begin();
-  tx.add(ex("a"), ex("p"), ex("b"));
+  tx.add(node("a"), node("p"), node("b"));
   tx.commit();
   FailingJournal journal;
   store.setJournal(&journal);
   int events = 0;
   store.subscribe([&](const ChangeEvent&) { ++events; });
-  tx.add(ex("c"), ex("p"), ex("d"));
-  tx.remove(ex("a"), ex("p"), ex("b"));
+  tx.add(node("c"), node("p"), node("d"));
+  tx.remove(node("a"), node("p"), node("b"));
   EXPECT_THROW(tx.commit(), std::runtime_error);
   EXPECT_EQ(events, 0);
   EXPECT_EQ(store.revision(), 1u);
   EXPECT_EQ(store.size(), 1u);
   EXPECT_TRUE(
-      store.contains({store.lookup(ex("a")), store.lookup(ex("p")), store.lookup(ex("b"))}));
+      store.contains({store.lookup(node("a")), store.lookup(node("p")), store.lookup(node("b"))}));
   store.setJournal(nullptr);
 }
 
@@ -104,10 +104,10 @@ TEST(Store, UnsubscribeStopsEvents) {
   int events = 0;
   auto id = store.subscribe([&](const ChangeEvent&) { ++events; });
   auto tx = store.begin();
-  tx.add(ex("a"), ex("p"), ex("b"));
+  tx.add(node("a"), node("p"), node("b"));
   tx.commit();
   store.unsubscribe(id);
-  tx.add(ex("a"), ex("p"), ex("c"));
+  tx.add(node("a"), node("p"), node("c"));
   tx.commit();
   EXPECT_EQ(events, 1);
 }
@@ -115,11 +115,12 @@ TEST(Store, UnsubscribeStopsEvents) {
 TEST(Store, LargeMixedBatch) {
   Store store;
   auto tx = store.begin();
-  for (int i = 0; i < 10000; ++i) tx.add(ex("s" + std::to_string(i)), ex("p"), Term::integer(i));
+  for (int i = 0; i < 10000; ++i)
+    tx.add(node("s" + std::to_string(i)), node("p"), Term::integer(i));
   tx.commit();
   for (int i = 0; i < 10000; i += 2)
-    tx.remove(ex("s" + std::to_string(i)), ex("p"), Term::integer(i));
-  for (int i = 0; i < 100; ++i) tx.add(ex("t" + std::to_string(i)), ex("p"), Term::integer(i));
+    tx.remove(node("s" + std::to_string(i)), node("p"), Term::integer(i));
+  for (int i = 0; i < 100; ++i) tx.add(node("t" + std::to_string(i)), node("p"), Term::integer(i));
   auto ev = tx.commit();
   EXPECT_EQ(ev.removed.size(), 5000u);
   EXPECT_EQ(ev.added.size(), 100u);
@@ -128,8 +129,8 @@ TEST(Store, LargeMixedBatch) {
 
 TEST(Store, DerivedTriplesAreAGraphOfTheirOwn) {
   Store store;
-  auto a = store.intern(ex("a")), p = store.intern(ex("p")), b = store.intern(ex("b")),
-       c = store.intern(ex("c"));
+  auto a = store.intern(node("a")), p = store.intern(node("p")), b = store.intern(node("b")),
+       c = store.intern(node("c"));
   std::vector<ChangeEvent> events;
   store.subscribe([&](const ChangeEvent& e) { events.push_back(e); });
   auto tx = store.begin();
@@ -176,8 +177,8 @@ TEST(Store, DerivedTriplesAreAGraphOfTheirOwn) {
 TEST(Store, BulkDerivedAdditionIsAddingEachTriple) {
   Store store;
   std::vector<TermId> n;
-  for (int i = 0; i < 6; ++i) n.push_back(store.intern(ex("n" + std::to_string(i))));
-  const TermId p = store.intern(ex("p"));
+  for (int i = 0; i < 6; ++i) n.push_back(store.intern(node("n" + std::to_string(i))));
+  const TermId p = store.intern(node("p"));
   {
     auto tx = store.begin();
     tx.add({n[0], p, n[1]});

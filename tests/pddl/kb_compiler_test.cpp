@@ -6,14 +6,16 @@
 #include "ontoplan/pddl/parser.hpp"
 #include "ontoplan/reasoner/reasoner.hpp"
 #include "ontoplan/rules/parser.hpp"
+#include "pddl_test_data.hpp"
 
 using namespace ontoplan;
 using namespace ontoplan::pddl;
 
+using ontoplan::testing::kPddlData;
+
 namespace {
 
 const std::string kSource = ONTOPLAN_SOURCE;
-const std::string kData = std::string(ONTOPLAN_TEST_DATA) + "/pddl/";
 
 Domain auvDomain() {
   return parseDomainFile(kSource + "/pddl/domains/auv_inspection.pddl");
@@ -38,11 +40,11 @@ TEST(KbCompiler, GoldenProblemFromTheAuvOntology) {
   Domain d = auvDomain();
   KbMapping m = parseMappingFile(kSource + "/pddl/domains/auv_inspection.map", d);
   kb::Store store;
-  kb::loadFile(store, kData + "auv_scene.ttl");
+  kb::loadFile(store, kPddlData + "auv_scene.ttl");
   reasoner::Reasoner r(store, rules::parseRuleFile(kSource + "/rules/auv/mission.rules"));
   r.materialize();
   auto compiled = compileProblem(store, d, m, "mission");
-  EXPECT_EQ(compiled.text, kb::readFile(kData + "auv_scene.problem.golden"));
+  EXPECT_EQ(compiled.text, kb::readFile(kPddlData + "auv_scene.problem.golden"));
   // The pillar replaced its inspection points as a goal; the other circle's points remain.
   ASSERT_TRUE(compiled.problem.goal);
   EXPECT_EQ(compiled.problem.goal->children.size(), 5u);

@@ -6,17 +6,18 @@
 #include "ontoplan/pddl/check.hpp"
 #include "ontoplan/pddl/parser.hpp"
 #include "ontoplan/pddl/writer.hpp"
+#include "pddl_test_data.hpp"
 
 using namespace ontoplan;
 using namespace ontoplan::pddl;
 namespace fs = std::filesystem;
 
+using ontoplan::testing::kPddlData;
+
 namespace {
 
-const std::string kData = std::string(ONTOPLAN_TEST_DATA) + "/pddl/";
-
 Domain inspection() {
-  return parseDomainFile(kData + "inspection_domain.pddl");
+  return parseDomainFile(kPddlData + "inspection_domain.pddl");
 }
 
 // All diagnostics of parsing `domainText` (and `problemText` against it), formatted.
@@ -77,7 +78,7 @@ TEST(PddlParser, ReadsEveryConstruct) {
   EXPECT_FALSE(recharge.durative);
   EXPECT_EQ(recharge.effect->children[2].kind, Effect::Kind::ScaleUp);
 
-  Problem p = parseProblemFile(kData + "inspection_problem.pddl", d);
+  Problem p = parseProblemFile(kPddlData + "inspection_problem.pddl", d);
   EXPECT_EQ(p.objects.size(), 6u);
   ASSERT_EQ(p.init.size(), 19u);
   EXPECT_EQ(p.init[9].kind, InitElement::Kind::FluentValue);
@@ -96,7 +97,7 @@ TEST(PddlWriter, RoundTripIsStable) {
   std::string once = writeDomain(d);
   Domain again = parseDomain(once, "written.pddl");
   EXPECT_EQ(writeDomain(again), once);
-  Problem p = parseProblemFile(kData + "inspection_problem.pddl", d);
+  Problem p = parseProblemFile(kPddlData + "inspection_problem.pddl", d);
   std::string pOnce = writeProblem(p);
   EXPECT_EQ(writeProblem(parseProblem(pOnce, again, "written-problem.pddl")), pOnce);
   // Numbers come back as written.

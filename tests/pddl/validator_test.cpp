@@ -6,19 +6,20 @@
 #include "ontoplan/pddl/parser.hpp"
 #include "ontoplan/pddl/plan.hpp"
 #include "ontoplan/pddl/validator.hpp"
+#include "pddl_test_data.hpp"
 
 using namespace ontoplan;
 using namespace ontoplan::pddl;
 
-namespace {
+using ontoplan::testing::kPddlData;
 
-const std::string kData = std::string(ONTOPLAN_TEST_DATA) + "/pddl/";
+namespace {
 
 class Validator : public ::testing::Test {
  protected:
   void SetUp() override {
-    domain_ = parseDomainFile(kData + "relay_domain.pddl");
-    problem_ = parseProblemFile(kData + "relay_problem.pddl", domain_);
+    domain_ = parseDomainFile(kPddlData + "relay_domain.pddl");
+    problem_ = parseProblemFile(kPddlData + "relay_problem.pddl", domain_);
   }
   ValidationResult run(const std::string& plan, const Problem* p = nullptr,
                        ValidationOptions o = {}) {

@@ -15,7 +15,7 @@ namespace {
 
 // A vehicle lights a pillar while it stays where it is; observing the pillar needs a light
 // from another waypoint over the whole observation, and moves the observer off its waypoint.
-constexpr const char* kDomain = R"(
+constexpr const char* kRpgDomain = R"(
 (define (domain lights)
   (:requirements :typing :durative-actions :duration-inequalities)
   (:types vehicle waypoint pillar)
@@ -43,7 +43,7 @@ constexpr const char* kDomain = R"(
 )";
 // v0 can light the pillar from a; the camera waypoint b is one move from a, and two from
 // c, where v1 is.
-constexpr const char* kProblem = R"(
+constexpr const char* kRpgProblem = R"(
 (define (problem p) (:domain lights)
   (:objects v0 v1 - vehicle a b c d - waypoint pole - pillar)
   (:init (at v0 a) (at v1 c) (road a b) (road b a) (road c d) (road d b)
@@ -52,8 +52,8 @@ constexpr const char* kProblem = R"(
 )";
 
 TEST(TemporalRpg, AVehicleCannotObserveByTheLightItIsHoldingItself) {
-  const auto domain = pddl::parseDomain(kDomain);
-  const auto problem = pddl::parseProblem(kProblem, domain);
+  const auto domain = pddl::parseDomain(kRpgDomain);
+  const auto problem = pddl::parseProblem(kRpgProblem, domain);
   const auto grounded = ground(domain, problem);
   const Task& task = grounded.task;
   auto action = [&](const std::string& text) {

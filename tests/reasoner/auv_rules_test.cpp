@@ -22,13 +22,13 @@ namespace {
 
 const std::string kAuvDir = std::string(ONTOPLAN_SOURCE) + "/rules/auv";
 const std::string kAuv = "http://ontoplan.org/auv#";
-const std::string kType = "http://www.w3.org/1999/02/22-rdf-syntax-ns#type";
+const std::string kRdfType = "http://www.w3.org/1999/02/22-rdf-syntax-ns#type";
 const std::string kLabel = "http://www.w3.org/2000/01/rdf-schema#label";
 
 Term auv(const std::string& local) {
   return Term::iri(kAuv + local);
 }
-Term ex(const std::string& local) {
+Term exOrg(const std::string& local) {
   return Term::iri("http://ex.org/" + local);
 }
 
@@ -40,8 +40,8 @@ struct CircleFacts {
 };
 
 void addCircle(kb::Transaction& tx, const CircleFacts& c) {
-  auto n = ex(c.name);
-  tx.add(n, Term::iri(kType), auv("Circle"));
+  auto n = exOrg(c.name);
+  tx.add(n, Term::iri(kRdfType), auv("Circle"));
   tx.add(n, Term::iri(kLabel), Term::literal(c.name));
   tx.add(n, auv("x"), Term::real(c.x));
   tx.add(n, auv("y"), Term::real(c.y));
@@ -52,10 +52,10 @@ void addCircle(kb::Transaction& tx, const CircleFacts& c) {
 }
 
 void addWaypoint(kb::Transaction& tx, const std::string& name, double x, double y, double z) {
-  tx.add(ex(name), Term::iri(kType), auv("Waypoint"));
-  tx.add(ex(name), auv("x"), Term::real(x));
-  tx.add(ex(name), auv("y"), Term::real(y));
-  tx.add(ex(name), auv("z"), Term::real(z));
+  tx.add(exOrg(name), Term::iri(kRdfType), auv("Waypoint"));
+  tx.add(exOrg(name), auv("x"), Term::real(x));
+  tx.add(exOrg(name), auv("y"), Term::real(y));
+  tx.add(exOrg(name), auv("z"), Term::real(z));
 }
 
 // Rows of a pattern query, each cell as the term's value (numbers as text).
@@ -196,7 +196,7 @@ TEST_F(AuvRules, EnoughOfTheOutlineMakesAPillarWhoseGoalSubsumesItsPoints) {
   addWaypoint(tx, "good", 0, 6, -5);      // 5 m: in range
   addWaypoint(tx, "deep", 0, -6, -9);     // in range, 4 m deeper: out of depth tolerance
   addWaypoint(tx, "blocked", -6, 0, -5);  // in range, but occluded
-  tx.add(ex("blocked"), auv("blockedView"), ex("c1"));
+  tx.add(exOrg("blocked"), auv("blockedView"), exOrg("c1"));
   tx.commit();
   reasoner::Reasoner r(store, rules_);
   r.materialize();
@@ -208,10 +208,10 @@ TEST_F(AuvRules, EnoughOfTheOutlineMakesAPillarWhoseGoalSubsumesItsPoints) {
 
   // More pings: the arc grows past 200 degrees in two slices; c1 becomes a Pillar.
   auto up = store.begin();
-  up.remove(ex("c1"), auv("arcSeen"), Term::real(120));
-  up.remove(ex("c1"), auv("slicesSeen"), Term::integer(1));
-  up.add(ex("c1"), auv("arcSeen"), Term::real(230));
-  up.add(ex("c1"), auv("slicesSeen"), Term::integer(2));
+  up.remove(exOrg("c1"), auv("arcSeen"), Term::real(120));
+  up.remove(exOrg("c1"), auv("slicesSeen"), Term::integer(1));
+  up.add(exOrg("c1"), auv("arcSeen"), Term::real(230));
+  up.add(exOrg("c1"), auv("slicesSeen"), Term::integer(2));
   up.commit();
   EXPECT_EQ(rows(store, "(?p rdf:type auv:PillarGoal) (?p rdf:type auv:Goal)").size(), 2u);
   EXPECT_TRUE(rows(store, "(?g rdf:type auv:InspectionGoal)").empty());
@@ -228,7 +228,7 @@ TEST_F(AuvRules, EnoughOfTheOutlineMakesAPillarWhoseGoalSubsumesItsPoints) {
 
   // The occlusion clears: the view appears.
   auto clear = store.begin();
-  clear.remove(ex("blocked"), auv("blockedView"), ex("c1"));
+  clear.remove(exOrg("blocked"), auv("blockedView"), exOrg("c1"));
   clear.commit();
   EXPECT_EQ(rows(store, "(ex:blocked auv:canObservePillar ex:c1)").size(), 1u);
 
@@ -283,7 +283,7 @@ TEST_F(AuvRules, IncrementalUpdatesMatchRecomputationOnRandomPings) {
     std::string name = "c" + std::to_string(rng() % 3);
     if (circles.count(name)) {  // retract the old estimate
       const auto& c = circles[name];
-      auto n = ex(name);
+      auto n = exOrg(name);
       tx.remove(n, auv("x"), Term::real(c.x));
       tx.remove(n, auv("y"), Term::real(c.y));
       tx.remove(n, auv("radius"), Term::real(c.r));
@@ -294,8 +294,8 @@ TEST_F(AuvRules, IncrementalUpdatesMatchRecomputationOnRandomPings) {
     circles[name] = c;
     addCircle(tx, c);
     if (step % 3 == 0) addWaypoint(tx, "w" + std::to_string(step), pos(rng), pos(rng), -5);
-    if (step % 5 == 0) tx.add(ex("w0"), auv("blockedView"), ex(name));
-    if (step % 7 == 0) tx.remove(ex("w0"), auv("blockedView"), ex("c1"));
+    if (step % 5 == 0) tx.add(exOrg("w0"), auv("blockedView"), exOrg(name));
+    if (step % 7 == 0) tx.remove(exOrg("w0"), auv("blockedView"), exOrg("c1"));
     tx.commit();
 
     kb::Store fresh;

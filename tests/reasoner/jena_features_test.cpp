@@ -23,7 +23,7 @@ namespace {
 
 const std::string kCases = std::string(ONTOPLAN_TEST_DATA) + "/jena/features/";
 const std::string kEx = "http://example.org/#";
-const std::string kRdfs = std::string(kb::vocab::kRdfs);
+const std::string kRdfsNs = std::string(kb::vocab::kRdfs);
 
 // A triple as text, blank nodes unnamed and numbers by value (Jena writes xsd:int).
 struct Text {
@@ -31,7 +31,7 @@ struct Text {
   std::string line() const { return s + " " + p + " " + o; }
 };
 
-std::string canonical(const kb::Dictionary& dict, kb::TermId id) {
+std::string canonicalTerm(const kb::Dictionary& dict, kb::TermId id) {
   if (dict.kind(id) == kb::TermKind::Blank) return "_:";
   if (dict.kind(id) == kb::TermKind::Literal)
     if (auto n = dict.number(id)) {
@@ -50,7 +50,7 @@ std::vector<Text> derivedOf(const kb::Store& store) {
   for (const auto& t : store.triples(kb::Graph::Derived)) {
     if (d.kind(t.o) == kb::TermKind::Literal && d.datatype(t.o) == kb::vocab::kFunctor) continue;
     if (d.value(t.p).rfind("http://ontoplan.org/ns#", 0) == 0) continue;
-    out.push_back({canonical(d, t.s), canonical(d, t.p), canonical(d, t.o)});
+    out.push_back({canonicalTerm(d, t.s), canonicalTerm(d, t.p), canonicalTerm(d, t.o)});
   }
   return out;
 }
@@ -69,7 +69,7 @@ std::vector<Text> goldenOf(const std::string& name) {
   std::vector<Text> out;
   const auto& d = store.dictionary();
   for (const auto& t : store.triples())
-    out.push_back({canonical(d, t.s), canonical(d, t.p), canonical(d, t.o)});
+    out.push_back({canonicalTerm(d, t.s), canonicalTerm(d, t.p), canonicalTerm(d, t.o)});
   return out;
 }
 
@@ -83,8 +83,8 @@ std::map<std::string, int> countOf(const std::vector<Text>& g) {
 // leaves out because its forward rules do not see its backward conclusions: a class is its own
 // subclass and a subclass of rdfs:Resource, a property its own subproperty.
 bool reflexiveSchemaTriple(const Text& t) {
-  if (t.p == "<" + kRdfs + "subClassOf>") return t.s == t.o || t.o == "<" + kRdfs + "Resource>";
-  if (t.p == "<" + kRdfs + "subPropertyOf>") return t.s == t.o;
+  if (t.p == "<" + kRdfsNs + "subClassOf>") return t.s == t.o || t.o == "<" + kRdfsNs + "Resource>";
+  if (t.p == "<" + kRdfsNs + "subPropertyOf>") return t.s == t.o;
   return false;
 }
 
@@ -127,7 +127,7 @@ TEST(JenaIncludes, RdfsIsJenasClosurePlusTheReflexiveTriplesItsForwardRulesDoNot
       EXPECT_TRUE(reflexiveSchemaTriple(t)) << "only ontoplan has: " << t.line();
     }
   EXPECT_GT(extra, 0);  // ex:Dog rdfs:subClassOf ex:Dog, which Jena's hybrid engine misses
-  EXPECT_TRUE(have.count("<" + kEx + "Dog> <" + kRdfs + "subClassOf> <" + kEx + "Dog>"));
+  EXPECT_TRUE(have.count("<" + kEx + "Dog> <" + kRdfsNs + "subClassOf> <" + kEx + "Dog>"));
 }
 
 TEST(JenaIncludes, OwlMicroAgreesWithJenaOnTheIndividuals) {
