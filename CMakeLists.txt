@@ -27,6 +27,11 @@ option(ONTOPLAN_UNITY_BUILD "Compile each target's files in batches (unity build
 if(ONTOPLAN_UNITY_BUILD)
   set(CMAKE_UNITY_BUILD ON)
   set(CMAKE_UNITY_BUILD_BATCH_SIZE 8)
+  # GCC takes the batch file for the main file, so a test fixture in one test file's anonymous
+  # namespace looks like a header's type using it; the warning says nothing about the code.
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+    add_compile_options(-Wno-subobject-linkage)
+  endif()
 endif()
 
 add_compile_options(-Wall -Wextra -Wpedantic)

@@ -27,6 +27,7 @@ add_executable(ontoplan
   src/rule_files.cpp
   src/store_source.cpp
   src/usage_check.cpp
+  src/interrupt.cpp
   src/data_dir.cpp
   src/reasoning_limits.cpp
   src/repl_session.cpp

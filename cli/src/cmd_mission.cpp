@@ -7,6 +7,7 @@
 
 #include "commands.hpp"
 #include "data_dir.hpp"
+#include "interrupt.hpp"
 #include "ontoplan/sim/mission.hpp"
 #include "ontoplan/sim/scenario.hpp"
 #include "ontoplan/sim/svg_report.hpp"
@@ -27,6 +28,7 @@ void printSummary(const sim::MissionResult& r) {
   std::printf("replans: %zu", replans);
   for (const auto& [reason, n] : r.replans) std::printf(", %s %zu", reason.c_str(), n);
   std::printf("\n");
+  if (!r.stopped.empty()) std::printf("stopped: %s\n", r.stopped.c_str());
   for (const auto& g : r.unachieved) std::printf("unachieved: %s\n", g.c_str());
 }
 
@@ -74,6 +76,8 @@ void addMissionCommand(CLI::App& app) {
     options.kbPath = a->kb;
     options.planTimeLimit = a->planTime;
     options.planNodes = a->planNodes;
+    // Ctrl-C: the mission ends where it is, its log, knowledge base and report complete.
+    options.stopWhen.push_back(whenInterrupted());
     if (!a->quiet) options.progress = [](const std::string& line) { std::puts(line.c_str()); };
     std::printf("scenario '%s': %zu pillars, %zu walls, %s\n", scenario.name.c_str(),
                 scenario.pillars.size(), scenario.walls.size(),

@@ -5,6 +5,7 @@
 #include <iostream>
 
 #include "commands.hpp"
+#include "interrupt.hpp"
 #include "ontoplan/pddl/check.hpp"
 #include "ontoplan/pddl/parser.hpp"
 #include "ontoplan/pddl/plan.hpp"
@@ -88,6 +89,7 @@ void addPlanCommand(CLI::App& app) {
     o.stop.nodeBudget = a->nodes;
     o.stop.memoryLimitMB = a->memory;
     o.firstPlanOnly = a->first;
+    o.stop.orWhen(whenInterrupted());  // Ctrl-C: the best plan so far
     o.onPlan = [&](const pddl::Plan& plan, double makespan, double metric) {
       std::cout << "; plan: makespan " << pddl::formatTime(makespan) << ", metric "
                 << pddl::formatNumber(metric) << ", " << plan.steps.size() << " actions\n"
@@ -116,6 +118,7 @@ void addPlanCommand(CLI::App& app) {
                         ? " (search space exhausted under the planner's pruning: no shorter plan "
                           "found)"
                         : "")
+                << (r.stoppedBy == planner::PlanStatus::Cancelled ? " (" + r.reason + ")" : "")
                 << '\n';
       return;
     }

@@ -669,4 +669,10 @@ GroundingResult ground(const pddl::Domain& domain, const pddl::Problem& problem,
   return Grounder(domain, problem, stop).run();
 }
 
+GroundingResult ground(const pddl::Domain& domain, const pddl::Problem& problem) {
+  StopConditions untimed;
+  untimed.timeLimitSeconds = 0;
+  return ground(domain, problem, untimed);
+}
+
 }  // namespace ontoplan::planner

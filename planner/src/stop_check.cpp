@@ -11,10 +11,17 @@ double StopCheck::elapsedSeconds() const {
 
 bool StopCheck::reached(std::size_t generated, std::size_t heldBytes) {
   const auto now = std::chrono::steady_clock::now();
-  if (stop_->cancel && stop_->cancel->load(std::memory_order_relaxed)) {
-    status_ = PlanStatus::Cancelled;
-    reason_ = "cancelled by the caller";
-    return true;
+  // The caller's conditions, at most every millisecond (one may read a database), and on the
+  // first call so that a condition already true stops before any work.
+  if (!stop_->conditions.empty() && (lastAsked_ == std::chrono::steady_clock::time_point{} ||
+                                     now - lastAsked_ > std::chrono::milliseconds(1))) {
+    lastAsked_ = now;
+    for (const auto& condition : stop_->conditions)
+      if (auto why = condition()) {
+        status_ = why->status;
+        reason_ = std::move(why->message);
+        return true;
+      }
   }
   if (stop_->timeLimitSeconds > 0 &&
       std::chrono::duration<double>(now - started_).count() > stop_->timeLimitSeconds) {
@@ -42,3 +49,23 @@ bool StopCheck::reached(std::size_t generated, std::size_t heldBytes) {
 }
 
 }  // namespace ontoplan::planner::detail
+
+namespace ontoplan::planner {
+
+StopCondition whenSet(const std::atomic<bool>& flag, std::string message) {
+  return [&flag, message = std::move(message)]() -> std::optional<StopReason> {
+    if (!flag.load(std::memory_order_relaxed)) return std::nullopt;
+    return StopReason{PlanStatus::Cancelled, message};
+  };
+}
+
+StopCondition whenChanged(std::function<std::uint64_t()> revision, std::string what) {
+  const std::uint64_t start = revision();
+  return [revision = std::move(revision), start,
+          what = std::move(what)]() -> std::optional<StopReason> {
+    if (revision() == start) return std::nullopt;
+    return StopReason{PlanStatus::Cancelled, what + " changed under the plan"};
+  };
+}
+
+}  // namespace ontoplan::planner

@@ -1,6 +1,7 @@
 #pragma once
-// The stop conditions of one planning call (time, node budget, memory, cancellation), cheap
-// enough to ask often: grounding and search ask the same one (internal to planner/).
+// The stop conditions of one planning call (time, node budget, memory, the caller's own
+// conditions), cheap enough to ask often: grounding and search ask the same one (internal to
+// planner/).
 #include <chrono>
 #include <cstddef>
 #include <string>
@@ -26,7 +27,7 @@ class StopCheck {
 
  private:
   const StopConditions* stop_;
-  std::chrono::steady_clock::time_point started_, lastRead_{};
+  std::chrono::steady_clock::time_point started_, lastRead_{}, lastAsked_{};
   std::size_t resident_ = 0;
   PlanStatus status_ = PlanStatus::TimeLimit;
   std::string reason_;

@@ -130,7 +130,7 @@ Mission::GoalCount Mission::goals() {
 MissionResult Mission::run() {
   setUp();
   bool planned = replan("");
-  while (planned && now_ < options_.maxMissionTime) {
+  while (planned && now_ < options_.maxMissionTime && !stopRequested()) {
     bool running = false;
     for (const auto& s : steps_) running = running || s.state == Step::State::Running;
     if (replanReason_ && !running) {
@@ -184,7 +184,10 @@ MissionResult Mission::run() {
   result_.goalsTotal = count.total;
   result_.goalsAchieved = count.achieved;
   result_.goalsUnreachable = count.unreachable.size();
-  if (now_ >= options_.maxMissionTime)
+  stopRequested();  // a planning call a condition ended: say why
+  if (!result_.stopped.empty())
+    for (auto& g : count.open) result_.unachieved.push_back(g + ": mission stopped");
+  else if (now_ >= options_.maxMissionTime)
     for (auto& g : count.open) result_.unachieved.push_back(g + ": mission time limit reached");
   for (auto& g : count.unreachable) result_.unachieved.push_back(g);
   result_.complete = result_.goalsTotal > 0 && result_.goalsAchieved == result_.goalsTotal;

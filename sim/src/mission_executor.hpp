@@ -117,6 +117,11 @@ class Mission {
   /// anew: otherwise no plan could move it again.
   void reanchorCutOffVehicles();
   planner::PlanResult planWithRetries(const pddl::Problem& problem);
+  /// The limits of one planning call: the options' budget and their stop conditions.
+  planner::StopConditions planLimits() const;
+  /// Whether a stop condition of the options holds; the first time one does, the mission
+  /// records why (result_.stopped) and says so.
+  bool stopRequested();
   /// Nothing found to inspect yet: a goal that sends each vehicle to the waypoint furthest
   /// from every place a ping was taken, while one is more than 70% of the sonar range away.
   std::optional<pddl::Condition> surveyGoal();

@@ -15,10 +15,29 @@
 
 namespace ontoplan::sim::detail {
 
+planner::StopConditions Mission::planLimits() const {
+  planner::StopConditions limits;
+  limits.timeLimitSeconds = options_.planTimeLimit;
+  limits.nodeBudget = options_.planNodes;
+  limits.conditions = options_.stopWhen;
+  return limits;
+}
+
+bool Mission::stopRequested() {
+  if (!result_.stopped.empty()) return true;
+  for (const auto& condition : options_.stopWhen)
+    if (auto why = condition()) {
+      result_.stopped = why->message;
+      log_.event(now_, "stopped", "", why->message);
+      say("[" + fmt(now_) + " s] mission stopped: " + why->message);
+      return true;
+    }
+  return false;
+}
+
 planner::PlanResult Mission::planWithRetries(const pddl::Problem& problem) {
   planner::PlannerOptions po;
-  po.stop.timeLimitSeconds = options_.planTimeLimit;
-  po.stop.nodeBudget = options_.planNodes;
+  po.stop = planLimits();
   auto planned = planner::plan(domain_, problem, po);
   // No plan within the budget is not a proof that there is none: try twice more, each time
   // with twice as much.
@@ -72,10 +91,7 @@ std::optional<pddl::Condition> Mission::surveyGoal() {
 
 planner::PlanResult Mission::planForFewerGoals(const pddl::Problem& problem,
                                                planner::PlanResult failed) {
-  planner::StopConditions limits;
-  limits.timeLimitSeconds = options_.planTimeLimit;
-  limits.nodeBudget = options_.planNodes;
-  const auto verdicts = detail::triageGoals(domain_, problem, limits);
+  const auto verdicts = detail::triageGoals(domain_, problem, planLimits());
   // Goals proved unreachable are reported and left out for good; the rest are kept, those a
   // plan reached alone first.
   std::vector<std::string> dropped, kept;
@@ -203,7 +219,8 @@ bool Mission::replan(const std::string& reason) {
   // No plan for all goals: leave out those proved unreachable (reported), and plan for fewer
   // goals at a time.
   deferred_.clear();
-  if (!planned.plan && !survey) planned = planForFewerGoals(compiled.problem, std::move(planned));
+  if (!planned.plan && !survey && !stopRequested())
+    planned = planForFewerGoals(compiled.problem, std::move(planned));
   const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
   result_.planningSeconds += seconds;
@@ -211,6 +228,7 @@ bool Mission::replan(const std::string& reason) {
   if (!planned.plan) {
     log_.event(now_, "plan", "", "no plan: " + planned.reason);
     say("[" + fmt(now_) + " s] no plan (" + planned.reason + ")");
+    if (stopRequested()) return false;  // the goals are open because the mission stopped
     for (auto& g : goals().open)
       result_.unachieved.push_back(g + ": no plan reaches it (" + planned.reason + ")");
     if (survey)

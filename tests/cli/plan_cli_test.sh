@@ -53,4 +53,17 @@ out=$("$ontoplan" plan "$data/envelope_domain.pddl" "$data/envelope_problem.pddl
 check "negative time limit" "1 ontoplan: --time-limit: a time limit cannot be negative: -3 (see --help)" \
       "$([ "$rc" -ne 0 ] && echo 1) $(head -1 <<<"$out")"
 
+# Ctrl-C during the anytime search: the best plan so far, exit 0, and the reason on stderr.
+auv="$(dirname "$0")/../../pddl/domains/auv_inspection.pddl"
+"$ontoplan" plan "$auv" "$data/auv_twelve_points.pddl" --time-limit 600 -o "$tmp/int.plan" \
+  > "$tmp/int.out" 2> "$tmp/int.err" &
+pid=$!
+for _ in $(seq 600); do grep -q '^; plan' "$tmp/int.out" && break; sleep 0.1; done
+kill -INT "$pid"
+wait "$pid"; rc=$?
+check "Ctrl-C keeps the best plan" "0 interrupted" \
+      "$rc $(grep -o 'interrupted' "$tmp/int.err" | head -1)"
+out=$("$ontoplan" validate "$auv" "$data/auv_twelve_points.pddl" "$tmp/int.plan" 2>&1); rc=$?
+check "the plan kept is valid" 0 "$rc"
+
 finish

@@ -3,6 +3,7 @@
 #include <atomic>
 #include <filesystem>
 #include <map>
+#include <thread>
 
 #include "ontoplan/kb/diagnostic.hpp"
 #include "ontoplan/pddl/parser.hpp"
@@ -83,11 +84,11 @@ TEST(Planner, GroundingStopsAtTheStopConditions) {
                                     d, "big-1.pddl");
   std::atomic<bool> cancel{true};
   planner::PlannerOptions o;
-  o.stop.cancel = &cancel;
+  o.stop.orWhen(planner::whenSet(cancel));
   auto r = planner::plan(d, p, o);
   EXPECT_EQ(r.status, planner::PlanStatus::Cancelled);
   EXPECT_TRUE(r.reason.starts_with("grounding stopped: cancelled by the caller")) << r.reason;
-  o.stop.cancel = nullptr;
+  o.stop.conditions.clear();
   o.stop.memoryLimitMB = 1;  // this process holds more than that already
   r = planner::plan(d, p, o);
   EXPECT_EQ(r.status, planner::PlanStatus::MemoryLimit);
@@ -284,7 +285,7 @@ TEST(Planner, StopsAtTheNodeBudgetAndOnCancellation) {
   EXPECT_EQ(r.status, planner::PlanStatus::NodeBudget);
   std::atomic<bool> cancel{true};
   planner::PlannerOptions c;
-  c.stop.cancel = &cancel;
+  c.stop.orWhen(planner::whenSet(cancel));
   r = planner::plan(f.domain, f.problem, c);
   EXPECT_EQ(r.status, planner::PlanStatus::Cancelled);
 }
@@ -463,3 +464,40 @@ TEST(PlannerConformance, SolvesRealTemporalBenchmarks) {
 }
 
 }  // namespace
+
+// Stop conditions compose: the first that holds ends the search, with its own status and
+// words. Set while the anytime phase improves the first plan (here by the plan callback, as
+// the executor does when its knowledge changes), they end it with the plan found so far.
+TEST(Planner, ComposedStopConditionsEndTheAnytimeSearchWithThePlanSoFar) {
+  const auto f = loadTwelvePoints();  // its anytime phase runs to the time limit
+  std::atomic<bool> never{false}, cancel{false};
+  std::atomic<std::uint64_t> revision{7};
+  planner::PlannerOptions o;
+  o.stop.timeLimitSeconds = 600;  // only the conditions can end it soon
+  o.stop.orWhen(planner::whenSet(never, "never"))
+      .orWhen(planner::whenChanged([&] { return revision.load(); }, "the test's store"));
+  std::size_t plans = 0;
+  o.onPlan = [&](const pddl::Plan&, double, double) {
+    ++plans;
+    ++revision;
+  };
+  auto r = planner::plan(f.domain, f.problem, o);
+  ASSERT_EQ(r.status, planner::PlanStatus::Solved) << r.reason;
+  EXPECT_LE(plans, 2u);  // the condition is asked every millisecond or so
+  EXPECT_EQ(r.stoppedBy, planner::PlanStatus::Cancelled);
+  EXPECT_EQ(r.reason, "the test's store changed under the plan");
+
+  // Set from another thread while the search runs.
+  planner::PlannerOptions t;
+  t.stop.timeLimitSeconds = 600;
+  t.stop.orWhen(planner::whenSet(cancel));
+  std::thread setter;
+  t.onPlan = [&](const pddl::Plan&, double, double) {
+    if (!setter.joinable()) setter = std::thread([&] { cancel = true; });
+  };
+  r = planner::plan(f.domain, f.problem, t);
+  setter.join();
+  ASSERT_EQ(r.status, planner::PlanStatus::Solved) << r.reason;
+  EXPECT_EQ(r.stoppedBy, planner::PlanStatus::Cancelled);
+  EXPECT_EQ(r.reason, "cancelled by the caller");
+}

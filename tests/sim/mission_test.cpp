@@ -7,6 +7,8 @@
 
 #include <gtest/gtest.h>
 
+#include <atomic>
+
 #include <Eigen/Core>
 
 #include <sqlite3.h>
@@ -86,6 +88,34 @@ TEST(Mission, PillarKnowledgeObservesThePillarUnderLight) {
   // Nothing changed that the plan needed: no replan.
   EXPECT_TRUE(r.replans.empty());
   EXPECT_GT(r.missionTime, 0);
+}
+
+// A stop condition (an operator's Ctrl-C) ends the mission where it is: set once the first
+// plan is made, it stops the mission before the pillar is observed, every goal open with the
+// reason; set before anything, it stops the first planning call too.
+TEST(Mission, AStopConditionEndsTheMissionWithItsGoalsOpen) {
+  const auto full = runMission(tiny(), options(true));
+  ASSERT_TRUE(full.complete);
+  std::atomic<bool> stop{false};
+  auto o = options(true);
+  o.stopWhen.push_back(planner::whenSet(stop, "operator stop"));
+  o.progress = [&](const std::string& line) {
+    if (line.find("plan:") != std::string::npos || line.find("plan ") != std::string::npos)
+      stop = true;
+  };
+  auto r = runMission(tiny(), o);
+  EXPECT_EQ(r.stopped, "operator stop");
+  EXPECT_FALSE(r.complete);
+  EXPECT_EQ(count(r, "observe_pillar"), 0u);
+  EXPECT_LT(r.actions, full.actions);
+  ASSERT_EQ(r.unachieved.size(), r.goalsTotal - r.goalsAchieved);
+  for (const auto& u : r.unachieved) EXPECT_TRUE(u.ends_with(": mission stopped")) << u;
+
+  stop = true;
+  o.progress = nullptr;
+  r = runMission(tiny(), o);
+  EXPECT_EQ(r.stopped, "operator stop");
+  EXPECT_EQ(r.actions, 0u);
 }
 
 // With a file for the knowledge base, the mission's store is on disk at the end, derived facts

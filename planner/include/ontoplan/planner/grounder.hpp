@@ -31,6 +31,8 @@ struct GroundingResult {
 /// `stop` bounds it (its time limit counted from the call, its memory limit, cancellation):
 /// a big problem under a small limit stops with GroundingResult::stopped set.
 GroundingResult ground(const pddl::Domain& domain, const pddl::Problem& problem,
-                       const StopConditions& stop = {.timeLimitSeconds = 0});
+                       const StopConditions& stop);
+/// The same with no time limit (the memory limit's default holds).
+GroundingResult ground(const pddl::Domain& domain, const pddl::Problem& problem);
 
 }  // namespace ontoplan::planner

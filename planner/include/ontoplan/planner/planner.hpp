@@ -3,6 +3,7 @@
 // schedule (POPF family), a temporal relaxed planning graph heuristic, anytime improvement.
 #include <atomic>
 #include <cstddef>
+#include <cstdint>
 #include <functional>
 #include <optional>
 #include <string>
@@ -13,13 +14,47 @@
 
 namespace ontoplan::planner {
 
-/// When search stops; any of them may end it. Zero means no limit.
+enum class PlanStatus {
+  Solved,      // a plan was found (maybe not proved optimal)
+  Unsolvable,  // proved: no plan exists
+  TimeLimit,   // stopped with no plan
+  NodeBudget,
+  MemoryLimit,
+  Cancelled,
+};
+const char* toString(PlanStatus s);
+
+/// Why a planning call was told to stop: the status it ends with and a sentence for the user.
+struct StopReason {
+  PlanStatus status = PlanStatus::Cancelled;
+  std::string message;
+};
+
+/// A condition to stop on, asked every millisecond or so during grounding and search, possibly
+/// about state another thread or a signal handler sets: why to stop now, or nothing. Conditions
+/// compose (StopConditions::orWhen) as OMPL's PlannerTerminationCondition does.
+using StopCondition = std::function<std::optional<StopReason>()>;
+
+/// Stops, as Cancelled with `message`, once `flag` is set (it must outlive the planning call).
+StopCondition whenSet(const std::atomic<bool>& flag,
+                      std::string message = "cancelled by the caller");
+
+/// Stops, as Cancelled, once `revision()` differs from what it returned when the condition was
+/// made: the knowledge the plan is made from has changed under it (`what` names it).
+StopCondition whenChanged(std::function<std::uint64_t()> revision, std::string what);
+
+/// When grounding and search stop; any of them may end it. Zero means no limit.
 struct StopConditions {
   double timeLimitSeconds = 10;
   std::size_t nodeBudget = 0;
   std::size_t memoryLimitMB = 2048;  // resident memory of the process (Linux), else estimated
-  /// The caller sets it to stop the search (the executor does when knowledge changes).
-  const std::atomic<bool>* cancel = nullptr;
+  /// Further conditions (cancellation, changed knowledge); the first that holds stops.
+  std::vector<StopCondition> conditions;
+  /// Adds a condition: `stop.orWhen(whenSet(cancel)).orWhen(whenChanged(...))`.
+  StopConditions& orWhen(StopCondition c) {
+    conditions.push_back(std::move(c));
+    return *this;
+  }
 };
 
 struct PlannerOptions {
@@ -44,16 +79,6 @@ struct PlannerStats {
   double initialHeuristic = 0;
   std::size_t peakMemoryMB = 0;
 };
-
-enum class PlanStatus {
-  Solved,      // a plan was found (maybe not proved optimal)
-  Unsolvable,  // proved: no plan exists
-  TimeLimit,   // stopped with no plan
-  NodeBudget,
-  MemoryLimit,
-  Cancelled,
-};
-const char* toString(PlanStatus s);
 
 struct PlanResult {
   PlanStatus status = PlanStatus::TimeLimit;

@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "ontoplan/planner/planner.hpp"
 #include "ontoplan/sim/scenario.hpp"
 
 namespace ontoplan::sim {
@@ -37,6 +38,10 @@ struct MissionOptions {
   std::string kbPath;
   /// Called with each line of progress.
   std::function<void(const std::string&)> progress;
+  /// Conditions that end the mission early (an operator's Ctrl-C, a supervisor's cancel),
+  /// asked between events and inside every planning call: the first that holds stops what is
+  /// running, and the mission ends with its goals open and MissionResult::stopped set.
+  std::vector<planner::StopCondition> stopWhen;
 };
 
 /// One action as it was executed.
@@ -78,6 +83,8 @@ struct MissionResult {
   std::vector<std::pair<std::size_t, std::size_t>> edges;
   std::vector<Eigen::Vector3d> inspectionPoints;
   bool complete = false;
+  /// Why the mission ended before its goals did (a stop condition held); empty otherwise.
+  std::string stopped;
 };
 
 MissionResult runMission(const Scenario& scenario, const MissionOptions& options);
