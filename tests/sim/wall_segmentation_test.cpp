@@ -52,9 +52,13 @@ std::vector<Vantage> vantagePoints(const Scenario& s, std::uint64_t seed) {
   return out;
 }
 
-TEST(WallSegmentation, WallEndsAndCornersAreNeverCircles) {
+// One set of vantage points for both properties: the pings and their segmentation are what
+// the test costs (a second seed doubled it, 22 s under ASan, for the same two properties).
+TEST(WallSegmentation, WallEndsAndCornersAreNeverCirclesAndPillarsInClearViewAreFound) {
   const Scenario s = site();
   const auto vantages = vantagePoints(s, 7);
+  EXPECT_GT(vantages.size(), 100u);
+
   std::size_t wallCircles = 0;
   std::string where;
   for (const auto& v : vantages)
@@ -65,15 +69,11 @@ TEST(WallSegmentation, WallEndsAndCornersAreNeverCircles) {
                  ") r " + std::to_string(c.fit.radius) + " from (" + std::to_string(v.origin.x()) +
                  ", " + std::to_string(v.origin.y()) + ");";
       }
-  EXPECT_GT(vantages.size(), 100u);
   EXPECT_EQ(wallCircles, 0u) << where;
-}
 
-TEST(WallSegmentation, PillarsInClearViewAreFound) {
-  const Scenario s = site();
   TrueScene world(s);
   std::size_t views = 0, found = 0;
-  for (const auto& v : vantagePoints(s, 8))
+  for (const auto& v : vantages)
     for (const auto& p : s.pillars) {
       const Eigen::Vector3d centre(p.centre.x(), p.centre.y(), -6);
       const double range = (centre - v.origin).norm();
