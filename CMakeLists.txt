@@ -58,6 +58,7 @@ include(cmake/OntoplanPackage.cmake)
 # Where the installed binary finds its data, relative to the prefix (share/ontoplan).
 set(ONTOPLAN_INSTALL_DATADIR ${CMAKE_INSTALL_DATADIR}/ontoplan)
 
+add_subdirectory(base)
 add_subdirectory(kb)
 add_subdirectory(sparql)
 add_subdirectory(rules)

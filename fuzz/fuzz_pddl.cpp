@@ -4,7 +4,7 @@
 #include <cstdlib>
 #include <string_view>
 
-#include "ontoplan/kb/diagnostic.hpp"
+#include "ontoplan/base/diagnostic.hpp"
 #include "ontoplan/pddl/parser.hpp"
 #include "ontoplan/pddl/writer.hpp"
 
@@ -16,7 +16,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     std::string once = pddl::writeDomain(d);
     auto again = pddl::parseDomain(once, "written.pddl");
     if (pddl::writeDomain(again) != once) std::abort();  // the round trip is broken
-  } catch (const kb::InputError&) {
+  } catch (const base::InputError&) {
   }
   static const pddl::Domain domain = pddl::parseDomain(R"((define (domain d)
     (:requirements :typing :durative-actions :fluents :timed-initial-literals)
@@ -29,7 +29,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     auto p = pddl::parseProblem(text, domain, "fuzz-problem.pddl");
     std::string once = pddl::writeProblem(p);
     if (pddl::writeProblem(pddl::parseProblem(once, domain, "w")) != once) std::abort();
-  } catch (const kb::InputError&) {
+  } catch (const base::InputError&) {
   }
   return 0;
 }

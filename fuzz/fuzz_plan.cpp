@@ -2,7 +2,7 @@
 #include <cstdint>
 #include <string_view>
 
-#include "ontoplan/kb/diagnostic.hpp"
+#include "ontoplan/base/diagnostic.hpp"
 #include "ontoplan/pddl/parser.hpp"
 #include "ontoplan/pddl/plan.hpp"
 #include "ontoplan/pddl/validator.hpp"
@@ -33,7 +33,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     try {
       auto plan = log ? pddl::parseLastPlanInLog(text, "fuzz") : pddl::parsePlan(text, "fuzz");
       if (plan.steps.size() <= 200) pddl::validate(domain, problem, plan);
-    } catch (const kb::InputError&) {
+    } catch (const base::InputError&) {
     }
   }
   return 0;

@@ -5,7 +5,7 @@
 #include <cstdlib>
 #include <string_view>
 
-#include "ontoplan/kb/diagnostic.hpp"
+#include "ontoplan/base/diagnostic.hpp"
 #include "ontoplan/pddl/check.hpp"
 #include "ontoplan/pddl/parser.hpp"
 #include "ontoplan/pddl/validator.hpp"
@@ -27,7 +27,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     auto r = planner::plan(d, p, o);
     if (r.stats.invalidPlans > 0) std::abort();  // the planner made an invalid plan
     if (r.plan && !pddl::validate(d, p, *r.plan).valid) std::abort();
-  } catch (const kb::InputError&) {
+  } catch (const base::InputError&) {
   }
   return 0;
 }

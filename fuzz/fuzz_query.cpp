@@ -3,7 +3,7 @@
 #include <cstdint>
 #include <string_view>
 
-#include "ontoplan/kb/diagnostic.hpp"
+#include "ontoplan/base/diagnostic.hpp"
 #include "ontoplan/kb/pattern_parser.hpp"
 #include "ontoplan/sparql/evaluate.hpp"
 #include "ontoplan/sparql/parser.hpp"
@@ -43,11 +43,11 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   try {
     auto q = kb::parsePattern(text, store.prefixes(), store.dictionary(), "fuzz");
     kb::evaluate(store, q, [](std::span<const kb::TermId>) { return true; });
-  } catch (const kb::InputError&) {
+  } catch (const base::InputError&) {
   }
   try {
     kb::parseTriples(text, store.prefixes(), "fuzz");
-  } catch (const kb::InputError&) {
+  } catch (const base::InputError&) {
   }
   return 0;
 }

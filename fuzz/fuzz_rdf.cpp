@@ -3,7 +3,7 @@
 #include <sstream>
 #include <string_view>
 
-#include "ontoplan/kb/diagnostic.hpp"
+#include "ontoplan/base/diagnostic.hpp"
 #include "ontoplan/kb/rdf_io.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
@@ -18,7 +18,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
       std::ostringstream out;
       kb::writeNTriples(store, out);
       kb::writeTurtle(store, out);
-    } catch (const kb::InputError&) {
+    } catch (const base::InputError&) {
       if (store.size() != 0) __builtin_trap();  // a failed load must leave nothing behind
     }
   }

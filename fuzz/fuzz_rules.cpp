@@ -3,7 +3,7 @@
 #include <cstdint>
 #include <string_view>
 
-#include "ontoplan/kb/diagnostic.hpp"
+#include "ontoplan/base/diagnostic.hpp"
 #include "ontoplan/reasoner/reasoner.hpp"
 #include "ontoplan/rules/parser.hpp"
 
@@ -23,7 +23,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     reasoner::Reasoner r(store, std::move(rules), reasoner::BuiltinRegistry::standard(),
                          {.maxDerived = 2000});
     r.materialize();
-  } catch (const kb::InputError&) {
+  } catch (const base::InputError&) {
   } catch (const reasoner::DerivationLimitExceeded&) {
   }
   return 0;

@@ -3,7 +3,7 @@
 #include <cstdint>
 #include <string_view>
 
-#include "ontoplan/kb/diagnostic.hpp"
+#include "ontoplan/base/diagnostic.hpp"
 #include "ontoplan/sim/scenario.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
@@ -11,7 +11,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   try {
     auto scenario = ontoplan::sim::parseScenario(text, "fuzz.toml");
     (void)scenario;
-  } catch (const ontoplan::kb::InputError& e) {
+  } catch (const ontoplan::base::InputError& e) {
     if (e.diagnostics().empty()) __builtin_trap();
   }
   return 0;

@@ -13,10 +13,6 @@ add_library(ontoplan_kb
   src/dictionary.cpp
   src/triple_index.cpp
   src/store.cpp
-  src/diagnostic.cpp
-  src/limits.cpp
-  src/memory.cpp
-  src/file_contents.cpp
   src/ntriples_parse.cpp
   src/turtle_parse.cpp
   src/rdfxml_parse.cpp
@@ -28,5 +24,5 @@ add_library(ontoplan_kb
   src/pattern_parser.cpp
   src/sqlite_store.cpp
 )
-ontoplan_library(ontoplan_kb kb PC_REQUIRES serd-0 raptor2 sqlite3)
-target_link_libraries(ontoplan_kb PRIVATE PkgConfig::SERD PkgConfig::RAPTOR2 SQLite::SQLite3)
+ontoplan_library(ontoplan_kb kb PC_REQUIRES ontoplan-base serd-0 raptor2 sqlite3)
+target_link_libraries(ontoplan_kb PUBLIC ontoplan::base PRIVATE PkgConfig::SERD PkgConfig::RAPTOR2 SQLite::SQLite3)

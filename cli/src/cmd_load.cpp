@@ -26,7 +26,7 @@ void addLoadCommand(CLI::App& app) {
     // another process writes the database meanwhile, the load runs again on what it wrote.
     knowledge::KnowledgeBase knowledge(*db, {.reasoning = *limits});
     std::size_t parsed = 0, added = 0;
-    std::vector<kb::Diagnostic> warnings;
+    std::vector<base::Diagnostic> warnings;
     knowledge.change([&](kb::Store& store) {
       kb::RdfLoader loader(store);
       for (const auto& f : *files) loader.addFile(f, std::nullopt, *base);

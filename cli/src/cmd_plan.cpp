@@ -70,10 +70,10 @@ void addPlanCommand(CLI::App& app) {
   cmd->callback([a] {
     auto d = pddl::parseDomainFile(a->domain);
     auto p = pddl::parseProblemFile(a->problem, d);
-    std::vector<kb::Diagnostic> problems = pddl::checkDomain(d);
+    std::vector<base::Diagnostic> problems = pddl::checkDomain(d);
     auto more = pddl::checkProblem(p, d);
     problems.insert(problems.end(), more.begin(), more.end());
-    if (!problems.empty()) throw kb::InputError(problems);
+    if (!problems.empty()) throw base::InputError(problems);
     if (!a->allowEmptyGoal && pddl::hasEmptyGoal(p))
       throw CommandError{a->problem +
                          ": the goal is empty, so the empty plan achieves it (a problem compiled "

@@ -4,8 +4,8 @@
 #include <iostream>
 
 #include "commands.hpp"
-#include "ontoplan/kb/diagnostic.hpp"
-#include "ontoplan/kb/file_contents.hpp"
+#include "ontoplan/base/diagnostic.hpp"
+#include "ontoplan/base/file_contents.hpp"
 #include "ontoplan/kb/pattern_parser.hpp"
 #include "ontoplan/kb/rdf_io.hpp"
 #include "ontoplan/kb/sqlite_store.hpp"
@@ -75,7 +75,7 @@ void addQueryCommand(CLI::App& app) {
     std::unique_ptr<kb::SqliteStore> persisted;
     openStore(store, persisted, *db, *data, db->empty() ? *rulesFiles : std::vector<std::string>{});
     std::string source = file->empty() ? "query" : *file;
-    std::string queryText = file->empty() ? *text : kb::readFile(*file);
+    std::string queryText = file->empty() ? *text : base::readFile(*file);
     sparql::QueryResult result;
     if (sparql::looksLikeSparql(queryText)) {
       std::string base = file->empty() ? std::string() : kb::fileIri(*file);

@@ -2,7 +2,7 @@
 #include <iostream>
 
 #include "commands.hpp"
-#include "ontoplan/kb/diagnostic.hpp"
+#include "ontoplan/base/diagnostic.hpp"
 #include "ontoplan/kb/rdf_io.hpp"
 #include "ontoplan/knowledge/knowledge_base.hpp"
 #include "ontoplan/sparql/update.hpp"
@@ -27,7 +27,7 @@ void addUpdateCommand(CLI::App& app) {
   cmd->callback([=] {
     if (text->empty() && file->empty()) throw CommandError{"give an update request or --file"};
     std::string source = file->empty() ? "update" : *file;
-    std::string requestText = file->empty() ? *text : kb::readFile(*file);
+    std::string requestText = file->empty() ? *text : base::readFile(*file);
     std::string base = file->empty() ? std::string() : kb::fileIri(*file);
     knowledge::KnowledgeBase knowledge(*db, {.reasoning = *limits});
     auto request = sparql::parseUpdate(requestText, knowledge.store().prefixes(), source, base);

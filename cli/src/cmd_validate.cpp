@@ -2,7 +2,7 @@
 #include <iostream>
 
 #include "commands.hpp"
-#include "ontoplan/kb/diagnostic.hpp"
+#include "ontoplan/base/diagnostic.hpp"
 #include "ontoplan/pddl/parser.hpp"
 #include "ontoplan/pddl/validator.hpp"
 #include "ontoplan/pddl/writer.hpp"
@@ -35,7 +35,7 @@ void addValidateCommand(CLI::App& app) {
     auto d = pddl::parseDomainFile(*domain);
     auto p = pddl::parseProblemFile(*problem, d);
     if (*which > 0 && !*fromLog) throw CommandError{"--plan N needs --from-log"};
-    auto steps = *fromLog ? pddl::parsePlanInLog(kb::readFile(*plan), *plan, *which)
+    auto steps = *fromLog ? pddl::parsePlanInLog(base::readFile(*plan), *plan, *which)
                           : pddl::parsePlanFile(*plan);
     auto r = pddl::validate(d, p, steps, {.tolerance = *tolerance});
     if (!r.valid) throw CommandError{"plan invalid: " + r.error, 2};

@@ -4,8 +4,8 @@
 
 #include "commands.hpp"
 #include "data_dir.hpp"
-#include "ontoplan/kb/diagnostic.hpp"
-#include "ontoplan/kb/limits.hpp"
+#include "ontoplan/base/diagnostic.hpp"
+#include "ontoplan/base/limits.hpp"
 #include "ontoplan/reasoner/reasoner.hpp"
 #include "usage_check.hpp"
 
@@ -25,7 +25,7 @@ int main(int argc, char** argv) {
       },
       "print the version and the data folder in use, and exit");
   app.add_option_function<std::size_t>(
-         "--max-nesting", [](std::size_t depth) { ontoplan::kb::setMaxNesting(depth); },
+         "--max-nesting", [](std::size_t depth) { ontoplan::base::setMaxNesting(depth); },
          "deepest nesting of brackets the parsers accept (default 1000)")
       ->check(CLI::Range(std::size_t{1}, std::size_t{1000000}));
   ontoplan::cli::addLoadCommand(app);
@@ -82,7 +82,7 @@ int main(int argc, char** argv) {
     if (e.get_exit_code() == 0) return app.exit(e);
     std::cerr << "ontoplan: " << e.what() << " (see --help)\n";
     return 1;
-  } catch (const ontoplan::kb::InputError& e) {
+  } catch (const ontoplan::base::InputError& e) {
     for (const auto& d : e.diagnostics()) std::cerr << d.format() << '\n';
     return 1;
   } catch (const ontoplan::reasoner::DerivationLimitExceeded& e) {

@@ -8,7 +8,7 @@
 #include <ostream>
 #include <set>
 
-#include "ontoplan/kb/diagnostic.hpp"
+#include "ontoplan/base/diagnostic.hpp"
 #include "ontoplan/kb/pattern_parser.hpp"
 #include "ontoplan/kb/rdf_io.hpp"
 #include "ontoplan/rules/parser.hpp"
@@ -237,7 +237,7 @@ bool ReplSession::execute(std::string_view command) {
         throw UsageError{"unknown command '" + std::string(name) + "' (type help)"};
       it->run(args);
     }
-  } catch (const kb::InputError& e) {
+  } catch (const base::InputError& e) {
     ++errors_;
     for (const auto& d : e.diagnostics()) err_ << d.format() << '\n';
   } catch (const UsageError& e) {
@@ -272,7 +272,7 @@ void ReplSession::loadRules(const std::string& path) {
 void ReplSession::loadData(const std::string& path) {
   std::size_t a = store().graph(kb::Graph::Asserted).size();
   std::size_t d = store().graph(kb::Graph::Derived).size();
-  std::vector<kb::Diagnostic> warnings;
+  std::vector<base::Diagnostic> warnings;
   kb_->change([&](kb::Store& s) {
     kb::RdfLoader loader(s);
     loader.addFile(path);

@@ -7,7 +7,7 @@
 
 namespace ontoplan::cli {
 
-/// The rules of every file, in order, with the standard prefixes; throws kb::InputError.
+/// The rules of every file, in order, with the standard prefixes; throws base::InputError.
 rules::RuleSet loadRuleFiles(const std::vector<std::string>& files);
 
 }  // namespace ontoplan::cli

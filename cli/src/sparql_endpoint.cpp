@@ -12,7 +12,7 @@
 #include <sstream>
 #include <thread>
 
-#include "ontoplan/kb/diagnostic.hpp"
+#include "ontoplan/base/diagnostic.hpp"
 #include "ontoplan/kb/rdf_io.hpp"
 #include "ontoplan/reasoner/reasoner.hpp"
 #include "ontoplan/sparql/evaluate.hpp"
@@ -95,7 +95,7 @@ class Endpoint {
       std::ostringstream out;
       sparql::writeResult(result, format, out);
       res.set_content(out.str(), type + "; charset=utf-8");
-    } catch (const kb::InputError& e) {
+    } catch (const base::InputError& e) {
       fail(res, 400, e.what());
     } catch (const sparql::QueryTimeout&) {
       fail(res, 503,
@@ -130,7 +130,7 @@ class Endpoint {
       res.set_content("inserted " + std::to_string(stats.inserted) + ", deleted " +
                           std::to_string(stats.deleted) + " asserted triples\n",
                       "text/plain; charset=utf-8");
-    } catch (const kb::InputError& e) {
+    } catch (const base::InputError& e) {
       fail(res, 400, e.what());
     } catch (const reasoner::DerivationLimitExceeded& e) {
       fail(res, 503, e.what());
@@ -177,7 +177,7 @@ class Endpoint {
         }
       });
       res.status = req.method == "DELETE" ? 204 : 200;
-    } catch (const kb::InputError& e) {
+    } catch (const base::InputError& e) {
       fail(res, 400, e.what());
     } catch (const std::exception& e) {
       fail(res, 400, e.what());

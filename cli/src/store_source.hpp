@@ -11,7 +11,7 @@
 namespace ontoplan::cli {
 
 /// Fills `store` from the database `db` (kept open in `persisted`), or else loads `data` (one
-/// transaction) and adds the closure of `rules`. Throws kb::InputError for bad input.
+/// transaction) and adds the closure of `rules`. Throws base::InputError for bad input.
 void openStore(kb::Store& store, std::unique_ptr<kb::SqliteStore>& persisted, const std::string& db,
                const std::vector<std::string>& data, const std::vector<std::string>& rules);
 

@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "ontoplan/kb/diagnostic.hpp"
+#include "ontoplan/base/diagnostic.hpp"
 #include "ontoplan/kb/pattern_parser.hpp"
 #include "ontoplan/kb/rdf_io.hpp"
 #include "ontoplan/knowledge/knowledge_base.hpp"
@@ -100,7 +100,7 @@ int main(int argc, char** argv) {
     const auto verdict = pddl::validate(domain, compiled.problem, *result.plan);
     std::printf("validator: %s\n", verdict.valid ? "valid" : verdict.error.c_str());
     return verdict.valid ? 0 : 2;
-  } catch (const kb::InputError& e) {
+  } catch (const base::InputError& e) {
     for (const auto& d : e.diagnostics()) std::fprintf(stderr, "%s\n", d.format().c_str());
     return 1;
   } catch (const std::exception& e) {

@@ -5,7 +5,7 @@
 #include <functional>
 #include <stdexcept>
 
-#include "ontoplan/kb/huge_pages.hpp"
+#include "ontoplan/base/huge_pages.hpp"
 #include "ontoplan/kb/vocabulary.hpp"
 
 namespace ontoplan::kb {
@@ -146,8 +146,9 @@ TermId Dictionary::insert(std::string_view k) {
   if ((size() + 1) * 10 > slots_.size() * 7) rehash(slots_.size() * 2);
   auto id = static_cast<TermId>(size());
   if (arena_.size() + k.size() + 9 > arena_.capacity())
-    detail::reserveHuge(arena_, std::max<std::size_t>(arena_.capacity() * 2, 1 << 16));
-  if (offsets_.size() == offsets_.capacity()) detail::reserveHuge(offsets_, offsets_.size() * 2);
+    base::detail::reserveHuge(arena_, std::max<std::size_t>(arena_.capacity() * 2, 1 << 16));
+  if (offsets_.size() == offsets_.capacity())
+    base::detail::reserveHuge(offsets_, offsets_.size() * 2);
   auto entry = static_cast<std::uint32_t>(arena_.size());
   arena_.append(reinterpret_cast<const char*>(&id), sizeof id);
   putVarint(arena_, static_cast<std::uint32_t>(k.size()));
@@ -162,7 +163,7 @@ TermId Dictionary::insert(std::string_view k) {
 
 void Dictionary::rehash(std::size_t capacity) {
   std::vector<std::uint64_t> old;
-  detail::assignHuge(old, capacity, std::uint64_t{0});
+  base::detail::assignHuge(old, capacity, std::uint64_t{0});
   old.swap(slots_);
   mask_ = capacity - 1;
   for (auto slot : old) {

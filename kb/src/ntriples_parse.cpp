@@ -207,9 +207,9 @@ class RecentIris {
 
 }  // namespace
 
-std::vector<Diagnostic> parseNTriples(std::string_view text, std::string_view fileName,
-                                      ParseTarget target, std::size_t maxErrors) {
-  std::vector<Diagnostic> errors;
+std::vector<base::Diagnostic> parseNTriples(std::string_view text, std::string_view fileName,
+                                            ParseTarget target, std::size_t maxErrors) {
+  std::vector<base::Diagnostic> errors;
   Dictionary& dict = target.dictionary;
   std::string sScratch, pScratch, oScratch, dtScratch, blankKey;
   std::string lastSubjectText;
@@ -289,7 +289,7 @@ std::vector<Diagnostic> parseNTriples(std::string_view text, std::string_view fi
         throw SyntaxError{lp.pos() + 1 + last.pos(), "unexpected text after '.'"};
       target.triples.push_back({s, p, o});
     } catch (SyntaxError& e) {
-      errors.push_back({std::string(fileName), lineNo, columnOf(line, e.offset), e.message});
+      errors.push_back({std::string(fileName), lineNo, base::columnOf(line, e.offset), e.message});
       if (errors.size() >= maxErrors) {
         errors.push_back({std::string(fileName), lineNo, 0, "too many errors, giving up"});
         break;

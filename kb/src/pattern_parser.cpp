@@ -20,7 +20,7 @@ class PatternParser {
     while (!in_.atEnd()) {
       try {
         item();
-      } catch (const Diagnostic& d) {
+      } catch (const base::Diagnostic& d) {
         errors_.push_back(d);
         recover();
       }
@@ -37,12 +37,12 @@ class PatternParser {
           try {
             in_.fail(at,
                      "?" + query_.variables()[var] + " is tested but no triple pattern binds it");
-          } catch (const Diagnostic& d) {
+          } catch (const base::Diagnostic& d) {
             errors_.push_back(d);
           }
         }
     }
-    if (!errors_.empty()) throw InputError(errors_);
+    if (!errors_.empty()) throw base::InputError(errors_);
     return std::move(query_);
   }
 
@@ -68,7 +68,7 @@ class PatternParser {
     }
     std::size_t start = in_.pos();
     std::string_view name = in_.word();
-    if (name.empty()) in_.fail(start, "unexpected " + quotedCharAt(in_.text(), start));
+    if (name.empty()) in_.fail(start, "unexpected " + base::quotedCharAt(in_.text(), start));
     if (in_.peek() != '(')
       in_.fail(start, "expected '(' to start a triple pattern or a builtin call");
     const NamedComparison* builtin = nullptr;
@@ -93,7 +93,7 @@ class PatternParser {
 
   QueryTextReader in_;
   Query query_;
-  std::vector<Diagnostic> errors_;
+  std::vector<base::Diagnostic> errors_;
   std::vector<std::pair<std::uint32_t, std::size_t>> testedVariables_;  // (variable, offset)
 };
 
@@ -123,14 +123,14 @@ class TripleListParser {
         in_.accept('.');
         in_.accept(',');
         out_.push_back(std::move(t));
-      } catch (const Diagnostic& d) {
+      } catch (const base::Diagnostic& d) {
         errors_.push_back(d);
         // Resume after the next ')' or '.'.
         auto stop = in_.text().find_first_of(").", in_.pos());
         in_.setPos(stop == std::string_view::npos ? in_.text().size() : stop + 1);
       }
     }
-    if (!errors_.empty()) throw InputError(errors_);
+    if (!errors_.empty()) throw base::InputError(errors_);
     return std::move(out_);
   }
 
@@ -142,7 +142,7 @@ class TripleListParser {
   QueryTextReader in_;
   Query scratch_;
   std::vector<std::array<Term, 3>> out_;
-  std::vector<Diagnostic> errors_;
+  std::vector<base::Diagnostic> errors_;
 };
 
 }  // namespace

@@ -29,8 +29,8 @@ bool sameLetters(std::string_view a, std::string_view b) {
 
 }  // namespace
 
-Diagnostic QueryTextReader::diagnostic(std::size_t at, std::string msg) const {
-  return diagnosticAt(source_, text_, at, std::move(msg));
+base::Diagnostic QueryTextReader::diagnostic(std::size_t at, std::string msg) const {
+  return base::diagnosticAt(source_, text_, at, std::move(msg));
 }
 
 void QueryTextReader::fail(std::size_t at, std::string msg) const {
@@ -58,7 +58,7 @@ bool QueryTextReader::accept(char c) {
 
 void QueryTextReader::expect(char c, const char* what) {
   if (!accept(c)) {
-    std::string found = pos_ < text_.size() ? quotedCharAt(text_, pos_) : "the end";
+    std::string found = pos_ < text_.size() ? base::quotedCharAt(text_, pos_) : "the end";
     fail(pos_, std::string("expected ") + what + ", found " + found);
   }
 }
@@ -166,7 +166,7 @@ QueryTerm QueryTextReader::term(Query& query) {
     --pos_;
   }
   if (word.empty())
-    fail(start, "unexpected " + quotedCharAt(text_, start) + " where a term was expected");
+    fail(start, "unexpected " + base::quotedCharAt(text_, start) + " where a term was expected");
   if (word == "true" || word == "false")
     return constant(Term::literal(std::string(word), std::string(vocab::kXsdBoolean)));
   if (word == "a") return constant(Term::iri(std::string(vocab::kRdfType)));

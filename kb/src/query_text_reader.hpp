@@ -4,7 +4,7 @@
 #include <string>
 #include <string_view>
 
-#include "ontoplan/kb/diagnostic.hpp"
+#include "ontoplan/base/diagnostic.hpp"
 #include "ontoplan/kb/dictionary.hpp"
 #include "ontoplan/kb/prefix_map.hpp"
 #include "ontoplan/kb/query.hpp"
@@ -24,7 +24,7 @@ class QueryTextReader {
         comments_(comments) {}
 
   [[noreturn]] void fail(std::size_t at, std::string msg) const;
-  Diagnostic diagnostic(std::size_t at, std::string msg) const;
+  base::Diagnostic diagnostic(std::size_t at, std::string msg) const;
 
   void skip();
   bool atEnd() {

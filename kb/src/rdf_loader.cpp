@@ -3,8 +3,8 @@
 #include <cstring>
 #include <filesystem>
 
-#include "ontoplan/kb/file_contents.hpp"
-#include "ontoplan/kb/huge_pages.hpp"
+#include "ontoplan/base/file_contents.hpp"
+#include "ontoplan/base/huge_pages.hpp"
 
 #include "ontoplan/kb/rdf_io.hpp"
 #include "ontoplan/kb/vocabulary.hpp"
@@ -88,9 +88,9 @@ void RdfLoader::addFile(const std::string& path, std::optional<RdfSyntax> syntax
     return;
   }
   try {
-    FileContents text(path);
+    base::FileContents text(path);
     addText(text.view(), *syntax, path, base.empty() ? fileIri(path) : std::move(base));
-  } catch (const InputError& e) {
+  } catch (const base::InputError& e) {
     errors_.insert(errors_.end(), e.diagnostics().begin(), e.diagnostics().end());
   }
 }
@@ -99,12 +99,12 @@ void RdfLoader::addText(std::string_view text, RdfSyntax syntax, std::string_vie
                         std::string base) {
   // RDF text is UTF-8; an ill-formed byte is an error here rather than a hazard later (serd's
   // writer reads past its buffer on one).
-  if (auto bad = firstInvalidUtf8(text); bad != std::string_view::npos) {
-    errors_.push_back(diagnosticAt(name, text, bad, "invalid UTF-8"));
+  if (auto bad = base::firstInvalidUtf8(text); bad != std::string_view::npos) {
+    errors_.push_back(base::diagnosticAt(name, text, bad, "invalid UTF-8"));
     return;
   }
   const std::size_t first = triples_.size();
-  detail::reserveHuge(triples_, triples_.size() + text.size() / 90);  // ~100 bytes a line
+  base::detail::reserveHuge(triples_, triples_.size() + text.size() / 90);  // ~100 bytes a line
   ParseTarget target{store_.dictionary(), triples_, &prefixes_, nextBlankPrefix(), std::move(base)};
   auto errs = syntax == RdfSyntax::NTriples ? parseNTriples(text, name, target)
               : syntax == RdfSyntax::RdfXml ? parseRdfXml(text, name, target)
@@ -129,8 +129,9 @@ void RdfLoader::addText(std::string_view text, RdfSyntax syntax, std::string_vie
       if (at == std::string_view::npos) at = text.find(q + lexical + q);
     const std::string message =
         "\"" + lexical + "\" is not a valid <" + std::string(dt) + "> (kept as written)";
-    warnings_.push_back(at == std::string_view::npos ? Diagnostic{std::string(name), 0, 0, message}
-                                                     : diagnosticAt(name, text, at, message));
+    warnings_.push_back(at == std::string_view::npos
+                            ? base::Diagnostic{std::string(name), 0, 0, message}
+                            : base::diagnosticAt(name, text, at, message));
   }
 }
 
@@ -171,7 +172,7 @@ ChangeEvent RdfLoader::commit() {
   if (!errors_.empty()) {
     auto errs = errors_;
     rollback();
-    throw InputError(std::move(errs));
+    throw base::InputError(std::move(errs));
   }
   auto tx = store_.begin();
   tx.addAll(std::move(triples_));

@@ -17,7 +17,7 @@ struct RdfXmlSink {
   raptor_parser* parser = nullptr;
   std::string fileName;
   ParseTarget* target;
-  std::vector<Diagnostic> errors;
+  std::vector<base::Diagnostic> errors;
   std::size_t maxErrors;
 };
 
@@ -94,8 +94,8 @@ void onLog(void* data, raptor_log_message* message) {
 
 }  // namespace
 
-std::vector<Diagnostic> parseRdfXml(std::string_view input, std::string_view fileName,
-                                    ParseTarget target, std::size_t maxErrors) {
+std::vector<base::Diagnostic> parseRdfXml(std::string_view input, std::string_view fileName,
+                                          ParseTarget target, std::size_t maxErrors) {
   RdfXmlSink sink{nullptr, std::string(fileName), &target, {}, maxErrors};
   raptor_world* world = raptor_new_world();
   raptor_world_set_log_handler(world, &sink, onLog);

@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <iterator>
 
-#include "ontoplan/kb/huge_pages.hpp"
+#include "ontoplan/base/huge_pages.hpp"
 
 namespace ontoplan::kb {
 
@@ -69,13 +69,13 @@ std::pair<const Triple*, const Triple*> deltaRange(const std::vector<Triple>& sp
 template <typename Key>
 void countingSort(const std::vector<std::uint32_t>& in, std::vector<std::uint32_t>& out,
                   std::vector<std::uint32_t>& start, std::size_t limit, Key key) {
-  detail::assignHuge(start, limit + 1, 0u);
+  base::detail::assignHuge(start, limit + 1, 0u);
   for (auto r : in) ++start[key(r) + 1];
   for (std::size_t i = 1; i <= limit; ++i) start[i] += start[i - 1];
   std::vector<std::uint32_t> next;
-  detail::reserveHuge(next, limit);
+  base::detail::reserveHuge(next, limit);
   next.assign(start.begin(), start.end() - 1);
-  detail::resizeHuge(out, in.size());
+  base::detail::resizeHuge(out, in.size());
   for (auto r : in) out[next[key(r)]++] = r;
 }
 
@@ -89,9 +89,9 @@ void radixSortSpo(std::vector<Triple>& triples, std::size_t idLimit) {
     return;
   }
   std::vector<Triple> tmp;
-  detail::resizeHuge(tmp, triples.size());
+  base::detail::resizeHuge(tmp, triples.size());
   std::vector<std::uint32_t> count;
-  detail::assignHuge(count, idLimit + 1, 0u);
+  base::detail::assignHuge(count, idLimit + 1, 0u);
   auto pass = [&](auto field) {
     std::fill(count.begin(), count.end(), 0);
     for (const auto& t : triples) ++count[field(t) + 1];
@@ -138,13 +138,13 @@ void TripleIndex::rebuild(std::vector<Triple> spoSorted) {
 
 void TripleIndex::buildDense(std::size_t limit) {
   auto n = static_cast<std::uint32_t>(spo_.size());
-  detail::assignHuge(subjectStart_, limit + 1, 0u);
+  base::detail::assignHuge(subjectStart_, limit + 1, 0u);
   for (const auto& t : spo_) ++subjectStart_[t.s + 1];
   for (std::size_t i = 1; i <= limit; ++i) subjectStart_[i] += subjectStart_[i - 1];
 
   // SPO rows stably sorted by object give OSP; OSP stably sorted by predicate gives POS.
   std::vector<std::uint32_t> rows;
-  detail::resizeHuge(rows, n);
+  base::detail::resizeHuge(rows, n);
   for (std::uint32_t i = 0; i < n; ++i) rows[i] = i;
   countingSort(rows, osp_, objectStart_, limit, [&](std::uint32_t r) { return spo_[r].o; });
   std::vector<std::uint32_t> predicateCount;
@@ -375,7 +375,7 @@ void TripleIndex::insert(std::span<const Triple> added) {
 std::vector<Triple> TripleIndex::mergedBase(std::span<const Triple> extra) {
   // Live base rows and the delta, in one ordered pass; then `extra` (sorted SPO) merged in.
   std::vector<Triple> merged;
-  detail::reserveHuge(merged, size() + extra.size());
+  base::detail::reserveHuge(merged, size() + extra.size());
   std::size_t r = 0, d = 0;
   while (r < spo_.size() || d < dSpo_.size()) {
     if (r < spo_.size() && isDead(static_cast<std::uint32_t>(r))) {

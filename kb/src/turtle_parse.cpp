@@ -7,8 +7,8 @@
 #include <cstdio>
 #include <cstring>
 
+#include "ontoplan/base/limits.hpp"
 #include "ontoplan/kb/iri.hpp"
-#include "ontoplan/kb/limits.hpp"
 #include "ontoplan/kb/literal_text.hpp"
 #include "ontoplan/kb/rdf_parse.hpp"
 
@@ -21,7 +21,7 @@ struct TurtleSink {
   std::string fileName;
   ParseTarget* target;
   SerdEnv* env;  // the document's prefixes (namespaces resolved here), no base
-  std::vector<Diagnostic> errors;
+  std::vector<base::Diagnostic> errors;
   std::size_t maxErrors;
   std::string scratch;
   std::string base;  // the current base IRI (RFC 3986 resolution is ours, not serd's)
@@ -31,12 +31,12 @@ struct TurtleSink {
   }
 
   // Position of the first use of `curie` in the text, for the unknown-prefix message.
-  Diagnostic locate(const std::string& token, std::string message) {
+  base::Diagnostic locate(const std::string& token, std::string message) {
     for (std::size_t from = 0; (from = text.find(token, from)) != std::string_view::npos; ++from) {
       bool boundary = from == 0 || std::strchr(" \t\r\n;,([{^", text[from - 1]) != nullptr;
-      if (boundary) return diagnosticAt(fileName, text, from, std::move(message));
+      if (boundary) return base::diagnosticAt(fileName, text, from, std::move(message));
     }
-    return Diagnostic{fileName, 0, 0, std::move(message)};
+    return base::Diagnostic{fileName, 0, 0, std::move(message)};
   }
 
   // Expands a URI or CURIE node to an absolute IRI; records an error and returns false if not.
@@ -230,8 +230,9 @@ Scan scanText(std::string_view text, std::size_t limit) {
 
 }  // namespace
 
-std::vector<Diagnostic> parseTurtle(std::string_view text, std::string_view fileName,
-                                    ParseTarget target, std::size_t maxErrors, RdfSyntax syntax) {
+std::vector<base::Diagnostic> parseTurtle(std::string_view text, std::string_view fileName,
+                                          ParseTarget target, std::size_t maxErrors,
+                                          RdfSyntax syntax) {
   TurtleSink sink{
       text, std::string(fileName), &target, serd_env_new(nullptr), {}, maxErrors, {}, target.base};
   SerdReader* reader = serd_reader_new(syntax == RdfSyntax::TriG     ? SERD_TRIG
@@ -246,16 +247,18 @@ std::vector<Diagnostic> parseTurtle(std::string_view text, std::string_view file
   // serd applies the blank prefix itself; do not apply it twice.
   target.blankPrefix.clear();
 
-  const Scan scan = scanText(text, maxNesting());
+  const Scan scan = scanText(text, base::maxNesting());
   if (scan.tooDeep != std::string_view::npos) {
-    sink.errors.push_back(diagnosticAt(sink.fileName, text, scan.tooDeep,
-                                       "blank nodes and collections nest deeper than " +
-                                           std::to_string(maxNesting()) + " (--max-nesting)"));
+    sink.errors.push_back(base::diagnosticAt(sink.fileName, text, scan.tooDeep,
+                                             "blank nodes and collections nest deeper than " +
+                                                 std::to_string(base::maxNesting()) +
+                                                 " (--max-nesting)"));
   } else if (scan.badEscape != std::string_view::npos) {
-    sink.errors.push_back(diagnosticAt(sink.fileName, text, scan.badEscape, scan.escapeError));
+    sink.errors.push_back(
+        base::diagnosticAt(sink.fileName, text, scan.badEscape, scan.escapeError));
   } else if (scan.strayNul != std::string_view::npos) {
-    sink.errors.push_back(diagnosticAt(sink.fileName, text, scan.strayNul,
-                                       "NUL byte outside a string (binary file?)"));
+    sink.errors.push_back(base::diagnosticAt(sink.fileName, text, scan.strayNul,
+                                             "NUL byte outside a string (binary file?)"));
   } else {
     // serd stops at a NUL: one inside a string (Turtle allows it) is given to it escaped.
     std::string copy;

@@ -4,7 +4,7 @@
 #include <filesystem>
 #include <map>
 
-#include "ontoplan/kb/diagnostic.hpp"
+#include "ontoplan/base/diagnostic.hpp"
 #include "ontoplan/rules/parser.hpp"
 
 namespace ontoplan::knowledge {
@@ -113,13 +113,13 @@ void KnowledgeBase::setRules(std::vector<kb::StoredRuleFile> files, rules::RuleS
 }
 
 void KnowledgeBase::addRuleFile(const std::string& path) {
-  const std::string text = kb::readFile(path);
+  const std::string text = base::readFile(path);
   const auto dir = fs::path(path).parent_path().string();
   auto added = rules::parseRuleText(text, path, dir.empty() ? "." : dir);  // checks it first
   change([&](kb::Store&) {
     for (const auto& f : db_->ruleFiles())  // as the database has them now
       if (!f.included && f.name == path)
-        throw kb::InputError({{path, 0, 0, "this rule file is loaded already"}});
+        throw base::InputError({{path, 0, 0, "this rule file is loaded already"}});
     auto files = db_->ruleFiles();
     files.push_back({path, text, false});
     for (const auto& [name, body] : added.included) {

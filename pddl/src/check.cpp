@@ -28,7 +28,7 @@ class Checker {
     for (const auto& c : d.constants) addObject(c);
   }
 
-  std::vector<kb::Diagnostic> domain() {
+  std::vector<base::Diagnostic> domain() {
     // A type listed twice has several parents (Storage's `area`); a parent that is never
     // listed itself is declared by its use (Crew Planning's `objects`), as VAL accepts.
     checkTypeCycles();
@@ -69,7 +69,7 @@ class Checker {
     return std::move(errors_);
   }
 
-  std::vector<kb::Diagnostic> problem(const Problem& p) {
+  std::vector<base::Diagnostic> problem(const Problem& p) {
     file_ = p.file;
     // An object declared twice has both types (IPC 2011's Temporal Machine Shop does this).
     for (const auto& o : p.objects) {
@@ -365,7 +365,7 @@ class Checker {
   std::unordered_map<std::string, const FunctionDecl*> functions_;
   std::unordered_map<std::string, std::vector<std::string>> objects_;  // name -> its types
   std::vector<std::map<std::string, std::vector<std::string>>> scopes_;
-  std::vector<kb::Diagnostic> errors_;
+  std::vector<base::Diagnostic> errors_;
   bool durative_ = false;
 };
 
@@ -388,11 +388,11 @@ bool isSubtype(const Domain& domain, const std::string& sub, const std::string& 
   return false;
 }
 
-std::vector<kb::Diagnostic> checkDomain(const Domain& domain) {
+std::vector<base::Diagnostic> checkDomain(const Domain& domain) {
   return Checker(domain, domain.file).domain();
 }
 
-std::vector<kb::Diagnostic> checkProblem(const Problem& problem, const Domain& domain) {
+std::vector<base::Diagnostic> checkProblem(const Problem& problem, const Domain& domain) {
   return Checker(domain, problem.file).problem(problem);
 }
 

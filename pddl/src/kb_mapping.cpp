@@ -5,7 +5,7 @@
 #include <map>
 #include <set>
 
-#include "ontoplan/kb/diagnostic.hpp"
+#include "ontoplan/base/diagnostic.hpp"
 #include "ontoplan/kb/pattern_parser.hpp"
 #include "ontoplan/pddl/kb_compiler.hpp"
 
@@ -58,7 +58,7 @@ class MappingReader {
   KbMapping read() {
     std::string pending;  // a line continued with '\\'
     unsigned pendingLine = 0;
-    auto lines = kb::splitLines(text_);
+    auto lines = base::splitLines(text_);
     for (std::size_t i = 0; i < lines.size(); ++i) {
       if (pending.empty()) pendingLine = static_cast<unsigned>(i + 1);
       std::string_view t = trim(lines[i]);
@@ -71,7 +71,7 @@ class MappingReader {
       }
     }
     if (!pending.empty()) entry(pending, pendingLine);  // the file ended inside a continuation
-    if (!errors_.empty()) throw kb::InputError(std::move(errors_));
+    if (!errors_.empty()) throw base::InputError(std::move(errors_));
     return std::move(m_);
   }
 
@@ -232,7 +232,7 @@ class MappingReader {
           return false;
         }
       return true;
-    } catch (const kb::InputError& e) {
+    } catch (const base::InputError& e) {
       for (const auto& d : e.diagnostics())
         errors_.push_back({file_, line, static_cast<unsigned>(col + d.column), d.message});
       return false;
@@ -243,7 +243,7 @@ class MappingReader {
   const Domain& d_;
   std::string file_;
   KbMapping m_;
-  std::vector<kb::Diagnostic> errors_;
+  std::vector<base::Diagnostic> errors_;
 };
 
 }  // namespace
@@ -253,7 +253,7 @@ KbMapping parseMapping(std::string_view text, const Domain& domain, std::string_
 }
 
 KbMapping parseMappingFile(const std::string& path, const Domain& domain) {
-  return parseMapping(kb::readFile(path), domain, path);
+  return parseMapping(base::readFile(path), domain, path);
 }
 
 }  // namespace ontoplan::pddl

@@ -1,6 +1,6 @@
 #include "ontoplan/pddl/parser.hpp"
 
-#include "ontoplan/kb/diagnostic.hpp"
+#include "ontoplan/base/diagnostic.hpp"
 #include "ontoplan/pddl/check.hpp"
 #include "reader.hpp"
 #include "sexpr.hpp"
@@ -13,12 +13,12 @@ Domain parseDomain(std::string_view text, std::string_view file) {
   Domain d = reader.domain();
   auto errors = std::move(reader.errors());
   if (errors.empty()) errors = checkDomain(d);
-  if (!errors.empty()) throw kb::InputError(std::move(errors));
+  if (!errors.empty()) throw base::InputError(std::move(errors));
   return d;
 }
 
 Domain parseDomainFile(const std::string& path) {
-  return parseDomain(kb::readFile(path), path);
+  return parseDomain(base::readFile(path), path);
 }
 
 Problem parseProblem(std::string_view text, const Domain& domain, std::string_view file) {
@@ -27,12 +27,12 @@ Problem parseProblem(std::string_view text, const Domain& domain, std::string_vi
   Problem p = reader.problem();
   auto errors = std::move(reader.errors());
   if (errors.empty()) errors = checkProblem(p, domain);
-  if (!errors.empty()) throw kb::InputError(std::move(errors));
+  if (!errors.empty()) throw base::InputError(std::move(errors));
   return p;
 }
 
 Problem parseProblemFile(const std::string& path, const Domain& domain) {
-  return parseProblem(kb::readFile(path), domain, path);
+  return parseProblem(base::readFile(path), domain, path);
 }
 
 }  // namespace ontoplan::pddl

@@ -4,7 +4,7 @@
 #include <charconv>
 #include <cmath>
 
-#include "ontoplan/kb/diagnostic.hpp"
+#include "ontoplan/base/diagnostic.hpp"
 
 namespace ontoplan::pddl {
 
@@ -48,7 +48,7 @@ class LineReader {
 
  private:
   [[noreturn]] void fail(std::string msg) const {
-    throw kb::Diagnostic{std::string(file_), line_, kb::columnOf(s_, at), std::move(msg)};
+    throw base::Diagnostic{std::string(file_), line_, base::columnOf(s_, at), std::move(msg)};
   }
   void skip() {
     while (at < s_.size() && (s_[at] == ' ' || s_[at] == '\t' || s_[at] == '\r')) ++at;
@@ -94,7 +94,7 @@ class LineReader {
 Plan parseLines(const std::vector<std::string_view>& lines, std::size_t begin, std::size_t end,
                 std::string_view file) {
   Plan plan;
-  std::vector<kb::Diagnostic> errors;
+  std::vector<base::Diagnostic> errors;
   for (std::size_t i = begin; i < end; ++i) {
     std::string_view line = lines[i];
     auto semi = line.find(';');
@@ -102,23 +102,23 @@ Plan parseLines(const std::vector<std::string_view>& lines, std::size_t begin, s
     if (line.find_first_not_of(" \t\r") == std::string_view::npos) continue;
     try {
       plan.steps.push_back(LineReader(line, file, static_cast<unsigned>(i + 1)).read());
-    } catch (const kb::Diagnostic& d) {
+    } catch (const base::Diagnostic& d) {
       errors.push_back(d);
     }
   }
-  if (!errors.empty()) throw kb::InputError(std::move(errors));
+  if (!errors.empty()) throw base::InputError(std::move(errors));
   return plan;
 }
 
 }  // namespace
 
 Plan parsePlan(std::string_view text, std::string_view file) {
-  auto lines = kb::splitLines(text);
+  auto lines = base::splitLines(text);
   return parseLines(lines, 0, lines.size(), file);
 }
 
 Plan parsePlanFile(const std::string& path) {
-  return parsePlan(kb::readFile(path), path);
+  return parsePlan(base::readFile(path), path);
 }
 
 namespace {
@@ -151,7 +151,7 @@ bool announcesPlan(std::string_view line) {
 }  // namespace
 
 std::vector<std::pair<std::size_t, std::size_t>> planBlocksInLog(std::string_view log) {
-  auto lines = kb::splitLines(log);
+  auto lines = base::splitLines(log);
   // A block: step lines, with comments and blank lines between them; a line that announces a
   // plan, or any other text, ends it.
   std::vector<std::pair<std::size_t, std::size_t>> blocks;
@@ -172,13 +172,13 @@ std::vector<std::pair<std::size_t, std::size_t>> planBlocksInLog(std::string_vie
 
 Plan parsePlanInLog(std::string_view log, std::string_view file, std::size_t n) {
   const auto blocks = planBlocksInLog(log);
-  if (blocks.empty()) throw kb::InputError({{std::string(file), 1, 1, "the log holds no plan"}});
+  if (blocks.empty()) throw base::InputError({{std::string(file), 1, 1, "the log holds no plan"}});
   if (n > blocks.size())
-    throw kb::InputError({{std::string(file), 0, 0,
-                           "the log holds " + std::to_string(blocks.size()) + " plan" +
-                               (blocks.size() == 1 ? "" : "s") + ", not " + std::to_string(n)}});
+    throw base::InputError({{std::string(file), 0, 0,
+                             "the log holds " + std::to_string(blocks.size()) + " plan" +
+                                 (blocks.size() == 1 ? "" : "s") + ", not " + std::to_string(n)}});
   const auto [begin, end] = blocks[n == 0 ? blocks.size() - 1 : n - 1];
-  return parseLines(kb::splitLines(log), begin, end, file);
+  return parseLines(base::splitLines(log), begin, end, file);
 }
 
 Plan parseLastPlanInLog(std::string_view log, std::string_view file) {

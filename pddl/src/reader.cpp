@@ -1,6 +1,6 @@
 #include "reader.hpp"
 
-#include "ontoplan/kb/huge_pages.hpp"
+#include "ontoplan/base/huge_pages.hpp"
 
 #include <cctype>
 #include <charconv>
@@ -65,7 +65,7 @@ SourcePos Reader::positionOf(std::uint32_t offset) const {
   }
   std::uint32_t start = lineStarts_[k];
   auto column = asciiLine_[k] ? static_cast<unsigned>(offset - start + 1)
-                              : kb::columnOf(f_.text.substr(start), offset - start);
+                              : base::columnOf(f_.text.substr(start), offset - start);
   return {static_cast<unsigned>(k + 1), column};
 }
 
@@ -81,7 +81,7 @@ double Reader::number(Index i) const {
 
 void Reader::fail(Index i, std::string message) const {
   SourcePos p = pos(i);
-  throw kb::Diagnostic{file_, p.line, p.column, std::move(message)};
+  throw base::Diagnostic{file_, p.line, p.column, std::move(message)};
 }
 
 std::vector<Reader::Index> Reader::children(Index list) const {
@@ -144,7 +144,7 @@ std::vector<std::string> Reader::requirements(const std::vector<Index>& items) {
       if (std::find(supported.begin(), supported.end(), r) == supported.end())
         fail(items[k], "requirement :" + r + " is not supported");
       out.push_back(r);
-    } catch (const kb::Diagnostic& d) {
+    } catch (const base::Diagnostic& d) {
       record(d);
     }
   }
@@ -457,13 +457,13 @@ Domain Reader::domain() {
   std::vector<Index> sections;
   try {
     sections = defineHeader(0, "domain", d.name);
-  } catch (const kb::Diagnostic& e) {
+  } catch (const base::Diagnostic& e) {
     record(e);
     return d;
   }
   if (node(0).end != f_.nodes.size())
-    record(kb::diagnosticAt(file_, f_.text, node(node(0).end).offset,
-                            "unexpected text after the domain"));
+    record(base::diagnosticAt(file_, f_.text, node(node(0).end).offset,
+                              "unexpected text after the domain"));
   for (Index s : sections) {
     try {
       if (!isList(s)) fail(s, "expected a section such as (:predicates ...)");
@@ -485,7 +485,7 @@ Domain Reader::domain() {
             if (parts.empty()) fail(p, "expected (predicate ?parameters...)");
             d.predicates.push_back({symbol(parts[0], "a predicate name"),
                                     typedList({parts.begin() + 1, parts.end()}, true), pos(p)});
-          } catch (const kb::Diagnostic& e) {
+          } catch (const base::Diagnostic& e) {
             record(e);
           }
         }
@@ -512,7 +512,7 @@ Domain Reader::domain() {
       } else {
         fail(items[0], "unknown domain section :" + key);
       }
-    } catch (const kb::Diagnostic& e) {
+    } catch (const base::Diagnostic& e) {
       record(e);
     }
   }
@@ -596,13 +596,13 @@ Problem Reader::problem() {
   std::vector<Index> sections;
   try {
     sections = defineHeader(0, "problem", p.name);
-  } catch (const kb::Diagnostic& e) {
+  } catch (const base::Diagnostic& e) {
     record(e);
     return p;
   }
   if (node(0).end != f_.nodes.size())
-    record(kb::diagnosticAt(file_, f_.text, node(node(0).end).offset,
-                            "unexpected text after the problem"));
+    record(base::diagnosticAt(file_, f_.text, node(node(0).end).offset,
+                              "unexpected text after the problem"));
   for (Index s : sections) {
     try {
       if (!isList(s)) fail(s, "expected a section such as (:init ...)");
@@ -617,11 +617,11 @@ Problem Reader::problem() {
       } else if (key == "objects") {
         p.objects = typedList({items.begin() + 1, items.end()}, false);
       } else if (key == "init") {
-        kb::detail::reserveHuge(p.init, p.init.size() + items.size());  // no regrowth copies
+        base::detail::reserveHuge(p.init, p.init.size() + items.size());  // no regrowth copies
         for (std::size_t k = 1; k < items.size(); ++k) {
           try {
             p.init.push_back(initElement(items[k]));
-          } catch (const kb::Diagnostic& e) {
+          } catch (const base::Diagnostic& e) {
             record(e);
           }
         }
@@ -638,7 +638,7 @@ Problem Reader::problem() {
       } else {
         fail(items[0], "unknown problem section :" + key);
       }
-    } catch (const kb::Diagnostic& e) {
+    } catch (const base::Diagnostic& e) {
       record(e);
     }
   }

@@ -6,7 +6,7 @@
 #include <string_view>
 #include <vector>
 
-#include "ontoplan/kb/diagnostic.hpp"
+#include "ontoplan/base/diagnostic.hpp"
 #include "ontoplan/pddl/ast.hpp"
 #include "sexpr.hpp"
 
@@ -20,7 +20,7 @@ class Reader {
 
   Domain domain();
   Problem problem();
-  std::vector<kb::Diagnostic>& errors() { return errors_; }
+  std::vector<base::Diagnostic>& errors() { return errors_; }
   /// The position of byte `offset` (for the checker).
   SourcePos positionOf(std::uint32_t offset) const;
 
@@ -34,7 +34,7 @@ class Reader {
   [[noreturn]] void fail(Index i, std::string message) const;
   /// The value of number token i (-?digits[.digits]); fails when no double holds it.
   double number(Index i) const;
-  void record(const kb::Diagnostic& d) { errors_.push_back(d); }
+  void record(const base::Diagnostic& d) { errors_.push_back(d); }
 
   std::string lower(std::string_view s) const;
   std::string symbol(Index i, const char* what) const;  // a name, lower-cased
@@ -56,7 +56,7 @@ class Reader {
   std::string file_;
   std::vector<std::uint32_t> lineStarts_;
   std::vector<bool> asciiLine_;  // a line without multi-byte characters: column = byte + 1
-  std::vector<kb::Diagnostic> errors_;
+  std::vector<base::Diagnostic> errors_;
   mutable std::size_t lastLine_ = 0;  // positions are mostly asked in increasing order
 };
 

@@ -15,7 +15,7 @@ struct SNode {
   std::uint32_t length = 0;  // atoms: bytes of the token as written (`?x`, `:types`, `1.5`)
 };
 
-/// The top-level lists of a file. Throws kb::InputError (unbalanced parentheses, a character
+/// The top-level lists of a file. Throws base::InputError (unbalanced parentheses, a character
 /// that cannot start a token) with file:line:column.
 struct SExprFile {
   std::string_view text;

@@ -1,9 +1,9 @@
 // The PDDL lexer in Spirit X3: the only translation unit of pddl/ that includes Spirit.
 #include <boost/spirit/home/x3.hpp>
 
-#include "ontoplan/kb/diagnostic.hpp"
-#include "ontoplan/kb/huge_pages.hpp"
-#include "ontoplan/kb/limits.hpp"
+#include "ontoplan/base/diagnostic.hpp"
+#include "ontoplan/base/huge_pages.hpp"
+#include "ontoplan/base/limits.hpp"
 #include "sexpr.hpp"
 
 namespace ontoplan::pddl::detail {
@@ -14,19 +14,19 @@ SExprFile readSExpressions(std::string_view text, std::string_view file) {
   SExprFile out;
   out.text = text;
   auto& nodes = out.nodes;
-  kb::detail::reserveHuge(nodes, text.size() / 5 + 16);
+  base::detail::reserveHuge(nodes, text.size() / 5 + 16);
   std::vector<std::uint32_t> open;
-  std::vector<kb::Diagnostic> errors;
+  std::vector<base::Diagnostic> errors;
   const char* base = text.data();
   auto offsetOf = [base](auto it) { return static_cast<std::uint32_t>(&*it - base); };
 
   // Actions read the matched range from raw[]'s attribute.
-  const std::size_t maxDepth = kb::maxNesting();
+  const std::size_t maxDepth = base::maxNesting();
   bool tooDeep = false;
   auto onOpen = [&](auto& ctx) {
     if (open.size() >= maxDepth && !tooDeep) {
       tooDeep = true;  // the readers after the lexer recurse: refuse what would exhaust the stack
-      errors.push_back(kb::diagnosticAt(
+      errors.push_back(base::diagnosticAt(
           file, text, offsetOf(x3::_attr(ctx).begin()),
           "lists nest deeper than " + std::to_string(maxDepth) + " (--max-nesting)"));
     }
@@ -36,7 +36,7 @@ SExprFile readSExpressions(std::string_view text, std::string_view file) {
   auto onClose = [&](auto& ctx) {
     if (open.empty()) {
       errors.push_back(
-          kb::diagnosticAt(file, text, offsetOf(x3::_attr(ctx).begin()), "unmatched ')'"));
+          base::diagnosticAt(file, text, offsetOf(x3::_attr(ctx).begin()), "unmatched ')'"));
       return;
     }
     nodes[open.back()].end = static_cast<std::uint32_t>(nodes.size());
@@ -79,18 +79,18 @@ SExprFile readSExpressions(std::string_view text, std::string_view file) {
            (text[at] == ' ' || text[at] == '\t' || text[at] == '\n' || text[at] == '\r'))
       ++at;
     if (at < text.size())
-      errors.push_back(
-          kb::diagnosticAt(file, text, at, "unexpected character " + kb::quotedCharAt(text, at)));
+      errors.push_back(base::diagnosticAt(file, text, at,
+                                          "unexpected character " + base::quotedCharAt(text, at)));
   }
   // Each position costs a scan of the text before it: name the first few, count the rest.
   constexpr std::size_t kUnclosedShown = 10;
   for (std::size_t k = 0; k < open.size() && k < kUnclosedShown; ++k)
-    errors.push_back(kb::diagnosticAt(file, text, nodes[open[k]].offset, "'(' is never closed"));
+    errors.push_back(base::diagnosticAt(file, text, nodes[open[k]].offset, "'(' is never closed"));
   if (open.size() > kUnclosedShown)
-    errors.push_back(kb::diagnosticAt(
+    errors.push_back(base::diagnosticAt(
         file, text, nodes[open[kUnclosedShown]].offset,
         "and " + std::to_string(open.size() - kUnclosedShown) + " more '(' never closed"));
-  if (!errors.empty()) throw kb::InputError(std::move(errors));
+  if (!errors.empty()) throw base::InputError(std::move(errors));
   return out;
 }
 

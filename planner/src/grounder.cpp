@@ -10,7 +10,7 @@
 #include <unordered_set>
 
 #include "normal_form.hpp"
-#include "ontoplan/kb/diagnostic.hpp"
+#include "ontoplan/base/diagnostic.hpp"
 #include "ontoplan/pddl/check.hpp"
 #include "ontoplan/pddl/writer.hpp"
 #include "stop_check.hpp"
@@ -93,7 +93,7 @@ class Grounder {
   GroundingResult ground() {
     collectObjects();
     buildVariants();
-    if (!errors_.empty()) throw kb::InputError(errors_);
+    if (!errors_.empty()) throw base::InputError(errors_);
     readInit();
     reachabilityFixpoint();
     for (auto& v : variants_)
@@ -101,7 +101,7 @@ class Grounder {
     groundGoal();
     groundTimedLiterals();
     groundMetric();
-    if (!errors_.empty()) throw kb::InputError(errors_);
+    if (!errors_.empty()) throw base::InputError(errors_);
     task_.initialValues.resize(task_.fluents.size(), kNaN);
     for (std::size_t i = 0; i < task_.fluents.size(); ++i) {
       auto it = initValues_.find(task_.fluents[i]);
@@ -643,7 +643,7 @@ class Grounder {
 
   const pddl::Domain& d_;
   const pddl::Problem& p_;
-  std::vector<kb::Diagnostic> errors_;
+  std::vector<base::Diagnostic> errors_;
   std::vector<std::string> objects_;
   std::vector<std::vector<std::string>> objectTypes_;
   std::unordered_map<std::string, std::uint32_t> objectIndex_;

@@ -1,6 +1,6 @@
 #include "stop_check.hpp"
 
-#include "ontoplan/kb/memory.hpp"
+#include "ontoplan/base/memory.hpp"
 #include "ontoplan/pddl/writer.hpp"
 
 namespace ontoplan::planner::detail {
@@ -38,7 +38,7 @@ bool StopCheck::reached(std::size_t generated, std::size_t heldBytes) {
   // What the process really holds (Linux), read now and then; else the caller's own count.
   if (now - lastRead_ > std::chrono::milliseconds(5)) {
     lastRead_ = now;
-    resident_ = kb::residentBytes();
+    resident_ = base::residentBytes();
   }
   if (bytes(heldBytes) / (1024 * 1024) >= stop_->memoryLimitMB) {
     status_ = PlanStatus::MemoryLimit;

@@ -7,7 +7,7 @@
 #include <set>
 
 #include "compiled_rule.hpp"
-#include "ontoplan/kb/huge_pages.hpp"
+#include "ontoplan/base/huge_pages.hpp"
 
 namespace ontoplan::reasoner {
 
@@ -78,7 +78,7 @@ struct Reasoner::Impl {
       if ((++matches_ & 255) == 0) impl_.checkResources();
       if (items_.capacity() - items_.size() < kHeadroom && items_.capacity() < limit_ &&
           items_.size() >= kSmall)
-        kb::detail::reserveHuge(items_, limit_ + kHeadroom);
+        base::detail::reserveHuge(items_, limit_ + kHeadroom);
       if (items_.size() >= limit_) {
         compact();
         limit_ = std::max(limit_, 2 * items_.size());
@@ -108,7 +108,7 @@ struct Reasoner::Impl {
   void checkResources() const {
     if (options.interrupt && options.interrupt->load(std::memory_order_relaxed))
       throw ReasoningInterrupted("reasoning interrupted");
-    if (options.memoryLimitMB > 0 && kb::residentBytes() / (1024 * 1024) >= options.memoryLimitMB)
+    if (options.memoryLimitMB > 0 && base::residentBytes() / (1024 * 1024) >= options.memoryLimitMB)
       throw MemoryLimitExceeded(
           "memory limit reached: the process holds more than " +
           std::to_string(options.memoryLimitMB) +

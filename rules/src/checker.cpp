@@ -9,7 +9,7 @@ namespace ontoplan::rules {
 
 namespace {
 
-kb::Diagnostic at(const SourcePos& pos, std::string message) {
+base::Diagnostic at(const SourcePos& pos, std::string message) {
   return {pos.file, pos.line, pos.column, std::move(message)};
 }
 
@@ -19,7 +19,8 @@ std::string arityText(const BuiltinSignature& s) {
   return std::to_string(s.minArgs) + " to " + std::to_string(s.maxArgs);
 }
 
-void checkRule(const Rule& r, const BuiltinCatalog& builtins, std::vector<kb::Diagnostic>& errors) {
+void checkRule(const Rule& r, const BuiltinCatalog& builtins,
+               std::vector<base::Diagnostic>& errors) {
   std::set<std::string> bound;
   struct Pending {
     const Clause* clause;
@@ -126,7 +127,7 @@ void checkRule(const Rule& r, const BuiltinCatalog& builtins, std::vector<kb::Di
 }  // namespace
 
 void checkRules(const RuleSet& rules, const BuiltinCatalog& builtins,
-                std::vector<kb::Diagnostic>& errors) {
+                std::vector<base::Diagnostic>& errors) {
   for (const auto& r : rules.rules) checkRule(r, builtins, errors);
   auto strata = stratify(rules);
   if (strata.cycleThroughRule) {

@@ -2,7 +2,7 @@
 // Semantic checks of resolved rules (internal to rules/).
 #include <vector>
 
-#include "ontoplan/kb/diagnostic.hpp"
+#include "ontoplan/base/diagnostic.hpp"
 #include "ontoplan/rules/ast.hpp"
 #include "ontoplan/rules/builtin_catalog.hpp"
 
@@ -11,6 +11,6 @@ namespace ontoplan::rules {
 /// Appends an error for every unknown builtin, wrong arity, builtin in a head, variable a test
 /// needs but nothing binds, unbound head variable, and negation that is not stratifiable.
 void checkRules(const RuleSet& rules, const BuiltinCatalog& builtins,
-                std::vector<kb::Diagnostic>& errors);
+                std::vector<base::Diagnostic>& errors);
 
 }  // namespace ontoplan::rules

@@ -4,7 +4,7 @@
 #include <set>
 
 #include "checker.hpp"
-#include "ontoplan/kb/diagnostic.hpp"
+#include "ontoplan/base/diagnostic.hpp"
 #include "ontoplan/kb/literal_text.hpp"
 #include "ontoplan/kb/vocabulary.hpp"
 #include "ontoplan/rules/parser.hpp"
@@ -46,7 +46,7 @@ constexpr std::string_view kListActions = R"(
 
 class Resolver {
  public:
-  Resolver(RuleSet& out, std::vector<kb::Diagnostic>& errors, const IncludeReader& includes)
+  Resolver(RuleSet& out, std::vector<base::Diagnostic>& errors, const IncludeReader& includes)
       : out_(out), errors_(errors), includes_(includes) {}
 
   void document(std::string_view text, const std::string& name, const std::string& baseDir,
@@ -66,11 +66,11 @@ class Resolver {
 
  private:
   SourcePos posAt(std::size_t offset) const {
-    auto d = kb::diagnosticAt(name_, text_, offset, "");
+    auto d = base::diagnosticAt(name_, text_, offset, "");
     return {name_, d.line, d.column};
   }
   void error(std::size_t offset, std::string message) {
-    errors_.push_back(kb::diagnosticAt(name_, text_, offset, std::move(message)));
+    errors_.push_back(base::diagnosticAt(name_, text_, offset, std::move(message)));
   }
 
   void directive(const raw::Directive& d, const std::string& baseDir,
@@ -119,8 +119,8 @@ class Resolver {
       text = std::move(*given);
     } else {
       try {
-        text = kb::readFile(path.string());
-      } catch (const kb::InputError& e) {
+        text = base::readFile(path.string());
+      } catch (const base::InputError& e) {
         error(d.iri.offset, "cannot include " + iri + ": " + e.diagnostics().front().message);
         return;
       }
@@ -468,7 +468,7 @@ class Resolver {
   }
 
   RuleSet& out_;
-  std::vector<kb::Diagnostic>& errors_;
+  std::vector<base::Diagnostic>& errors_;
   const IncludeReader& includes_;
   std::string_view text_;
   std::string name_;
@@ -484,19 +484,19 @@ RuleSet parseRuleText(std::string_view text, std::string_view name, const std::s
   out.prefixes = kb::PrefixMap::withStandardPrefixes();
   out.prefixes.set("rb", "http://jena.hpl.hp.com/2003/RuleReasoner#");  // Jena's, predefined
   out.files.emplace_back(name);
-  std::vector<kb::Diagnostic> errors;
+  std::vector<base::Diagnostic> errors;
   std::vector<std::string> stack;
   std::error_code ec;
   auto self = fs::weakly_canonical(fs::path(std::string(name)), ec);
   stack.push_back(ec ? std::string(name) : self.string());
   Resolver(out, errors, includes).document(text, std::string(name), baseDir, stack);
   checkRules(out, builtins, errors);
-  if (!errors.empty()) throw kb::InputError(std::move(errors));
+  if (!errors.empty()) throw base::InputError(std::move(errors));
   return out;
 }
 
 RuleSet parseRuleFile(const std::string& path, const BuiltinCatalog& builtins) {
-  std::string text = kb::readFile(path);
+  std::string text = base::readFile(path);
   auto dir = fs::path(path).parent_path().string();
   return parseRuleText(text, path, dir.empty() ? "." : dir, builtins);
 }

@@ -6,7 +6,7 @@
 #include <set>
 #include <sstream>
 
-#include "ontoplan/kb/diagnostic.hpp"
+#include "ontoplan/base/diagnostic.hpp"
 #include "ontoplan/pddl/writer.hpp"
 
 namespace ontoplan::sim {
@@ -15,7 +15,7 @@ namespace {
 /// Collects every problem of a file with its position.
 struct Checker {
   std::string file;
-  std::vector<kb::Diagnostic> errors;
+  std::vector<base::Diagnostic> errors;
 
   void error(const toml::node& at, std::string message) { error(at.source(), std::move(message)); }
   void error(const toml::source_region& at, std::string message) {
@@ -95,8 +95,8 @@ Scenario parseScenario(std::string_view text, std::string_view file) {
     root = toml::parse(text, file);
   } catch (const toml::parse_error& e) {
     const auto& where = e.source().begin;
-    throw kb::InputError({{std::string(file), static_cast<unsigned>(where.line),
-                           static_cast<unsigned>(where.column), std::string(e.description())}});
+    throw base::InputError({{std::string(file), static_cast<unsigned>(where.line),
+                             static_cast<unsigned>(where.column), std::string(e.description())}});
   }
   Checker c{std::string(file), {}};
   Scenario s;
@@ -217,12 +217,12 @@ Scenario parseScenario(std::string_view text, std::string_view file) {
                         "the mission needs exactly two [[vehicle]] entries (one lights while "
                         "the other observes); found " +
                             std::to_string(s.vehicles.size())});
-  if (!c.errors.empty()) throw kb::InputError(std::move(c.errors));
+  if (!c.errors.empty()) throw base::InputError(std::move(c.errors));
   return s;
 }
 
 Scenario loadScenario(const std::string& path) {
-  return parseScenario(kb::readFile(path), path);
+  return parseScenario(base::readFile(path), path);
 }
 
 std::string_view defaultScenarioText() {

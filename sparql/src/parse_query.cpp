@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cctype>
 
-#include "ontoplan/kb/diagnostic.hpp"
+#include "ontoplan/base/diagnostic.hpp"
 #include "ontoplan/kb/iri.hpp"
 #include "ontoplan/kb/vocabulary.hpp"
 #include "ontoplan/sparql/parser.hpp"

@@ -2,7 +2,7 @@
 // DELETE/INSERT ... WHERE, LOAD, CLEAR, DROP, CREATE, ADD, MOVE, COPY, separated by ';'.
 #include <cctype>
 
-#include "ontoplan/kb/diagnostic.hpp"
+#include "ontoplan/base/diagnostic.hpp"
 #include "parser_impl.hpp"
 
 namespace ontoplan::sparql {

@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "lexer.hpp"
-#include "ontoplan/kb/diagnostic.hpp"
+#include "ontoplan/base/diagnostic.hpp"
 #include "ontoplan/kb/prefix_map.hpp"
 #include "ontoplan/sparql/ast.hpp"
 #include "ontoplan/sparql/update.hpp"
@@ -16,7 +16,7 @@
 namespace ontoplan::sparql::detail {
 
 /// Thrown inside the parser with the offending token's offset; parseQuery turns it into a
-/// kb::InputError at line and column.
+/// base::InputError at line and column.
 struct ParseError {
   std::size_t offset;
   std::string message;
@@ -127,19 +127,20 @@ class Parser {
 };
 
 /// Tokenizes `text` and runs `read` (Parser::query or Parser::update) on a parser of it; an
-/// error of either becomes a kb::InputError at source:line:column.
+/// error of either becomes a base::InputError at source:line:column.
 template <typename Read>
 auto parseText(std::string_view text, const kb::PrefixMap& prefixes, std::string_view source,
                std::string base, Read read) {
   std::size_t errorOffset = 0;
   std::string error;
   auto tokens = tokenize(text, errorOffset, error);
-  if (!error.empty()) throw kb::InputError({kb::diagnosticAt(source, text, errorOffset, error)});
+  if (!error.empty())
+    throw base::InputError({base::diagnosticAt(source, text, errorOffset, error)});
   try {
     Parser parser(std::move(tokens), prefixes, std::move(base));
     return (parser.*read)();
   } catch (const ParseError& e) {
-    throw kb::InputError({kb::diagnosticAt(source, text, e.offset, e.message)});
+    throw base::InputError({base::diagnosticAt(source, text, e.offset, e.message)});
   }
 }
 

@@ -6,7 +6,7 @@
 #include <stdexcept>
 
 #include "evaluator.hpp"
-#include "ontoplan/kb/diagnostic.hpp"
+#include "ontoplan/base/diagnostic.hpp"
 #include "ontoplan/kb/rdf_io.hpp"
 
 namespace ontoplan::sparql {
@@ -116,7 +116,7 @@ UpdateStats applyUpdate(kb::Store& store, const UpdateRequest& request) {
       }
       try {
         kb::loadFile(store, kb::pathOfFileIri(op.iri));
-      } catch (const kb::InputError&) {
+      } catch (const base::InputError&) {
         if (!op.silent) throw;
       }
       continue;

@@ -3,12 +3,13 @@
 // the code under test), and each malformed escape reported at its backslash.
 #include <gtest/gtest.h>
 
-#include "ontoplan/kb/diagnostic.hpp"
+#include "ontoplan/base/diagnostic.hpp"
 #include "ontoplan/kb/literal_text.hpp"
 #include "ontoplan/kb/pattern_parser.hpp"
 #include "ontoplan/kb/vocabulary.hpp"
 
 using namespace ontoplan::kb;
+using namespace ontoplan::base;
 
 namespace {
 

@@ -4,11 +4,12 @@
 #include <random>
 #include <set>
 
-#include "ontoplan/kb/diagnostic.hpp"
+#include "ontoplan/base/diagnostic.hpp"
 #include "ontoplan/kb/pattern_parser.hpp"
 #include "ontoplan/kb/query.hpp"
 
 using namespace ontoplan::kb;
+using namespace ontoplan::base;
 
 namespace {
 

@@ -5,10 +5,11 @@
 #include <set>
 #include <sstream>
 
-#include "ontoplan/kb/diagnostic.hpp"
+#include "ontoplan/base/diagnostic.hpp"
 #include "ontoplan/kb/rdf_io.hpp"
 
 using namespace ontoplan::kb;
+using namespace ontoplan::base;
 
 namespace {
 

@@ -12,11 +12,12 @@
 #include <set>
 #include <sstream>
 
-#include "ontoplan/kb/diagnostic.hpp"
+#include "ontoplan/base/diagnostic.hpp"
 #include "ontoplan/kb/rdf_io.hpp"
 #include "ontoplan/kb/vocabulary.hpp"
 
 using namespace ontoplan::kb;
+using namespace ontoplan::base;
 namespace fs = std::filesystem;
 
 namespace {

@@ -15,7 +15,7 @@
 #include <random>
 #include <sstream>
 
-#include "ontoplan/kb/diagnostic.hpp"
+#include "ontoplan/base/diagnostic.hpp"
 #include "ontoplan/kb/rdf_io.hpp"
 #include "ontoplan/kb/sqlite_store.hpp"
 #include "ontoplan/knowledge/knowledge_base.hpp"
@@ -140,7 +140,7 @@ TEST(KnowledgeBase, RulesAreKeptWithTheDataAndMaintainedByEveryChange) {
     base.addRuleFile(dir.file("main.rules"));
     add(base, ex("b"), ex("p"), ex("c"));
     EXPECT_TRUE(has(base.store(), ex("a"), ex("p"), ex("c")));
-    EXPECT_THROW(base.addRuleFile(dir.file("main.rules")), kb::InputError);
+    EXPECT_THROW(base.addRuleFile(dir.file("main.rules")), base::InputError);
   }
   fs::remove(dir.file("inc.rules"));  // the database holds its text
   knowledge::KnowledgeBase reopened(db);
@@ -184,7 +184,7 @@ TEST(KnowledgeBase, AChangeStoppedByALimitLeavesEverythingAsItWas) {
   EXPECT_EQ(ntriples(reopened.store()), before);
   // The memory limit likewise (this process holds more than 1 MB already).
   knowledge::KnowledgeBase small(db, {.reasoning = {.maxDerived = 1000, .memoryLimitMB = 1}});
-  EXPECT_THROW(small.addRuleFile(dir.file("chain.rules")), kb::InputError);  // loaded already
+  EXPECT_THROW(small.addRuleFile(dir.file("chain.rules")), base::InputError);  // loaded already
   EXPECT_THROW(add(small, ex("u"), ex("next"), ex("v")), reasoner::MemoryLimitExceeded);
   EXPECT_EQ(ntriples(small.store()), before);
   knowledge::KnowledgeBase third(db);

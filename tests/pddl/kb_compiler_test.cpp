@@ -1,6 +1,6 @@
 #include <gtest/gtest.h>
 
-#include "ontoplan/kb/diagnostic.hpp"
+#include "ontoplan/base/diagnostic.hpp"
 #include "ontoplan/kb/rdf_io.hpp"
 #include "ontoplan/pddl/kb_compiler.hpp"
 #include "ontoplan/pddl/parser.hpp"
@@ -25,7 +25,7 @@ std::vector<std::string> mappingErrors(const std::string& text) {
   Domain d = auvDomain();
   try {
     parseMapping(text, d, "m.map");
-  } catch (const kb::InputError& e) {
+  } catch (const base::InputError& e) {
     std::vector<std::string> out;
     for (const auto& x : e.diagnostics()) out.push_back(x.format());
     return out;
@@ -44,7 +44,7 @@ TEST(KbCompiler, GoldenProblemFromTheAuvOntology) {
   reasoner::Reasoner r(store, rules::parseRuleFile(kSource + "/rules/auv/mission.rules"));
   r.materialize();
   auto compiled = compileProblem(store, d, m, "mission");
-  EXPECT_EQ(compiled.text, kb::readFile(kPddlData + "auv_scene.problem.golden"));
+  EXPECT_EQ(compiled.text, base::readFile(kPddlData + "auv_scene.problem.golden"));
   // The pillar replaced its inspection points as a goal; the other circle's points remain.
   ASSERT_TRUE(compiled.problem.goal);
   EXPECT_EQ(compiled.problem.goal->children.size(), 5u);

@@ -2,7 +2,7 @@
 
 #include <filesystem>
 
-#include "ontoplan/kb/diagnostic.hpp"
+#include "ontoplan/base/diagnostic.hpp"
 #include "ontoplan/pddl/check.hpp"
 #include "ontoplan/pddl/parser.hpp"
 #include "ontoplan/pddl/writer.hpp"
@@ -27,7 +27,7 @@ std::vector<std::string> errorsOf(const std::string& domainText,
   try {
     Domain d = parseDomain(domainText, "d.pddl");
     if (!problemText.empty()) parseProblem(problemText, d, "p.pddl");
-  } catch (const kb::InputError& e) {
+  } catch (const base::InputError& e) {
     for (const auto& x : e.diagnostics()) out.push_back(x.format());
   }
   return out;
@@ -296,7 +296,7 @@ TEST(PddlConformance, IpcAndPandoraFilesLoadAndRoundTrip) {
         std::string once = writeProblem(pr);
         EXPECT_EQ(writeProblem(parseProblem(once, d, "written")), once) << p;
       }
-    } catch (const kb::InputError& e) {
+    } catch (const base::InputError& e) {
       ADD_FAILURE() << e.diagnostics()[0].format();
     }
   };

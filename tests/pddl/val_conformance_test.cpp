@@ -9,7 +9,7 @@
 #include <map>
 #include <sstream>
 
-#include "ontoplan/kb/diagnostic.hpp"
+#include "ontoplan/base/diagnostic.hpp"
 #include "ontoplan/pddl/parser.hpp"
 #include "ontoplan/pddl/validator.hpp"
 
@@ -69,7 +69,7 @@ TEST(ValConformance, AgreesWithValOnTheSharedCorpus) {
                         {.tolerance = 0.001});
       valid = r.valid;
       why = r.error;
-    } catch (const kb::InputError& e) {
+    } catch (const base::InputError& e) {
       why = e.what();
     }
     if (valid == c.valid) {

@@ -2,7 +2,7 @@
 
 #include <filesystem>
 
-#include "ontoplan/kb/diagnostic.hpp"
+#include "ontoplan/base/diagnostic.hpp"
 #include "ontoplan/pddl/parser.hpp"
 #include "ontoplan/pddl/plan.hpp"
 #include "ontoplan/pddl/validator.hpp"
@@ -216,7 +216,7 @@ TEST(PlanFile, ReadsAndWritesTheFormatPlannersUse) {
   try {
     parsePlan("0.000 (a)\nx: (b)\n1: (c\n2: (d) [-1]\n", "p.plan");
     FAIL();
-  } catch (const kb::InputError& e) {
+  } catch (const base::InputError& e) {
     ASSERT_EQ(e.diagnostics().size(), 4u);
     EXPECT_EQ(e.diagnostics()[0].format(), "p.plan:1:7: expected ':' after the start time");
     EXPECT_EQ(e.diagnostics()[1].format(), "p.plan:2:1: expected a start time");
@@ -230,7 +230,7 @@ TEST(PlanFile, RefusesTimesAndDurationsThatAreNotFiniteNumbers) {
   try {
     parsePlan("inf: (a x) [1]\n0: (a x) [nan]\n0: (b) [infinity]\n1e400: (c)\n", "p.plan");
     FAIL();
-  } catch (const kb::InputError& e) {
+  } catch (const base::InputError& e) {
     ASSERT_EQ(e.diagnostics().size(), 4u);
     EXPECT_EQ(e.diagnostics()[0].format(),
               "p.plan:1:1: a start time must be a finite number, not 'inf'");
@@ -250,7 +250,7 @@ TEST(PlanFile, LastPlanOfAPlannerLog) {
   ASSERT_EQ(p.steps.size(), 2u);
   EXPECT_EQ(p.steps[0].action, "b");
   EXPECT_EQ(p.steps[1].line, 9u);
-  EXPECT_THROW(parseLastPlanInLog("no plan here\n"), kb::InputError);
+  EXPECT_THROW(parseLastPlanInLog("no plan here\n"), base::InputError);
 }
 
 // The PANDORA project's own mission problem and POPF's plan for it, from the planner's log.
@@ -262,7 +262,7 @@ TEST(PddlConformance, PandoraMissionPlanReadsAnUndefinedFluent) {
   if (!std::filesystem::exists(dir)) GTEST_SKIP() << "no " << dir;
   Domain d = parseDomainFile(dir + "pandora_domain_persistent.pddl");
   Problem p = parseProblemFile(dir + "pandora_problem_Mission0.pddl", d);
-  Plan plan = parseLastPlanInLog(kb::readFile(dir + "plan_Mission0.pddl"), "plan_Mission0.pddl");
+  Plan plan = parseLastPlanInLog(base::readFile(dir + "plan_Mission0.pddl"), "plan_Mission0.pddl");
   auto r = validate(d, p, plan);
   EXPECT_FALSE(r.valid);
   EXPECT_EQ(r.error, "time 198.716: (valve_goal valve_000) has no value");

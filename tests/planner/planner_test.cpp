@@ -5,7 +5,7 @@
 #include <map>
 #include <thread>
 
-#include "ontoplan/kb/diagnostic.hpp"
+#include "ontoplan/base/diagnostic.hpp"
 #include "ontoplan/pddl/parser.hpp"
 #include "ontoplan/pddl/validator.hpp"
 #include "ontoplan/planner/grounder.hpp"
@@ -270,7 +270,7 @@ TEST(Planner, RejectsConditionalEffectsByNameWithTheirPosition) {
   try {
     planner::plan(d, p);
     FAIL() << "no error";
-  } catch (const kb::InputError& e) {
+  } catch (const base::InputError& e) {
     ASSERT_EQ(e.diagnostics().size(), 1u);
     EXPECT_NE(e.diagnostics()[0].message.find("conditional effects (when)"), std::string::npos);
     EXPECT_EQ(e.diagnostics()[0].line, 7u);
@@ -397,7 +397,7 @@ namespace {
 // validation (a durative action must last a positive time).
 TEST(Planner, NeverSchedulesADurativeActionOfZeroDuration) {
   std::string text =
-      kb::readFile(std::string(ONTOPLAN_TEST_DATA) + "/fuzz/planner_zero_duration.txt");
+      base::readFile(std::string(ONTOPLAN_TEST_DATA) + "/fuzz/planner_zero_duration.txt");
   auto cut = text.find("\n----\n");
   ASSERT_NE(cut, std::string::npos);
   auto d = pddl::parseDomain(text.substr(0, cut), "d.pddl");

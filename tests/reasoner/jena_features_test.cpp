@@ -248,7 +248,7 @@ TEST(JenaBuiltins, RefusedBuiltinsSayWhyWithTheirPosition) {
     try {
       rules::parseRuleText(text, "t.rules");
       ADD_FAILURE() << name << " was accepted";
-    } catch (const kb::InputError& e) {
+    } catch (const base::InputError& e) {
       std::string msg = e.diagnostics().front().format();
       EXPECT_EQ(msg.rfind("t.rules:2:21: Jena's builtin ", 0), 0u) << msg;
       EXPECT_NE(msg.find("is refused: "), std::string::npos) << msg;

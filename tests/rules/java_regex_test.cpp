@@ -4,7 +4,7 @@
 
 #include <gtest/gtest.h>
 
-#include "ontoplan/kb/diagnostic.hpp"
+#include "ontoplan/base/diagnostic.hpp"
 #include "ontoplan/kb/store.hpp"
 #include "ontoplan/reasoner/reasoner.hpp"
 #include "ontoplan/rules/parser.hpp"
@@ -45,7 +45,7 @@ TEST(JavaRegex, ARuleWithAnInvalidConstantPatternIsRefusedWithItsPosition) {
         "[r: (?x <http://ex.org/name> ?n) regex(?n, 'pillar-[') -> (?x <http://ex.org/p> 'y')]\n",
         "bad.rules");
     FAIL();
-  } catch (const kb::InputError& e) {
+  } catch (const base::InputError& e) {
     ASSERT_EQ(e.diagnostics().size(), 1u);
     EXPECT_EQ(e.diagnostics()[0].format(),
               "bad.rules:1:44: invalid regular expression (at character 8 of the pattern): "

@@ -36,7 +36,7 @@ TEST(RuleParser, EveryErrorKindWithItsPosition) {
   try {
     rules::parseRuleFile(kDir + "/errors.rules");
     FAIL();
-  } catch (const kb::InputError& e) {
+  } catch (const base::InputError& e) {
     std::vector<std::string> got;
     for (const auto& d : e.diagnostics()) got.push_back(d.format());
     std::string f = kDir + "/errors.rules";
@@ -61,7 +61,7 @@ TEST(RuleParser, CyclicIncludeIsAnError) {
   try {
     rules::parseRuleFile(kDir + "/cycle_a.rules");
     FAIL();
-  } catch (const kb::InputError& e) {
+  } catch (const base::InputError& e) {
     ASSERT_EQ(e.diagnostics().size(), 1u) << e.what();
     EXPECT_NE(e.diagnostics()[0].message.find("cyclic @include"), std::string::npos);
     EXPECT_EQ(e.diagnostics()[0].line, 1u);
@@ -69,15 +69,15 @@ TEST(RuleParser, CyclicIncludeIsAnError) {
 }
 
 TEST(RuleParser, MissingIncludeAndEmptyAndGarbage) {
-  EXPECT_THROW(rules::parseRuleText("@include <nope.rules>.", "x.rules"), kb::InputError);
+  EXPECT_THROW(rules::parseRuleText("@include <nope.rules>.", "x.rules"), base::InputError);
   EXPECT_TRUE(rules::parseRuleText("", "empty.rules").rules.empty());
   EXPECT_TRUE(rules::parseRuleText("# only a comment\n", "c.rules").rules.empty());
   EXPECT_THROW(rules::parseRuleText("\x7f"
                                     "ELF\x01\x02 garbage ]]] [[[",
                                     "bin.rules"),
-               kb::InputError);
+               base::InputError);
   EXPECT_THROW(rules::parseRuleText("[r: (?a <http://p> ?b) -> (?a <http://q> ?b)", "t.rules"),
-               kb::InputError);
+               base::InputError);
 }
 
 TEST(Stratification, NegationRunsAfterWhatItNegates) {
@@ -113,7 +113,7 @@ TEST(Stratification, TypesWithAConstantClassAreSeparateRelations) {
 [done: (?x rdf:type ?t) -> (?x ex:done 1)]
 )",
                                     "s.rules"),
-               kb::InputError);
+               base::InputError);
 }
 
 // A rule file's strings read the escapes Turtle and SPARQL read. (Jena 4.5 keeps the letter of
@@ -131,7 +131,7 @@ TEST(RuleParser, StringsReadEveryEscapeAndRefuseUnknownOnes) {
   try {
     rules::parseRuleText("[r: (?a <http://p> ?b)\n  -> (?a <http://q> 'x\\qy')]", "s.rules");
     FAIL() << "expected an error";
-  } catch (const kb::InputError& e) {
+  } catch (const base::InputError& e) {
     ASSERT_EQ(e.diagnostics().size(), 1u) << e.what();
     EXPECT_EQ(e.diagnostics()[0].format().rfind("s.rules:2:23: unknown escape \\q", 0), 0u)
         << e.diagnostics()[0].format();

@@ -3,15 +3,15 @@
 
 #include <gtest/gtest.h>
 
-#include "ontoplan/kb/diagnostic.hpp"
+#include "ontoplan/base/diagnostic.hpp"
 
 namespace ontoplan::sim {
 namespace {
 
-std::vector<kb::Diagnostic> errorsOf(std::string_view text) {
+std::vector<base::Diagnostic> errorsOf(std::string_view text) {
   try {
     parseScenario(text, "s.toml");
-  } catch (const kb::InputError& e) {
+  } catch (const base::InputError& e) {
     return e.diagnostics();
   }
   return {};

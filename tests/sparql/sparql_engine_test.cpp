@@ -132,13 +132,13 @@ TEST_F(Sparql, ErrorsHaveTheirPosition) {
   try {
     sparql::parseQuery("SELECT ?x WHERE {\n  ?x zz:p ?y }", store_.prefixes(), "q.rq");
     FAIL();
-  } catch (const kb::InputError& e) {
+  } catch (const base::InputError& e) {
     EXPECT_EQ(e.diagnostics().front().format(), "q.rq:2:6: unknown prefix 'zz:'");
   }
   try {
     sparql::parseQuery("SELECT ?x WHERE { ?x ?p ?y } GROUP", store_.prefixes(), "q.rq");
     FAIL();
-  } catch (const kb::InputError& e) {
+  } catch (const base::InputError& e) {
     EXPECT_EQ(e.diagnostics().front().format(),
               "q.rq:1:35: expected BY, found the end of the query");
   }

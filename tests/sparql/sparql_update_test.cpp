@@ -4,7 +4,7 @@
 
 #include <set>
 
-#include "ontoplan/kb/diagnostic.hpp"
+#include "ontoplan/base/diagnostic.hpp"
 #include "ontoplan/kb/rdf_io.hpp"
 #include "ontoplan/knowledge/knowledge_base.hpp"
 #include "ontoplan/sparql/update.hpp"
@@ -66,7 +66,7 @@ TEST(SparqlUpdate, ErrorsAndRefusals) {
   try {
     sparql::parseUpdate(kPrefix + "INSERT DATA { ex:a ex:p ?x }", store.prefixes(), "u.ru");
     FAIL();
-  } catch (const kb::InputError& e) {
+  } catch (const base::InputError& e) {
     EXPECT_EQ(e.diagnostics().front().format(),
               "u.ru:2:1: INSERT DATA may not hold variables (?x)");
   }

@@ -12,7 +12,7 @@
 #include <set>
 #include <sstream>
 
-#include "ontoplan/kb/diagnostic.hpp"
+#include "ontoplan/base/diagnostic.hpp"
 #include "ontoplan/kb/rdf_io.hpp"
 #include "ontoplan/kb/vocabulary.hpp"
 #include "ontoplan/sparql/evaluate.hpp"
@@ -201,7 +201,7 @@ Outcome runEvaluation(const Entry& e) {
   kb::Store store;
   loadAll(store, e.data);
   sparql::Query q =
-      sparql::parseQuery(kb::readFile(e.query), store.prefixes(), e.query, kb::fileIri(e.query));
+      sparql::parseQuery(base::readFile(e.query), store.prefixes(), e.query, kb::fileIri(e.query));
   sparql::QueryResult got = sparql::runQuery(store, q);
   std::string ext = fs::path(e.result).extension().string();
   if (got.form == sparql::Query::Form::Construct || got.form == sparql::Query::Form::Describe) {
@@ -219,11 +219,11 @@ Outcome runEvaluation(const Entry& e) {
   }
   std::optional<test::ExpectedResult> want;
   if (ext == ".srx")
-    want = test::readSrx(kb::readFile(e.result));
+    want = test::readSrx(base::readFile(e.result));
   else if (ext == ".srj")
-    want = test::readSrj(kb::readFile(e.result));
+    want = test::readSrj(base::readFile(e.result));
   else if (ext == ".tsv")
-    want = test::readTsv(kb::readFile(e.result));
+    want = test::readTsv(base::readFile(e.result));
   else if (ext == ".ttl" || ext == ".rdf" || ext == ".nt")
     want = readRdfResult(e.result);
   if (!want) return {false, "cannot read the expected result " + e.result};
@@ -260,7 +260,7 @@ Outcome runUpdate(const Entry& e) {
   kb::Store store;
   loadAll(store, e.data);
   auto request =
-      sparql::parseUpdate(kb::readFile(e.query), store.prefixes(), e.query, kb::fileIri(e.query));
+      sparql::parseUpdate(base::readFile(e.query), store.prefixes(), e.query, kb::fileIri(e.query));
   sparql::applyUpdate(store, request);
   kb::Store expected;
   loadAll(expected, e.resultData);
@@ -275,7 +275,7 @@ Outcome runCsv(const Entry& e) {
   kb::Store store;
   loadAll(store, e.data);
   auto q =
-      sparql::parseQuery(kb::readFile(e.query), store.prefixes(), e.query, kb::fileIri(e.query));
+      sparql::parseQuery(base::readFile(e.query), store.prefixes(), e.query, kb::fileIri(e.query));
   std::ostringstream out;
   sparql::writeResult(sparql::runQuery(store, q), sparql::ResultFormat::Csv, out);
   auto lines = [](const std::string& text) {
@@ -299,7 +299,7 @@ Outcome runCsv(const Entry& e) {
     }
     return rows;
   };
-  auto got = lines(out.str()), want = lines(kb::readFile(e.result));
+  auto got = lines(out.str()), want = lines(base::readFile(e.result));
   if (got.empty() || want.empty() || got[0] != want[0]) return {false, "a different header"};
   std::multiset<std::string> a(got.begin() + 1, got.end()), b(want.begin() + 1, want.end());
   if (a == b) return {true, {}};
@@ -309,13 +309,13 @@ Outcome runCsv(const Entry& e) {
 Outcome runOne(const Entry& e) {
   try {
     if (e.type == "PositiveUpdateSyntaxTest11") {
-      sparql::parseUpdate(kb::readFile(e.query), {}, e.query, kb::fileIri(e.query));
+      sparql::parseUpdate(base::readFile(e.query), {}, e.query, kb::fileIri(e.query));
       return {true, {}};
     }
     if (e.type == "NegativeUpdateSyntaxTest11") {
       try {
-        sparql::parseUpdate(kb::readFile(e.query), {}, e.query, kb::fileIri(e.query));
-      } catch (const kb::InputError&) {
+        sparql::parseUpdate(base::readFile(e.query), {}, e.query, kb::fileIri(e.query));
+      } catch (const base::InputError&) {
         return {true, {}};
       }
       return {false, "accepted an update the grammar refuses"};
@@ -323,20 +323,20 @@ Outcome runOne(const Entry& e) {
     if (e.type == "UpdateEvaluationTest") return runUpdate(e);
     if (e.type == "CSVResultFormatTest") return runCsv(e);
     if (e.type == "PositiveSyntaxTest" || e.type == "PositiveSyntaxTest11") {
-      sparql::parseQuery(kb::readFile(e.query), {}, e.query, kb::fileIri(e.query));
+      sparql::parseQuery(base::readFile(e.query), {}, e.query, kb::fileIri(e.query));
       return {true, {}};
     }
     if (e.type == "NegativeSyntaxTest" || e.type == "NegativeSyntaxTest11") {
       try {
-        sparql::parseQuery(kb::readFile(e.query), {}, e.query, kb::fileIri(e.query));
-      } catch (const kb::InputError&) {
+        sparql::parseQuery(base::readFile(e.query), {}, e.query, kb::fileIri(e.query));
+      } catch (const base::InputError&) {
         return {true, {}};
       }
       return {false, "accepted a query the grammar refuses"};
     }
     if (e.type == "QueryEvaluationTest") return runEvaluation(e);
     return {false, "unknown test type " + e.type};
-  } catch (const kb::InputError& err) {
+  } catch (const base::InputError& err) {
     return {false, err.what()};
   } catch (const std::exception& err) {
     return {false, std::string("error: ") + err.what()};

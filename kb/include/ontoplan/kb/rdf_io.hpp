@@ -30,10 +30,10 @@ class RdfLoader {
                std::string base = {});
   /// Triples parsed so far (before de-duplication).
   std::size_t parsed() const { return triples_.size(); }
-  const std::vector<Diagnostic>& diagnostics() const { return errors_; }
+  const std::vector<base::Diagnostic>& diagnostics() const { return errors_; }
   /// What loads but is worth knowing: a literal whose lexical form is not one of its XSD
   /// datatype's ("abc"^^xsd:integer), kept exactly as written.
-  const std::vector<Diagnostic>& warnings() const { return warnings_; }
+  const std::vector<base::Diagnostic>& warnings() const { return warnings_; }
   /// Commits; returns the change (triples really added).
   ChangeEvent commit();
 
@@ -45,7 +45,7 @@ class RdfLoader {
   std::size_t mark_;
   std::vector<Triple> triples_;
   PrefixMap prefixes_;
-  std::vector<Diagnostic> errors_, warnings_;
+  std::vector<base::Diagnostic> errors_, warnings_;
   std::size_t documents_ = 0;
   bool done_ = false;
 };

@@ -4,7 +4,7 @@
 #include <string_view>
 #include <vector>
 
-#include "ontoplan/kb/diagnostic.hpp"
+#include "ontoplan/base/diagnostic.hpp"
 #include "ontoplan/kb/dictionary.hpp"
 #include "ontoplan/kb/prefix_map.hpp"
 #include "ontoplan/kb/triple.hpp"
@@ -29,20 +29,20 @@ struct ParseTarget {
 
 /// Parses N-Triples `text`. Interns terms and appends triples to the target; returns the
 /// diagnostics (empty on success). Reports up to `maxErrors` errors, one per bad line.
-std::vector<Diagnostic> parseNTriples(std::string_view text, std::string_view fileName,
-                                      ParseTarget target, std::size_t maxErrors = 20);
+std::vector<base::Diagnostic> parseNTriples(std::string_view text, std::string_view fileName,
+                                            ParseTarget target, std::size_t maxErrors = 20);
 
 /// Parses Turtle 1.1 `text` with serd (prefixes, base, `a`, `;`, `,`, collections, blank nodes,
 /// typed and language literals); with `syntax` NQuads or TriG, those (default graph only).
 /// Same contract as parseNTriples.
-std::vector<Diagnostic> parseTurtle(std::string_view text, std::string_view fileName,
-                                    ParseTarget target, std::size_t maxErrors = 20,
-                                    RdfSyntax syntax = RdfSyntax::Turtle);
+std::vector<base::Diagnostic> parseTurtle(std::string_view text, std::string_view fileName,
+                                          ParseTarget target, std::size_t maxErrors = 20,
+                                          RdfSyntax syntax = RdfSyntax::Turtle);
 
 /// Parses RDF/XML `text` with raptor2 (what Protégé saves: rdf:RDF, rdf:Description, typed
 /// nodes, rdf:parseType, xml:base, xml:lang). External entities and network access are off.
 /// Same contract as parseNTriples; errors carry raptor's line and column.
-std::vector<Diagnostic> parseRdfXml(std::string_view text, std::string_view fileName,
-                                    ParseTarget target, std::size_t maxErrors = 20);
+std::vector<base::Diagnostic> parseRdfXml(std::string_view text, std::string_view fileName,
+                                          ParseTarget target, std::size_t maxErrors = 20);
 
 }  // namespace ontoplan::kb

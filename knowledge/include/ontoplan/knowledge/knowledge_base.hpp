@@ -58,7 +58,7 @@ class KnowledgeBase {
   /// needs in the store it is given each time (not keep term ids from an earlier run).
   void change(const std::function<void(kb::Store&)>& fn);
   /// Adds a rule file (and the files it includes with `@include`) to the rules in force and derives
-  /// what they conclude: one change. Throws kb::InputError for a file that does not read, or that
+  /// what they conclude: one change. Throws base::InputError for a file that does not read, or that
   /// is already loaded.
   void addRuleFile(const std::string& path);
   /// Takes every rule away (and so every derived triple): one change.

@@ -44,7 +44,7 @@ struct KbMapping {
 
 /// Parses and checks a mapping against its domain: unknown keywords, predicates, functions and
 /// types, wrong arity, template variables the pattern does not bind, malformed patterns; all
-/// reported at once as kb::InputError with file:line:column.
+/// reported at once as base::InputError with file:line:column.
 KbMapping parseMapping(std::string_view text, const Domain& domain,
                        std::string_view file = "<mapping>");
 KbMapping parseMappingFile(const std::string& path, const Domain& domain);

@@ -12,7 +12,7 @@ namespace ontoplan::pddl {
 /// :quantified-preconditions :conditional-effects :numeric-fluents :fluents :durative-actions
 /// :duration-inequalities :timed-initial-literals :adl; anything else (:derived, :constraints,
 /// preferences, continuous effects...) is rejected by name. Names are lower-cased. Every
-/// problem is reported at once as a kb::InputError with file:line:column, including the
+/// problem is reported at once as a base::InputError with file:line:column, including the
 /// checks of check.hpp.
 Domain parseDomain(std::string_view text, std::string_view file = "<domain>");
 Domain parseDomainFile(const std::string& path);

@@ -23,7 +23,7 @@ struct Plan {
 };
 
 /// Reads a plan. Lines: `0.000: (do_hover_fast auv1 wp1 wp2) [7.170]`; `;` starts a comment;
-/// blank lines are skipped. Throws kb::InputError listing every malformed line.
+/// blank lines are skipped. Throws base::InputError listing every malformed line.
 Plan parsePlan(std::string_view text, std::string_view file = "<plan>");
 Plan parsePlanFile(const std::string& path);
 
@@ -33,7 +33,7 @@ Plan parsePlanFile(const std::string& path);
 /// ranges [begin, end).
 std::vector<std::pair<std::size_t, std::size_t>> planBlocksInLog(std::string_view log);
 /// Plan `n` of the log (1 the first; 0 the last). Line numbers stay those of the log. Throws
-/// kb::InputError when the log holds no plan, or fewer than n.
+/// base::InputError when the log holds no plan, or fewer than n.
 Plan parsePlanInLog(std::string_view log, std::string_view file, std::size_t n);
 /// The last plan in a planner's log.
 Plan parseLastPlanInLog(std::string_view log, std::string_view file = "<log>");

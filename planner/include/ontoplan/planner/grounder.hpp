@@ -27,7 +27,7 @@ struct GroundingResult {
 /// ignored), folds static predicates and fluents into constants, expands quantifiers and
 /// splits disjunctive conditions into one ground action per disjunct. A feature the planner
 /// does not support (conditional effects, a duration that feeds a numeric effect, a
-/// disjunctive goal) is rejected by name with its position: throws kb::InputError.
+/// disjunctive goal) is rejected by name with its position: throws base::InputError.
 /// `stop` bounds it (its time limit counted from the call, its memory limit, cancellation):
 /// a big problem under a small limit stops with GroundingResult::stopped set.
 GroundingResult ground(const pddl::Domain& domain, const pddl::Problem& problem,

@@ -104,7 +104,7 @@ struct PlanResult {
 /// Plans for a checked domain and problem. Every plan it returns or reports has passed
 /// pddl::validate; one that does not is a planner bug: it is discarded, counted
 /// (stats.invalidPlans) and the first is kept in PlanResult::invalidPlan.
-/// Throws kb::InputError for a feature the planner does not support, naming it.
+/// Throws base::InputError for a feature the planner does not support, naming it.
 PlanResult plan(const pddl::Domain& domain, const pddl::Problem& problem,
                 const PlannerOptions& options = {});
 

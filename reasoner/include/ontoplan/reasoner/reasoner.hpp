@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "ontoplan/kb/memory.hpp"
+#include "ontoplan/base/memory.hpp"
 #include "ontoplan/kb/store.hpp"
 #include "ontoplan/reasoner/builtins.hpp"
 #include "ontoplan/rules/ast.hpp"
@@ -19,7 +19,7 @@ struct ReasonerOptions {
   std::size_t maxDerived = 20'000'000;
   /// Stops reasoning with MemoryLimitExceeded once the process holds this many MB (a rule that
   /// doubles a string with strConcat passes any count of triples); 0: no limit.
-  std::size_t memoryLimitMB = kb::defaultMemoryLimitMB();
+  std::size_t memoryLimitMB = base::defaultMemoryLimitMB();
   /// Set from elsewhere (another thread, a signal handler) to stop reasoning with
   /// ReasoningInterrupted.
   const std::atomic<bool>* interrupt = nullptr;

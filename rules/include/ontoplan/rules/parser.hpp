@@ -5,7 +5,7 @@
 #include <string>
 #include <string_view>
 
-#include "ontoplan/kb/diagnostic.hpp"
+#include "ontoplan/base/diagnostic.hpp"
 #include "ontoplan/rules/ast.hpp"
 #include "ontoplan/rules/builtin_catalog.hpp"
 
@@ -18,7 +18,7 @@ namespace ontoplan::rules {
 /// `"v"^^xsd:double` or tagged `"t"@en`, numbers, `true`/`false`, functors `f(?a, 'x')` as
 /// objects. An include of the names RDFS, OWL, OWLMicro and OWLMini reads rules/std/. The
 /// rules are then checked (unknown builtins, wrong arity, unbound head variables, variables a test
-/// uses but nothing binds, negation that is not stratifiable). Throws kb::InputError with every
+/// uses but nothing binds, negation that is not stratifiable). Throws base::InputError with every
 /// error of every file, each as file:line:column: message.
 RuleSet parseRuleFile(const std::string& path,
                       const BuiltinCatalog& builtins = BuiltinCatalog::standard());

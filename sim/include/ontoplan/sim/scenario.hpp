@@ -56,7 +56,7 @@ struct Scenario {
   std::vector<VehicleSpec> vehicles;
 };
 
-/// Parses a scenario; throws kb::InputError with file:line:column for malformed TOML, unknown
+/// Parses a scenario; throws base::InputError with file:line:column for malformed TOML, unknown
 /// keys, wrong types, out-of-range values and missing vehicles, all at once.
 Scenario parseScenario(std::string_view text, std::string_view file = "<scenario>");
 Scenario loadScenario(const std::string& path);

@@ -10,7 +10,7 @@ namespace ontoplan::sparql {
 
 /// Parses a SPARQL 1.1 query (SELECT, CONSTRUCT, ASK, DESCRIBE). `prefixes` are known in
 /// advance (the store's); PREFIX and BASE in the text add to them. Relative IRIs resolve
-/// against `base` (none: a relative IRI is an error). Throws kb::InputError with
+/// against `base` (none: a relative IRI is an error). Throws base::InputError with
 /// source:line:column. Refused by name: FROM, GRAPH and SERVICE (one default graph only).
 Query parseQuery(std::string_view text, const kb::PrefixMap& prefixes,
                  std::string_view source = "<query>", std::string base = {});

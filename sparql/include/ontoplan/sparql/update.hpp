@@ -39,7 +39,7 @@ struct UpdateRequest {
   std::string base;
 };
 
-/// Parses SPARQL 1.1 Update text. Throws kb::InputError at source:line:column (variables in
+/// Parses SPARQL 1.1 Update text. Throws base::InputError at source:line:column (variables in
 /// INSERT DATA or DELETE DATA, blank nodes in a DELETE, bad syntax...). GRAPH, WITH, USING and
 /// named-graph targets are read and refused when the request runs.
 UpdateRequest parseUpdate(std::string_view text, const kb::PrefixMap& prefixes,

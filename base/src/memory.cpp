@@ -1,10 +1,10 @@
-#include "ontoplan/kb/memory.hpp"
+#include "ontoplan/base/memory.hpp"
 
 #include <cstdio>
 
 #include <unistd.h>
 
-namespace ontoplan::kb {
+namespace ontoplan::base {
 
 std::size_t residentBytes() {
   std::size_t bytes = 0;
@@ -28,4 +28,4 @@ std::size_t defaultMemoryLimitMB() {
   return physical == 0 ? 4096 : physical / 2 / (1024 * 1024);
 }
 
-}  // namespace ontoplan::kb
+}  // namespace ontoplan::base

@@ -4,7 +4,7 @@
 // instead of exhausting the stack of the recursive readers.
 #include <cstddef>
 
-namespace ontoplan::kb {
+namespace ontoplan::base {
 
 inline constexpr std::size_t kDefaultMaxNesting = 1000;
 
@@ -12,4 +12,4 @@ inline constexpr std::size_t kDefaultMaxNesting = 1000;
 std::size_t maxNesting();
 void setMaxNesting(std::size_t depth);
 
-}  // namespace ontoplan::kb
+}  // namespace ontoplan::base

@@ -3,7 +3,7 @@
 #include <string>
 #include <string_view>
 
-namespace ontoplan::kb {
+namespace ontoplan::base {
 
 /// The bytes of a file, read in one piece into memory backed by huge pages where the kernel
 /// allows it (no zero fill, few TLB misses while parsing); pipes are read incrementally.
@@ -23,4 +23,4 @@ class FileContents {
   std::string data_;
 };
 
-}  // namespace ontoplan::kb
+}  // namespace ontoplan::base

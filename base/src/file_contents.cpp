@@ -1,4 +1,4 @@
-#include "ontoplan/kb/file_contents.hpp"
+#include "ontoplan/base/file_contents.hpp"
 
 #include <fcntl.h>
 #include <sys/mman.h>
@@ -8,9 +8,9 @@
 #include <cerrno>
 #include <cstring>
 
-#include "ontoplan/kb/diagnostic.hpp"
+#include "ontoplan/base/diagnostic.hpp"
 
-namespace ontoplan::kb {
+namespace ontoplan::base {
 
 FileContents::FileContents(const std::string& path) {
   int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
@@ -60,4 +60,4 @@ FileContents::~FileContents() {
   if (mapped_) ::munmap(const_cast<char*>(mapped_), mappedSize_);
 }
 
-}  // namespace ontoplan::kb
+}  // namespace ontoplan::base

@@ -5,7 +5,7 @@
 #include <string_view>
 #include <vector>
 
-namespace ontoplan::kb {
+namespace ontoplan::base {
 
 /// One problem in an input file. Lines and columns count from 1; columns count characters.
 /// Formats as "file:line:column: message", as compilers do.
@@ -51,4 +51,4 @@ std::size_t firstInvalidUtf8(std::string_view text);
 Diagnostic diagnosticAt(std::string_view file, std::string_view text, std::size_t offset,
                         std::string message);
 
-}  // namespace ontoplan::kb
+}  // namespace ontoplan::base

@@ -1,12 +1,12 @@
-#include "ontoplan/kb/diagnostic.hpp"
+#include "ontoplan/base/diagnostic.hpp"
 
 #include <cstdint>
 #include <cstdio>
 #include <cstring>
 
-#include "ontoplan/kb/file_contents.hpp"
+#include "ontoplan/base/file_contents.hpp"
 
-namespace ontoplan::kb {
+namespace ontoplan::base {
 
 std::string Diagnostic::format() const {
   std::string out = file.empty() ? "<input>" : file;
@@ -72,9 +72,9 @@ Diagnostic diagnosticAt(std::string_view file, std::string_view text, std::size_
           std::move(message)};
 }
 
-}  // namespace ontoplan::kb
+}  // namespace ontoplan::base
 
-namespace ontoplan::kb {
+namespace ontoplan::base {
 
 std::string quotedCharAt(std::string_view text, std::size_t at) {
   auto c = static_cast<unsigned char>(text[at]);
@@ -133,4 +133,4 @@ std::size_t firstInvalidUtf8(std::string_view text) {
   return std::string_view::npos;
 }
 
-}  // namespace ontoplan::kb
+}  // namespace ontoplan::base

@@ -13,7 +13,7 @@
 #include <cstdint>
 #include <iterator>
 
-namespace ontoplan::kb::detail {
+namespace ontoplan::base::detail {
 
 inline void adviseHugePages(const void* data, std::size_t bytes) {
   constexpr std::size_t kHuge = std::size_t{2} << 20;
@@ -49,4 +49,4 @@ void assignHuge(Container& c, std::size_t n, const T& value) {
   c.assign(n, value);
 }
 
-}  // namespace ontoplan::kb::detail
+}  // namespace ontoplan::base::detail

@@ -3,7 +3,7 @@
 // and planning are checked against these.
 #include <cstddef>
 
-namespace ontoplan::kb {
+namespace ontoplan::base {
 
 /// The process's resident memory in bytes (Linux: /proc/self/statm), or 0 where unknown.
 std::size_t residentBytes();
@@ -12,4 +12,4 @@ std::size_t physicalMemoryBytes();
 /// A memory limit that fits the machine: half its physical memory (4 GiB where unknown), in MB.
 std::size_t defaultMemoryLimitMB();
 
-}  // namespace ontoplan::kb
+}  // namespace ontoplan::base

@@ -1,9 +1,9 @@
 // The parsers' process-wide limits.
-#include "ontoplan/kb/limits.hpp"
+#include "ontoplan/base/limits.hpp"
 
 #include <atomic>
 
-namespace ontoplan::kb {
+namespace ontoplan::base {
 namespace {
 std::atomic<std::size_t> nestingLimit{kDefaultMaxNesting};
 }
@@ -15,4 +15,4 @@ void setMaxNesting(std::size_t depth) {
   nestingLimit.store(depth, std::memory_order_relaxed);
 }
 
-}  // namespace ontoplan::kb
+}  // namespace ontoplan::base
