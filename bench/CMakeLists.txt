@@ -7,7 +7,7 @@ target_link_libraries(reasoner_bench PRIVATE ontoplan::sparql ontoplan::reasoner
 target_compile_definitions(reasoner_bench PRIVATE ONTOPLAN_SOURCE="${ONTOPLAN_SOURCE_DIR}")
 
 add_executable(pddl_bench pddl_bench.cpp)
-target_link_libraries(pddl_bench PRIVATE ontoplan::pddl ontoplan::kb)
+target_link_libraries(pddl_bench PRIVATE ontoplan::compiler ontoplan::pddl ontoplan::kb)
 
 add_executable(circle_accuracy geometry/circle_accuracy.cpp)
 target_link_libraries(circle_accuracy PRIVATE ontoplan::geometry)

@@ -5,8 +5,8 @@
 #include <cstdio>
 #include <string>
 
+#include "ontoplan/compiler/kb_compiler.hpp"
 #include "ontoplan/kb/store.hpp"
-#include "ontoplan/pddl/kb_compiler.hpp"
 #include "ontoplan/pddl/parser.hpp"
 #include "ontoplan/pddl/plan.hpp"
 #include "ontoplan/pddl/validator.hpp"

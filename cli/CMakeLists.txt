@@ -33,7 +33,7 @@ add_executable(ontoplan
   src/repl_session.cpp
   src/line_input.cpp
 )
-target_link_libraries(ontoplan PRIVATE ontoplan::sim ontoplan::planner ontoplan::pddl ontoplan::knowledge ontoplan::sparql ontoplan::reasoner ontoplan::rules ontoplan::kb CLI11::CLI11 PkgConfig::LIBEDIT PkgConfig::HTTPLIB)
+target_link_libraries(ontoplan PRIVATE ontoplan::sim ontoplan::planner ontoplan::compiler ontoplan::pddl ontoplan::knowledge ontoplan::sparql ontoplan::reasoner ontoplan::rules ontoplan::kb ontoplan::base CLI11::CLI11 PkgConfig::LIBEDIT PkgConfig::HTTPLIB)
 # The data is found next to the installed binary (../share/ontoplan), or in the source tree.
 target_compile_definitions(ontoplan PRIVATE ONTOPLAN_BUILD_DATA_DIR="${ONTOPLAN_SOURCE_DIR}"
                                             ONTOPLAN_INSTALL_DATADIR="${ONTOPLAN_INSTALL_DATADIR}"

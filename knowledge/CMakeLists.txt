@@ -3,5 +3,5 @@
 add_library(ontoplan_knowledge
   src/knowledge_base.cpp
 )
-ontoplan_library(ontoplan_knowledge knowledge PC_REQUIRES ontoplan-reasoner ontoplan-rules ontoplan-kb)
-target_link_libraries(ontoplan_knowledge PUBLIC ontoplan::reasoner ontoplan::rules ontoplan::kb)
+ontoplan_library(ontoplan_knowledge knowledge PC_REQUIRES ontoplan-reasoner ontoplan-rules ontoplan-kb ontoplan-base)
+target_link_libraries(ontoplan_knowledge PUBLIC ontoplan::reasoner ontoplan::rules ontoplan::kb ontoplan::base)

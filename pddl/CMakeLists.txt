@@ -1,4 +1,5 @@
-# pddl: PDDL2.1 AST, parser (Spirit X3 lexer in one translation unit), checks, writer.
+# pddl: PDDL2.1 AST, parser (Spirit X3 lexer in one translation unit), checks, writer, plans,
+# validator. Knows nothing of the knowledge base: usable alone (compiler/ joins the two).
 find_package(Boost 1.74 REQUIRED)
 
 add_library(ontoplan_pddl
@@ -10,8 +11,6 @@ add_library(ontoplan_pddl
   src/plan.cpp
   src/world_state.cpp
   src/validator.cpp
-  src/kb_mapping.cpp
-  src/kb_compiler.cpp
 )
-ontoplan_library(ontoplan_pddl pddl PC_REQUIRES ontoplan-kb)
-target_link_libraries(ontoplan_pddl PUBLIC ontoplan::kb PRIVATE Boost::boost)
+ontoplan_library(ontoplan_pddl pddl PC_REQUIRES ontoplan-base)
+target_link_libraries(ontoplan_pddl PUBLIC ontoplan::base PRIVATE Boost::boost)

@@ -16,5 +16,5 @@ add_library(ontoplan_planner
   src/lazy_best_first.cpp
   src/planner.cpp
 )
-ontoplan_library(ontoplan_planner planner PC_REQUIRES ontoplan-pddl ontoplan-kb)
-target_link_libraries(ontoplan_planner PUBLIC ontoplan::pddl)
+ontoplan_library(ontoplan_planner planner PC_REQUIRES ontoplan-pddl ontoplan-base)
+target_link_libraries(ontoplan_planner PUBLIC ontoplan::pddl ontoplan::base)

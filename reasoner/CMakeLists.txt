@@ -6,5 +6,5 @@ add_library(ontoplan_reasoner
   src/compiled_rule.cpp
   src/reasoner.cpp
 )
-ontoplan_library(ontoplan_reasoner reasoner PC_REQUIRES ontoplan-rules ontoplan-kb)
-target_link_libraries(ontoplan_reasoner PUBLIC ontoplan::rules ontoplan::kb)
+ontoplan_library(ontoplan_reasoner reasoner PC_REQUIRES ontoplan-rules ontoplan-kb ontoplan-base)
+target_link_libraries(ontoplan_reasoner PUBLIC ontoplan::rules ontoplan::kb ontoplan::base)

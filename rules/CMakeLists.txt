@@ -23,6 +23,6 @@ add_library(ontoplan_rules
   src/builtin_catalog.cpp
   src/java_regex.cpp
 )
-ontoplan_library(ontoplan_rules rules PC_REQUIRES ontoplan-kb libpcre2-8)
-target_link_libraries(ontoplan_rules PUBLIC ontoplan::kb PRIVATE Boost::boost PkgConfig::PCRE2)
+ontoplan_library(ontoplan_rules rules PC_REQUIRES ontoplan-kb ontoplan-base libpcre2-8)
+target_link_libraries(ontoplan_rules PUBLIC ontoplan::kb ontoplan::base PRIVATE Boost::boost PkgConfig::PCRE2)
 target_include_directories(ontoplan_rules PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)

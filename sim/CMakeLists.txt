@@ -22,8 +22,8 @@ add_library(ontoplan_sim
   src/svg_canvas.cpp
   src/svg_layout.cpp
 )
-ontoplan_library(ontoplan_sim sim PC_REQUIRES ontoplan-geometry ontoplan-planner ontoplan-pddl ontoplan-reasoner ontoplan-rules ontoplan-kb tomlplusplus sqlite3)
+ontoplan_library(ontoplan_sim sim PC_REQUIRES ontoplan-geometry ontoplan-planner ontoplan-compiler ontoplan-pddl ontoplan-reasoner ontoplan-rules ontoplan-kb ontoplan-base tomlplusplus sqlite3)
 target_link_libraries(ontoplan_sim
-  PUBLIC ontoplan::geometry ontoplan::planner ontoplan::pddl ontoplan::reasoner ontoplan::rules
-         ontoplan::kb
+  PUBLIC ontoplan::geometry ontoplan::planner ontoplan::compiler ontoplan::pddl ontoplan::reasoner ontoplan::rules
+         ontoplan::kb ontoplan::base
   PRIVATE PkgConfig::TOMLPP SQLite::SQLite3)

@@ -25,5 +25,5 @@ add_library(ontoplan_sparql
   src/parse_update.cpp
   src/update.cpp
 )
-ontoplan_library(ontoplan_sparql sparql PC_REQUIRES ontoplan-kb libpcre2-8 libcrypto)
-target_link_libraries(ontoplan_sparql PUBLIC ontoplan::kb PRIVATE PkgConfig::PCRE2 PkgConfig::LIBCRYPTO)
+ontoplan_library(ontoplan_sparql sparql PC_REQUIRES ontoplan-kb ontoplan-base libpcre2-8 libcrypto)
+target_link_libraries(ontoplan_sparql PUBLIC ontoplan::kb ontoplan::base PRIVATE PkgConfig::PCRE2 PkgConfig::LIBCRYPTO)

@@ -66,7 +66,7 @@ add_executable(pddl_tests
   pddl/kb_compiler_test.cpp
   pddl/val_conformance_test.cpp
 )
-target_link_libraries(pddl_tests PRIVATE ontoplan::pddl ontoplan::reasoner ontoplan::rules ontoplan::kb GTest::gtest_main)
+target_link_libraries(pddl_tests PRIVATE ontoplan::compiler ontoplan::pddl ontoplan::reasoner ontoplan::rules ontoplan::kb GTest::gtest_main)
 target_compile_definitions(pddl_tests PRIVATE
   ONTOPLAN_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
   ONTOPLAN_SOURCE="${ONTOPLAN_SOURCE_DIR}")
@@ -163,3 +163,9 @@ endif()
 foreach(t kb_tests sparql_tests reasoner_tests pddl_tests planner_tests geometry_tests sim_tests knowledge_tests)
   target_precompile_headers(${t} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/test_pch.hpp)
 endforeach()
+
+# Each library includes only the headers of what it links directly (cmake/CheckLayering.cmake).
+add_test(NAME layering_check
+         COMMAND ${CMAKE_COMMAND} -DSOURCE=${ONTOPLAN_SOURCE_DIR}
+                 -DDEPS=${PROJECT_BINARY_DIR}/layering
+                 "-DFOLDERS=${ONTOPLAN_LIBRARY_FOLDERS}" -P ${ONTOPLAN_SOURCE_DIR}/cmake/CheckLayering.cmake)

@@ -4,10 +4,10 @@
 #include <memory>
 
 #include "commands.hpp"
+#include "ontoplan/compiler/kb_compiler.hpp"
 #include "ontoplan/kb/rdf_io.hpp"
 #include "ontoplan/kb/sqlite_store.hpp"
 #include "ontoplan/pddl/check.hpp"
-#include "ontoplan/pddl/kb_compiler.hpp"
 #include "ontoplan/pddl/parser.hpp"
 #include "ontoplan/reasoner/reasoner.hpp"
 #include "store_source.hpp"

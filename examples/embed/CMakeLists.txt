@@ -8,6 +8,6 @@ find_package(ontoplan 0.1 CONFIG REQUIRED)
 
 add_executable(embed main.cpp)
 target_compile_features(embed PRIVATE cxx_std_20)
-target_link_libraries(embed PRIVATE ontoplan::knowledge ontoplan::planner ontoplan::pddl)
+target_link_libraries(embed PRIVATE ontoplan::knowledge ontoplan::planner ontoplan::compiler ontoplan::pddl)
 # The installed rules, domain and map, found through the package.
 target_compile_definitions(embed PRIVATE ONTOPLAN_DATA="${ontoplan_DATA_DIR}")

@@ -7,10 +7,10 @@
 #include <vector>
 
 #include "ontoplan/base/diagnostic.hpp"
+#include "ontoplan/compiler/kb_compiler.hpp"
 #include "ontoplan/kb/pattern_parser.hpp"
 #include "ontoplan/kb/rdf_io.hpp"
 #include "ontoplan/knowledge/knowledge_base.hpp"
-#include "ontoplan/pddl/kb_compiler.hpp"
 #include "ontoplan/pddl/parser.hpp"
 #include "ontoplan/pddl/plan.hpp"
 #include "ontoplan/pddl/validator.hpp"

@@ -31,7 +31,7 @@ grep -q "observe_pillar" <<<"$out" || fail "the plan does not observe the pillar
 
 # The same program through pkg-config only.
 export PKG_CONFIG_PATH="$tmp/prefix/lib/pkgconfig"
-flags=$(pkg-config --cflags --libs ontoplan-knowledge ontoplan-planner) || fail "pkg-config"
+flags=$(pkg-config --cflags --libs ontoplan-knowledge ontoplan-planner ontoplan-compiler) || fail "pkg-config"
 c++ -O1 -o "$tmp/embed-pc" "$source/examples/embed/main.cpp" \
   -DONTOPLAN_DATA="\"$tmp/prefix/share/ontoplan\"" $flags 2> "$tmp/pc.log" || { cat "$tmp/pc.log"; fail "build with pkg-config"; }
 [ -x "$tmp/embed-pc" ] && { "$tmp/embed-pc" | grep -q "^validator: valid$" || fail "the pkg-config build gave no valid plan"; }

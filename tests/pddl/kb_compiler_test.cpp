@@ -1,8 +1,8 @@
 #include <gtest/gtest.h>
 
 #include "ontoplan/base/diagnostic.hpp"
+#include "ontoplan/compiler/kb_compiler.hpp"
 #include "ontoplan/kb/rdf_io.hpp"
-#include "ontoplan/pddl/kb_compiler.hpp"
 #include "ontoplan/pddl/parser.hpp"
 #include "ontoplan/reasoner/reasoner.hpp"
 #include "ontoplan/rules/parser.hpp"

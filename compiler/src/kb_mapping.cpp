@@ -6,8 +6,8 @@
 #include <set>
 
 #include "ontoplan/base/diagnostic.hpp"
+#include "ontoplan/compiler/kb_compiler.hpp"
 #include "ontoplan/kb/pattern_parser.hpp"
-#include "ontoplan/pddl/kb_compiler.hpp"
 
 namespace ontoplan::pddl {
 

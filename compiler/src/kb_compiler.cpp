@@ -4,10 +4,10 @@
 #include <map>
 #include <set>
 
+#include "ontoplan/compiler/kb_compiler.hpp"
 #include "ontoplan/kb/pattern_parser.hpp"
 #include "ontoplan/kb/query.hpp"
 #include "ontoplan/pddl/check.hpp"
-#include "ontoplan/pddl/kb_compiler.hpp"
 #include "ontoplan/pddl/parser.hpp"
 #include "ontoplan/pddl/writer.hpp"
 
