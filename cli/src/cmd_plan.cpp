@@ -35,7 +35,7 @@ void addPlanCommand(CLI::App& app) {
   struct Args {
     std::string domain, problem, output;
     double timeLimit = 10;
-    bool first = false, printTask = false, allowEmptyGoal = false;
+    bool first = false, printTask = false, allowEmptyGoal = false, noHillClimbing = false;
     std::size_t nodes = 0, memory = 2048;
   };
   auto a = std::make_shared<Args>();
@@ -54,6 +54,9 @@ void addPlanCommand(CLI::App& app) {
           },
           "SECONDS"));
   cmd->add_flag("--first", a->first, "stop at the first plan instead of improving it");
+  cmd->add_flag("--no-hill-climbing", a->noHillClimbing,
+                "search with lazy best-first search alone (systematic from the start; slower on "
+                "large problems)");
   cmd->add_option("-o,--output", a->output,
                   "write the best plan to this file (rewritten on each "
                   "improvement)");
@@ -89,6 +92,7 @@ void addPlanCommand(CLI::App& app) {
     o.stop.nodeBudget = a->nodes;
     o.stop.memoryLimitMB = a->memory;
     o.firstPlanOnly = a->first;
+    o.hillClimbing = !a->noHillClimbing;
     o.stop.orWhen(whenInterrupted());  // Ctrl-C: the best plan so far
     o.onPlan = [&](const pddl::Plan& plan, double makespan, double metric) {
       std::cout << "; plan: makespan " << pddl::formatTime(makespan) << ", metric "

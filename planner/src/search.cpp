@@ -429,7 +429,7 @@ PlanResult Search::run() {
           std::chrono::duration<double>(std::chrono::steady_clock::now() - started_).count(), what,
           result_.stats.expanded, result_.stats.evaluated);
   };
-  const bool climb = std::getenv("ONTOPLAN_PLANNER_NO_EHC") == nullptr;
+  const bool climb = options_.hillClimbing;
   // Toward the goals first, then on the heuristic alone when that gives up.
   bool goalsFoundAPlan = false;  // the climb toward the goals suits this problem
   auto climbBoth = [&](PlateauOrder order) {

@@ -277,6 +277,25 @@ TEST(Planner, RejectsConditionalEffectsByNameWithTheirPosition) {
   }
 }
 
+// Without hill climbing the planner searches with lazy best-first search alone (what the
+// ONTOPLAN_PLANNER_NO_EHC environment switch did): the same problems solved, and where both
+// exhaust the search space (both do on these), the same best makespan.
+TEST(Planner, LazyBestFirstAloneFindsTheSameBestMakespan) {
+  for (const auto& [domain, problem] : std::vector<std::pair<std::string, std::string>>{
+           {"match_domain.pddl", "match_problem.pddl"},
+           {"rovers_domain.pddl", "rovers_two.pddl"}}) {
+    const auto f = load(domain, problem);
+    const auto climbing = solve(f);
+    planner::PlannerOptions o;
+    o.hillClimbing = false;
+    const auto lazy = solve(f, o);
+    ASSERT_EQ(lazy.status, planner::PlanStatus::Solved) << problem << ": " << lazy.reason;
+    ASSERT_EQ(climbing.status, planner::PlanStatus::Solved) << problem;
+    EXPECT_TRUE(lazy.exhausted && climbing.exhausted) << problem;
+    EXPECT_NEAR(lazy.makespan, climbing.makespan, 1e-9) << problem;
+  }
+}
+
 TEST(Planner, StopsAtTheNodeBudgetAndOnCancellation) {
   auto f = load("match_domain.pddl", "match_problem.pddl");
   planner::PlannerOptions o;

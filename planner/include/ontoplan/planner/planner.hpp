@@ -61,6 +61,9 @@ struct PlannerOptions {
   StopConditions stop;
   /// Return the first plan instead of improving it until a stop condition.
   bool firstPlanOnly = false;
+  /// Begin with hill climbing (the default pipeline: climbs, restarts and slices of lazy
+  /// best-first search); false: lazy best-first search alone, systematic from the start.
+  bool hillClimbing = true;
   /// Separation between dependent happenings (VAL's tolerance; POPF uses 0.001).
   double separation = 0.001;
   /// Called with each better plan as soon as it is found (validated already), its makespan
