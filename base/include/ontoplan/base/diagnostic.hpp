@@ -7,6 +7,13 @@
 
 namespace ontoplan::base {
 
+/// Where something was written: file, 1-based line and column (columns count characters).
+struct SourcePos {
+  std::string file;
+  unsigned line = 0;
+  unsigned column = 0;
+};
+
 /// One problem in an input file. Lines and columns count from 1; columns count characters.
 /// Formats as "file:line:column: message", as compilers do.
 struct Diagnostic {

@@ -3,17 +3,13 @@
 #include <string>
 #include <vector>
 
+#include "ontoplan/base/diagnostic.hpp"
 #include "ontoplan/kb/prefix_map.hpp"
 #include "ontoplan/kb/term.hpp"
 
 namespace ontoplan::rules {
 
-/// Where something was written: file, 1-based line and column.
-struct SourcePos {
-  std::string file;
-  unsigned line = 0;
-  unsigned column = 0;
-};
+using base::SourcePos;
 
 /// A variable (?x) or a constant term, resolved: CURIEs are already expanded. A functor such as
 /// `f(?a, 'x')` (Jena's structured value) appears in the reader's output only: the resolver
