@@ -59,6 +59,10 @@ include(cmake/OntoplanPackage.cmake)
 set(ONTOPLAN_INSTALL_DATADIR ${CMAKE_INSTALL_DATADIR}/ontoplan)
 
 add_subdirectory(base)
+# geometry/ first, though it depends on nothing here: Ninja starts jobs in the order targets are
+# defined, and its two longest compiles (circle_fit.cpp with Eigen's solvers, the CGAL file;
+# 125 s and 77 s under ASan) then run beside everything else instead of at the end.
+add_subdirectory(geometry)
 add_subdirectory(kb)
 add_subdirectory(sparql)
 add_subdirectory(rules)
@@ -67,7 +71,6 @@ add_subdirectory(knowledge)
 add_subdirectory(pddl)
 add_subdirectory(compiler)
 add_subdirectory(planner)
-add_subdirectory(geometry)
 add_subdirectory(sim)
 add_subdirectory(cli)
 if(ONTOPLAN_FUZZ)

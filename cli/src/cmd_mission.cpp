@@ -3,6 +3,7 @@
 #include <cstdio>
 #include <fstream>
 #include <iostream>
+#include <map>
 #include <numeric>
 
 #include "commands.hpp"
@@ -24,9 +25,13 @@ void printSummary(const sim::MissionResult& r) {
   std::printf("mission time %.1f s, %zu actions executed, goals %zu/%zu, %zu plans in %.2f s\n",
               r.missionTime, r.actions, r.goalsAchieved, r.goalsTotal, r.plans, r.planningSeconds);
   std::size_t replans = 0;
-  for (const auto& [reason, n] : r.replans) replans += n;
+  std::map<std::string, std::size_t> byName;  // in the order of the names, as the log's replay
+  for (const auto& [reason, n] : r.replans) {
+    replans += n;
+    byName[sim::toString(reason)] += n;
+  }
   std::printf("replans: %zu", replans);
-  for (const auto& [reason, n] : r.replans) std::printf(", %s %zu", reason.c_str(), n);
+  for (const auto& [name, n] : byName) std::printf(", %s %zu", name.c_str(), n);
   std::printf("\n");
   if (!r.stopped.empty()) std::printf("stopped: %s\n", r.stopped.c_str());
   for (const auto& g : r.unachieved) std::printf("unachieved: %s\n", g.c_str());

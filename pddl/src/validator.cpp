@@ -79,15 +79,19 @@ class Run {
     } catch (const Failure& f) {
       result_.valid = false;
       result_.error = f.message;
+      result_.failure = f.kind;
     }
     return result_;
   }
 
  private:
   struct Failure {
+    ValidationFailure kind;
     std::string message;
   };
-  [[noreturn]] void fail(std::string m) const { throw Failure{std::move(m)}; }
+  [[noreturn]] void fail(ValidationFailure kind, std::string m) const {
+    throw Failure{kind, std::move(m)};
+  }
 
   std::string where(const GroundStep& s) const {
     return "plan line " + std::to_string(s.line) + ", " + s.label;
@@ -112,25 +116,30 @@ class Run {
       auto it = std::find_if(d_.actions.begin(), d_.actions.end(),
                              [&](const Action& a) { return a.name == ps.action; });
       if (it == d_.actions.end())
-        fail("plan line " + std::to_string(ps.line) + ": the domain has no action '" + ps.action +
-             "'");
+        fail(ValidationFailure::Plan, "plan line " + std::to_string(ps.line) +
+                                          ": the domain has no action '" + ps.action + "'");
       g.action = &*it;
       if (ps.args.size() != it->parameters.size())
-        fail(where(g) + ": " + ps.action + " takes " + std::to_string(it->parameters.size()) +
-             " arguments, the plan gives " + std::to_string(ps.args.size()));
+        fail(ValidationFailure::Plan,
+             where(g) + ": " + ps.action + " takes " + std::to_string(it->parameters.size()) +
+                 " arguments, the plan gives " + std::to_string(ps.args.size()));
       for (std::size_t i = 0; i < ps.args.size(); ++i) {
         const auto& param = it->parameters[i];
         if (!ev_.hasType(ps.args[i], {}))
-          fail(where(g) + ": '" + ps.args[i] + "' is not an object of the problem");
+          fail(ValidationFailure::Plan,
+               where(g) + ": '" + ps.args[i] + "' is not an object of the problem");
         if (!ev_.hasType(ps.args[i], param.types))
-          fail(where(g) + ": '" + ps.args[i] + "' is not of the type of ?" + param.name + " (" +
-               (param.types.empty() ? "object" : param.types[0]) + ")");
+          fail(ValidationFailure::Plan,
+               where(g) + ": '" + ps.args[i] + "' is not of the type of ?" + param.name + " (" +
+                   (param.types.empty() ? "object" : param.types[0]) + ")");
         g.bindings[param.name] = ps.args[i];
       }
       if (it->durative) {
-        if (!ps.duration) fail(where(g) + ": a durative action needs a [duration]");
+        if (!ps.duration)
+          fail(ValidationFailure::Plan, where(g) + ": a durative action needs a [duration]");
         if (*ps.duration <= 0)
-          fail(where(g) + ": the duration must be positive, not " + formatTime(*ps.duration));
+          fail(ValidationFailure::Plan,
+               where(g) + ": the duration must be positive, not " + formatTime(*ps.duration));
         g.duration = *ps.duration;
       }
       steps_.push_back(std::move(g));
@@ -222,9 +231,10 @@ class Run {
       for (const auto& dc : a.duration) {
         double v = ev_.value(dc.value, state_, s.bindings, s.duration);
         if (!durationFits(s.duration, dc.op, v, o_.tolerance))
-          fail(where(s) + ", time " + formatTime(t) + ": the duration " + formatTime(s.duration) +
-               " breaks (" + toString(dc.op) + " ?duration " + toString(dc.value) + "), which is " +
-               formatNumber(v) + " here");
+          fail(ValidationFailure::Duration,
+               where(s) + ", time " + formatTime(t) + ": the duration " + formatTime(s.duration) +
+                   " breaks (" + toString(dc.op) + " ?duration " + toString(dc.value) +
+                   "), which is " + formatNumber(v) + " here");
       }
     }
     const char* label = when == TimeSpec::AtStart ? "at start condition"
@@ -233,8 +243,8 @@ class Run {
     for (auto* part : Evaluator::timed(c, when)) {
       std::string why;
       if (!ev_.holds(*part, state_, s.bindings, s.duration, &why))
-        fail(where(s) + ", time " + formatTime(t) + ": " + label + " " + toString(*part) +
-             " does not hold: " + why);
+        fail(ValidationFailure::Condition, where(s) + ", time " + formatTime(t) + ": " + label +
+                                               " " + toString(*part) + " does not hold: " + why);
     }
   }
 
@@ -248,9 +258,10 @@ class Run {
         Bindings b = s.bindings;
         std::string why;
         if (!ev_.holds(*part, state_, b, s.duration, &why))
-          fail(where(s) + " (from " + formatTime(s.start) + " to " + formatTime(s.end()) +
-               "): over all condition " + toString(*part) + " is broken at time " + formatTime(t) +
-               ": " + why);
+          fail(ValidationFailure::Invariant, where(s) + " (from " + formatTime(s.start) + " to " +
+                                                 formatTime(s.end()) + "): over all condition " +
+                                                 toString(*part) + " is broken at time " +
+                                                 formatTime(t) + ": " + why);
       }
     }
   }
@@ -323,12 +334,13 @@ class Run {
         for (std::size_t a = 0; a < happening.size(); ++a)
           for (std::size_t b = a + 1; b < happening.size(); ++b)
             if (auto key = clash(prints[a], prints[b]); !key.empty())
-              fail("time " + formatTime(t) + ": " + eventName(happening[a]) + " and " +
-                   eventName(happening[b]) + " happen together and interfere on " + show(key));
+              fail(ValidationFailure::Interference,
+                   "time " + formatTime(t) + ": " + eventName(happening[a]) + " and " +
+                       eventName(happening[b]) + " happen together and interfere on " + show(key));
         apply(happening);
         checkInvariants(k, t);
       } catch (const std::runtime_error& e) {
-        fail("time " + formatTime(t) + ": " + e.what());
+        fail(ValidationFailure::Evaluation, "time " + formatTime(t) + ": " + e.what());
       }
       for (const auto& e : happening)
         if (e.kind != Event::Kind::Timed) result_.makespan = std::max(result_.makespan, e.time);
@@ -345,13 +357,14 @@ class Run {
       } catch (const std::runtime_error& e) {
         why = e.what();
       }
-      if (!ok) fail("the goal does not hold at the end of the plan: " + why);
+      if (!ok)
+        fail(ValidationFailure::Goal, "the goal does not hold at the end of the plan: " + why);
     }
     if (p_.metric) {
       try {
         result_.metric = ev_.value(p_.metric->expression, state_, {}, 0, result_.makespan);
       } catch (const std::runtime_error& e) {
-        fail(std::string("the metric cannot be evaluated: ") + e.what());
+        fail(ValidationFailure::Metric, std::string("the metric cannot be evaluated: ") + e.what());
       }
     }
   }

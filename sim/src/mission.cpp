@@ -129,7 +129,7 @@ Mission::GoalCount Mission::goals() {
 
 MissionResult Mission::run() {
   setUp();
-  bool planned = replan("");
+  bool planned = replan(std::nullopt);
   while (planned && now_ < options_.maxMissionTime && !stopRequested()) {
     bool running = false;
     for (const auto& s : steps_) running = running || s.state == Step::State::Running;
@@ -163,10 +163,11 @@ MissionResult Mission::run() {
       const auto count = goals();
       if (count.total > 0 && count.open.empty() && !readmitGoals()) break;
       if (!replan(count.open.empty() && count.total > 0
-                      ? "roadmap changed: goals left out tried again"
-                  : pending         ? "stuck: no step can start"
-                  : count.total > 0 ? "plan done, goals remain"
-                                    : "survey leg done"))
+                      ? Replan{ReplanReason::GoalsReadmitted,
+                               "roadmap changed: goals left out tried again"}
+                  : pending         ? Replan{ReplanReason::Stuck, "stuck: no step can start"}
+                  : count.total > 0 ? Replan{ReplanReason::PlanDone, "plan done, goals remain"}
+                                    : Replan{ReplanReason::SurveyLegDone, "survey leg done"}))
         break;
       continue;
     }
@@ -217,6 +218,28 @@ MissionResult Mission::run() {
 }
 
 }  // namespace detail
+
+const char* toString(ReplanReason reason) {
+  switch (reason) {
+    case ReplanReason::ActionFailed:
+      return "failure";
+    case ReplanReason::ActionTimedOut:
+      return "timeout";
+    case ReplanReason::PlanInvalidated:
+      return "plan invalidated";
+    case ReplanReason::NewGoals:
+      return "new goals";
+    case ReplanReason::GoalsReadmitted:
+      return "roadmap changed";
+    case ReplanReason::Stuck:
+      return "stuck";
+    case ReplanReason::PlanDone:
+      return "plan done, goals remain";
+    case ReplanReason::SurveyLegDone:
+      return "survey leg done";
+  }
+  return "?";
+}
 
 MissionResult runMission(const Scenario& scenario, const MissionOptions& options) {
   detail::Mission mission(scenario, options);

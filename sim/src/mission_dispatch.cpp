@@ -142,7 +142,7 @@ void Mission::cancel(Step& s) {
                            fmt(now_ - s.start) + " s (planned " + fmt(a.duration.value_or(0)) +
                            " s)";
   log_.event(now_, "timeout", vehicles_[s.vehicle].name, what);
-  afterAction(s, "timeout: " + what);
+  afterAction(s, Replan{ReplanReason::ActionTimedOut, "timeout: " + what});
 }
 
 void Mission::stopBlockedMoves() {
@@ -159,26 +159,26 @@ void Mission::stopBlockedMoves() {
   }
 }
 
-void Mission::afterAction(const Step& s, const std::optional<std::string>& failure) {
+void Mission::afterAction(const Step& s, const std::optional<Replan>& failure) {
   const Vehicle& v = vehicles_[s.vehicle];
   pingFrom(s.vehicle);
   const auto count = goals();
   say("[" + fmt(now_) + " s] " + v.name + " " +
-      (s.success                                    ? "done "
-       : failure && failure->starts_with("timeout") ? "TIMED OUT "
-                                                    : "FAILED ") +
+      (s.success                                                  ? "done "
+       : failure && failure->kind == ReplanReason::ActionTimedOut ? "TIMED OUT "
+                                                                  : "FAILED ") +
       describe(s.planned) + " | goals " + std::to_string(count.achieved) + "/" +
       std::to_string(count.total));
   checkPlan(failure);
 }
 
-void Mission::checkPlan(const std::optional<std::string>& failure) {
+void Mission::checkPlan(const std::optional<Replan>& failure) {
   if (replanReason_) return;
   replanReason_ = failure ? failure : planStillGood();
-  if (replanReason_ && replanReason_->starts_with("plan invalidated")) stopBlockedMoves();
+  if (replanReason_ && replanReason_->kind == ReplanReason::PlanInvalidated) stopBlockedMoves();
 }
 
-std::optional<std::string> Mission::planStillGood() {
+std::optional<Replan> Mission::planStillGood() {
   // The rest of the plan (running and pending steps, at their planned times) must still be
   // valid from what the knowledge base now says, and reach its goals.
   pddl::Plan rest;
@@ -197,8 +197,9 @@ std::optional<std::string> Mission::planStillGood() {
   const auto verdict =
       pddl::validate(domain_, detail::withoutGoals(compiled.problem, deferred_), rest);
   if (verdict.valid) return std::nullopt;
-  if (verdict.error.find("goal") != std::string::npos) return "new goals: " + verdict.error;
-  return "plan invalidated: " + verdict.error;
+  if (verdict.failure == pddl::ValidationFailure::Goal)
+    return Replan{ReplanReason::NewGoals, "new goals: " + verdict.error};
+  return Replan{ReplanReason::PlanInvalidated, "plan invalidated: " + verdict.error};
 }
 
 void Mission::complete(Step& s) {
@@ -269,7 +270,8 @@ void Mission::complete(Step& s) {
   log_.event(now_, s.success ? "success" : "failure", v.name, describe(a));
   afterAction(s, s.success
                      ? std::nullopt
-                     : std::optional<std::string>("failure: " + describe(a) + " by " + v.name));
+                     : std::optional<Replan>(Replan{ReplanReason::ActionFailed,
+                                                    "failure: " + describe(a) + " by " + v.name}));
 }
 
 }  // namespace ontoplan::sim::detail

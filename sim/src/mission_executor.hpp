@@ -37,6 +37,12 @@ constexpr double kStopClearance = 1.5;
 constexpr double kPingInterval = 10;
 
 /// A simulated vehicle: where it really is, and which waypoint the knowledge base says.
+/// A reason to replan: its kind and the sentence the log and the report show.
+struct Replan {
+  ReplanReason kind;
+  std::string text;
+};
+
 struct Vehicle {
   std::string name;
   kb::TermId node = 0;
@@ -111,7 +117,8 @@ class Mission {
     compiled.problem = detail::withoutGoals(std::move(compiled.problem), unreachable_.goals());
     return compiled;
   }
-  bool replan(const std::string& reason);
+  /// Plans anew from what the knowledge base says; `why` is empty for the first plan.
+  bool replan(const std::optional<Replan>& why);
   /// A vehicle holding at a waypoint that a change of the map left with no edge (a wall
   /// appeared across all of them) is given a waypoint where it is, joined to the roadmap
   /// anew: otherwise no plan could move it again.
@@ -149,11 +156,11 @@ class Mission {
   /// A move whose roadmap edge has just been found blocked stops at once, not at the wall.
   void stopBlockedMoves();
   /// After a step ended (done, failed or cancelled): ping, progress, and whether to replan.
-  void afterAction(const Step& s, const std::optional<std::string>& failure);
+  void afterAction(const Step& s, const std::optional<Replan>& failure);
   /// Unless a replan is due already: one is, for `failure` or when the rest of the plan no
   /// longer holds (then moves on blocked edges stop).
-  void checkPlan(const std::optional<std::string>& failure);
-  std::optional<std::string> planStillGood();
+  void checkPlan(const std::optional<Replan>& failure);
+  std::optional<Replan> planStillGood();
   /// The goals the knowledge base holds now.
   struct GoalCount {
     std::size_t total = 0, achieved = 0;
@@ -183,7 +190,7 @@ class Mission {
   std::vector<Vehicle> vehicles_;
   std::vector<Step> steps_;
   double now_ = 0;
-  std::optional<std::string> replanReason_;
+  std::optional<Replan> replanReason_;
   std::size_t stalled_ = 0, executedAtLastPlan_ = 0;
   std::vector<Eigen::Vector3d> pingOrigins_;
   std::vector<double> lastPing_;  // per vehicle, when it last pinged

@@ -175,7 +175,8 @@ void Mission::reanchorCutOffVehicles() {
   }
 }
 
-bool Mission::replan(const std::string& reason) {
+bool Mission::replan(const std::optional<Replan>& why) {
+  const std::string reason = why ? why->text : "";
   // Replanning again and again without executing anything in between is a stall: stop and say.
   stalled_ = executedAtLastPlan_ == result_.executed.size() && result_.plans > 0 ? stalled_ + 1 : 0;
   executedAtLastPlan_ = result_.executed.size();
@@ -186,9 +187,9 @@ bool Mission::replan(const std::string& reason) {
     say("[" + fmt(now_) + " s] stalled: three plans in a row executed nothing (" + reason + ")");
     return false;
   }
-  if (!reason.empty()) {
-    ++result_.replans[reason.substr(0, reason.find(':'))];
-    result_.replanEvents.push_back({now_, reason});
+  if (why) {
+    ++result_.replans[why->kind];
+    result_.replanEvents.push_back({now_, why->kind, reason});
     log_.event(now_, "replan", "", reason);
     say("[" + fmt(now_) + " s] replan: " + reason);
   }

@@ -181,6 +181,25 @@ TEST_F(Validator, StepsThatDoNotGround) {
             "plan line 1, (light w2 auv1 p1): 'w2' is not of the type of ?v (vehicle)");
 }
 
+// Each failure says what kind of check failed, so that callers need not read the sentence:
+// the executor told new goals from a broken plan by finding "goal" in it, which an object
+// named goal_3 in any other error would have fooled.
+TEST_F(Validator, EachFailureHasItsKind) {
+  auto kind = [&](const std::string& plan) { return run(plan).failure; };
+  EXPECT_EQ(kind(kRelay), ValidationFailure::None);
+  EXPECT_EQ(kind("0.000: (fly auv1 w2)\n"), ValidationFailure::Plan);
+  EXPECT_EQ(kind("0.000: (light auv1 w2 p1)\n"), ValidationFailure::Plan);
+  EXPECT_EQ(kind("0.000: (move auv0 w1 w3) [5.2]\n"), ValidationFailure::Duration);
+  EXPECT_EQ(kind("0.000: (light auv1 w2 p1) [20]\n0.001: (observe auv0 w2 p1) [10]\n"),
+            ValidationFailure::Condition);
+  EXPECT_EQ(kind("0.000: (light auv1 w2 p1) [5]\n0.001: (observe auv0 w1 p1) [10]\n"),
+            ValidationFailure::Invariant);
+  EXPECT_EQ(kind("0.000: (light auv1 w2 p1) [20]\n0.000: (observe auv0 w1 p1) [10]\n"
+                 "0.000: (move auv0 w1 w3) [5]\n"),
+            ValidationFailure::Interference);
+  EXPECT_EQ(kind(""), ValidationFailure::Goal);
+}
+
 TEST_F(Validator, GoalAndStrictNumericComparisons) {
   EXPECT_EQ(error(""), "the goal does not hold at the end of the plan: (observed p1) is false");
   // VAL treats (> (moves) 0) as >= and calls the empty plan valid; it is not.

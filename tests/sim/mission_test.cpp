@@ -167,7 +167,7 @@ TEST(Mission, FailuresAreReplannedAndLogged) {
     for (const auto& e : r.executed) failed += !e.success;
   }
   ASSERT_GT(failed, 0u);
-  EXPECT_GE(r.replans.at("failure"), 1u);
+  EXPECT_GE(r.replans.at(ReplanReason::ActionFailed), 1u);
   // The log holds each failure and each replan with its reason.
   sqlite3* db = nullptr;
   ASSERT_EQ(sqlite3_open(o.logPath.c_str(), &db), SQLITE_OK);
@@ -176,7 +176,8 @@ TEST(Mission, FailuresAreReplannedAndLogged) {
                      "SELECT count(*) FROM events WHERE kind='replan' AND detail LIKE 'failure%'",
                      -1, &q, nullptr);
   ASSERT_EQ(sqlite3_step(q), SQLITE_ROW);
-  EXPECT_EQ(static_cast<std::size_t>(sqlite3_column_int(q, 0)), r.replans.at("failure"));
+  EXPECT_EQ(static_cast<std::size_t>(sqlite3_column_int(q, 0)),
+            r.replans.at(ReplanReason::ActionFailed));
   sqlite3_finalize(q);
   sqlite3_close(db);
   // Read back for a replay: in order, from the first ping to the end, one success or failure
@@ -211,8 +212,8 @@ TEST(Mission, StalledActionsTimeOutAndAreReplanned) {
     const auto r = runMission(s, o);
     EXPECT_TRUE(r.complete) << "seed " << seed << ": "
                             << (r.unachieved.empty() ? "" : r.unachieved[0]);
-    if (!r.replans.count("timeout")) continue;
-    timeouts = r.replans.at("timeout");
+    if (!r.replans.count(ReplanReason::ActionTimedOut)) continue;
+    timeouts = r.replans.at(ReplanReason::ActionTimedOut);
     // The log records each timeout.
     sqlite3* db = nullptr;
     ASSERT_EQ(sqlite3_open(o.logPath.c_str(), &db), SQLITE_OK);
@@ -271,7 +272,7 @@ TEST(Mission, AWallOnTheRouteInvalidatesThePlan) {
   std::remove(o.logPath.c_str());
   const auto r = runMission(s, o);
   EXPECT_TRUE(r.complete) << (r.unachieved.empty() ? "" : r.unachieved[0]);
-  EXPECT_GE(r.replans.count("plan invalidated"), 1u);
+  EXPECT_GE(r.replans.count(ReplanReason::PlanInvalidated), 1u);
   EXPECT_NE(r.missionTime, calm.missionTime);
   // The move the wall stopped left its vehicle between waypoints: it is given a waypoint where
   // it stopped, and the next plan starts it from there (moves it on, or lights the pillar
@@ -338,7 +339,7 @@ TEST(Mission, APillarFoundOnTheWayOpensNewGoals) {
   const auto r = runMission(s, o);
   EXPECT_TRUE(r.complete) << (r.unachieved.empty() ? "" : r.unachieved[0]);
   EXPECT_EQ(r.goalsTotal, 2u);
-  EXPECT_GE(r.replans.count("new goals"), 1u);
+  EXPECT_GE(r.replans.count(ReplanReason::NewGoals), 1u);
   EXPECT_EQ(count(r, "observe_pillar"), 2u);
 }
 
@@ -349,7 +350,8 @@ TEST(Mission, NothingInRangeMeansSurveyingUntilSomethingIsFound) {
   const auto r = runMission(s, o);
   EXPECT_TRUE(r.complete) << (r.unachieved.empty() ? "" : r.unachieved[0]);
   EXPECT_EQ(r.goalsTotal, 1u);
-  EXPECT_GE(r.replans.count("new goals") + r.replans.count("survey leg done"), 1u);
+  EXPECT_GE(r.replans.count(ReplanReason::NewGoals) + r.replans.count(ReplanReason::SurveyLegDone),
+            1u);
   // An empty site is surveyed once over and then the mission ends, with nothing to inspect.
   s.pillars.clear();
   const auto empty = runMission(s, o);

@@ -205,7 +205,7 @@ MissionResult crowded() {
                           i * 9.0 + 8.5,
                           i % 7 != 3});
   for (int i = 0; i < 45; ++i)
-    r.replanEvents.push_back({i < 20 ? 100 + i * 0.5 : 200 + i * 7.0,
+    r.replanEvents.push_back({i < 20 ? 100 + i * 0.5 : 200 + i * 7.0, ReplanReason::ActionFailed,
                               "failure: observe_inspection_point c1_ip_" + std::to_string(i) +
                                   " c1_wp_ne by auv0, and a reason long enough to need cutting "
                                   "at the edge of the page so that it does not run off it"});

@@ -18,10 +18,24 @@ struct ValidationOptions {
   double tolerance = 0.001;
 };
 
+/// What kind of check a plan failed (the executor replans differently for each).
+enum class ValidationFailure {
+  None,          // the plan is valid
+  Plan,          // a step does not fit the domain: unknown action, arity, object, type, duration
+  Duration,      // a duration misses its constraint
+  Condition,     // a condition of a snap or an action does not hold when it happens
+  Invariant,     // an over-all condition breaks while its action runs
+  Interference,  // two events of one happening interfere (mutex)
+  Evaluation,    // an expression cannot be evaluated (an undefined fluent, a division by zero)
+  Goal,          // the plan runs, but the goal does not hold at its end
+  Metric,        // the metric cannot be evaluated in the final state
+};
+
 struct ValidationResult {
   bool valid = false;
   /// Why the plan fails: the time, the step (plan line), the condition and its value.
   std::string error;
+  ValidationFailure failure = ValidationFailure::None;
   double makespan = 0;
   std::optional<double> metric;  // the metric's value in the final state, when valid
   std::size_t happenings = 0;

@@ -53,9 +53,24 @@ struct ExecutedAction {
 };
 
 /// A decision to plan again, when and why (the reason's text as the log writes it).
+/// Why the executor replanned.
+enum class ReplanReason {
+  ActionFailed,     // an action failed ("failure")
+  ActionTimedOut,   // an action ran past its deadline and was stopped ("timeout")
+  PlanInvalidated,  // the rest of the plan no longer runs from what is known ("plan invalidated")
+  NewGoals,         // the rest of the plan runs but misses goals now known ("new goals")
+  GoalsReadmitted,  // goals left out as unreachable are tried again ("roadmap changed")
+  Stuck,            // no step of the plan can start ("stuck")
+  PlanDone,         // the plan ended with goals open ("plan done, goals remain")
+  SurveyLegDone,    // a survey leg ended with nothing found to inspect ("survey leg done")
+};
+/// The short name of a reason, as the summary and the mission log write it (in quotes above).
+const char* toString(ReplanReason reason);
+
 struct ReplanEvent {
   double time = 0;
-  std::string reason;
+  ReplanReason kind = ReplanReason::ActionFailed;
+  std::string reason;  // the whole reason, its short name first ("failure: (move ...) by auv0")
 };
 
 struct MissionResult {
@@ -64,8 +79,8 @@ struct MissionResult {
   std::size_t goalsTotal = 0, goalsAchieved = 0;
   /// Goals no plan reached even alone (each is in `unachieved` with the reason).
   std::size_t goalsUnreachable = 0;
-  /// Replans by reason ("failure", "plan invalidated", "new goals", ...).
-  std::map<std::string, std::size_t> replans;
+  /// Replans by reason.
+  std::map<ReplanReason, std::size_t> replans;
   /// Every replan in time order, with its full reason.
   std::vector<ReplanEvent> replanEvents;
   std::size_t plans = 0;
