@@ -60,8 +60,8 @@ set(ONTOPLAN_INSTALL_DATADIR ${CMAKE_INSTALL_DATADIR}/ontoplan)
 
 add_subdirectory(base)
 # geometry/ first, though it depends on nothing here: Ninja starts jobs in the order targets are
-# defined, and its two longest compiles (circle_fit.cpp with Eigen's solvers, the CGAL file;
-# 125 s and 77 s under ASan) then run beside everything else instead of at the end.
+# defined, and its two longest compiles (the batch with circle_fit.cpp, Eigen's solvers, and
+# the CGAL file; 129 s and 68 s under ASan) then start at once instead of after kb/.
 add_subdirectory(geometry)
 add_subdirectory(kb)
 add_subdirectory(sparql)

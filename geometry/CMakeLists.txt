@@ -24,11 +24,6 @@ add_library(ontoplan_geometry
   src/visibility.cpp
   $<TARGET_OBJECTS:ontoplan_geometry_cgal>
 )
-# The files that hold a heavy library stay out of the unity build's batches: a batch with one of
-# them is as slow as the heavy file alone and more, and apart the two cores compile them at once
-# (under ASan the batch holding circle_fit.cpp took 129 s).
-set_source_files_properties(src/circle_fit.cpp src/roadmap.cpp src/world_model.cpp
-                            PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
 ontoplan_library(ontoplan_geometry geometry PC_REQUIRES eigen3 octomap ompl PC_LIBS -lgmp -lmpfr)
 target_include_directories(ontoplan_geometry SYSTEM PRIVATE ${OCTOMAP_INCLUDE_DIRS} ${OMPL_INCLUDE_DIRS})
 target_link_libraries(ontoplan_geometry
