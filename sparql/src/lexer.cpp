@@ -66,19 +66,6 @@ class Lexer {
     }
   }
 
-  // The numeric escape whose backslash is at i_ - 1 (i_ at its letter): appended to out, i_
-  // past it.
-  bool unicodeEscape(std::string& out) {
-    const kb::NumericEscape e = kb::readNumericEscape(t_, i_ - 1);
-    if (e.problem != kb::NumericEscapeProblem::None) {
-      fail(i_ - 1, e.message(t_.substr(i_ - 1, e.length)));
-      return false;
-    }
-    kb::appendUtf8(out, e.codePoint);
-    i_ += e.length - 1;
-    return true;
-  }
-
   bool iri(Token& tok) {
     // < followed by an IRI's characters and >; otherwise the operator <.
     std::size_t j = i_ + 1;
@@ -94,16 +81,15 @@ class Lexer {
       if (c <= 0x20 || c == '<' || c == '"' || c == '{' || c == '}' || c == '|' || c == '^' ||
           c == '`')
         return false;
-      if (c == '\\') {
-        std::size_t save = i_;
-        i_ = j + 1;
-        if (peek() != 'u' && peek() != 'U') {
-          i_ = save;
+      if (c == '\\') {  // only numeric escapes in an IRI
+        if (j + 1 >= t_.size() || (t_[j + 1] != 'u' && t_[j + 1] != 'U')) return false;
+        const kb::NumericEscape e = kb::readNumericEscape(t_, j);
+        if (e.problem != kb::NumericEscapeProblem::None) {
+          fail(j, e.message(t_.substr(j, e.length)));
           return false;
         }
-        if (!unicodeEscape(value)) return false;
-        j = i_;
-        i_ = save;
+        kb::appendUtf8(value, e.codePoint);
+        j += e.length;
         continue;
       }
       value += static_cast<char>(c);
