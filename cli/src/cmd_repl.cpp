@@ -1,34 +1,16 @@
 // ontoplan repl [--db DB] [--rules FILE...]
-#include <signal.h>
 #include <unistd.h>
 
 #include <atomic>
 #include <iostream>
 
 #include "commands.hpp"
+#include "interrupt.hpp"
 #include "line_input.hpp"
 #include "reasoning_limits.hpp"
 #include "repl_session.hpp"
 
 namespace ontoplan::cli {
-
-namespace {
-
-// Ctrl-C on a terminal interrupts the running command (rolled back), not the session.
-std::atomic<bool> gInterrupt{false};
-extern "C" void onInterrupt(int) {
-  gInterrupt.store(true);
-}
-
-void catchInterrupts() {
-  struct sigaction sa {};
-  sa.sa_handler = onInterrupt;
-  sigemptyset(&sa.sa_mask);
-  sa.sa_flags = 0;  // no SA_RESTART: a read at the prompt returns
-  sigaction(SIGINT, &sa, nullptr);
-}
-
-}  // namespace
 
 void addReplCommand(CLI::App& app) {
   auto* cmd = app.add_subcommand(
@@ -48,9 +30,11 @@ void addReplCommand(CLI::App& app) {
       "a pipe or a file, no prompt is shown; the exit status is 1 if any command failed.");
   cmd->callback([=] {
     const bool terminal = isatty(STDIN_FILENO) != 0;
-    if (terminal) catchInterrupts();
+    // On a terminal, Ctrl-C interrupts the running command (rolled back), not the session.
+    std::atomic<bool>& interrupt = interruptFlag();
+    if (terminal) catchInterrupts(true);
     reasoner::ReasonerOptions reasoning = *limits;
-    reasoning.interrupt = &gInterrupt;
+    reasoning.interrupt = &interrupt;
     ReplSession session(std::cout, std::cerr, {.reasoning = reasoning});
     if (!db->empty()) session.openDatabase(*db);
     bool ok = true;
@@ -64,9 +48,9 @@ void addReplCommand(CLI::App& app) {
     if (terminal) std::cout << "ontoplan repl: type help for the commands, quit to leave\n";
     std::string pending;
     while (true) {
-      gInterrupt.store(false);
+      interrupt.store(false);
       auto line = input->read(pending.empty() ? "ontoplan> " : "    ...> ");
-      if (!line && gInterrupt.load()) {  // Ctrl-C at the prompt: drop the line, go on
+      if (!line && interrupt.load()) {  // Ctrl-C at the prompt: drop the line, go on
         std::cout << '\n';
         pending.clear();
         continue;

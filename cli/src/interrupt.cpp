@@ -1,6 +1,5 @@
 #include "interrupt.hpp"
 
-#include <atomic>
 #include <csignal>
 
 namespace ontoplan::cli {
@@ -9,20 +8,26 @@ namespace {
 std::atomic<bool> interrupted{false};
 static_assert(std::atomic<bool>::is_always_lock_free, "set from a signal handler");
 
-void stopOnInterrupt(int) {
+void setInterrupted(int) {
   interrupted.store(true, std::memory_order_relaxed);
 }
 
 }  // namespace
 
+std::atomic<bool>& interruptFlag() {
+  return interrupted;
+}
+
+void catchInterrupts(bool repeat) {
+  struct sigaction action {};
+  action.sa_handler = setInterrupted;
+  sigemptyset(&action.sa_mask);
+  action.sa_flags = repeat ? 0 : SA_RESETHAND;
+  sigaction(SIGINT, &action, nullptr);
+}
+
 planner::StopCondition whenInterrupted() {
-  static const bool installed = [] {
-    struct sigaction action {};
-    action.sa_handler = stopOnInterrupt;
-    sigemptyset(&action.sa_mask);
-    action.sa_flags = SA_RESETHAND;  // the second Ctrl-C is the default one: it ends the process
-    return sigaction(SIGINT, &action, nullptr) == 0;
-  }();
+  static const bool installed = (catchInterrupts(false), true);
   (void)installed;
   return planner::whenSet(interrupted, "interrupted (Ctrl-C)");
 }
