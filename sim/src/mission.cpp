@@ -163,11 +163,10 @@ MissionResult Mission::run() {
       const auto count = goals();
       if (count.total > 0 && count.open.empty() && !readmitGoals()) break;
       if (!replan(count.open.empty() && count.total > 0
-                      ? Replan{ReplanReason::GoalsReadmitted,
-                               "roadmap changed: goals left out tried again"}
-                  : pending         ? Replan{ReplanReason::Stuck, "stuck: no step can start"}
-                  : count.total > 0 ? Replan{ReplanReason::PlanDone, "plan done, goals remain"}
-                                    : Replan{ReplanReason::SurveyLegDone, "survey leg done"}))
+                      ? Replan{ReplanReason::GoalsReadmitted, "goals left out tried again"}
+                  : pending         ? Replan{ReplanReason::Stuck, "no step can start"}
+                  : count.total > 0 ? Replan{ReplanReason::PlanDone, ""}
+                                    : Replan{ReplanReason::SurveyLegDone, ""}))
         break;
       continue;
     }

@@ -142,7 +142,7 @@ void Mission::cancel(Step& s) {
                            fmt(now_ - s.start) + " s (planned " + fmt(a.duration.value_or(0)) +
                            " s)";
   log_.event(now_, "timeout", vehicles_[s.vehicle].name, what);
-  afterAction(s, Replan{ReplanReason::ActionTimedOut, "timeout: " + what});
+  afterAction(s, Replan{ReplanReason::ActionTimedOut, what});
 }
 
 void Mission::stopBlockedMoves() {
@@ -198,8 +198,8 @@ std::optional<Replan> Mission::planStillGood() {
       pddl::validate(domain_, detail::withoutGoals(compiled.problem, deferred_), rest);
   if (verdict.valid) return std::nullopt;
   if (verdict.failure == pddl::ValidationFailure::Goal)
-    return Replan{ReplanReason::NewGoals, "new goals: " + verdict.error};
-  return Replan{ReplanReason::PlanInvalidated, "plan invalidated: " + verdict.error};
+    return Replan{ReplanReason::NewGoals, verdict.error};
+  return Replan{ReplanReason::PlanInvalidated, verdict.error};
 }
 
 void Mission::complete(Step& s) {
@@ -268,10 +268,9 @@ void Mission::complete(Step& s) {
   s.state = s.success ? Step::State::Done : Step::State::Failed;
   result_.executed.push_back({v.name, a.action, a.args, s.start, s.end, s.success});
   log_.event(now_, s.success ? "success" : "failure", v.name, describe(a));
-  afterAction(s, s.success
-                     ? std::nullopt
-                     : std::optional<Replan>(Replan{ReplanReason::ActionFailed,
-                                                    "failure: " + describe(a) + " by " + v.name}));
+  afterAction(s, s.success ? std::nullopt
+                           : std::optional<Replan>(Replan{ReplanReason::ActionFailed,
+                                                          describe(a) + " by " + v.name}));
 }
 
 }  // namespace ontoplan::sim::detail

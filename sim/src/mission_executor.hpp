@@ -37,10 +37,14 @@ constexpr double kStopClearance = 1.5;
 constexpr double kPingInterval = 10;
 
 /// A simulated vehicle: where it really is, and which waypoint the knowledge base says.
-/// A reason to replan: its kind and the sentence the log and the report show.
+/// A reason to replan: its kind and what happened ("(move ...) by auv0"; may be empty).
 struct Replan {
   ReplanReason kind;
-  std::string text;
+  std::string detail;
+  /// The sentence the log and the report show: the kind's name, then the detail.
+  std::string text() const {
+    return detail.empty() ? toString(kind) : std::string(toString(kind)) + ": " + detail;
+  }
 };
 
 struct Vehicle {

@@ -176,7 +176,7 @@ void Mission::reanchorCutOffVehicles() {
 }
 
 bool Mission::replan(const std::optional<Replan>& why) {
-  const std::string reason = why ? why->text : "";
+  const std::string reason = why ? why->text() : "";
   // Replanning again and again without executing anything in between is a stall: stop and say.
   stalled_ = executedAtLastPlan_ == result_.executed.size() && result_.plans > 0 ? stalled_ + 1 : 0;
   executedAtLastPlan_ = result_.executed.size();
