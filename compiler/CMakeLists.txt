@@ -2,6 +2,7 @@
 # what, in text) and the compiler that turns a store into a problem's objects, init facts,
 # goals and metric. Its API is in namespace ontoplan::pddl, beside the AST it produces.
 add_library(ontoplan_compiler
+  src/action_role.cpp
   src/kb_mapping.cpp
   src/kb_compiler.cpp
 )

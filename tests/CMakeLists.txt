@@ -111,6 +111,7 @@ add_executable(sim_tests
   sim/scenario_test.cpp
   sim/true_scene_test.cpp
   sim/mission_test.cpp
+  sim/mission_domain_test.cpp
   sim/wall_segmentation_test.cpp
   sim/goal_triage_test.cpp
   sim/vehicle_model_test.cpp

@@ -1,4 +1,5 @@
 // ontoplan mission [SCENARIO] [--no-pillars] [--seed N] [--log FILE] [--kb FILE] [--svg FILE]
+//                  [--domain FILE --map FILE]
 // ontoplan experiment [--seeds N] [--csv FILE]
 #include <cstdio>
 #include <fstream>
@@ -51,7 +52,7 @@ void addMissionCommand(CLI::App& app) {
   auto* cmd = app.add_subcommand(
       "mission", "Run the simulated two-AUV inspection mission (closed loop, with replanning)");
   struct Args {
-    std::string scenario, data, log, kb, svg;
+    std::string scenario, data, log, kb, svg, domain, map;
     bool noPillars = false, quiet = false;
     std::uint64_t seed = 0;
     double planTime = sim::MissionOptions{}.planTimeLimit;
@@ -69,6 +70,15 @@ void addMissionCommand(CLI::App& app) {
   cmd->add_option("--svg", a->svg, "write a top view and a Gantt chart to this SVG file");
   addPlanningOptions(cmd, a->planNodes, a->planTime);
   cmd->add_option("--data-dir", a->data, "folder with rules/auv and pddl/domains");
+  auto* domain = cmd->add_option("--domain", a->domain,
+                                 "planning domain (default: pddl/domains/auv_inspection.pddl)")
+                     ->check(CLI::ExistingFile);
+  cmd->add_option("--map", a->map,
+                  "mapping file: knowledge base to problem, and each action's role for the "
+                  "executor (default: pddl/domains/auv_inspection.map)")
+      ->check(CLI::ExistingFile)
+      ->needs(domain);
+  domain->needs("--map");
   cmd->add_flag("-q,--quiet", a->quiet, "print the summary only");
   cmd->footer("Exit status: 0 every goal achieved, 2 some goal not achieved, 1 bad input.");
   cmd->callback([a, seed] {
@@ -77,6 +87,8 @@ void addMissionCommand(CLI::App& app) {
     options.pillarKnowledge = !a->noPillars;
     if (seed->count()) options.seed = a->seed;
     options.dataDir = dataDirectory(a->data);
+    options.domainFile = a->domain;
+    options.mappingFile = a->map;
     options.logPath = a->log;
     options.kbPath = a->kb;
     options.planTimeLimit = a->planTime;

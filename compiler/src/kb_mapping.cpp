@@ -95,7 +95,9 @@ class MappingReader {
     std::string_view body = trim(s);
     std::size_t space = body.find_first_of(" \t");
     std::string keyword(body.substr(0, space));
-    std::string_view rest = space == std::string_view::npos ? "" : trim(body.substr(space));
+    // Nothing after the keyword: the rest is empty at the end of the line (for its column).
+    std::string_view rest =
+        space == std::string_view::npos ? body.substr(body.size()) : trim(body.substr(space));
     std::size_t restCol = static_cast<std::size_t>(rest.data() - raw.data());
     if (keyword == "@prefix") return prefix(rest, line, restCol);
     if (keyword == "metric") {
@@ -110,6 +112,17 @@ class MappingReader {
         iri = std::string(rest.substr(1, rest.size() - 2));
       if (!iri) return error(line, restCol, "expected a property (prefix:name or <iri>)");
       m_.nameProperty = *iri;
+      return;
+    }
+    if (keyword == "action") {
+      auto role = parseActionRole(rest, d_, file_, line, restCol, errors_);
+      if (!role) return;
+      for (const auto& other : m_.actions)
+        if (other.action == role->action)
+          return error(line, restCol,
+                       "the role of " + role->action + " is declared already, at line " +
+                           std::to_string(other.line));
+      m_.actions.push_back(std::move(*role));
       return;
     }
     KbMapping::Entry e;
@@ -138,7 +151,7 @@ class MappingReader {
     if (k == kinds.end())
       return error(line, indent,
                    "unknown mapping keyword '" + keyword +
-                       "' (object, fact, value, default, goal, metric, name, @prefix)");
+                       "' (object, fact, value, default, goal, metric, name, action, @prefix)");
     e.kind = k->second;
     std::size_t len = sexprLength(rest);
     if (len == 0) return error(line, restCol, "expected a template in parentheses");

@@ -31,8 +31,13 @@ void Mission::setUp() {
   reasoner_ = std::make_unique<reasoner::Reasoner>(store_, std::move(rules));
   reasoner_->materialize();
   reasoner_->attach();
-  domain_ = pddl::parseDomainFile(options_.dataDir + "/pddl/domains/auv_inspection.pddl");
-  mapping_ = pddl::parseMappingFile(options_.dataDir + "/pddl/domains/auv_inspection.map", domain_);
+  const std::string domains = options_.dataDir + "/pddl/domains/";
+  domain_ = pddl::parseDomainFile(options_.domainFile.empty() ? domains + "auv_inspection.pddl"
+                                                              : options_.domainFile);
+  mapping_ = pddl::parseMappingFile(
+      options_.mappingFile.empty() ? domains + "auv_inspection.map" : options_.mappingFile,
+      domain_);
+  useActionRoles();
   for (const auto& spec : scenario_.vehicles) {
     Vehicle v;
     v.name = spec.name;
@@ -55,6 +60,26 @@ void Mission::setUp() {
   for (std::size_t i = 0; i < vehicles_.size(); ++i) pingFrom(i);
 }
 
+void Mission::useActionRoles() {
+  for (const auto& role : mapping_.actions) roles_[role.action] = &role;
+  result_.actionRoles = mapping_.actions;
+  // The planner is given only what the executor can carry out.
+  std::string left;
+  std::erase_if(domain_.actions, [&](const pddl::Action& a) {
+    if (roles_.count(a.name)) return false;
+    left += (left.empty() ? "" : ", ") + a.name;
+    return true;
+  });
+  if (domain_.actions.empty())
+    throw std::runtime_error(mapping_.file +
+                             ": gives no action of the domain a role for the executor "
+                             "(action NAME ROLE vehicle=?v ...; see the README's mapping files)");
+  if (!left.empty()) {
+    log_.event(0, "domain", "", "actions without a role in the map, not planned with: " + left);
+    say("actions without a role in " + mapping_.file + " are not planned with: " + left);
+  }
+}
+
 void Mission::placeVehicle(Vehicle& v, const std::string& relation, const std::string& waypoint) {
   auto tx = store_.begin();
   for (const char* r : {"at", "near"})
@@ -68,8 +93,7 @@ bool Mission::senseOnTheWay(double nextEvent) {
   Step* moving = nullptr;
   double at = kInfinity;
   for (auto& s : steps_)
-    if (s.state == Step::State::Running && detail::isMove(s.planned.action) &&
-        lastPing_[s.vehicle] + kPingInterval < at) {
+    if (s.state == Step::State::Running && s.moves() && lastPing_[s.vehicle] + kPingInterval < at) {
       at = lastPing_[s.vehicle] + kPingInterval;
       moving = &s;
     }

@@ -10,11 +10,13 @@
 namespace ontoplan::sim::detail {
 
 void Mission::dependencies() {
-  const auto shares = [](const pddl::PlanStep& a, const pddl::PlanStep& b) {
-    if (!a.args.empty() && !b.args.empty() && a.args[0] == b.args[0]) return true;  // vehicle
-    for (std::size_t i = 1; i < a.args.size(); ++i)
-      for (std::size_t j = 1; j < b.args.size(); ++j)
-        if (a.args[i] == b.args[j]) return true;
+  // Two steps depend on each other when they have the vehicle or any other argument in common.
+  const auto shares = [](const Step& a, const Step& b) {
+    if (a.vehicleName() == b.vehicleName()) return true;
+    for (std::size_t i = 0; i < a.planned.args.size(); ++i)
+      for (std::size_t j = 0; j < b.planned.args.size(); ++j)
+        if (i != a.role->vehicle && j != b.role->vehicle && a.planned.args[i] == b.planned.args[j])
+          return true;
     return false;
   };
   for (std::size_t j = 0; j < steps_.size(); ++j)
@@ -25,10 +27,10 @@ void Mission::dependencies() {
       const double aEnd = a.time + a.duration.value_or(0);
       // Plan order with ties broken by position, so that no two steps wait for each other.
       const bool before = a.time < b.time || (a.time == b.time && i < j);
-      if (!shares(a, b) || !before) continue;
+      if (!shares(steps_[i], steps_[j]) || !before) continue;
       if (aEnd <= b.time + 1e-6) {
         steps_[j].afterEnd.push_back(i);
-      } else if (b.time < aEnd && a.args[0] != b.args[0]) {
+      } else if (b.time < aEnd && steps_[i].vehicleName() != steps_[j].vehicleName()) {
         // b runs inside a on another vehicle (observing under a's light).
         steps_[j].afterStart.push_back(i);
         if (steps_[i].flexible) steps_[i].holdsFor.push_back(j);
@@ -53,11 +55,12 @@ void Mission::start(Step& s) {
   s.state = Step::State::Running;
   s.start = now_;
   const auto& a = s.planned;
-  const std::string& target = detail::isMove(a.action) ? a.args.back()
-                              : a.args.size() > 1      ? a.args[1]
-                                                       : "";
+  // Where it goes: a move's destination; any other action's waypoint.
+  const std::string target = s.role->kind == pddl::ActionRole::Kind::Move ? s.argument(s.role->to)
+                                                                          : s.argument(s.role->at);
   const auto goal = perception_.waypointPosition(target).value_or(v.position);
-  s.outcome = detail::simulateAction(a.action, v.position, goal, v.speed, v.drift, scenario_, rng_);
+  s.outcome = detail::simulateAction(*s.role, a.duration.value_or(0), v.position, goal, v.speed,
+                                     v.drift, scenario_, rng_);
   s.success = s.outcome.success;
   s.startPosition = v.position;
   s.motionStart = now_;
@@ -91,12 +94,13 @@ bool Mission::settleStopped(Step& s, bool nearEnd) {
     placeVehicle(v, "at", here);
     log_.event(now_, "waypoint", v.name, here + ": where the vehicle stopped");
   } else {
-    std::string nearest = a.args.size() > 1 ? a.args[1] : "";
-    if (detail::isMove(a.action) && a.args.size() > 2) {
-      const auto from = perception_.waypointPosition(a.args[1]);
-      const auto to = perception_.waypointPosition(a.args[2]);
+    std::string nearest = s.role->kind == pddl::ActionRole::Kind::Move ? s.argument(s.role->from)
+                                                                       : s.argument(s.role->at);
+    if (s.role->kind == pddl::ActionRole::Kind::Move) {
+      const auto from = perception_.waypointPosition(s.argument(s.role->from));
+      const auto to = perception_.waypointPosition(s.argument(s.role->to));
       if (from && to && (*to - v.position).norm() < (*from - v.position).norm())
-        nearest = a.args[2];
+        nearest = s.argument(s.role->to);
     }
     if (!nearest.empty()) placeVehicle(v, "near", nearest);
   }
@@ -114,7 +118,7 @@ void Mission::stop(Step& s) {
   // Stopped on the way: backs off along the way it came (which was free) until the map shows
   // kStopClearance of free water round it, and is given a waypoint there, joined to the
   // roadmap by the free edges; else it is near whichever end of the move is closer.
-  if (detail::isMove(s.planned.action) && (v.position - s.startPosition).norm() > 0.5) {
+  if (s.moves() && (v.position - s.startPosition).norm() > 0.5) {
     if (const auto p = retreatPoint(s)) {
       const double distance = (*p - v.position).norm();
       if (distance < 0.05) {
@@ -148,10 +152,10 @@ void Mission::cancel(Step& s) {
 void Mission::stopBlockedMoves() {
   for (auto& s : steps_) {
     const auto& a = s.planned;
-    if (s.state != Step::State::Running || s.retreating || a.args.size() < 3 ||
-        (a.action != "do_hover_fast" && a.action != "do_hover_controlled"))
+    if (s.state != Step::State::Running || s.retreating ||
+        s.role->kind != pddl::ActionRole::Kind::Move)
       continue;
-    if (perception_.hasEdge(a.args[1], a.args[2])) continue;
+    if (perception_.hasEdge(s.argument(s.role->from), s.argument(s.role->to))) continue;
     stop(s);
     log_.event(now_, "cancelled", vehicles_[s.vehicle].name, describe(a) + ": its edge is blocked");
     say("[" + fmt(now_) + " s] " + vehicles_[s.vehicle].name + " STOPPED " + describe(a) +
@@ -216,31 +220,33 @@ void Mission::complete(Step& s) {
   }
   v.position = s.outcome.endPosition;
   result_.tracks[v.name].emplace_back(v.position.x(), v.position.y(), v.position.z(), now_);
-  if (a.action == "observe_pillar" && s.success) {
-    // Only under another vehicle's light for the whole observation, shone from an oblique
-    // angle where the vehicles really are.
+  using Kind = pddl::ActionRole::Kind;
+  const std::string at = s.argument(s.role->at), target = s.argument(s.role->target);
+  if (s.role->kind == Kind::Observe && s.success) {
+    // Only under another vehicle's light on the target for the whole observation, shone from
+    // an oblique angle where the vehicles really are.
     bool lit = false;
-    const auto pillar = kb_.position(kb_.mission(a.args[2]));
+    const auto pillar = kb_.position(kb_.mission(target));
     for (const auto& other : steps_)
-      if (other.planned.action == "illuminate_pillar" && other.vehicle != s.vehicle &&
-          other.planned.args.back() == a.args[2] && other.start <= s.start &&
+      if (other.role->kind == Kind::Light && other.vehicle != s.vehicle &&
+          other.argument(other.role->target) == target && other.start <= s.start &&
           other.state == Step::State::Running)
         lit = lit || !pillar ||
               detail::obliqueLight(*pillar, v.position, vehicles_[other.vehicle].position);
     s.success = lit;
   }
-  if (a.action == "observe_inspection_point" && s.success) {
-    const kb::TermId wp = perception_.waypointNode(a.args[1]).value_or(kb_.mission(a.args[1]));
+  if (s.role->kind == Kind::Inspect && s.success) {
+    const kb::TermId wp = perception_.waypointNode(at).value_or(kb_.mission(at));
     kb::TermId ip = 0;
     for (auto n : kb_.subjects(kb_.type(), kb_.auv("InspectionPoint")))
-      if (kb_.labelOf(n) == a.args[2]) ip = n;
+      if (kb_.labelOf(n) == target) ip = n;
     double quality = 0;
     for (auto view : kb_.subjects(kb_.auv("from"), wp))
       if (kb_.has(view, kb_.auv("target"), ip))
         quality = kb_.numberOf(view, kb_.auv("quality")).value_or(0);
     // The sonar must see the point: nothing solid between the vehicle and it.
-    const auto target = ip ? kb_.position(ip) : std::nullopt;
-    if (!target || !scene_.lineOfSight(v.position, *target, now_)) {
+    const auto seen = ip ? kb_.position(ip) : std::nullopt;
+    if (!seen || !scene_.lineOfSight(v.position, *seen, now_)) {
       s.success = false;
     } else {
       const double before = kb_.numberOf(ip, kb_.auv("observedFraction")).value_or(0);
@@ -250,27 +256,43 @@ void Mission::complete(Step& s) {
       tx.commit();
     }
   }
-  if (a.action == "observe_pillar" && s.success) {
+  if (s.role->kind == Kind::Observe && s.success) {
     auto tx = store_.begin();
     for (auto n : kb_.subjects(kb_.type(), kb_.auv("Pillar")))
-      if (kb_.labelOf(n) == a.args[2]) tx.add({n, kb_.type(), kb_.auv("ObservedPillar")});
+      if (kb_.labelOf(n) == target) tx.add({n, kb_.type(), kb_.auv("ObservedPillar")});
     tx.commit();
   }
-  // Where the knowledge base now says the vehicle is.
-  if (a.action == "do_hover_fast")
-    placeVehicle(v, "near", s.success ? a.args[2] : a.args[1]);
-  else if (a.action == "do_hover_controlled")
-    placeVehicle(v, s.success ? "at" : "near", s.success ? a.args[2] : a.args[1]);
-  else if (a.action == "correct_position")
-    placeVehicle(v, s.success ? "at" : "near", a.args[1]);
-  else if (a.action == "observe_inspection_point" || a.action == "observe_pillar")
-    placeVehicle(v, "near", a.args[1]);
+  // Where the knowledge base now says the vehicle is: as the role says after a success; a
+  // failed move near where it came from, any other failed action near its waypoint.
+  const char* ends = s.role->ends == pddl::ActionRole::Ends::At ? "at" : "near";
+  if (s.role->kind == Kind::Move)
+    placeVehicle(v, s.success ? ends : "near",
+                 s.success ? s.argument(s.role->to) : s.argument(s.role->from));
+  else if (s.role->ends != pddl::ActionRole::Ends::Unchanged)
+    placeVehicle(v, s.success ? ends : "near", at);
   s.state = s.success ? Step::State::Done : Step::State::Failed;
   result_.executed.push_back({v.name, a.action, a.args, s.start, s.end, s.success});
   log_.event(now_, s.success ? "success" : "failure", v.name, describe(a));
+  if (!s.success && s.role->target) countFailure(s);
   afterAction(s, s.success ? std::nullopt
                            : std::optional<Replan>(Replan{ReplanReason::ActionFailed,
                                                           describe(a) + " by " + v.name}));
+}
+
+void Mission::countFailure(const Step& s) {
+  auto& failed = failures_[describe(s.planned)];
+  if (failed.roadmap != perception_.roadmapChanges()) failed = {0, perception_.roadmapChanges()};
+  if (++failed.count < kRepeatedFailures) return;
+  const std::string target = s.argument(s.role->target);
+  const std::string reason =
+      describe(s.planned) + " failed " + std::to_string(failed.count) + " times on this roadmap";
+  for (const auto& goal : detail::goalConjuncts(compile().problem)) {
+    const std::string text = pddl::toString(goal);
+    if (text.find(" " + target + ")") == std::string::npos) continue;
+    unreachable_.add(text, reason, perception_.roadmapChanges());
+    log_.event(now_, "goal unreachable", "", text + ": " + reason);
+    say("[" + fmt(now_) + " s] goal " + text + " left out: " + reason);
+  }
 }
 
 }  // namespace ontoplan::sim::detail

@@ -35,8 +35,10 @@ constexpr double kTimeoutSlack = 10;
 constexpr double kStopClearance = 1.5;
 /// Seconds between pings of a moving vehicle (and after each action it ends).
 constexpr double kPingInterval = 10;
+/// Failures of one ground action on one roadmap after which the goals on its target are left
+/// out (until the roadmap changes): a plan that fails the same way again would loop forever.
+constexpr std::size_t kRepeatedFailures = 3;
 
-/// A simulated vehicle: where it really is, and which waypoint the knowledge base says.
 /// A reason to replan: its kind and what happened ("(move ...) by auv0"; may be empty).
 struct Replan {
   ReplanReason kind;
@@ -47,6 +49,7 @@ struct Replan {
   }
 };
 
+/// A simulated vehicle: where it really is, and which waypoint the knowledge base says.
 struct Vehicle {
   std::string name;
   kb::TermId node = 0;
@@ -57,13 +60,15 @@ struct Vehicle {
 /// One step of the plan being executed, with its predecessors.
 struct Step {
   pddl::PlanStep planned;
+  /// What the action is to the executor (from the mapping file; never null once planned).
+  const pddl::ActionRole* role = nullptr;
   std::size_t vehicle = 0;
   enum class State { Pending, Running, Done, Failed } state = State::Pending;
   double start = 0, end = kInfinity;
   std::vector<std::size_t> afterEnd;    // steps that must have ended before this starts
   std::vector<std::size_t> afterStart;  // steps that must be running (a light) before it starts
   std::vector<std::size_t> holdsFor;    // a flexible step lasts until these have ended
-  bool flexible = false;
+  bool flexible = false;                // the executor ends it (ActionRole::executorEndsIt)
   bool success = true;
   /// What the simulated vehicle really does, and where and when that motion started.
   detail::ActionOutcome outcome;
@@ -71,6 +76,12 @@ struct Step {
   double motionStart = 0;
   /// A stopped move whose vehicle is backing off to free water (it ends there, failed).
   bool retreating = false;
+  /// The argument playing `part` of the role ("" when the role has none).
+  std::string argument(std::optional<std::size_t> part) const {
+    return pddl::ActionRole::argument(planned.args, part);
+  }
+  std::string vehicleName() const { return argument(role->vehicle); }
+  bool moves() const { return role->moves(); }
   Eigen::Vector3d where(double now) const {
     return detail::positionDuring(outcome, startPosition, now - motionStart);
   }
@@ -111,6 +122,8 @@ class Mission {
 
  private:
   void setUp();
+  /// Reads the mapping's action roles; the domain keeps only the actions that have one.
+  void useActionRoles();
   void say(const std::string& line) {
     if (options_.progress) options_.progress(line);
   }
@@ -175,6 +188,9 @@ class Mission {
   /// Why the goal on this object was left out, if it was.
   std::optional<std::string> unreachableReason(const std::string& object) const;
   void placeVehicle(Vehicle& v, const std::string& relation, const std::string& waypoint);
+  /// Counts a failure of a step that has a target; the kRepeatedFailures-th on one roadmap
+  /// leaves the goals on that target out, with the reason.
+  void countFailure(const Step& s);
   /// Goals left out as unreachable are tried again once the roadmap they were proved on has
   /// changed; true when some were (each is logged).
   bool readmitGoals();
@@ -191,6 +207,8 @@ class Mission {
   std::unique_ptr<reasoner::Reasoner> reasoner_;
   pddl::Domain domain_;
   pddl::KbMapping mapping_;
+  /// The role of each action the executor can carry out (pointing into mapping_.actions).
+  std::map<std::string, const pddl::ActionRole*> roles_;
   std::vector<Vehicle> vehicles_;
   std::vector<Step> steps_;
   double now_ = 0;
@@ -201,6 +219,10 @@ class Mission {
   /// Goals no plan reaches even alone, with the reason; left out of every problem until the
   /// roadmap changes (its version: perception_.roadmapChanges()).
   detail::LeftOutGoals unreachable_;
+  struct Failures {
+    std::size_t count = 0, roadmap = 0;
+  };
+  std::map<std::string, Failures> failures_;  // by ground action (described)
   std::size_t stops_ = 0;  // moves stopped between waypoints (names their waypoints)
   /// Goals (PDDL text) the current plan leaves for a later one.
   std::vector<std::string> deferred_;

@@ -253,9 +253,10 @@ bool Mission::replan(const std::optional<Replan>& why) {
   for (const auto& s : planned.plan->steps) {
     Step step;
     step.planned = s;
-    step.flexible = s.action == "illuminate_pillar";
+    step.role = roles_.at(s.action);
+    step.flexible = step.role->executorEndsIt;
     for (std::size_t v = 0; v < vehicles_.size(); ++v)
-      if (!s.args.empty() && s.args[0] == vehicles_[v].name) step.vehicle = v;
+      if (step.vehicleName() == vehicles_[v].name) step.vehicle = v;
     steps_.push_back(step);
   }
   dependencies();

@@ -13,20 +13,28 @@ namespace {
 
 constexpr double kRow = 30, kTick = 11, kLabel = 12, kMarker = 10;
 
-// The AUV domain's actions in the order they are explained, with their colours; any other
-// action takes the next unused colour.
-const std::vector<std::pair<std::string, const char*>>& knownActions() {
-  static const std::vector<std::pair<std::string, const char*>> actions = {
-      {"do_hover_fast", palette::kSkyBlue},    {"do_hover_controlled", palette::kBlue},
-      {"correct_position", palette::kYellow},  {"observe_inspection_point", palette::kGreen},
-      {"illuminate_pillar", palette::kOrange}, {"observe_pillar", palette::kPurple},
-  };
-  return actions;
+// The colour of what an action does: fast and controlled moves, corrections, inspections,
+// lights and observations each have their own.
+const char* roleColour(const pddl::ActionRole& role) {
+  using Kind = pddl::ActionRole::Kind;
+  switch (role.kind) {
+    case Kind::Move:
+      return role.ends == pddl::ActionRole::Ends::Near ? palette::kSkyBlue : palette::kBlue;
+    case Kind::Correct:
+      return palette::kYellow;
+    case Kind::Inspect:
+      return palette::kGreen;
+    case Kind::Light:
+      return palette::kOrange;
+    case Kind::Observe:
+      return palette::kPurple;
+  }
+  return "#999999";
 }
 
 std::map<std::string, std::string> actionColours(const MissionResult& result) {
   std::map<std::string, std::string> colours;
-  for (const auto& [name, colour] : knownActions()) colours[name] = colour;
+  for (const auto& role : result.actionRoles) colours[role.action] = roleColour(role);
   static const char* spare[] = {"#999999", "#666666", "#CCCCCC", palette::kVermillion};
   std::size_t next = 0;
   for (const auto& e : result.executed)
@@ -34,13 +42,13 @@ std::map<std::string, std::string> actionColours(const MissionResult& result) {
   return colours;
 }
 
-// The actions that occur, known ones first in their order, then the others by name.
+// The actions that occur, in the mapping file's order, then any others by name.
 std::vector<std::string> actionsShown(const MissionResult& result) {
   std::vector<std::string> shown;
-  for (const auto& [name, colour] : knownActions())
+  for (const auto& role : result.actionRoles)
     for (const auto& e : result.executed)
-      if (e.action == name) {
-        shown.push_back(name);
+      if (e.action == role.action) {
+        shown.push_back(role.action);
         break;
       }
   std::vector<std::string> others;

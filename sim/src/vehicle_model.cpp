@@ -19,40 +19,38 @@ double groundSpeed(double speed, const Eigen::Vector3d& from, const Eigen::Vecto
 
 }  // namespace
 
-bool isMove(const std::string& action) {
-  return action == "do_hover_fast" || action == "do_hover_controlled" ||
-         action == "correct_position";
-}
-
-ActionOutcome simulateAction(const std::string& action, const Eigen::Vector3d& position,
-                             const Eigen::Vector3d& target, double speed, double drift,
-                             const Scenario& scenario, std::mt19937_64& rng) {
+ActionOutcome simulateAction(const pddl::ActionRole& role, double planned,
+                             const Eigen::Vector3d& position, const Eigen::Vector3d& target,
+                             double speed, double drift, const Scenario& scenario,
+                             std::mt19937_64& rng) {
+  using Kind = pddl::ActionRole::Kind;
   ActionOutcome outcome;
   std::bernoulli_distribution fails(scenario.actionFailureRate);
-  outcome.success = !(fails(rng) && action != "illuminate_pillar");
+  outcome.success = !(fails(rng) && role.kind != Kind::Light);
   // Drawn only when stalls can happen, so that a scenario without them keeps its random
   // sequence.
-  if (scenario.actionStallRate > 0 && action != "illuminate_pillar") {
+  if (scenario.actionStallRate > 0 && role.kind != Kind::Light) {
     std::bernoulli_distribution stalls(scenario.actionStallRate);
     outcome.stalls = stalls(rng);
   }
   outcome.endPosition = position;
   const double distance = (target - position).norm();
-  outcome.duration = 10;  // observations
-  if (action == "do_hover_fast") {
+  outcome.duration = planned;  // observations and lights
+  if (role.kind == Kind::Move && role.ends == pddl::ActionRole::Ends::Near) {
     outcome.duration = distance / groundSpeed(speed, position, target, scenario.current);
     std::normal_distribution<double> scatter(0, drift);
     outcome.endPosition =
         target + Eigen::Vector3d(scatter(rng), scatter(rng), 0) +
         0.5 * outcome.duration * Eigen::Vector3d(scenario.current.x(), scenario.current.y(), 0);
-  } else if (action == "do_hover_controlled") {
+  } else if (role.kind == Kind::Move) {
     outcome.duration = distance / groundSpeed(0.5 * speed, position, target, scenario.current);
     outcome.endPosition = target;
-  } else if (action == "correct_position") {
-    outcome.duration = 3 + distance / groundSpeed(0.5 * speed, position, target, scenario.current);
+  } else if (role.kind == Kind::Correct) {
+    outcome.duration =
+        planned + distance / groundSpeed(0.5 * speed, position, target, scenario.current);
     outcome.endPosition = target;
   }
-  if (!outcome.success && isMove(action)) {  // aborted half way: back near where it came from
+  if (!outcome.success && role.moves()) {  // aborted half way: back near where it came from
     outcome.duration *= 0.5;
     outcome.endPosition = position;
   }

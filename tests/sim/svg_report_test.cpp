@@ -4,6 +4,9 @@
 // action colours stay apart for red-green colour blindness.
 #include "ontoplan/sim/svg_report.hpp"
 
+#include "ontoplan/compiler/kb_compiler.hpp"
+#include "ontoplan/pddl/parser.hpp"
+
 #include <gtest/gtest.h>
 
 #include <array>
@@ -187,6 +190,10 @@ start = [7.0, 7.0]
 // replans close together, unachieved goals.
 MissionResult crowded() {
   MissionResult r;
+  // The roles of the shipped domain's actions, as a mission has them (their colours).
+  const std::string domains = std::string(ONTOPLAN_SOURCE) + "/pddl/domains/auv_inspection";
+  r.actionRoles =
+      pddl::parseMappingFile(domains + ".map", pddl::parseDomainFile(domains + ".pddl")).actions;
   r.missionTime = 557.3;
   r.actions = 60;
   const std::vector<std::string> actions = {"do_hover_fast",

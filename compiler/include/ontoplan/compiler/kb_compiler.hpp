@@ -4,6 +4,7 @@
 #include <string_view>
 #include <vector>
 
+#include "ontoplan/compiler/action_role.hpp"
 #include "ontoplan/kb/prefix_map.hpp"
 #include "ontoplan/kb/store.hpp"
 #include "ontoplan/pddl/ast.hpp"
@@ -21,6 +22,7 @@ namespace ontoplan::pddl {
 ///   goal (>= (observed ?ip) 1) (?ip rdf:type auv:InspectionGoal)
 ///   metric minimize (total-time)
 ///   name rdfs:label                                    object names from this property
+///   action do_hover_fast move vehicle=?v from=?from to=?to ends=near   (see ActionRole)
 /// ```
 /// Patterns are rule bodies (kb/pattern_parser.hpp); templates use the domain's names.
 struct KbMapping {
@@ -36,6 +38,9 @@ struct KbMapping {
     unsigned line = 0;
   };
   std::vector<Entry> entries;
+  /// What each action is to the executor, in the order the file declares them (the compiler
+  /// does not read them).
+  std::vector<ActionRole> actions;
   std::string metric;        // e.g. "minimize (total-time)"; empty: none
   std::string nameProperty;  // IRI; empty: names from IRIs
   kb::PrefixMap prefixes;

@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "ontoplan/compiler/action_role.hpp"
 #include "ontoplan/planner/planner.hpp"
 #include "ontoplan/sim/scenario.hpp"
 
@@ -30,6 +31,10 @@ struct MissionOptions {
   double maxMissionTime = 3600;
   /// The folder holding rules/auv/ and pddl/domains/.
   std::string dataDir;
+  /// The planning domain and the mapping file that says how the knowledge base becomes its
+  /// problems and what each action is to the executor; empty: pddl/domains/auv_inspection.pddl
+  /// and .map of dataDir. Actions the mapping gives no role are not planned with.
+  std::string domainFile, mappingFile;
   /// SQLite mission log; empty: none.
   std::string logPath;
   /// SQLite file that keeps the mission's knowledge base (asserted and derived triples), each
@@ -52,7 +57,6 @@ struct ExecutedAction {
   bool success = true;
 };
 
-/// A decision to plan again, when and why (the reason's text as the log writes it).
 /// Why the executor replanned.
 enum class ReplanReason {
   ActionFailed,     // an action failed ("failure")
@@ -67,6 +71,7 @@ enum class ReplanReason {
 /// The short name of a reason, as the summary and the mission log write it (in quotes above).
 const char* toString(ReplanReason reason);
 
+/// A decision to plan again: when, why, and the whole reason.
 struct ReplanEvent {
   double time = 0;
   ReplanReason kind = ReplanReason::ActionFailed;
@@ -86,6 +91,9 @@ struct MissionResult {
   std::size_t plans = 0;
   double planningSeconds = 0;
   std::vector<ExecutedAction> executed;
+  /// What each action of the domain is to the executor, in the mapping file's order (the
+  /// report's legend lists them so).
+  std::vector<pddl::ActionRole> actionRoles;
   /// Goals left unachieved, each with the reason.
   std::vector<std::string> unachieved;
   /// Each vehicle's positions over time (x, y, z, t).
