@@ -14,6 +14,7 @@ add_library(ontoplan_sim
   src/goal_triage.cpp
   src/vehicle_model.cpp
   src/mission.cpp
+  src/replan_reason.cpp
   src/mission_planning.cpp
   src/mission_dispatch.cpp
   src/svg_report.cpp

@@ -25,7 +25,8 @@ void addReplayCommand(CLI::App& app) {
     std::map<std::string, std::size_t> byKind, replans;
     for (const auto& e : events) {
       ++byKind[e.kind];
-      if (e.kind == "replan") ++replans[e.detail.substr(0, e.detail.find(':'))];
+      // Grouped by the reason's name (in that order, as `ontoplan mission` prints them).
+      if (e.kind == "replan") ++replans[e.replanReason ? sim::toString(*e.replanReason) : "other"];
       if (!kinds.empty() && !kinds.count(e.kind)) continue;
       std::printf("[%8.1f s] %-16s %-6s %s\n", e.time, e.kind.c_str(), e.vehicle.c_str(),
                   e.detail.c_str());

@@ -75,7 +75,7 @@ void Mission::useActionRoles() {
                              ": gives no action of the domain a role for the executor "
                              "(action NAME ROLE vehicle=?v ...; see the README's mapping files)");
   if (!left.empty()) {
-    log_.event(0, "domain", "", "actions without a role in the map, not planned with: " + left);
+    log_.event(0, "note", "", "actions without a role in the map, not planned with: " + left);
     say("actions without a role in " + mapping_.file + " are not planned with: " + left);
   }
 }
@@ -241,28 +241,6 @@ MissionResult Mission::run() {
 }
 
 }  // namespace detail
-
-const char* toString(ReplanReason reason) {
-  switch (reason) {
-    case ReplanReason::ActionFailed:
-      return "failure";
-    case ReplanReason::ActionTimedOut:
-      return "timeout";
-    case ReplanReason::PlanInvalidated:
-      return "plan invalidated";
-    case ReplanReason::NewGoals:
-      return "new goals";
-    case ReplanReason::GoalsReadmitted:
-      return "roadmap changed";
-    case ReplanReason::Stuck:
-      return "stuck";
-    case ReplanReason::PlanDone:
-      return "plan done, goals remain";
-    case ReplanReason::SurveyLegDone:
-      return "survey leg done";
-  }
-  return "?";
-}
 
 MissionResult runMission(const Scenario& scenario, const MissionOptions& options) {
   detail::Mission mission(scenario, options);

@@ -29,9 +29,11 @@ std::vector<LoggedEvent> readMissionLog(const std::string& path) {
     return p ? std::string(reinterpret_cast<const char*>(p)) : std::string();
   };
   int status;
-  while ((status = sqlite3_step(query.get())) == SQLITE_ROW)
+  while ((status = sqlite3_step(query.get())) == SQLITE_ROW) {
     events.push_back({sqlite3_column_int64(query.get(), 0), sqlite3_column_double(query.get(), 1),
-                      text(2), text(3), text(4)});
+                      text(2), text(3), text(4), std::nullopt});
+    if (events.back().kind == "replan") events.back().replanReason = replanReasonOf(text(4));
+  }
   if (status != SQLITE_DONE)
     throw std::runtime_error(path + ": reading the mission log: " + sqlite3_errmsg(db.get()));
   return events;

@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 
 #include <atomic>
+#include <map>
 
 #include <Eigen/Core>
 
@@ -196,7 +197,32 @@ TEST(Mission, FailuresAreReplannedAndLogged) {
   }
   ASSERT_EQ(ends.size(), r.executed.size());
   for (std::size_t i = 0; i < ends.size(); ++i) EXPECT_EQ(ends[i], r.executed[i].end);
+  // Every replan read back has its reason, and they count as the mission did.
+  std::map<ReplanReason, std::size_t> logged;
+  for (const auto& e : events)
+    if (e.kind == "replan") {
+      ASSERT_TRUE(e.replanReason.has_value()) << e.detail;
+      ++logged[*e.replanReason];
+    } else {
+      EXPECT_FALSE(e.replanReason.has_value());
+    }
+  EXPECT_EQ(logged, r.replans);
   EXPECT_THROW(readMissionLog(o.logPath + ".missing"), std::runtime_error);
+}
+
+TEST(Mission, AReplanReasonIsReadBackFromItsNameOnly) {
+  for (auto reason :
+       {ReplanReason::ActionFailed, ReplanReason::ActionTimedOut, ReplanReason::PlanInvalidated,
+        ReplanReason::NewGoals, ReplanReason::GoalsReadmitted, ReplanReason::Stuck,
+        ReplanReason::PlanDone, ReplanReason::SurveyLegDone}) {
+    const std::string name = toString(reason);
+    EXPECT_EQ(replanReasonOf(name), reason);
+    EXPECT_EQ(replanReasonOf(name + ": (observe_pillar auv0 wp1 c0) by auv0"), reason);
+    EXPECT_EQ(replanReasonOf(name + "x"), std::nullopt) << name;
+  }
+  EXPECT_EQ(replanReasonOf("plan invalidated:no space"), std::nullopt);
+  EXPECT_EQ(replanReasonOf(""), std::nullopt);
+  EXPECT_EQ(replanReasonOf("failures: 3"), std::nullopt);
 }
 
 TEST(Mission, StalledActionsTimeOutAndAreReplanned) {

@@ -12,6 +12,7 @@
 
 #include "ontoplan/compiler/action_role.hpp"
 #include "ontoplan/planner/planner.hpp"
+#include "ontoplan/sim/replan_reason.hpp"
 #include "ontoplan/sim/scenario.hpp"
 
 namespace ontoplan::sim {
@@ -56,20 +57,6 @@ struct ExecutedAction {
   double start = 0, end = 0;
   bool success = true;
 };
-
-/// Why the executor replanned.
-enum class ReplanReason {
-  ActionFailed,     // an action failed ("failure")
-  ActionTimedOut,   // an action ran past its deadline and was stopped ("timeout")
-  PlanInvalidated,  // the rest of the plan no longer runs from what is known ("plan invalidated")
-  NewGoals,         // the rest of the plan runs but misses goals now known ("new goals")
-  GoalsReadmitted,  // goals left out as unreachable are tried again ("roadmap changed")
-  Stuck,            // no step of the plan can start ("stuck")
-  PlanDone,         // the plan ended with goals open ("plan done, goals remain")
-  SurveyLegDone,    // a survey leg ended with nothing found to inspect ("survey leg done")
-};
-/// The short name of a reason, as the summary and the mission log write it (in quotes above).
-const char* toString(ReplanReason reason);
 
 /// A decision to plan again: when, why, and the whole reason.
 struct ReplanEvent {

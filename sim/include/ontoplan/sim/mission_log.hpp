@@ -1,8 +1,11 @@
 #pragma once
 // Reading a mission log back (the SQLite file `ontoplan mission --log` writes): its events in
 // the order they happened, to replay and inspect a mission afterwards.
+#include <optional>
 #include <string>
 #include <vector>
+
+#include "ontoplan/sim/replan_reason.hpp"
 
 namespace ontoplan::sim {
 
@@ -13,6 +16,8 @@ struct LoggedEvent {
   long long sequence = 0;
   double time = 0;
   std::string kind, vehicle, detail;
+  /// Of a `replan` event whose detail names a known reason.
+  std::optional<ReplanReason> replanReason;
 };
 
 /// The kinds of event a mission logs (LoggedEvent::kind).
