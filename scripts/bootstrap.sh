@@ -9,7 +9,7 @@ packages=(
   libsqlite3-dev sqlite3 libcgal-dev libgmp-dev libmpfr-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   libserd-dev serdi libraptor2-dev libcli11-dev libedit-dev libtomlplusplus-dev libpcre2-dev
-  libcpp-httplib-dev libssl-dev curl python3-rdflib
+  libcpp-httplib-dev libssl-dev curl python3-rdflib libspdlog-dev
   tmux librsvg2-bin doxygen
 )
 

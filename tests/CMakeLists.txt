@@ -2,6 +2,7 @@ find_package(GTest REQUIRED)
 include(GoogleTest)
 
 add_executable(kb_tests
+  base/log_test.cpp
   kb/term_test.cpp
   kb/literal_text_test.cpp
   kb/dictionary_test.cpp

@@ -6,6 +6,7 @@
 #include "data_dir.hpp"
 #include "ontoplan/base/diagnostic.hpp"
 #include "ontoplan/base/limits.hpp"
+#include "ontoplan/base/log.hpp"
 #include "ontoplan/reasoner/reasoner.hpp"
 #include "usage_check.hpp"
 
@@ -28,6 +29,18 @@ int main(int argc, char** argv) {
          "--max-nesting", [](std::size_t depth) { ontoplan::base::setMaxNesting(depth); },
          "deepest nesting of brackets the parsers accept (default 1000)")
       ->check(CLI::Range(std::size_t{1}, std::size_t{1000000}));
+  app.add_option_function<std::string>(
+      "--log-level",
+      [](const std::string& spec) {
+        if (!ontoplan::base::setLogLevels(spec))
+          throw CLI::ValidationError("--log-level",
+                                     "'" + spec +
+                                         "' is not a level spec: a level, or channel=level, "
+                                         "separated by commas (levels trace, debug, info, "
+                                         "warning, error, off; channels planner, sim)");
+      },
+      "diagnostic log on stderr: a level for every channel, or channel=level (planner, sim), "
+      "e.g. planner=debug; default warning, or the environment's ONTOPLAN_LOG");
   ontoplan::cli::addLoadCommand(app);
   ontoplan::cli::addExportCommand(app);
   ontoplan::cli::addQueryCommand(app);

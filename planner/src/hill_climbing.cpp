@@ -79,7 +79,7 @@ double Search::goalDistance(const State& s) const {
 }
 
 std::int64_t Search::plateauSearch(std::int64_t current, PlateauOrder order, bool towardGoals) {
-  const bool trace = std::getenv("ONTOPLAN_PLANNER_TRACE") != nullptr;
+  const bool traceChildren = plannerLog().enabled(base::LogLevel::Trace);
   // Lowest heuristic first; among equals (PlateauOrder::Newest) the newest first, so that on a
   // plateau the search follows one line of snaps (a vehicle's route to its next observation)
   // to its end before it tries every order of the other vehicles' snaps, as breadth-first
@@ -108,13 +108,14 @@ std::int64_t Search::plateauSearch(std::int64_t current, PlateauOrder order, boo
       std::int64_t k = store(std::move(kid));
       seen.emplace(h, k);
       evaluate(k);
-      if (trace && std::getenv("ONTOPLAN_PLANNER_TRACE")[0] == '3')  // every child
-        std::fprintf(stderr, "[planner]   from depth %u: %s%s h %g\n", nodes_[u].depth,
-                     nodes_[k].step.kind == StepKind::End ? "end " : "",
-                     nodes_[k].step.kind == StepKind::TimedLiteral
-                         ? "timed literal"
-                         : task_.actions[nodes_[k].step.action].text().c_str(),
-                     nodes_[k].h);
+      if (traceChildren)  // every child
+        plannerLog().trace(
+            base::formatted("  from depth %u: %s%s h %g", nodes_[u].depth,
+                            nodes_[k].step.kind == StepKind::End ? "end " : "",
+                            nodes_[k].step.kind == StepKind::TimedLiteral
+                                ? "timed literal"
+                                : task_.actions[nodes_[k].step.action].text().c_str(),
+                            nodes_[k].h));
       if (std::isinf(nodes_[k].h) || nodes_[k].estimate >= bound_ - tolerance::kBoundMargin)
         continue;
       if (nodes_[k].h < nodes_[current].h || transition_.goalReached(nodes_[k].state)) return k;
@@ -143,14 +144,14 @@ Search::Outcome Search::hillClimb(PlateauOrder order, bool towardGoals, std::int
   // States the goal lookahead moved to: it may raise the heuristic, so it must not return to
   // one (every other move lowers the heuristic, or keeps it and comes nearer the goals).
   std::unordered_set<std::uint64_t> visited{nodes_[current].state.hash()};
-  const char* trace = std::getenv("ONTOPLAN_PLANNER_TRACE");
+  const bool trace = plannerLog().enabled(base::LogLevel::Debug);
   auto usable = [&](std::int64_t k) {
     return !std::isinf(nodes_[k].h) && nodes_[k].estimate < bound_ - tolerance::kBoundMargin;
   };
   auto moveTo = [&](std::int64_t k, const char* how) {  // how: nullptr, not traced
     if (trace && how)
-      std::fprintf(stderr, "[planner] %s: h %g -> %g, depth %u -> %u\n", how, nodes_[current].h,
-                   nodes_[k].h, nodes_[current].depth, nodes_[k].depth);
+      plannerLog().debug(base::formatted("%s: h %g -> %g, depth %u -> %u", how, nodes_[current].h,
+                                         nodes_[k].h, nodes_[current].depth, nodes_[k].depth));
     nodes_[current].relaxedPlan.clear();
     nodes_[current].firstGoalPlan.clear();
     current = k;
@@ -187,13 +188,13 @@ Search::Outcome Search::hillClimb(PlateauOrder order, bool towardGoals, std::int
       }
     }
     ++improvements;
-    if (trace && trace[0] == '2') {
-      std::fprintf(stderr,
-                   "[planner] plateau search from h %g, depth %u; relaxed plan:", nodes_[current].h,
-                   nodes_[current].depth);
+    if (plannerLog().enabled(base::LogLevel::Trace)) {
+      std::string line =
+          base::formatted("plateau search from h %g, depth %u; relaxed plan:", nodes_[current].h,
+                          nodes_[current].depth);
       for (const auto& r : nodes_[current].relaxedPlan)
-        std::fprintf(stderr, " %s%s", r.end ? "end " : "", task_.actions[r.action].text().c_str());
-      std::fprintf(stderr, "\n");
+        line += std::string(" ") + (r.end ? "end " : "") + task_.actions[r.action].text();
+      plannerLog().trace(line);
     }
     // Toward the goals, a long plateau means that the goal taken first was the wrong one:
     // give up, for the climb on the heuristic alone.
@@ -201,14 +202,15 @@ Search::Outcome Search::hillClimb(PlateauOrder order, bool towardGoals, std::int
     if (better == kStopped) return Outcome::Stopped;
     if (better == kGaveUp) {
       if (trace)
-        std::fprintf(stderr, "[planner] giving up the climb toward the goals at h %g, depth %u\n",
-                     nodes_[current].h, nodes_[current].depth);
+        plannerLog().debug(base::formatted("giving up the climb toward the goals at h %g, depth %u",
+                                           nodes_[current].h, nodes_[current].depth));
       return Outcome::Exhausted;
     }
     if (better < 0) return Outcome::Exhausted;
     if (trace && improvements % 50 == 0)
-      std::fprintf(stderr, "[planner] hill-climbing: h %g, depth %u, %zu evaluated\n",
-                   nodes_[better].h, nodes_[better].depth, result_.stats.evaluated);
+      plannerLog().debug(base::formatted("hill-climbing: h %g, depth %u, %zu evaluated",
+                                         nodes_[better].h, nodes_[better].depth,
+                                         result_.stats.evaluated));
     moveTo(better, nullptr);
   }
 }

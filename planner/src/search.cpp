@@ -271,10 +271,11 @@ bool Search::accept(std::int64_t goal) {
     ps.args = a.args;
     if (s.kind == StepKind::Start) ps.duration = 0;
     stepOfDepth[d] = plan.steps.size();
-    if (std::getenv("ONTOPLAN_PLANNER_TRACE")) {
-      std::fprintf(stderr, "  step %u %s at %g after:", d, a.text().c_str(), times[d]);
-      for (auto [from, gap] : s.after) std::fprintf(stderr, " %u+%g", from, gap);
-      std::fprintf(stderr, "\n");
+    if (plannerLog().enabled(base::LogLevel::Trace)) {
+      std::string line =
+          base::formatted("  step %u %s at %g after:", d, a.text().c_str(), times[d]);
+      for (auto [from, gap] : s.after) line += base::formatted(" %u+%g", from, gap);
+      plannerLog().trace(line);
     }
     plan.steps.push_back(std::move(ps));
   }
@@ -421,13 +422,12 @@ PlanResult Search::run() {
                   "the goals cannot be reached even in the relaxed planning graph (deletes "
                   "ignored, except that an action whose start consumes a condition nothing "
                   "restores runs once)");
-  const bool trace = std::getenv("ONTOPLAN_PLANNER_TRACE") != nullptr;
   auto phase = [&](const char* what) {
-    if (trace)
-      std::fprintf(
-          stderr, "[planner] %.3f s: %s (%zu expanded, %zu evaluated)\n",
+    if (plannerLog().enabled(base::LogLevel::Debug))
+      plannerLog().debug(base::formatted(
+          "%.3f s: %s (%zu expanded, %zu evaluated)",
           std::chrono::duration<double>(std::chrono::steady_clock::now() - started_).count(), what,
-          result_.stats.expanded, result_.stats.evaluated);
+          result_.stats.expanded, result_.stats.evaluated));
   };
   const bool climb = options_.hillClimbing;
   // Toward the goals first, then on the heuristic alone when that gives up.

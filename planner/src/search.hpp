@@ -6,6 +6,7 @@
 #include <deque>
 #include <unordered_map>
 
+#include "ontoplan/base/log.hpp"
 #include "ontoplan/planner/planner.hpp"
 #include "schedule.hpp"
 #include "snap_transition.hpp"
@@ -13,6 +14,13 @@
 #include "temporal_rpg.hpp"
 
 namespace ontoplan::planner::detail {
+
+/// The planner's log channel ("planner"): debug shows the search's phases and moves, trace
+/// every plateau, child and scheduled step.
+inline const base::LogChannel& plannerLog() {
+  static const base::LogChannel& channel = base::logChannel("planner");
+  return channel;
+}
 
 class Search {
  public:

@@ -14,6 +14,7 @@
 #include "goal_triage.hpp"
 #include "kb_access.hpp"
 #include "mission_log.hpp"
+#include "ontoplan/base/log.hpp"
 #include "ontoplan/compiler/kb_compiler.hpp"
 #include "ontoplan/kb/sqlite_store.hpp"
 #include "ontoplan/kb/store.hpp"
@@ -27,6 +28,13 @@
 namespace ontoplan::sim::detail {
 
 constexpr double kInfinity = std::numeric_limits<double>::infinity();
+
+/// The executor's log channel ("sim"): debug shows each plan's steps with what they wait for,
+/// trace each problem it plans for.
+inline const base::LogChannel& simLog() {
+  static const base::LogChannel& channel = base::logChannel("sim");
+  return channel;
+}
 /// Seconds an action may run past one and a half times its planned duration before the
 /// executor cancels it.
 constexpr double kTimeoutSlack = 10;

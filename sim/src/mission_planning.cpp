@@ -5,8 +5,6 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <cstdlib>
-#include <fstream>
 #include <numbers>
 #include <set>
 
@@ -209,10 +207,9 @@ bool Mission::replan(const std::optional<Replan>& why) {
     say("[" + fmt(now_) + " s] nothing found yet: surveying " + pddl::toString(*survey));
   }
   const auto compiled = compile();
-  if (const char* dump = std::getenv("ONTOPLAN_MISSION_DUMP")) {
-    std::ofstream out(std::string(dump) + "/problem" + std::to_string(result_.plans) + ".pddl");
-    out << compiled.text;
-  }
+  if (simLog().enabled(base::LogLevel::Trace))
+    simLog().trace("the problem of plan " + std::to_string(result_.plans + 1) + ":\n" +
+                   compiled.text);
   const auto begin = std::chrono::steady_clock::now();
   pddl::Problem problem = compiled.problem;
   if (survey) problem.goal = *survey;
@@ -260,7 +257,7 @@ bool Mission::replan(const std::optional<Replan>& why) {
     steps_.push_back(step);
   }
   dependencies();
-  if (std::getenv("ONTOPLAN_MISSION_TRACE"))
+  if (simLog().enabled(base::LogLevel::Debug))
     for (std::size_t i = 0; i < steps_.size(); ++i) {
       std::string line = "  step " + std::to_string(i) + " " + fmt(steps_[i].planned.time, 3) +
                          " " + describe(steps_[i].planned) + " after-end";
@@ -269,7 +266,7 @@ bool Mission::replan(const std::optional<Replan>& why) {
       for (auto j : steps_[i].afterStart) line += " " + std::to_string(j);
       line += " holds";
       for (auto j : steps_[i].holdsFor) line += " " + std::to_string(j);
-      say(line);
+      simLog().debug(line);
     }
   replanReason_.reset();
   return true;

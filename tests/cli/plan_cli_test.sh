@@ -52,6 +52,21 @@ check "print task" "0 facts 3, fluents 0, actions 2" "$rc $(head -1 <<<"$out")"
 out=$("$ontoplan" plan "$data/envelope_domain.pddl" "$data/envelope_problem.pddl" --time-limit -3 2>&1); rc=$?
 check "negative time limit" "1 ontoplan: --time-limit: a time limit cannot be negative: -3 (see --help)" \
       "$([ "$rc" -ne 0 ] && echo 1) $(head -1 <<<"$out")"
+# The planner's log channel: its phases at debug on stderr, nothing of it by default; a level
+# spec that names no level is refused before anything runs.
+"$ontoplan" --log-level planner=debug plan "$data/envelope_domain.pddl" \
+  "$data/envelope_problem.pddl" --time-limit 5 >/dev/null 2>"$tmp/debug.err"; rc=$?
+check "debug log: solved" 0 "$rc"
+check "debug log: the phases" "yes" \
+      "$(grep -q '^\[planner\] \[debug\] .* s: hill-climbing' "$tmp/debug.err" && echo yes)"
+check "no log by default" "0" "$(grep -c '^\[planner\]' "$tmp/err")"
+out=$(ONTOPLAN_LOG=planner=debug "$ontoplan" plan "$data/envelope_domain.pddl" \
+      "$data/envelope_problem.pddl" --time-limit 5 2>&1 >/dev/null); rc=$?
+check "ONTOPLAN_LOG sets the level too" "yes" "$(grep -q '^\[planner\] \[debug\]' <<<"$out" && echo yes)"
+out=$("$ontoplan" --log-level planner=loud plan "$data/envelope_domain.pddl" \
+      "$data/envelope_problem.pddl" 2>&1); rc=$?
+check "bad level spec exit" 1 "$rc"
+check "bad level spec message" "yes" "$(grep -q "'planner=loud' is not a level spec" <<<"$out" && echo yes)"
 
 # Ctrl-C during the anytime search: the best plan so far, exit 0, and the reason on stderr.
 auv="$(dirname "$0")/../../pddl/domains/auv_inspection.pddl"
