@@ -9,12 +9,17 @@
 namespace ontoplan::base {
 
 std::string Diagnostic::format() const {
-  std::string out = file.empty() ? "<input>" : file;
-  if (line > 0) {
-    out += ':' + std::to_string(line);
-    if (column > 0) out += ':' + std::to_string(column);
+  const bool warns = severity == Severity::Warning;
+  std::string out;
+  if (!warns || !file.empty() || line > 0) {
+    out = file.empty() ? "<input>" : file;
+    if (line > 0) {
+      out += ':' + std::to_string(line);
+      if (column > 0) out += ':' + std::to_string(column);
+    }
+    out += ": ";
   }
-  out += ": ";
+  if (warns) out += "warning: ";
   out += message;
   return out;
 }

@@ -34,7 +34,7 @@ void addLoadCommand(CLI::App& app) {
       warnings = loader.warnings();
       added = loader.commit().added.size();
     });
-    for (const auto& w : warnings) std::cerr << "warning: " << w.format() << '\n';
+    for (const auto& w : warnings) std::cerr << w.format() << '\n';
     const auto& store = knowledge.store();
     std::cout << "loaded " << parsed << " triples from " << files->size() << " file"
               << (files->size() == 1 ? "" : "s") << " (" << added << " new); " << *db << " holds "

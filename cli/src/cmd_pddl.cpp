@@ -44,7 +44,7 @@ void addPddlCommand(CLI::App& app) {
     std::unique_ptr<kb::SqliteStore> persisted;
     openStore(store, persisted, *db, *data, *rulesFiles);
     auto compiled = pddl::compileProblem(store, d, mapping, *name);
-    for (const auto& w : compiled.warnings) std::cerr << "warning: " << w << '\n';
+    for (const auto& w : compiled.warnings) std::cerr << w.format() << '\n';
     if (pddl::hasEmptyGoal(compiled.problem))
       std::cerr << "warning: no goal pattern of the mapping matched, so the goal is empty (were "
                    "the rules given with --rules?)\n";

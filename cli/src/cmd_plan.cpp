@@ -101,7 +101,7 @@ void addPlanCommand(CLI::App& app) {
       if (!a->output.empty()) writeFileAtomically(a->output, pddl::writePlan(plan));
     };
     auto r = planner::plan(d, p, o);
-    for (const auto& w : r.warnings) std::cerr << "warning: " << w << '\n';
+    for (const auto& w : r.warnings) std::cerr << w.format() << '\n';
     const auto& s = r.stats;
     std::cerr << "ground: " << s.facts << " facts, " << s.fluents << " fluents, " << s.groundActions
               << " actions in " << pddl::formatNumber(s.groundingSeconds)

@@ -279,7 +279,7 @@ void ReplSession::loadData(const std::string& path) {
     warnings = loader.warnings();
     loader.commit();
   });
-  for (const auto& w : warnings) err_ << "warning: " << w.format() << '\n';
+  for (const auto& w : warnings) err_ << w.format() << '\n';
   out_ << "loaded " << path << ": ";
   printChange(a, d);
 }

@@ -121,8 +121,10 @@ class Compiler {
         if (isSubtype(d_, e.type, it->second)) {
           it->second = e.type;
         } else if (!isSubtype(d_, it->second, e.type)) {
-          warnings_.push_back(describe(row[x]) + " maps to both " + it->second + " and " + e.type +
-                              " (unrelated types); it is kept as " + it->second);
+          warnings_.push_back(
+              base::warningAt(m_.file, e.line, 0,
+                              describe(row[x]) + " maps to both " + it->second + " and " + e.type +
+                                  " (unrelated types); it is kept as " + it->second));
         }
       }
     }
@@ -166,8 +168,9 @@ class Compiler {
       if (e.templateText.find("?" + var) == std::string::npos) continue;
       auto it = objects_.find(row[v]);
       if (it == objects_.end()) {
-        warnings_.push_back(m_.file + ":" + std::to_string(e.line) + ": " + describe(row[v]) +
-                            " has no PDDL type, so " + e.templateText + " leaves it out");
+        warnings_.push_back(base::warningAt(
+            m_.file, e.line, 0,
+            describe(row[v]) + " has no PDDL type, so " + e.templateText + " leaves it out"));
         return false;
       }
       out[var] = it->second.name;
@@ -192,16 +195,16 @@ class Compiler {
       auto n = s_.dictionary().number(row[value]);
       std::string key = substitute(e.templateText, b);
       if (!n) {
-        warnings_.push_back(m_.file + ":" + std::to_string(e.line) + ": " + key + " is " +
-                            describe(row[value]) + ", not a number; left out");
+        warnings_.push_back(base::warningAt(
+            m_.file, e.line, 0, key + " is " + describe(row[value]) + ", not a number; left out"));
         continue;
       }
       std::string text = formatNumber(n->asDouble());
       auto [it, fresh] = values.emplace(key, text);
       if (!fresh && it->second != text)
-        warnings_.push_back(m_.file + ":" + std::to_string(e.line) + ": " + key +
-                            " has two values, " + it->second + " and " + text + "; kept " +
-                            it->second);
+        warnings_.push_back(base::warningAt(
+            m_.file, e.line, 0,
+            key + " has two values, " + it->second + " and " + text + "; kept " + it->second));
     }
   }
 
@@ -261,19 +264,21 @@ class Compiler {
       if (a.effect) walk(*a.effect);
     for (const auto& p : d_.predicates)
       if (!changed.count(p.name) && !mapped.count(p.name))
-        warnings_.push_back("the domain's static predicate '" + p.name +
-                            "' has no mapping: it is false everywhere");
+        warnings_.push_back(base::warningAt(d_.file, p.pos.line, p.pos.column,
+                                            "the domain's static predicate '" + p.name +
+                                                "' has no mapping: it is false everywhere"));
     for (const auto& f : d_.functions)
       if (!changed.count(f.name) && !mapped.count(f.name))
-        warnings_.push_back("the domain's static function '" + f.name +
-                            "' has no mapping: it has no value anywhere");
+        warnings_.push_back(base::warningAt(d_.file, f.pos.line, f.pos.column,
+                                            "the domain's static function '" + f.name +
+                                                "' has no mapping: it has no value anywhere"));
   }
 
   const kb::Store& s_;
   const Domain& d_;
   const KbMapping& m_;
   std::map<kb::TermId, Object> objects_;
-  std::vector<std::string> warnings_;
+  std::vector<base::Diagnostic> warnings_;
 };
 
 }  // namespace

@@ -85,7 +85,7 @@ int main(int argc, char** argv) {
     const auto domain = pddl::parseDomainFile(data + "/pddl/domains/auv_inspection.pddl");
     const auto mapping = pddl::parseMappingFile(data + "/pddl/domains/auv_inspection.map", domain);
     const auto compiled = pddl::compileProblem(knowledge.store(), domain, mapping, "embedded");
-    for (const auto& w : compiled.warnings) std::printf("warning: %s\n", w.c_str());
+    for (const auto& w : compiled.warnings) std::printf("%s\n", w.format().c_str());
 
     // 6. A plan within two seconds, and its check by the validator.
     planner::PlannerOptions options;

@@ -129,9 +129,11 @@ void RdfLoader::addText(std::string_view text, RdfSyntax syntax, std::string_vie
       if (at == std::string_view::npos) at = text.find(q + lexical + q);
     const std::string message =
         "\"" + lexical + "\" is not a valid <" + std::string(dt) + "> (kept as written)";
-    warnings_.push_back(at == std::string_view::npos
-                            ? base::Diagnostic{std::string(name), 0, 0, message}
-                            : base::diagnosticAt(name, text, at, message));
+    base::Diagnostic d = at == std::string_view::npos
+                             ? base::Diagnostic{std::string(name), 0, 0, message}
+                             : base::diagnosticAt(name, text, at, message);
+    d.severity = base::Severity::Warning;
+    warnings_.push_back(std::move(d));
   }
 }
 

@@ -43,11 +43,11 @@ PlanResult plan(const pddl::Domain& domain, const pddl::Problem& problem,
     r = search.run();
   }
   if (g.actionsWithUndefinedFluents > 0) {
-    r.warnings.push_back(std::to_string(g.actionsWithUndefinedFluents) +
-                         " ground action(s) left out because they read fluents with no value, "
-                         "e.g. " +
-                         g.undefinedExample);
-    if (r.status == PlanStatus::Unsolvable) r.reason += " (" + r.warnings.back() + ")";
+    r.warnings.push_back(
+        base::warning(std::to_string(g.actionsWithUndefinedFluents) +
+                      " ground action(s) left out because they read fluents with no value, e.g. " +
+                      g.undefinedExample));
+    if (r.status == PlanStatus::Unsolvable) r.reason += " (" + r.warnings.back().message + ")";
   }
   r.stats.facts = g.task.facts.size();
   r.stats.fluents = g.task.fluents.size();

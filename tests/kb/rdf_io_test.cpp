@@ -276,9 +276,10 @@ TEST(RdfIo, IllTypedLiteralsAreKeptAsWrittenAndWarnedAbout) {
       "\"1.\"^^xsd:decimal, \"2\"^^xsd:integer .\n",
       RdfSyntax::Turtle, "typed.ttl");
   ASSERT_EQ(loader.warnings().size(), 1u);
-  EXPECT_EQ(loader.warnings()[0].format(),
-            "typed.ttl:2:27: \"abc\" is not a valid <http://www.w3.org/2001/XMLSchema#integer> "
-            "(kept as written)");
+  EXPECT_EQ(
+      loader.warnings()[0].format(),
+      "typed.ttl:2:27: warning: \"abc\" is not a valid <http://www.w3.org/2001/XMLSchema#integer> "
+      "(kept as written)");
   loader.commit();
   const std::string ttl = turtle(s);
   EXPECT_NE(ttl.find("\"abc\"^^xsd:integer"), std::string::npos) << ttl;

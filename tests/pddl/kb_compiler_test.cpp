@@ -52,7 +52,13 @@ TEST(KbCompiler, GoldenProblemFromTheAuvOntology) {
   EXPECT_EQ(compiled.problem.goal->children.size(), 5u);
   // The edge to an untyped node is reported, not silently dropped.
   ASSERT_EQ(compiled.warnings.size(), 4u);
-  EXPECT_NE(compiled.warnings[0].find("<http://ex.org/ghost> has no PDDL type"), std::string::npos);
+  const auto& ghost = compiled.warnings[0];
+  EXPECT_EQ(ghost.severity, base::Severity::Warning);
+  EXPECT_EQ(ghost.file, kSource + "/pddl/domains/auv_inspection.map");
+  EXPECT_EQ(ghost.line, 20u);  // fact (connected ?a ?b) ...
+  EXPECT_NE(ghost.message.find("<http://ex.org/ghost> has no PDDL type"), std::string::npos);
+  EXPECT_EQ(ghost.format().find(ghost.file + ":20: warning: <http://ex.org/ghost>"), 0u)
+      << ghost.format();
   // Deterministic: compiling again gives the same bytes.
   EXPECT_EQ(compileProblem(store, d, m, "mission").text, compiled.text);
 }
@@ -90,9 +96,14 @@ ex:q ex:kind ex:Place .
   EXPECT_NE(c.text.find("(= (invtime auv-1) 2)"), std::string::npos);  // the default
   EXPECT_NE(c.text.find("(at auv_1 q)"), std::string::npos);           // the goal
   // Unmapped static symbols of the domain are reported.
+  // Unmapped static symbols of the domain are reported at their declaration.
   bool connected = false;
   for (const auto& w : c.warnings)
-    connected = connected || w.find("'connected'") != std::string::npos;
+    if (w.message.find("'connected'") != std::string::npos) {
+      connected = true;
+      EXPECT_EQ(w.file, d.file);
+      EXPECT_GT(w.line, 0u);
+    }
   EXPECT_TRUE(connected);
 }
 

@@ -440,9 +440,11 @@ TEST(Planner, SaysWhichActionsItLeftOutForFluentsWithNoValue) {
   auto r = planner::plan(d, p);
   EXPECT_EQ(r.status, planner::PlanStatus::Unsolvable);
   ASSERT_EQ(r.warnings.size(), 1u);
-  EXPECT_NE(r.warnings[0].find("(drive r1 a b) reads (length a b), which has no value"),
+  EXPECT_NE(r.warnings[0].message.find("(drive r1 a b) reads (length a b), which has no value"),
             std::string::npos)
-      << r.warnings[0];
+      << r.warnings[0].message;
+  EXPECT_EQ(r.warnings[0].format().find("warning: 1 ground action(s) left out"), 0u)
+      << r.warnings[0].format();
 }
 
 }  // namespace

@@ -14,15 +14,31 @@ struct SourcePos {
   unsigned column = 0;
 };
 
-/// One problem in an input file. Lines and columns count from 1; columns count characters.
-/// Formats as "file:line:column: message", as compilers do.
+/// How bad a diagnostic is: an error rejects the input; a warning says what was done with
+/// something the input could have meant otherwise, and the work goes on.
+enum class Severity { Error, Warning };
+
+/// One problem in an input file. Lines and columns count from 1 (0: not known); columns count
+/// characters. Formats as compilers do: "file:line:column: message" for an error,
+/// "file:line:column: warning: message" for a warning (a warning with no file, "warning:
+/// message").
 struct Diagnostic {
   std::string file;
   unsigned line = 0;
   unsigned column = 0;
   std::string message;
+  Severity severity = Severity::Error;
   std::string format() const;
 };
+
+/// A warning at a place in a file (line and column 0 when not known).
+inline Diagnostic warningAt(std::string file, unsigned line, unsigned column, std::string message) {
+  return {std::move(file), line, column, std::move(message), Severity::Warning};
+}
+/// A warning about no one place.
+inline Diagnostic warning(std::string message) {
+  return warningAt("", 0, 0, std::move(message));
+}
 
 /// Thrown when input is rejected; carries the diagnostics that were found (the first
 /// kMaxShown of them, and a last one that counts the rest).

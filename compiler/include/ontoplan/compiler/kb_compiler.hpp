@@ -4,6 +4,7 @@
 #include <string_view>
 #include <vector>
 
+#include "ontoplan/base/diagnostic.hpp"
 #include "ontoplan/compiler/action_role.hpp"
 #include "ontoplan/kb/prefix_map.hpp"
 #include "ontoplan/kb/store.hpp"
@@ -59,7 +60,8 @@ struct CompiledProblem {
   std::string text;
   /// What could not be carried over, said out loud: instances without a PDDL type that facts
   /// mention, fluents given two values, static domain symbols nothing maps.
-  std::vector<std::string> warnings;
+  /// Each at the mapping line (or the domain's declaration) it comes from.
+  std::vector<base::Diagnostic> warnings;
 };
 
 /// The problem for `domain` from the store's current (asserted and derived) triples. Objects,

@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "ontoplan/base/diagnostic.hpp"
 #include "ontoplan/pddl/ast.hpp"
 #include "ontoplan/pddl/plan.hpp"
 
@@ -100,7 +101,7 @@ struct PlanResult {
   /// a planner bug to report; empty when there was none.
   std::string invalidPlan;
   /// What the user should know about the input (actions left out, and why).
-  std::vector<std::string> warnings;
+  std::vector<base::Diagnostic> warnings;
   PlannerStats stats;
 };
 
