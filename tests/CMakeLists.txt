@@ -166,6 +166,20 @@ foreach(t kb_tests sparql_tests reasoner_tests pddl_tests planner_tests geometry
   target_precompile_headers(${t} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/test_pch.hpp)
 endforeach()
 
+# Each library linked alone: every object of its archive (whole-archive) into a program with
+# only the libraries it declares, so that a dependency it uses but does not declare is an
+# undefined symbol and fails the build (the sanitised build skips it: the same objects).
+if(NOT ONTOPLAN_SANITIZE)
+  foreach(folder IN LISTS ONTOPLAN_LIBRARY_FOLDERS)
+    if(folder STREQUAL "cli")
+      continue()
+    endif()
+    add_executable(link_alone_${folder} link_alone_main.cpp)
+    target_link_libraries(link_alone_${folder}
+                          PRIVATE "$<LINK_LIBRARY:WHOLE_ARCHIVE,ontoplan::${folder}>")
+  endforeach()
+endif()
+
 # Each library includes only the headers of what it links directly (cmake/CheckLayering.cmake).
 add_test(NAME layering_check
          COMMAND ${CMAKE_COMMAND} -DSOURCE=${ONTOPLAN_SOURCE_DIR}
