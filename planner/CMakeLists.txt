@@ -10,10 +10,12 @@ add_library(ontoplan_planner
   src/mutex_groups.cpp
   src/temporal_rpg.cpp
   src/relaxed_numeric.cpp
-  src/search.cpp
+  src/search_space.cpp
+  src/incumbent.cpp
   src/redundant_steps.cpp
   src/hill_climbing.cpp
   src/lazy_best_first.cpp
+  src/search_pipeline.cpp
   src/planner.cpp
 )
 ontoplan_library(ontoplan_planner planner PC_REQUIRES ontoplan-pddl ontoplan-base)

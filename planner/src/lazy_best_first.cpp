@@ -6,14 +6,18 @@
 #include <queue>
 #include <unordered_map>
 
-#include "search.hpp"
+#include "lazy_best_first.hpp"
 #include "tolerances.hpp"
 
 namespace ontoplan::planner::detail {
 
-Search::Outcome Search::lazyBestFirst(bool anytime, bool exact, std::size_t slice) {
-  keepOnlyTheRoot();
-  const std::size_t generatedBefore = result_.stats.generated;
+Outcome LazyBestFirst::step() {
+  const bool anytime = settings_.anytime, exact = settings_.exact;
+  const std::size_t slice = settings_.slice;
+  auto& nodes = space_.nodes();
+  const auto& task = space_.task();
+  space_.keepOnlyTheRoot();
+  const std::size_t generatedBefore = space_.stats().generated;
   // Lazy greedy search as in Fast Downward: an open entry is a parent and a snap, valued by the
   // parent's heuristic; the child is made and evaluated only when taken. Two open lists: every
   // snap, and the snaps the parent's relaxed plan starts with (preferred), taken more often
@@ -22,7 +26,7 @@ Search::Outcome Search::lazyBestFirst(bool anytime, bool exact, std::size_t slic
     double h, makespan;
     std::uint64_t seq;
     std::int64_t parent;
-    Candidate snap;
+    SearchSpace::Candidate snap;
     bool operator>(const Entry& o) const {
       if (h != o.h) return h > o.h;
       if (makespan != o.makespan) return makespan > o.makespan;
@@ -34,20 +38,20 @@ Search::Outcome Search::lazyBestFirst(bool anytime, bool exact, std::size_t slic
   std::unordered_multimap<std::uint64_t, std::int64_t> best;
   std::uint64_t seq = 0, pops = 0;
   int boost = 0;
-  double bestH = nodes_[0].h;
-  best.emplace(nodes_[0].state.hash(), 0);
+  double bestH = nodes[0].h;
+  best.emplace(nodes[0].state.hash(), 0);
   auto expand = [&](std::int64_t u) {
-    ++result_.stats.expanded;
-    prepareExpansion(u);
-    const Node& n = nodes_[u];
-    for (auto c : candidates(u, false)) {
+    space_.countExpanded();
+    space_.prepareExpansion(u);
+    const Node& n = nodes[u];
+    for (auto c : space_.candidates(u, false)) {
       // The child is made to know whether it is possible and its makespan (the tie-break),
       // then dropped: it is made again if its entry is taken.
       Node kid;
-      if (!makeChild(u, c.kind, c.id, kid)) continue;
-      ++result_.stats.generated;
-      if (kid.makespan >= bound_ - tolerance::kBoundMargin) continue;
-      bytes_ += 2 * sizeof(Entry);
+      if (!space_.makeChild(u, c.kind, c.id, kid)) continue;
+      space_.countGenerated();
+      if (incumbent_.cannotBeat(kid.makespan)) continue;
+      space_.addBytes(2 * sizeof(Entry));
       bool isPreferred = c.kind == StepKind::End;
       if (c.kind == StepKind::Start || c.kind == StepKind::Instant)
         for (const auto& hs : n.helpful)
@@ -55,58 +59,58 @@ Search::Outcome Search::lazyBestFirst(bool anytime, bool exact, std::size_t slic
       all.push({n.h, kid.makespan, seq++, u, c});
       if (isPreferred) preferred.push({n.h, kid.makespan, seq++, u, c});
     }
-    nodes_[u].helpful.clear();
-    nodes_[u].helpful.shrink_to_fit();
+    nodes[u].helpful.clear();
+    nodes[u].helpful.shrink_to_fit();
   };
   expand(0);
   while (!all.empty() || !preferred.empty()) {
-    if (stop()) return Outcome::Stopped;
-    if (slice > 0 && result_.stats.generated - generatedBefore >= slice) return Outcome::Paused;
+    if (space_.stop()) return Outcome::Stopped;
+    if (slice > 0 && space_.stats().generated - generatedBefore >= slice) return Outcome::Paused;
     ++pops;
     bool fromPreferred = !preferred.empty() && (boost > 0 || all.empty() || pops % 2 == 0);
     Queue& q = fromPreferred ? preferred : all;
     Entry top = q.top();
     q.pop();
     if (fromPreferred && boost > 0) --boost;
-    if (nodes_[top.parent].makespan >= bound_ - tolerance::kBoundMargin) continue;
-    if (top.makespan >= bound_ - tolerance::kBoundMargin) continue;
-    prepareExpansion(top.parent);
+    if (incumbent_.cannotBeat(nodes[top.parent].makespan)) continue;
+    if (incumbent_.cannotBeat(top.makespan)) continue;
+    space_.prepareExpansion(top.parent);
     Node kid;
-    if (!makeChild(top.parent, top.snap.kind, top.snap.id, kid)) continue;
+    if (!space_.makeChild(top.parent, top.snap.kind, top.snap.id, kid)) continue;
     auto h = kid.state.hash();
     std::int64_t same = -1;
     bool dominated = false;
     for (auto [it, end] = best.equal_range(h); it != end; ++it)
-      if (nodes_[it->second].state.sameAs(kid.state)) {
+      if (nodes[it->second].state.sameAs(kid.state)) {
         same = it->second;
-        dominated = nodes_[same].makespan <= kid.makespan + tolerance::kRounding;
+        dominated = nodes[same].makespan <= kid.makespan + tolerance::kRounding;
       }
     // Merging states whose futures may differ (actions open with a longest duration, timed
     // literals to come: see State::timeIndependent) loses completeness: an exact search does
     // not, and any other remembers that it did (its exhaustion then proves nothing).
-    if (dominated && !kid.state.timeIndependent(task_.timedLiterals.size())) {
+    if (dominated && !kid.state.timeIndependent(task.timedLiterals.size())) {
       if (!exact)
         mergedTimedStates_ = true;
       else
-        dominated = kid.state.open.empty() && frontierDominates(same, kid);
+        dominated = kid.state.open.empty() && space_.frontierDominates(same, kid);
     }
     if (dominated) continue;
-    std::int64_t k = store(std::move(kid));
+    std::int64_t k = space_.store(std::move(kid));
     if (same >= 0) {
       for (auto [it, end] = best.equal_range(h); it != end; ++it)
         if (it->second == same) it->second = k;
     } else {
       best.emplace(h, k);
     }
-    evaluate(k);
-    const Node& n = nodes_[k];
-    if (std::isinf(n.h) || n.estimate >= bound_ - tolerance::kBoundMargin) continue;
+    space_.evaluate(k);
+    const Node& n = nodes[k];
+    if (std::isinf(n.h) || incumbent_.cannotBeat(n.estimate)) continue;
     if (n.h < bestH) {
       bestH = n.h;
       boost += 1000;
     }
-    if (transition_.goalReached(n.state)) {
-      if (accept(k) && !anytime) return Outcome::Found;
+    if (space_.transition().goalReached(n.state)) {
+      if (incumbent_.accept(space_, k) && !anytime) return Outcome::Found;
       continue;
     }
     expand(k);

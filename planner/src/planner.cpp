@@ -3,7 +3,7 @@
 #include <chrono>
 
 #include "ontoplan/planner/grounder.hpp"
-#include "search.hpp"
+#include "search_pipeline.hpp"
 
 namespace ontoplan::planner {
 
@@ -39,8 +39,7 @@ PlanResult plan(const pddl::Domain& domain, const pddl::Problem& problem,
     r.status = PlanStatus::Unsolvable;
     r.reason = g.unsolvableReason;
   } else {
-    detail::Search search(g.task, domain, problem, options, t0);
-    r = search.run();
+    r = detail::SearchPipeline(g.task, domain, problem, options, t0).run();
   }
   if (g.actionsWithUndefinedFluents > 0) {
     r.warnings.push_back(

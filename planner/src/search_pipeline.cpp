@@ -1,0 +1,128 @@
+// The default pipeline of search strategies, and lazy best-first search alone.
+#include "search_pipeline.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "lazy_best_first.hpp"
+
+namespace ontoplan::planner::detail {
+
+PlanResult SearchPipeline::finish(PlanStatus noPlan, const std::string& reason) {
+  PlanResult r;
+  r.status = incumbent_.hasPlan() ? PlanStatus::Solved : noPlan;
+  r.reason = reason;
+  r.stoppedBy = space_.stoppedBy();
+  r.plan = incumbent_.plan();
+  r.makespan = incumbent_.makespan();
+  r.metric = incumbent_.metric();
+  r.invalidPlan = incumbent_.invalidPlan();
+  r.stats = space_.stats();
+  return r;
+}
+
+void SearchPipeline::phase(const char* what) {
+  if (!plannerLog().enabled(base::LogLevel::Debug)) return;
+  const auto& stats = space_.stats();
+  plannerLog().debug(base::formatted(
+      "%.3f s: %s (%zu expanded, %zu evaluated)",
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - space_.started()).count(),
+      what, stats.expanded, stats.evaluated));
+}
+
+Outcome SearchPipeline::climbBoth(HillClimbing::PlateauOrder order) {
+  Outcome found = HillClimbing(space_, incumbent_, {order, true}).step();
+  phase(found == Outcome::Found ? "hill-climbing toward the goals found a plan"
+                                : "hill-climbing toward the goals ended");
+  // Where it found the first plan, it is what improves it too: the climb on the heuristic
+  // alone, slow on such problems, would spend the time the restarts need.
+  const bool fallBack = !goalsFoundAPlan_;
+  goalsFoundAPlan_ = goalsFoundAPlan_ || found == Outcome::Found;
+  if (found != Outcome::Exhausted || !fallBack) return found;
+  found = HillClimbing(space_, incumbent_, {order, false}).step();
+  phase(found == Outcome::Found ? "hill-climbing found a plan" : "hill-climbing ended");
+  return found;
+}
+
+PlanResult SearchPipeline::run() {
+  using Order = HillClimbing::PlateauOrder;
+  space_.begin();
+  if (std::isinf(space_.nodes()[0].h))
+    return finish(PlanStatus::Unsolvable,
+                  "the goals cannot be reached even in the relaxed planning graph (deletes "
+                  "ignored, except that an action whose start consumes a condition nothing "
+                  "restores runs once)");
+  const bool improve = !options_.firstPlanOnly;
+  Outcome o = options_.hillClimbing ? climbBoth(Order::Newest) : Outcome::Exhausted;
+  if (o == Outcome::Stopped) return stopped();
+  // The newest-first plateau order finds plans fast, and wanders; climbing again with the
+  // earliest relaxed end first, under the best makespan so far, usually finds a shorter one;
+  // again while it does.
+  for (o = Outcome::Found; incumbent_.hasPlan() && improve && o == Outcome::Found;) {
+    o = climbBoth(Order::Estimate);
+    if (o == Outcome::Stopped) return stopped();
+  }
+  // Then, where climbing toward the goals found a plan, rounds while time remains: restarts
+  // toward the goals, the climb on the heuristic alone, and a slice of lazy best-first search
+  // twice as long as the last (the restarts improve large problems, the systematic search
+  // small ones, and neither knows beforehand which this is).
+  std::size_t slice = 0;
+  for (;;) {
+    // Restarts toward the goals, each taking now and then another goal than the one the
+    // relaxed graph reaches first, under the best makespan, until kRestartMisses in a row find
+    // nothing better. Every other restart keeps a prefix of the best plan (of a length drawn
+    // from the restart's number) and climbs from its end: on large problems, where a climb
+    // from the start takes seconds, that gives more tries at the part of the plan that makes
+    // it long.
+    for (std::uint64_t misses = 0; goalsFoundAPlan_ && improve && misses < kRestartMisses;
+         ++restartSeed_) {
+      const std::uint64_t seed = restartSeed_;
+      const auto depth = static_cast<std::uint32_t>(incumbent_.path().size() - 1);
+      const std::uint32_t keep =
+          seed % 2 == 1 ? 0
+                        : static_cast<std::uint32_t>((seed * 0x9e3779b97f4a7c15ull >> 33) %
+                                                     std::max<std::uint32_t>(depth, 1));
+      const std::int64_t from = space_.restorePath(incumbent_.path(), keep);
+      o = HillClimbing(space_, incumbent_, {Order::Estimate, true, from, seed}).step();
+      if (o == Outcome::Stopped) return stopped();
+      misses = o == Outcome::Found ? 0 : misses + 1;
+    }
+    phase("restarts toward the goals ended");
+    // Then the climb on the heuristic alone, which the climbs after the first plan left out
+    // there: on some problems it is what finds the shorter plan (DriverlogShift).
+    for (o = Outcome::Found; goalsFoundAPlan_ && improve && o == Outcome::Found;) {
+      space_.keepOnlyTheRoot();
+      o = HillClimbing(space_, incumbent_, {Order::Estimate, false}).step();
+      phase(o == Outcome::Found ? "hill-climbing found a plan" : "hill-climbing ended");
+      if (o == Outcome::Stopped) return stopped();
+    }
+    if (incumbent_.hasPlan() && !improve) break;
+    const bool rounds = goalsFoundAPlan_ && incumbent_.hasPlan() && improve;
+    if (rounds) slice = slice == 0 ? kFirstSlice : 2 * slice;
+    LazyBestFirst lazy(space_, incumbent_, {improve, false, rounds ? slice : 0});
+    o = lazy.step();
+    phase(o == Outcome::Paused ? "greedy best-first paused" : "greedy best-first ended");
+    if (o == Outcome::Paused) continue;
+    if (o == Outcome::Stopped) return stopped();
+    if (!incumbent_.hasPlan() && lazy.mergedTimedStates()) {
+      // No plan, but states with actions in progress were merged by their facts alone: only
+      // an exact search, which keeps them apart, can prove that none exists.
+      o = LazyBestFirst(space_, incumbent_, {false, true}).step();
+      phase("exact best-first ended");
+      if (o == Outcome::Stopped)
+        return finish(space_.stopStatus(),
+                      space_.stopReason() +
+                          " (no plan in the search merging states by their facts; the exact "
+                          "search, which would prove that none exists, did not finish)");
+    }
+    if (!incumbent_.hasPlan())
+      return finish(PlanStatus::Unsolvable, "search space exhausted: no plan exists");
+    if (o == Outcome::Found) return finish(PlanStatus::Solved, "");
+    break;
+  }
+  PlanResult r = finish(PlanStatus::Solved, "");
+  r.exhausted = improve;
+  return r;
+}
+
+}  // namespace ontoplan::planner::detail
