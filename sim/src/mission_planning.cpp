@@ -252,8 +252,13 @@ bool Mission::replan(const std::optional<Replan>& why) {
     step.planned = s;
     step.role = roles_.at(s.action);
     step.flexible = step.role->executorEndsIt;
+    bool vehicle = false;
     for (std::size_t v = 0; v < vehicles_.size(); ++v)
-      if (step.vehicleName() == vehicles_[v].name) step.vehicle = v;
+      if (step.vehicleName() == vehicles_[v].name) step.vehicle = v, vehicle = true;
+    if (!vehicle)  // the map names another parameter as the vehicle
+      throw std::runtime_error(mapping_.file + ":" + std::to_string(step.role->line) +
+                               ": the vehicle of " + describe(s) + " would be '" +
+                               step.vehicleName() + "', which is no vehicle of the mission");
     steps_.push_back(step);
   }
   dependencies();

@@ -144,6 +144,23 @@ TEST(MissionDomain, AMapWithoutRolesIsRefused) {
               std::string::npos)
         << e.what();
   }
+  // The vehicle is another parameter: refused at the first plan, at the role's line.
+  {
+    std::ifstream in(kSource + "/tests/sim/data/renamed_auv.map");
+    std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    const std::string role = "action settle correct vehicle=?v at=?wp ends=at";
+    ASSERT_NE(text.find(role), std::string::npos);
+    text.replace(text.find(role), role.size(), "action settle correct vehicle=?wp at=?wp ends=at");
+    std::ofstream(dir / "bad.map") << text;
+  }
+  try {
+    runMission(tinySite(0),
+               options(kSource + "/tests/sim/data/renamed_auv.pddl", (dir / "bad.map").string()));
+    ADD_FAILURE() << "a waypoint taken for the vehicle was accepted";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("which is no vehicle of the mission"), std::string::npos)
+        << e.what();
+  }
   std::ofstream(dir / "bad.map") << "metric minimize (total-time)\n";
   try {
     runMission(tinySite(0),
