@@ -10,6 +10,7 @@
 
 #include "ontoplan/base/diagnostic.hpp"
 #include "ontoplan/sim/mission.hpp"
+#include "tiny_site.hpp"
 
 namespace ontoplan::sim {
 namespace {
@@ -18,27 +19,7 @@ namespace fs = std::filesystem;
 const std::string kSource = ONTOPLAN_SOURCE;
 
 Scenario tinySite(double failureRate) {
-  Scenario s = parseScenario(R"(
-name = "tiny"
-[site]
-min = [-10.0, -10.0, -10.0]
-max = [10.0, 10.0, 0.0]
-travel_depth = -5.0
-roadmap_vertices = 15
-[sonar]
-range = 20.0
-rays = 2400
-[[pillar]]
-x = 0.0
-y = 0.0
-radius = 0.6
-[[vehicle]]
-name = "auv0"
-start = [-7.0, -7.0]
-[[vehicle]]
-name = "auv1"
-start = [7.0, 7.0]
-)");
+  Scenario s = testing::tinySite();
   s.actionFailureRate = failureRate;
   return s;
 }

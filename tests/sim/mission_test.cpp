@@ -4,6 +4,7 @@
 
 #include "ontoplan/kb/sqlite_store.hpp"
 #include "ontoplan/sim/mission_log.hpp"
+#include "tiny_site.hpp"
 
 #include <gtest/gtest.h>
 
@@ -18,28 +19,7 @@ namespace ontoplan::sim {
 namespace {
 
 Scenario tiny() {
-  Scenario s = parseScenario(R"(
-name = "tiny"
-[site]
-min = [-10.0, -10.0, -10.0]
-max = [10.0, 10.0, 0.0]
-travel_depth = -5.0
-roadmap_vertices = 15
-[sonar]
-range = 20.0
-rays = 2400
-[[pillar]]
-x = 0.0
-y = 0.0
-radius = 0.6
-[[vehicle]]
-name = "auv0"
-start = [-7.0, -7.0]
-[[vehicle]]
-name = "auv1"
-start = [7.0, 7.0]
-)");
-  return s;
+  return testing::tinySite();
 }
 
 MissionOptions options(bool pillars) {
