@@ -164,6 +164,15 @@ endif()
 # GoogleTest and the common standard headers, parsed once per test executable.
 foreach(t kb_tests sparql_tests reasoner_tests pddl_tests planner_tests geometry_tests sim_tests knowledge_tests)
   target_precompile_headers(${t} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/test_pch.hpp)
+  target_include_directories(${t} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})  # sample_count.hpp
+  # Under the sanitisers the test files themselves at -O0: they call into the libraries (still
+  # at -O1), and a test file compiles in two thirds of the time (sim_tests' first batch 10.6 ->
+  # 7.8 s). Not in the optimised build: header templates (the triple index) instantiated in the
+  # tests would be tested unoptimised there, and the brute-force checks in the tests ran 2 to 5
+  # times slower (TripleIndex.RandomUpdatesMatchBruteForce 1.2 -> 6.0 s).
+  if(ONTOPLAN_SANITIZE)
+    target_compile_options(${t} PRIVATE -O0)
+  endif()
 endforeach()
 
 # Each library linked alone: every object of its archive (whole-archive) into a program with

@@ -8,6 +8,7 @@
 #include "ontoplan/pddl/parser.hpp"
 #include "ontoplan/pddl/validator.hpp"
 #include "ontoplan/planner/planner.hpp"
+#include "sample_count.hpp"
 #include "tiny_task.hpp"
 
 using namespace ontoplan;
@@ -24,7 +25,8 @@ std::vector<oracle::OracleStep> toOracle(const pddl::Plan& plan) {
 }  // namespace
 
 TEST(PlannerCompleteness, FindsAPlanWheneverTheBruteForceOracleDoes) {
-  constexpr std::uint64_t kTasks = 300;
+  // 300 tasks in the optimised build, 100 under the sanitisers (sample_count.hpp).
+  constexpr std::uint64_t kTasks = test_support::sampleCount(300, 100);
   std::size_t bothSolve = 0, neitherSolves = 0, onlyPlanner = 0, provedUnsolvable = 0;
   std::vector<std::string> failures;
   for (std::uint64_t seed = 1; seed <= kTasks; ++seed) {

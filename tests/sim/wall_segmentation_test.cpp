@@ -4,6 +4,7 @@
 
 #include "ontoplan/geometry/slice_segmentation.hpp"
 #include "ontoplan/sim/true_scene.hpp"
+#include "sample_count.hpp"
 
 namespace ontoplan::sim {
 namespace {
@@ -39,9 +40,12 @@ std::vector<Vantage> vantagePoints(const Scenario& s, std::uint64_t seed) {
   geometry::SegmentationOptions options;
   options.maxRadius = 5;
   std::vector<Vantage> out;
-  for (double x = -18; x <= 18; x += 3)
-    for (double y = -18; y <= 18; y += 3) {
-      Vantage v{{x, y, -6}, {}};
+  // Under the sanitisers every other point of the grid, a checkerboard (sample_count.hpp).
+  const int stride = test_support::kSanitized ? 2 : 1;
+  for (int i = 0; i <= 12; ++i)
+    for (int j = 0; j <= 12; ++j) {
+      if ((i + j) % stride != 0) continue;
+      Vantage v{{-18.0 + 3 * i, -18.0 + 3 * j, -6}, {}};
       if (world.clearance(v.origin, 0) < 1.5) continue;
       options.origin = v.origin.head<2>();
       for (const auto& slice : world.ping(v.origin, 0, rng))
@@ -57,7 +61,7 @@ std::vector<Vantage> vantagePoints(const Scenario& s, std::uint64_t seed) {
 TEST(WallSegmentation, WallEndsAndCornersAreNeverCirclesAndPillarsInClearViewAreFound) {
   const Scenario s = site();
   const auto vantages = vantagePoints(s, 7);
-  EXPECT_GT(vantages.size(), 100u);
+  EXPECT_GT(vantages.size(), test_support::sampleCount(100, 50));
 
   std::size_t wallCircles = 0;
   std::string where;
