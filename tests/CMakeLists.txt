@@ -152,6 +152,10 @@ add_test(NAME cli_exit_codes COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/exit_c
 set_tests_properties(cli_exit_codes PROPERTIES ENVIRONMENT "ONTOPLAN_SOURCE=${ONTOPLAN_SOURCE_DIR}")
 add_test(NAME cli_report COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/report_test.sh
          $<TARGET_FILE:ontoplan> $<TARGET_FILE:sim_tests>)
+# The benchmark drivers of bench/planner (ipc_suite, anchor_suite, compare_suites) on a suite of
+# the tests' own domains and a stand-in anchor planner.
+add_test(NAME bench_suite_scripts COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/bench/suite_scripts_test.sh
+         $<TARGET_FILE:ontoplan> ${ONTOPLAN_SOURCE_DIR})
 
 # The installed package: examples/embed built against a temporary prefix (the sanitised build's
 # libraries would need the sanitisers in the example too, so only the plain builds run it).

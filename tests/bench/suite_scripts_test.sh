@@ -1,0 +1,86 @@
+#!/usr/bin/env bash
+# The suite drivers of bench/planner on a suite of our own (both folder layouts, a solvable and
+# an unsolvable problem) and a stand-in anchor planner that prints two plans the way POPF2 does,
+# the worse one first: the rows, the best-of-several choice and the side-by-side table are
+# checked against values worked out by hand from the plans.
+set -uo pipefail
+ontoplan=$(realpath "$1")
+source_dir=$(realpath "$2")
+data="$source_dir/tests/data/planner"
+bench="$source_dir/bench/planner"
+source "$source_dir/tests/cli/check.sh"
+cd "$tmp"; [ -n "${KEEP:-}" ] && trap - EXIT && echo "$tmp"
+
+mkdir -p suite/match/instances suite/rovers/domain suite/rovers/problems
+cp "$data/match_domain.pddl" suite/match/domain.pddl
+cp "$data/match_problem.pddl" suite/match/instances/instance-1.pddl
+cp "$data/rovers_domain.pddl" suite/rovers/domain/domain.pddl
+cp "$data/rovers_two.pddl" suite/rovers/problems/p01.pddl
+cp "$data/rovers_unreachable.pddl" suite/rovers/problems/p02.pddl
+cp "$data/rovers_one_key.pddl" suite/rovers/problems/p03.pddl
+
+python3 "$bench/ipc_suite.py" --ontoplan "$ontoplan" --suite suite --limit 5 --csv ours.csv \
+  > ours.log 2>&1
+check "ipc_suite: exit 0 when every plan is accepted" 0 "$?"
+rows=$(python3 -c "
+import csv
+for r in csv.DictReader(open('ours.csv')):
+    print(r['domain'], r['problem'], r['solved'], r['status'], r['ontoplan_valid'])")
+check "ipc_suite: one row per problem, domains and problems in order" \
+  "match instance-1.pddl 1 solved 1
+rovers p01.pddl 1 solved 1
+rovers p02.pddl 0 unsolvable 
+rovers p03.pddl 0 unsolvable " "$rows"
+
+# The stand-in prints ontoplan's plan twice on stdout: first shifted 1 s later (makespan + 1),
+# then as it is, each followed by a comment line as POPF2 prints them.
+cat > fake_popf <<FAKE
+#!/usr/bin/env bash
+plan=\$("$ontoplan" plan "\$2" "\$3" --time-limit 5 2>/dev/null | grep -v '^;') || exit 1
+echo "; Plan found with metric 99"
+printf '%s\n' "\$plan" | awk -F': ' '{ printf "%.3f: %s\n", \$1 + 1, \$2 }'
+echo "; States evaluated: 3"
+echo "; Plan found with metric 1"
+printf '%s\n' "\$plan"
+echo "; done"
+FAKE
+chmod +x fake_popf
+python3 "$bench/anchor_suite.py" --planner popf2 --bin ./fake_popf --suite suite --limit 20 \
+  --memory-mb 0 --ontoplan "$ontoplan" --csv fake.csv > fake.log 2>&1
+check "anchor_suite: exit 0" 0 "$?"
+rows=$(python3 -c "
+import csv
+ours = {r['problem']: r for r in csv.DictReader(open('ours.csv'))}
+for r in csv.DictReader(open('fake.csv')):
+    if r['solved'] != '1':
+        print(r['problem'], r['solved'], r['status'])
+        continue
+    m = float(ours[r['problem']]['best_makespan'])
+    print(r['problem'], r['solved'], r['status'], float(r['first_makespan']) == round(m + 1, 3),
+          float(r['best_makespan']) == m, r['actions'] == ours[r['problem']]['actions'],
+          r['ontoplan_valid'])")
+check "anchor_suite: the first and the best of the printed plans, both checked" \
+  "instance-1.pddl 1 solved True True True 1
+p01.pddl 1 solved True True True 1
+p02.pddl 0 error 1
+p03.pddl 0 error 1" "$rows"
+
+# Side by side: equal best makespans give each planner quality 1 per solved problem; a
+# planner whose row says its plan was refused gets no credit for it.
+python3 -c "
+import csv
+rows = list(csv.DictReader(open('fake.csv')))
+for r in rows:
+    if r['problem'] == 'p01.pddl':
+        r['ontoplan_valid'] = '0'
+w = csv.DictWriter(open('refused.csv', 'w', newline=''), fieldnames=list(rows[0]))
+w.writeheader()
+w.writerows(rows)"
+table=$(python3 "$bench/compare_suites.py" ours=ours.csv fake=refused.csv)
+check "compare_suites: coverage and quality per domain and in total" \
+  "| domain | problems | ours solved / quality | fake solved / quality |
+|---|---|---|---|
+| match | 1 | 1 / 1.00 | 1 / 1.00 |
+| rovers | 3 | 1 / 1.00 | 0 / 0.00 |
+| total | 4 | 2 / 2.00 | 1 / 1.00 |" "$table"
+finish
