@@ -8,8 +8,6 @@ environment: $POPF2 (popf3-clp, run as `popf3-clp -n`), $OPTIC (optic-clp, anyti
 is checked by VAL (--val or $VAL, tolerance 0.001) and, with --ontoplan, by `ontoplan validate`.
 """
 import argparse
-import concurrent.futures
-import csv
 import os
 import re
 import resource
@@ -21,7 +19,7 @@ import threading
 import time
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from ipc_suite import COLUMNS, instances  # noqa: E402
+from ipc_suite import run_all, selected, suite_arguments  # noqa: E402
 
 # One step of a plan: "0.000: (action args) [duration]", duration optional.
 STEP = re.compile(r"^\s*(\d+(?:\.\d+)?)\s*:\s*(\([^)]*\))\s*(?:\[\s*(\d+(?:\.\d+)?)\s*\])?\s*$")
@@ -170,40 +168,18 @@ def main():
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     ap.add_argument("--planner", required=True, choices=sorted(ENV))
     ap.add_argument("--bin", help="the planner's binary (default: $POPF2, $OPTIC or $TFD)")
-    ap.add_argument("--suite", required=True, help="folder of domains (../shared/benchmarks/ipc)")
-    ap.add_argument("--limit", type=float, default=60, help="seconds per problem (default 60)")
+    suite_arguments(ap)
     ap.add_argument("--memory-mb", type=int, default=8192, help="address space per run (0: no bound)")
-    ap.add_argument("--jobs", type=int, default=1, help="problems run at once (default 1)")
-    ap.add_argument("--csv", help="write the rows here")
-    ap.add_argument("--domains", default="", help="only domains whose label matches this regex")
-    ap.add_argument("--per-domain", type=int, default=0, help="only the first N instances of each")
-    ap.add_argument("--val", default=os.environ.get("VAL", ""), help="VAL's Validate ($VAL)")
     ap.add_argument("--ontoplan", default="", help="also check each plan with ontoplan validate")
     args = ap.parse_args()
     args.bin = os.path.abspath(args.bin or os.environ.get(ENV[args.planner], "") or "/nonexistent")
     if not args.bin or not os.access(args.bin, os.X_OK):
         print(f"no {args.planner} binary: give --bin or set ${ENV[args.planner]}", file=sys.stderr)
         return 2
-    items = [i for i in instances(args.suite) if re.search(args.domains, i[0])]
-    if args.per_domain:
-        kept, count = [], {}
-        for i in items:
-            count[i[0]] = count.get(i[0], 0) + 1
-            if count[i[0]] <= args.per_domain:
-                kept.append(i)
-        items = kept
+    items = selected(args.suite, args.domains, args.per_domain)
     print(f"{args.planner}: {len(items)} problems, {args.limit:g} s each, {args.jobs} at a time",
           flush=True)
-    rows = []
-    with concurrent.futures.ThreadPoolExecutor(max_workers=args.jobs) as pool:
-        for row in pool.map(lambda i: measure(args, i), items):
-            rows.append(row)
-            print(",".join(str(row[c]) if row[c] is not None else "" for c in COLUMNS), flush=True)
-    if args.csv:
-        with open(args.csv, "w", newline="") as f:
-            w = csv.DictWriter(f, fieldnames=COLUMNS)
-            w.writeheader()
-            w.writerows(rows)
+    rows = run_all(lambda i: measure(args, i), items, args.jobs, args.csv)
     solved = sum(r["solved"] for r in rows)
     refused = sum(1 for r in rows if r["val_valid"] == 0)
     print(f"{args.planner}: solved {solved} of {len(rows)}, VAL refuses {refused} of them")

@@ -44,6 +44,46 @@ def instances(suite):
     return out
 
 
+def suite_arguments(ap):
+    """The options every suite driver takes: which instances, how long, how many at once."""
+    ap.add_argument("--suite", required=True, help="folder of domains (../shared/benchmarks/ipc)")
+    ap.add_argument("--limit", type=float, default=60, help="seconds per problem (default 60)")
+    ap.add_argument("--jobs", type=int, default=1, help="problems run at once (default 1)")
+    ap.add_argument("--csv", help="write the rows here")
+    ap.add_argument("--domains", default="", help="only domains whose label matches this regex")
+    ap.add_argument("--per-domain", type=int, default=0, help="only the first N instances of each")
+    ap.add_argument("--val", default=os.environ.get("VAL", ""), help="VAL's Validate ($VAL)")
+
+
+def selected(suite, domains, per_domain):
+    """The instances of `suite` whose domain label matches the regex `domains`, the first
+    `per_domain` of each domain (0: all)."""
+    items = [i for i in instances(suite) if re.search(domains, i[0])]
+    if not per_domain:
+        return items
+    kept, count = [], {}
+    for i in items:
+        count[i[0]] = count.get(i[0], 0) + 1
+        if count[i[0]] <= per_domain:
+            kept.append(i)
+    return kept
+
+
+def run_all(measure_one, items, jobs, csv_path):
+    """Rows of every item, `jobs` at a time, each printed as it comes; written to csv_path."""
+    rows = []
+    with concurrent.futures.ThreadPoolExecutor(max_workers=jobs) as pool:
+        for row in pool.map(measure_one, items):
+            rows.append(row)
+            print(",".join(str(row[c]) if row[c] is not None else "" for c in COLUMNS), flush=True)
+    if csv_path:
+        with open(csv_path, "w", newline="") as f:
+            w = csv.DictWriter(f, fieldnames=COLUMNS)
+            w.writeheader()
+            w.writerows(rows)
+    return rows
+
+
 def accepted(cmd, ok):
     r = subprocess.run(cmd, capture_output=True, text=True, timeout=600)
     return ok(r)
@@ -112,34 +152,12 @@ def summary(rows, anchors):
 def main():
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     ap.add_argument("--ontoplan", required=True)
-    ap.add_argument("--suite", required=True, help="folder of domains (../shared/benchmarks/ipc)")
-    ap.add_argument("--limit", type=float, default=60, help="seconds per problem (default 60)")
-    ap.add_argument("--jobs", type=int, default=1, help="problems run at once (default 1)")
-    ap.add_argument("--csv", help="write the rows here")
-    ap.add_argument("--domains", default="", help="only domains whose label matches this regex")
-    ap.add_argument("--per-domain", type=int, default=0, help="only the first N instances of each")
-    ap.add_argument("--val", default=os.environ.get("VAL", ""), help="VAL's Validate ($VAL)")
+    suite_arguments(ap)
     ap.add_argument("--anchors", nargs="*", default=[], help="NAME=CSV of another planner's rows")
     args = ap.parse_args()
-    items = [i for i in instances(args.suite) if re.search(args.domains, i[0])]
-    if args.per_domain:
-        kept, count = [], {}
-        for i in items:
-            count[i[0]] = count.get(i[0], 0) + 1
-            if count[i[0]] <= args.per_domain:
-                kept.append(i)
-        items = kept
+    items = selected(args.suite, args.domains, args.per_domain)
     print(f"{len(items)} problems, {args.limit:g} s each, {args.jobs} at a time", flush=True)
-    rows = []
-    with concurrent.futures.ThreadPoolExecutor(max_workers=args.jobs) as pool:
-        for row in pool.map(lambda i: measure(args, i), items):
-            rows.append(row)
-            print(",".join(str(row[c]) if row[c] is not None else "" for c in COLUMNS), flush=True)
-    if args.csv:
-        with open(args.csv, "w", newline="") as f:
-            w = csv.DictWriter(f, fieldnames=COLUMNS)
-            w.writeheader()
-            w.writerows(rows)
+    rows = run_all(lambda i: measure(args, i), items, args.jobs, args.csv)
     anchors = {}
     for a in args.anchors:
         name, path = a.split("=", 1)
