@@ -46,8 +46,8 @@ endif()
 if(ONTOPLAN_SANITIZE)
   # UBSan without its four checks on every memory access: null, object-size and pointer-overflow
   # overlap what ASan reports (a null or out-of-bounds access), and alignment is not a fault on
-  # x86_64. They cost a third of the sanitised build (75 s -> 41 s for the geometry batch) and of
-  # the sanitised tests; what stays is UBSan's own ground: signed overflow, shifts, bounds of
+  # x86_64. They cost a third of the sanitised build (the geometry batch: 57-75 s with them,
+  # 37-41 s without); what stays is UBSan's own ground: signed overflow, shifts, bounds of
   # arrays, enum and bool values, a missing return, float-to-int casts, vptr.
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined
                       -fno-sanitize=null,object-size,pointer-overflow,alignment)
