@@ -4,34 +4,15 @@
 # ticks, everything on the page). Usage: report_test.sh ONTOPLAN SIM_TESTS
 set -uo pipefail
 ontoplan=$1; simtests=$2
+site=$(realpath "$(dirname "$0")/../data/sim/tiny_site.toml")
 tmp=$(mktemp -d); trap 'rm -rf "$tmp"' EXIT
 cd "$tmp"
 fails=0
 fail() { echo "FAIL: $*"; fails=$((fails + 1)); }
 
-cat > tiny.toml <<'TOML'
-name = "tiny with failures"
-[faults]
-action_failure_rate = 0.3
-[site]
-min = [-10.0, -10.0, -10.0]
-max = [10.0, 10.0, 0.0]
-travel_depth = -5.0
-roadmap_vertices = 15
-[sonar]
-range = 20.0
-rays = 2400
-[[pillar]]
-x = 0.0
-y = 0.0
-radius = 0.6
-[[vehicle]]
-name = "auv0"
-start = [-7.0, -7.0]
-[[vehicle]]
-name = "auv1"
-start = [7.0, 7.0]
-TOML
+# The mission tests' site (tests/data/sim/tiny_site.toml) under its own name, with failures.
+sed '0,/^name = .*/s//name = "tiny with failures"/' "$site" > tiny.toml
+printf '[faults]\naction_failure_rate = 0.3\n' >> tiny.toml
 "$ontoplan" mission -q tiny.toml --seed 2 --plan-nodes 20000 --svg report.svg > out.txt 2>&1
 rc=$?
 [ "$rc" -le 2 ] || fail "mission exited $rc: $(cat out.txt)"
