@@ -108,6 +108,9 @@ Outcome LazyBestFirst::step() {
     if (n.h < bestH) {
       bestH = n.h;
       boost += 1000;
+      if (plannerLog().enabled(base::LogLevel::Debug))
+        plannerLog().debug(base::formatted("best-first: h %g at depth %u, %zu evaluated", n.h,
+                                           n.depth, space_.stats().evaluated));
     }
     if (space_.transition().goalReached(n.state)) {
       if (incumbent_.accept(space_, k) && !anytime) return Outcome::Found;

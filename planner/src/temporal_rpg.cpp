@@ -328,8 +328,7 @@ bool TemporalRpg::satisfied(std::uint32_t c) const {
 }
 
 void TemporalRpg::push(double t, std::uint32_t code) {
-  heap_.emplace_back(t, code);
-  std::push_heap(heap_.begin(), heap_.end(), std::greater<>());
+  events_.push(t, code);
 }
 
 void TemporalRpg::fire(std::uint32_t s, double t, const std::vector<double>& values) {
@@ -537,7 +536,7 @@ RpgResult TemporalRpg::pass(const State& state, const std::vector<double>& factT
   fluentContributors_.resize(task_.fluents.size());
   for (auto& c : fluentContributors_) c.clear();
   repeats_ = 0;
-  heap_.clear();
+  events_.clear();
   plan_.clear();
 
   const Wiring& w = refined_ ? refinedWiring_ : plainWiring_;
@@ -581,7 +580,7 @@ RpgResult TemporalRpg::pass(const State& state, const std::vector<double>& factT
     if (pending_[s] > 0 && --pending_[s] == 0) ready(s, t, state);
   };
   while (goalsLeft > 0 || openLeft_ > 0) {
-    if (heap_.empty()) {
+    if (events_.empty()) {
       // Updates may be applied again and again: conditions they could meet that way hold
       // once the last of their contributors has happened.
       for (std::uint32_t c = 0; c < C; ++c) {
@@ -598,11 +597,9 @@ RpgResult TemporalRpg::pass(const State& state, const std::vector<double>& factT
         conditionTime_[c] = t;
         push(t, F + c);
       }
-      if (heap_.empty()) break;
+      if (events_.empty()) break;
     }
-    std::pop_heap(heap_.begin(), heap_.end(), std::greater<>());
-    auto [t, code] = heap_.back();
-    heap_.pop_back();
+    auto [t, code] = events_.pop();
     if (code < F) {
       if (factDone_[code] || t > factTime_[code]) continue;
       factDone_[code] = 1;

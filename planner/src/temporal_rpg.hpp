@@ -6,6 +6,7 @@
 #include <optional>
 #include <vector>
 
+#include "event_queue.hpp"
 #include "ontoplan/planner/task.hpp"
 #include "search_node.hpp"
 
@@ -133,7 +134,7 @@ class TemporalRpg {
   std::size_t repeats_ = 0;  // extra applications numeric conditions need
   std::vector<std::uint32_t> pending_;
   std::vector<char> factDone_, conditionDone_, inPlan_, isOpen_;
-  std::vector<std::pair<double, std::uint32_t>> heap_;
+  EventQueue events_;
   std::vector<std::uint32_t> plan_;
   std::size_t openLeft_ = 0;
   double estimate_ = 0;
