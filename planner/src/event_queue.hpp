@@ -40,8 +40,7 @@ class EventQueue {
     t += 0.0;  // -0 and +0 are one time, as they compare equal
     ++events_;
     if (heapMode_) {
-      heap_.emplace_back(t, code);
-      std::push_heap(heap_.begin(), heap_.end(), std::greater<>());
+      siftUp(Key{order(t), code});
       ++live_;
       return;
     }
@@ -55,9 +54,10 @@ class EventQueue {
   /// The least event; the queue must not be empty.
   Event pop() {
     if (heapMode_) {
-      std::pop_heap(heap_.begin(), heap_.end(), std::greater<>());
-      const Event e = heap_.back();
+      const Event e{std::bit_cast<double>(unorder(heap_[0].time)), heap_[0].code};
+      const Key moved = heap_.back();
       heap_.pop_back();
+      if (!heap_.empty()) siftDown(moved);
       --live_;
       if (e.first != lastPopped_) ++distinct_;
       lastPopped_ = e.first;
@@ -102,6 +102,48 @@ class EventQueue {
     std::size_t next = 0;  // codes before it are read
     bool done = false;
   };
+  /// A heap entry: the time's bits mapped so that unsigned order is the order of the
+  /// doubles, then the code (integer comparisons, 16 bytes).
+  struct Key {
+    std::uint64_t time;
+    std::uint32_t code;
+    bool operator<(const Key& o) const { return time != o.time ? time < o.time : code < o.code; }
+  };
+  static std::uint64_t order(double t) {
+    const auto b = std::bit_cast<std::uint64_t>(t);
+    return b >> 63 ? ~b : b | (std::uint64_t{1} << 63);
+  }
+  static std::uint64_t unorder(std::uint64_t k) {
+    return k >> 63 ? k & ~(std::uint64_t{1} << 63) : ~k;
+  }
+  /// A 4-ary heap: half the levels of a binary one, the four children on one cache line.
+  void siftUp(Key k) {
+    std::size_t i = heap_.size();
+    heap_.push_back(k);
+    while (i > 0) {
+      const std::size_t parent = (i - 1) / 4;
+      if (!(k < heap_[parent])) break;
+      heap_[i] = heap_[parent];
+      i = parent;
+    }
+    heap_[i] = k;
+  }
+  void siftDown(Key k) {
+    const std::size_t n = heap_.size();
+    std::size_t i = 0;
+    for (;;) {
+      const std::size_t first = 4 * i + 1;
+      if (first >= n) break;
+      std::size_t best = first;
+      const std::size_t last = std::min(first + 4, n);
+      for (std::size_t c = first + 1; c < last; ++c)
+        if (heap_[c] < heap_[best]) best = c;
+      if (!(heap_[best] < k)) break;
+      heap_[i] = heap_[best];
+      i = best;
+    }
+    heap_[i] = k;
+  }
   struct Slot {
     std::uint64_t stamp = 0;
     std::uint32_t bucket = 0;
@@ -163,7 +205,7 @@ class EventQueue {
   }
 
   bool heapMode_ = false;
-  std::vector<Event> heap_;                // the binary heap, in heap mode
+  std::vector<Key> heap_;                  // the 4-ary heap, in heap mode
   std::size_t events_ = 0, distinct_ = 0;  // pushed, and distinct times, in this run
   double lastPopped_ = -1;
   std::vector<Bucket> buckets_;    // buckets_[0 .. used_) belong to this run

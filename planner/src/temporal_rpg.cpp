@@ -240,6 +240,13 @@ TemporalRpg::TemporalRpg(const Task& task, double separation) : task_(task), eps
   }
   addBegin_.push_back(static_cast<std::uint32_t>(addList_.size()));
   for (const auto& g : task.actions) durative_.push_back(g.durative);
+  plainEnd_.assign(nActions, 0);
+  for (std::uint32_t a = 0; a < nActions; ++a) {
+    const std::uint32_t e = 2 * a + 1;
+    bool plain = durative_[a] && !hasNumeric_[e] && incompatible_[e].empty();
+    for (auto f : snaps_[e].add) plain = plain && !watched_[f];
+    plainEnd_[a] = plain;
+  }
   for (bool refined : {true, false}) {
     Wiring& w = refined ? refinedWiring_ : plainWiring_;
     std::vector<std::vector<std::uint32_t>> factUsers(task.facts.size());
@@ -366,8 +373,13 @@ void TemporalRpg::fire(std::uint32_t s, double t, const std::vector<double>& val
     }
   }
   std::uint32_t a = s / 2;
-  if (s % 2 == 0 && durative_[a] && !isOpen_[a])
-    push(t + std::max(eps_, minDuration(a, values)) + delay_[a], F + C + a);
+  if (s % 2 == 0 && durative_[a] && !isOpen_[a]) {
+    const double end = t + std::max(eps_, minDuration(a, values)) + delay_[a];
+    if (reachesNothing(a, end))
+      skipped_.emplace_back(end, F + C + a);
+    else
+      push(end, F + C + a);
+  }
   if (!hasNumeric_[s]) return;
   for (const auto& e : *snaps_[s].numeric) {
     double v = planner::evaluate(e.value, values, minDuration(s / 2, values));
@@ -407,6 +419,22 @@ void TemporalRpg::fire(std::uint32_t s, double t, const std::vector<double>& val
       push(t + eps_, F + c);
     }
   }
+}
+
+bool TemporalRpg::reachesNothing(std::uint32_t a, double t) const {
+  const std::uint32_t e = 2 * a + 1;
+  if (!plainEnd_[a] || pending_[e] != 1) return false;
+  for (std::uint32_t i = addBegin_[e], n = addBegin_[e + 1]; i < n; ++i)
+    if (t + eps_ < factTime_[addList_[i]]) return false;
+  return true;
+}
+
+void TemporalRpg::settleSkipped(std::pair<double, std::uint32_t> last) {
+  const auto F = static_cast<std::uint32_t>(task_.facts.size());
+  const auto C = static_cast<std::uint32_t>(task_.numConditions.size());
+  for (const auto& k : skipped_)
+    if (k < last) snapTime_[2 * (k.second - F - C) + 1] = k.first;
+  skipped_.clear();
 }
 
 void TemporalRpg::needFact(FactId f, const State& state) {
@@ -537,6 +565,7 @@ RpgResult TemporalRpg::pass(const State& state, const std::vector<double>& factT
   for (auto& c : fluentContributors_) c.clear();
   repeats_ = 0;
   events_.clear();
+  skipped_.clear();
   plan_.clear();
 
   const Wiring& w = refined_ ? refinedWiring_ : plainWiring_;
@@ -579,8 +608,11 @@ RpgResult TemporalRpg::pass(const State& state, const std::vector<double>& factT
   auto release = [&](std::uint32_t s, double t) {
     if (pending_[s] > 0 && --pending_[s] == 0) ready(s, t, state);
   };
+  // The last event taken, for the ends skipped (see skipped_).
+  std::pair<double, std::uint32_t> last{-kInfinity, 0};
   while (goalsLeft > 0 || openLeft_ > 0) {
     if (events_.empty()) {
+      settleSkipped({kInfinity, 0});
       // Updates may be applied again and again: conditions they could meet that way hold
       // once the last of their contributors has happened.
       for (std::uint32_t c = 0; c < C; ++c) {
@@ -599,7 +631,8 @@ RpgResult TemporalRpg::pass(const State& state, const std::vector<double>& factT
       }
       if (events_.empty()) break;
     }
-    auto [t, code] = events_.pop();
+    last = events_.pop();
+    auto [t, code] = last;
     if (code < F) {
       if (factDone_[code] || t > factTime_[code]) continue;
       factDone_[code] = 1;
@@ -624,6 +657,7 @@ RpgResult TemporalRpg::pass(const State& state, const std::vector<double>& factT
       release(end, t);
     }
   }
+  settleSkipped(last);
   RpgResult r;
   if (goalsLeft > 0 || openLeft_ > 0) return r;
   // The goal the graph reaches first, extracted first when asked, so that its part of the

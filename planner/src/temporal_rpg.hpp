@@ -84,6 +84,14 @@ class TemporalRpg {
   /// achiever (a vehicle cannot observe by its own light when observing moves it).
   bool heldByIncompatible(FactId p, std::uint32_t s, const State& state) const;
   void push(double t, std::uint32_t code);
+  /// Whether the end of action a, due at t and waiting for nothing else, would add no fact
+  /// sooner than it is already reached, and do nothing else when it fires (no numeric
+  /// effect, no watched fact): its event can be left out of the queue.
+  bool reachesNothing(std::uint32_t a, double t) const;
+  /// Gives the ends skipped so far the time they would have fired at, those whose event
+  /// would have been taken before `last` (the queue's order), as the relaxed plan's order
+  /// reads it; forgets them.
+  void settleSkipped(std::pair<double, std::uint32_t> last);
   void addToPlan(std::uint32_t snap, const State& state);
   void needFact(FactId f, const State& state);
   void needCondition(std::uint32_t c, const State& state);
@@ -100,6 +108,9 @@ class TemporalRpg {
   // The adds of snap s, laid out flat: addList_[addBegin_[s] .. addBegin_[s + 1]).
   std::vector<std::uint32_t> addBegin_, addList_;
   std::vector<char> durative_, hasNumeric_;
+  /// Per action: a durative action whose end has no numeric effect, adds no watched fact
+  /// and has no incompatible enclosures (its firing only adds facts).
+  std::vector<char> plainEnd_;
   Wiring refinedWiring_, plainWiring_;
   // Enclosures the relaxation must not use: start snap of B -> actions A whose start adds
   // an over-all condition of B but whose invariant B's own effects delete (the vehicle that
@@ -135,6 +146,9 @@ class TemporalRpg {
   std::vector<std::uint32_t> pending_;
   std::vector<char> factDone_, conditionDone_, inPlan_, isOpen_;
   EventQueue events_;
+  /// Ends left out of the queue because firing them would change nothing but their own
+  /// time (reachesNothing): their (time, code), settled by settleSkipped.
+  std::vector<std::pair<double, std::uint32_t>> skipped_;
   std::vector<std::uint32_t> plan_;
   std::size_t openLeft_ = 0;
   double estimate_ = 0;
