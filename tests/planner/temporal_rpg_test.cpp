@@ -256,5 +256,46 @@ TEST(TemporalRpg, AVehicleWhoseLightTakesItsFreedomCannotObserveByIt) {
   EXPECT_EQ(r.h, 8);
 }
 
+// An end whose only effect is a fact reached earlier is left out of the graph's queue; the
+// relaxed plan still orders it at the time it would have fired, where the graph ran that far
+// (and last, with no time, where the goals were reached first).
+std::string relaxedOrder(int observeDuration) {
+  const std::string domain = R"(
+(define (domain skip)
+  (:requirements :durative-actions)
+  (:predicates (r) (p) (s) (g))
+  (:durative-action ready :parameters () :duration (= ?duration 3)
+    :condition () :effect (at end (r)))
+  (:durative-action quick :parameters () :duration (= ?duration 2)
+    :condition () :effect (at end (p)))
+  (:durative-action slow :parameters () :duration (= ?duration 5)
+    :condition (at start (r)) :effect (and (at start (s)) (at end (p))))
+  (:durative-action finish :parameters () :duration (= ?duration )" +
+                             std::to_string(observeDuration) + R"()
+    :condition (and (at start (s)) (at start (p))) :effect (at end (g))))
+)";
+  const auto d = pddl::parseDomain(domain);
+  const auto problem =
+      pddl::parseProblem("(define (problem q) (:domain skip) (:init) (:goal (g)))", d);
+  const auto grounded = ground(d, problem);
+  const Task& task = grounded.task;
+  detail::TemporalRpg rpg(task, 0.001);
+  const std::vector<double> factTimes(task.facts.size(), 0);
+  const auto r = rpg.evaluate(detail::initialState(task), factTimes, {});
+  std::string order;
+  for (const auto& s : r.relaxedPlan)
+    order +=
+        (order.empty() ? "" : " ") + std::string(s.end ? "end " : "") + task.actions[s.action].name;
+  return order;
+}
+
+TEST(TemporalRpg, AnEndLeftOutOfTheQueueKeepsItsPlaceInTheRelaxedPlan) {
+  // slow starts at 3.001 (after ready), when p is already reached (quick, 2.001): its end at
+  // 8.001 adds nothing new. finish runs 3.002 - 13.002, so the graph passes 8.001.
+  EXPECT_EQ(relaxedOrder(10), "quick ready end quick end ready slow finish end slow end finish");
+  // finish ends at 4.002, before slow's end would have fired: it has no time, and comes last.
+  EXPECT_EQ(relaxedOrder(1), "quick ready end quick end ready slow finish end finish end slow");
+}
+
 }  // namespace
 }  // namespace ontoplan::planner
