@@ -42,6 +42,22 @@ def run(ontoplan, domain, problem, limit, extra):
     }
 
 
+def read_selection(path):
+    """The (label, domain, problem) triples of a file of `domain:problem` lines, paths relative
+    to the file's folder; the label is the domain's folder (or file) name and the problem's."""
+    base = os.path.dirname(os.path.abspath(path))
+    pairs = []
+    for line in open(path):
+        line = line.strip()
+        if line and not line.startswith("#"):
+            d, p = line.split(":")
+            label = os.path.basename(os.path.dirname(d)) if os.path.basename(d) == "domain.pddl" \
+                else os.path.basename(d).replace(".pddl", "")
+            pairs.append((label + " " + os.path.basename(p), os.path.join(base, d),
+                          os.path.join(base, p)))
+    return pairs
+
+
 def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("--ontoplan", required=True)
@@ -52,15 +68,7 @@ def main():
     args = ap.parse_args()
     pairs = []
     if args.selection:
-        base = os.path.dirname(os.path.abspath(args.selection))
-        for line in open(args.selection):
-            line = line.strip()
-            if line and not line.startswith("#"):
-                d, p = line.split(":")
-                label = os.path.basename(os.path.dirname(d)) if os.path.basename(d) == "domain.pddl" \
-                    else os.path.basename(d).replace(".pddl", "")
-                pairs.append((os.path.join(base, d), os.path.join(base, p),
-                              label + " " + os.path.basename(p)))
+        pairs += [(d, p, label) for label, d, p in read_selection(args.selection)]
     for i in range(0, len(args.pairs) - 1, 2):
         pairs.append((args.pairs[i], args.pairs[i + 1], args.pairs[i + 1]))
     extra = ["--first"] if args.first else []

@@ -83,4 +83,29 @@ check "compare_suites: coverage and quality per domain and in total" \
 | match | 1 | 1 / 1.00 | 1 / 1.00 |
 | rovers | 3 | 1 / 1.00 | 0 / 0.00 |
 | total | 4 | 2 / 2.00 | 1 / 1.00 |" "$table"
+
+# same_search: one binary against itself prints the same; a wrapper that changes one plan's
+# action is caught, and a problem the binary refuses makes the check void, not a pass.
+printf 'match/domain.pddl:match/instances/instance-1.pddl\nrovers/domain/domain.pddl:rovers/problems/p01.pddl\n' \
+  > suite/selection.txt
+python3 "$bench/same_search.py" --base "$ontoplan" --new "$ontoplan" --selection suite/selection.txt \
+  --nodes 2000 > same.log 2>&1
+check "same_search: a binary against itself, exit 0" 0 "$?"
+check "same_search: a binary against itself, every output identical" \
+  "total: 2 of 2 outputs identical" \
+  "$(sed -n 's/^total: base [0-9.]* s, new [0-9.]* s ([0-9.]*x); /total: /p' same.log)"
+cat > changed <<CHANGED
+#!/usr/bin/env bash
+"$ontoplan" "\$@" | sed 's/^\([0-9.]*: (\)/\1x/'
+CHANGED
+chmod +x changed
+python3 "$bench/same_search.py" --base "$ontoplan" --new ./changed --selection suite/selection.txt \
+  --nodes 2000 > changed.log 2>&1
+check "same_search: a changed plan, exit 1" 1 "$?"
+check "same_search: a changed plan is reported" "0 of 2 outputs identical" \
+  "$(grep -o '[0-9]* of [0-9]* outputs identical' changed.log)"
+echo 'match/domain.pddl:match/missing.pddl' > suite/missing.txt
+python3 "$bench/same_search.py" --base "$ontoplan" --new "$ontoplan" --selection suite/missing.txt \
+  --nodes 2000 > missing.log 2>&1
+check "same_search: a refused problem makes the check void, exit 1" 1 "$?"
 finish
