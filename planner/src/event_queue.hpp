@@ -15,7 +15,10 @@ namespace ontoplan::planner::detail {
 /// time, found by hashing the time, and a heap of the distinct times only. A graph evaluation
 /// pushes thousands of events at a few hundred distinct times (every action of one duration
 /// started together ends together), so most pushes are an append and most pops a step through
-/// a sorted bucket.
+/// a sorted bucket. Where nearly every event has a time of its own (durations from distances)
+/// the buckets only add hashing: a run then keeps its events in a 4-ary heap of integer keys
+/// instead, chosen from the number of events per distinct time in the run before (the pop
+/// order is the same either way).
 class EventQueue {
  public:
   using Event = std::pair<double, std::uint32_t>;
@@ -33,7 +36,7 @@ class EventQueue {
   }
 
   bool empty() const { return live_ == 0; }
-  /// This run keeps its events in the binary heap (the run before had few per time).
+  /// This run keeps its events in the 4-ary heap (the run before had few per time).
   bool heapMode() const { return heapMode_; }
 
   void push(double t, std::uint32_t code) {
@@ -94,7 +97,7 @@ class EventQueue {
 
  private:
   static constexpr std::uint32_t kNone = ~std::uint32_t{0};
-  /// Fewer events per distinct time than this: the next run uses the binary heap.
+  /// Fewer events per distinct time than this: the next run uses the 4-ary heap.
   static constexpr std::size_t kEventsPerTime = 3;
   struct Bucket {
     double time = 0;

@@ -18,7 +18,7 @@ using Heap = std::priority_queue<Event, std::vector<Event>, std::greater<>>;
 // last popped time (as the graph pushes), now and then at the popped time itself or before it,
 // with codes distinct per time (the graph never pushes one code twice at one time). With
 // `spread`, times are scattered so that nearly each has its own, as on distance-based
-// durations: the queue's next run then keeps a binary heap.
+// durations: the queue's next run then keeps its 4-ary heap.
 void compareOnce(EventQueue& queue, std::mt19937& rng, bool earlierPushes, bool spread) {
   queue.clear();
   Heap heap;
