@@ -42,14 +42,26 @@ def run(ontoplan, domain, problem, limit, extra):
     }
 
 
+def fail(message):
+    """Bad input or usage: the message on stderr, exit status 2 (as argparse's own errors)."""
+    print(message, file=sys.stderr)
+    sys.exit(2)
+
+
 def read_selection(path):
     """The (label, domain, problem) triples of a file of `domain:problem` lines, paths relative
     to the file's folder; the label is the domain's folder (or file) name and the problem's."""
     base = os.path.dirname(os.path.abspath(path))
     pairs = []
-    for line in open(path):
+    try:
+        lines = open(path).read().splitlines()
+    except OSError as e:
+        fail(f"{path}: cannot read the selection: {e.strerror}")
+    for number, line in enumerate(lines, 1):
         line = line.strip()
         if line and not line.startswith("#"):
+            if line.count(":") != 1:
+                fail(f"{path}:{number}:1: expected domain:problem, got {line!r}")
             d, p = line.split(":")
             label = os.path.basename(os.path.dirname(d)) if os.path.basename(d) == "domain.pddl" \
                 else os.path.basename(d).replace(".pddl", "")

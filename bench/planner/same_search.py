@@ -7,7 +7,9 @@ for a change meant to make the planner faster without changing what it does.
     same_search.py --base OLD --new NEW --selection FILE [--selection FILE...] [--nodes N]
 
 Selection files hold `domain:problem` lines (paths relative to the file's folder, as in
-../shared/benchmarks/ipc/selection.txt and gen_auv.py --set). Exit 1 when an output differs.
+../shared/benchmarks/ipc/selection.txt and gen_auv.py --set). Exit 1 when an output differs
+or the check is void; 2 on bad input (a selection line that is not domain:problem, with its
+file and line; a binary that is not there).
 """
 import argparse
 import os
@@ -16,7 +18,7 @@ import subprocess
 import sys
 import time
 
-from plan_bench import read_selection
+from plan_bench import fail, read_selection
 
 MASKS = [
     (re.compile(r"[0-9.e+-]+ s\b"), "T s"),
@@ -54,6 +56,9 @@ def main():
     ap.add_argument("--timeout", type=float, default=600,
                     help="seconds per run: a run that reaches it makes the check void")
     args = ap.parse_args()
+    for binary in (args.base, args.new):
+        if not (os.path.isfile(binary) and os.access(binary, os.X_OK)):
+            fail(f"same_search.py: {binary}: not an executable file")
     pairs = [p for s in args.selection for p in read_selection(s)]
     print(f"{len(pairs)} problems, {args.nodes} nodes each")
     print(f"{'problem':60} {'evaluated':>9} {'base s':>8} {'new s':>8} {'ratio':>6}  same")

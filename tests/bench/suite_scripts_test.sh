@@ -108,4 +108,14 @@ echo 'match/domain.pddl:match/missing.pddl' > suite/missing.txt
 python3 "$bench/same_search.py" --base "$ontoplan" --new "$ontoplan" --selection suite/missing.txt \
   --nodes 2000 > missing.log 2>&1
 check "same_search: a refused problem makes the check void, exit 1" 1 "$?"
+printf 'match/domain.pddl:match/instances/instance-1.pddl\nno colon here\n' > suite/bad.txt
+python3 "$bench/same_search.py" --base "$ontoplan" --new "$ontoplan" --selection suite/bad.txt \
+  > bad.log 2>&1
+check "same_search: a malformed selection line, exit 2" 2 "$?"
+check "same_search: the malformed line named with its file and line" \
+  "suite/bad.txt:2:1: expected domain:problem, got 'no colon here'" "$(cat bad.log)"
+python3 "$bench/same_search.py" --base ./no-such-binary --new "$ontoplan" \
+  --selection suite/selection.txt > nobin.log 2>&1
+check "same_search: a missing binary, exit 2 and named" \
+  "2 same_search.py: ./no-such-binary: not an executable file" "$? $(cat nobin.log)"
 finish
