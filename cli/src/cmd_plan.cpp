@@ -12,6 +12,7 @@
 #include "ontoplan/pddl/writer.hpp"
 #include "ontoplan/planner/grounder.hpp"
 #include "ontoplan/planner/planner.hpp"
+#include "usage_check.hpp"
 
 namespace ontoplan::cli {
 
@@ -60,8 +61,10 @@ void addPlanCommand(CLI::App& app) {
   cmd->add_option("-o,--output", a->output,
                   "write the best plan to this file (rewritten on each "
                   "improvement)");
-  cmd->add_option("--nodes", a->nodes, "stop after generating this many search nodes (0: none)");
-  cmd->add_option("--memory", a->memory, "stop when the search holds this many MB (default 2048)");
+  cmd->add_option("--nodes", a->nodes, "stop after generating this many search nodes (0: none)")
+      ->check(countOf("nodes"));
+  cmd->add_option("--memory", a->memory, "stop when the search holds this many MB (default 2048)")
+      ->check(countOf("MB"));
   cmd->add_flag("--allow-empty-goal", a->allowEmptyGoal,
                 "plan for a problem whose goal is empty (refused otherwise: the empty plan "
                 "achieves it)");

@@ -17,6 +17,7 @@
 #include "store_source.hpp"
 #include "table.hpp"
 #include "term_format.hpp"
+#include "usage_check.hpp"
 
 namespace ontoplan::cli {
 
@@ -67,7 +68,8 @@ void addQueryCommand(CLI::App& app) {
   textOpt->excludes(fileOpt);
   cmd->add_option("--format", *format, "table (default), csv, tsv, json or xml")
       ->check(CLI::IsMember({"table", "csv", "tsv", "json", "xml"}));
-  cmd->add_option("--limit", *limit, "with table: print at most this many rows (0: all)");
+  cmd->add_option("--limit", *limit, "with table: print at most this many rows (0: all)")
+      ->check(countOf("rows"));
   cmd->callback([=] {
     if (db->empty() && data->empty()) throw CommandError{"give --db or --data"};
     if (text->empty() && file->empty()) throw CommandError{"give a query or --file"};

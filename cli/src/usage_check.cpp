@@ -1,5 +1,6 @@
 #include "usage_check.hpp"
 
+#include <algorithm>
 #include <cctype>
 
 namespace ontoplan::cli {
@@ -51,6 +52,17 @@ std::optional<std::string> usageMistake(CLI::App& app, int argc, char** argv) {
     }
   }
   return std::nullopt;
+}
+
+CLI::Validator countOf(const std::string& what) {
+  return CLI::Validator(
+      [what](std::string& text) {
+        const bool digits = !text.empty() && std::all_of(text.begin(), text.end(), [](char c) {
+          return std::isdigit(static_cast<unsigned char>(c)) != 0;
+        });
+        return digits ? std::string() : "not a number of " + what + " (0 or more): " + text;
+      },
+      "");
 }
 
 std::string exitStatusFooter(const std::string& no, const std::string& limit) {

@@ -58,6 +58,9 @@ check "reason: builtin arity" "1 arity.rules:1:16: lessThan takes 2 arguments, g
 out=$("$ontoplan" reason --rules chain.rules --data chain.ttl --max-derived 1000 2>&1); rc=$?
 check "reason: a makeSkolem chain stops at the derivation limit" "3" "$rc"
 check "reason: the limit is named" "1" "$(grep -c 'derivation limit reached: more than 1000 derived triples' <<<"$out")"
+out=$("$ontoplan" reason --rules chain.rules --data chain.ttl --memory -1 2>&1); rc=$?
+check "reason: a negative memory bound is refused, not wrapped around" \
+  "1 ontoplan: --memory: not a number of MB (0 or more): -1 (see --help)" "$rc $out"
 
 printf '@prefix ex: <http://ex.org/>.\n[d: (?x ex:v ?s) strConcat(?s, ?s, ?t) -> (?x ex:v ?t)]\n' > double.rules
 printf '@prefix ex: <http://ex.org/>.\nex:a ex:v "ab" .\n' > double.ttl

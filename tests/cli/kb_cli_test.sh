@@ -35,6 +35,9 @@ check "store unchanged after bad load" "$(md5sum < "$tmp/before.nt")" "$(md5sum 
 out=$("$ontoplan" query --db "$db" '(?x zz:p ?y)' 2>&1); rc=$?
 check "bad query exits non-zero" 1 "$rc"
 check "bad query message" "pattern:1:5: unknown prefix 'zz:'" "$out"
+out=$("$ontoplan" query --db "$db" --limit -2 '(?x ?p ?y)' 2>&1); rc=$?
+check "negative row limit is refused, not wrapped around" \
+  "1 ontoplan: --limit: not a number of rows (0 or more): -2 (see --help)" "$rc $out"
 
 out=$("$ontoplan" export --db "$tmp/missing.db" 2>&1); rc=$?
 check "missing database is an error" 1 "$rc"

@@ -52,6 +52,13 @@ check "print task" "0 facts 3, fluents 0, actions 2" "$rc $(head -1 <<<"$out")"
 out=$("$ontoplan" plan "$data/envelope_domain.pddl" "$data/envelope_problem.pddl" --time-limit -3 2>&1); rc=$?
 check "negative time limit" "1 ontoplan: --time-limit: a time limit cannot be negative: -3 (see --help)" \
       "$([ "$rc" -ne 0 ] && echo 1) $(head -1 <<<"$out")"
+# A negative count would wrap around to a huge unsigned bound (no bound at all): refused.
+out=$("$ontoplan" plan "$data/envelope_domain.pddl" "$data/envelope_problem.pddl" --nodes -3 2>&1); rc=$?
+check "negative node budget" "1 ontoplan: --nodes: not a number of nodes (0 or more): -3 (see --help)" \
+      "$rc $(head -1 <<<"$out")"
+out=$("$ontoplan" plan "$data/envelope_domain.pddl" "$data/envelope_problem.pddl" --memory 1.5 2>&1); rc=$?
+check "fractional memory bound" "1 ontoplan: --memory: not a number of MB (0 or more): 1.5 (see --help)" \
+      "$rc $(head -1 <<<"$out")"
 # The planner's log channel: its phases at debug on stderr, nothing of it by default; a level
 # spec that names no level is refused before anything runs.
 "$ontoplan" --log-level planner=debug plan "$data/envelope_domain.pddl" \
