@@ -73,8 +73,15 @@ PlanResult SearchPipeline::run() {
     // nothing better. Every other restart keeps a prefix of the best plan (of a length drawn
     // from the restart's number) and climbs from its end: on large problems, where a climb
     // from the start takes seconds, that gives more tries at the part of the plan that makes
-    // it long.
-    for (std::uint64_t misses = 0; goalsFoundAPlan_ && improve && misses < kRestartMisses;
+    // it long. From the second round on they go on, past those misses, until they have
+    // generated as many nodes as the last slice of best-first search did: the slices double,
+    // and on large problems, where the restarts are what improves, they would otherwise take
+    // nearly all the time.
+    const std::size_t generatedBefore = space_.stats().generated;
+    auto restartsGoOn = [&](std::uint64_t misses) {
+      return misses < kRestartMisses || space_.stats().generated - generatedBefore < slice;
+    };
+    for (std::uint64_t misses = 0; goalsFoundAPlan_ && improve && restartsGoOn(misses);
          ++restartSeed_) {
       const std::uint64_t seed = restartSeed_;
       const auto depth = static_cast<std::uint32_t>(incumbent_.path().size() - 1);
