@@ -89,7 +89,8 @@ check "plan: empty domain" "1 empty.pddl:1:1: empty file: expected (define (doma
 out=$("$ontoplan" plan truncated.pddl "$p" 2>&1 | head -1); rc=$(rc_of "$ontoplan" plan truncated.pddl "$p")
 check "plan: truncated domain" "1 truncated.pddl:2:1: '(' is never closed" "$rc $out"
 out=$("$ontoplan" plan binary.pddl "$p" 2>&1); rc=$?
-check "plan: binary domain" "1 binary.pddl:1:1: unexpected character byte 0xC0" "$rc $out"
+check "plan: binary domain" "1 binary.pddl:1:1: unexpected character byte 0xC0
+binary.pddl:1:3: '(' is never closed" "$rc $out"
 out=$("$ontoplan" plan "$d" arity.pddl 2>&1); rc=$?
 check "plan: wrong arity" "1 arity.pddl:7:15: predicate 'at' takes 2 arguments, got 1" "$rc $out"
 out=$("$ontoplan" plan "$d" type.pddl 2>&1); rc=$?
@@ -105,6 +106,10 @@ import re
 open('huge-number.pddl', 'w').write(re.sub(r'\(= \(speed r1\) [0-9.]+\)', '(= (speed r1) 1' + '0' * 400 + ')', open('$p').read()))"
 run "$ontoplan" plan "$d" huge-number.pddl
 check "plan: a number no double holds" "1 huge-number.pddl:$(grep -n '(speed r1)' huge-number.pddl | cut -d: -f1):$(grep '(speed r1)' huge-number.pddl | awk '{print index($0, "1000")}'): the number 1000000000000000000000000000000000000000... is too large for a double" "$rc $out"
+sed 's/(= (speed r1) 1)/(= (speed r1) 1.5e3)/; s/(= (speed r2) 1)/(= (speed r2) 2x)/' "$p" > exponent.pddl
+out=$("$ontoplan" plan "$d" exponent.pddl 2>&1); rc=$?
+check "plan: a number with an exponent, and a bad token after it (both named, reading goes on)" "1 exponent.pddl:6:24: '1.5e3' is not a PDDL number (digits, then optionally '.' and digits; no exponent): write 1500
+exponent.pddl:6:45: '2x' is not a PDDL number (digits, then optionally '.' and digits) nor a name (a letter first)" "$rc $out"
 printf 'inf: (drive r1 a c) [1.000]\n' > inf.plan
 run "$ontoplan" validate "$d" "$p" inf.plan
 check "validate: inf as a time" "1 inf.plan:1:1: a start time must be a finite number, not 'inf'" "$rc $out"

@@ -182,8 +182,52 @@ TEST(PddlParser, EveryErrorKindWithItsPosition) {
   e = errorsOf(std::string("(define (domain t)\x08)"));
   EXPECT_EQ(e[0], "d.pddl:1:19: unexpected character byte 0x08");  // not the raw byte
   e = errorsOf("(define (domain t) (:predicates (p)) &)");
-  EXPECT_EQ(e, (std::vector<std::string>{"d.pddl:1:38: unexpected character '&'",
-                                         "d.pddl:1:1: '(' is never closed"}));
+  // The bad token is skipped, so the ')' after it still closes the define.
+  EXPECT_EQ(e, std::vector<std::string>{"d.pddl:1:38: unexpected character '&'"});
+}
+
+// "1.5e3" was reported as "unexpected character '1'", and every bracket open before it as
+// never closed: the lexer stopped at the first token it could not read.
+TEST(PddlParser, ANumberAsCWritesItIsNamedWithItsPddlSpelling) {
+  auto e = errorsOf(
+      "(define (domain t) (:requirements :durative-actions) (:predicates (p))\n"
+      "  (:durative-action a :parameters () :duration (= ?duration 1.5e3)\n"
+      "   :condition (and) :effect (at end (p))))");
+  EXPECT_EQ(e, std::vector<std::string>{
+                   "d.pddl:2:61: '1.5e3' is not a PDDL number (digits, then optionally '.' and "
+                   "digits; no exponent): write 1500"});
+  e = errorsOf("(define (domain t) (:predicates (p)) -2E-3 .25 10abc (q) &x)");
+  EXPECT_EQ(e, (std::vector<std::string>{
+                   "d.pddl:1:38: '-2E-3' is not a PDDL number (digits, then optionally '.' and "
+                   "digits; no exponent): write -0.002",
+                   "d.pddl:1:44: '.25' is not a PDDL number (digits, then optionally '.' and "
+                   "digits; no exponent): write 0.25",
+                   "d.pddl:1:48: '10abc' is not a PDDL number (digits, then optionally '.' and "
+                   "digits) nor a name (a letter first)",
+                   "d.pddl:1:58: unexpected character '&'"}));
+  // Subtraction and a negative number still read as before.
+  EXPECT_EQ(errorsOf("(define (domain t) (:requirements :durative-actions) (:predicates (p))\n"
+                     "  (:durative-action a :parameters () :duration (= ?duration (-(- 5 1) -2))\n"
+                     "   :condition (and) :effect (at end (p))))"),
+            std::vector<std::string>{});
+}
+
+// Every bad token is named, up to ten, and the rest counted; a binary file is one error.
+TEST(PddlParser, BadTokensGiveABoundedReportAndABinaryFileOneError) {
+  std::string text = "(define (domain t)";
+  for (int k = 0; k < 30; ++k) text += " &";
+  text += ")";
+  auto e = errorsOf(text);
+  ASSERT_EQ(e.size(), 11u);
+  EXPECT_EQ(e[0], "d.pddl:1:20: unexpected character '&'");
+  EXPECT_EQ(e[9], "d.pddl:1:38: unexpected character '&'");
+  EXPECT_EQ(e[10], "d.pddl:1:40: and more tokens that are not PDDL");
+  text = "(define (domain t)";
+  text.push_back('\0');
+  text += "& & &)";
+  e = errorsOf(text);
+  EXPECT_EQ(e, std::vector<std::string>{
+                   "d.pddl:1:19: byte 0x00: this is not a text file (PDDL is plain text)"});
 }
 
 // A number no double holds was read as 0, so a duration constraint changed silently.
