@@ -692,6 +692,7 @@ RpgResult TemporalRpg::pass(const State& state, const std::vector<double>& factT
   for (auto f : task_.goal.positive) needFact(f, state);
   for (auto c : task_.goal.numeric) needCondition(c, state);
   std::size_t count = plan_.size() + repeats_;
+  count += coverConsumption(state);
   for (const auto& o : state.open)
     if (!inPlan_[2 * o.action + 1]) ++count;
   r.h = static_cast<double>(count);

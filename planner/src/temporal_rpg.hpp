@@ -95,6 +95,27 @@ class TemporalRpg {
   void addToPlan(std::uint32_t snap, const State& state);
   void needFact(FactId f, const State& state);
   void needCondition(std::uint32_t c, const State& state);
+  /// Adds to the relaxed plan the updates that give condition c `missing` more (in the order
+  /// the graph reached them; and, `repeat`, the best repeatable one as often as still needed).
+  void cover(std::uint32_t c, double missing, const State& state, bool repeat);
+  /// A condition on one fluent read as a bound: direction * fluent >= threshold.
+  struct Bound {
+    FluentId fluent;
+    int direction;
+    double threshold;
+  };
+  std::optional<Bound> boundOf(std::uint32_t c) const;
+  /// Deletes are ignored, and so are the updates that take from a fluent: a rover's moves
+  /// each find the energy the first move found. Where the relaxed plan's snaps take more from
+  /// a fluent than the state has for the bounds they need (whichever of them comes last, the
+  /// others' takings come first), adds the updates that make up the shortfall (a recharge,
+  /// with what it needs), as for a condition that does not hold. Returns how many of the
+  /// snaps it added the heuristic counts: those of shortfalls no update can begin to make up
+  /// in the state.
+  std::size_t coverConsumption(const State& state);
+  /// Whether an update that helps condition c is under way or has its at-start conditions
+  /// in the state.
+  bool canStartNow(std::uint32_t c, const State& state) const;
   /// Whether applying the updates seen so far again and again could meet condition c.
   bool satisfiableByRepeating(std::uint32_t c) const;
   /// How far condition c is from holding in the state (positive: missing), and the help
