@@ -93,11 +93,11 @@ std::optional<TemporalRpg::Bound> TemporalRpg::boundOf(std::uint32_t c) const {
   const double k = linear_[c]->constant;
   switch (task_.numConditions[c].op) {
     case pddl::Comparison::GreaterEqual:
-    case pddl::Comparison::Greater:  // coef f + k >= 0
-      return coef > 0 ? Bound{f, 1, -k / coef} : Bound{f, -1, k / -coef};
+    case pddl::Comparison::Greater:  // coef f + k >= 0: f >= -k/coef, or -f >= k/coef
+      return coef > 0 ? Bound{f, 1, -k / coef} : Bound{f, -1, k / coef};
     case pddl::Comparison::LessEqual:
-    case pddl::Comparison::Less:  // coef f + k <= 0
-      return coef > 0 ? Bound{f, -1, k / coef} : Bound{f, 1, -k / -coef};
+    case pddl::Comparison::Less:  // coef f + k <= 0: -f >= k/coef, or f >= -k/coef
+      return coef > 0 ? Bound{f, -1, k / coef} : Bound{f, 1, -k / coef};
     case pddl::Comparison::Equal:
       break;
   }
@@ -160,11 +160,11 @@ std::size_t TemporalRpg::coverConsumption(const State& state) {
   }
   // Not repeated: an update's amount is read in the state (a refuel to capacity gives what
   // the tank lacks now, little when it is nearly full), and counting it again for each
-  // shortfall it seems to leave would turn the estimate into noise. Counted only when no
-  // update that helps has its at-start conditions in the state (or is under way): a plane
-  // refuels wherever it lands, whenever, and the
-  // relaxed plan, which heaps every flight on the plane that arrives first, would make
-  // shortfalls of what is only a question of when; a rover away from the sun must go back.
+  // shortfall it seems to leave would turn the estimate into noise. Left out when an update
+  // that helps is under way or has its at-start conditions in the state: a plane refuels
+  // wherever it lands, whenever, and the relaxed plan, which heaps every flight on the plane
+  // that arrives first, would make shortfalls of what is only a question of when; a rover
+  // away from the sun must go back.
   std::size_t counted = 0;
   for (auto [c, missing] : shortfalls) {
     if (canStartNow(c, state)) continue;

@@ -300,52 +300,75 @@ TEST(TemporalRpg, AnEndLeftOutOfTheQueueKeepsItsPlaceInTheRelaxedPlan) {
 // A robot whose drives each need 5 of its battery and take 5, and a dock at a where it
 // charges (in an hour: the relaxed graph, which stops at the goals, reaches its end). The
 // relaxation ignores what updates take: every drive finds the battery the first one found.
-std::string batteryProblem(const char* at, int battery) {
-  return std::string(
-             "(define (problem far) (:domain battery) (:objects a b c d - place)\n"
-             "  (:init (at ") +
-         at + ") (dock a) (road a b) (road b a) (road b c) (road c d) (= (battery) " +
-         std::to_string(battery) + "))\n  (:goal (at d)))";
-}
-constexpr const char* kBatteryDomain = R"(
+// The same robot is written four ways: its battery as a level (>= (battery) 5), or the bound
+// the other way round (<= 5 (battery)); or what it has used, (<= (used) 5) or (>= 5 (used)),
+// with used = 10 - battery.
+struct BatteryWriting {
+  const char* condition;
+  const char* take;
+  const char* give;
+  bool used;
+};
+std::string batteryDomain(const BatteryWriting& w) {
+  return std::string(R"(
 (define (domain battery)
   (:requirements :typing :durative-actions :fluents)
   (:types place)
   (:predicates (at ?p - place) (road ?a ?b - place) (dock ?p - place))
-  (:functions (battery))
+  (:functions (battery) (used))
   (:durative-action drive
     :parameters (?a ?b - place)
     :duration (= ?duration 5)
-    :condition (and (at start (at ?a)) (at start (road ?a ?b)) (at start (>= (battery) 5)))
-    :effect (and (at start (not (at ?a))) (at start (decrease (battery) 5)) (at end (at ?b))))
+    :condition (and (at start (at ?a)) (at start (road ?a ?b)) (at start )") +
+         w.condition + R"())
+    :effect (and (at start (not (at ?a))) (at start )" +
+         w.take + R"() (at end (at ?b))))
   (:durative-action charge
     :parameters (?p - place)
     :duration (= ?duration 1)
     :condition (and (at start (at ?p)) (at start (dock ?p)) (over all (at ?p)))
-    :effect (at end (increase (battery) 10))))
-)";
+    :effect (at end )" +
+         w.give + ")))";
+}
+std::string batteryProblem(const BatteryWriting& w, const char* at, int battery) {
+  return std::string(
+             "(define (problem far) (:domain battery) (:objects a b c d - place)\n"
+             "  (:init (at ") +
+         at + ") (dock a) (road a b) (road b a) (road b c) (road c d) (= (battery) " +
+         std::to_string(w.used ? 0 : battery) + ") (= (used) " +
+         std::to_string(w.used ? 10 - battery : 0) + "))\n  (:goal (at d)))";
+}
 
 TEST(TemporalRpg, WhatTheRelaxedPlanTakesFromAFluentBeyondTheStateIsMadeUp) {
-  auto starts = [](const char* at, int battery) {
-    const auto problem = batteryProblem(at, battery);
-    const Evaluated e(kBatteryDomain, problem.c_str());
-    auto s = e.starts;
-    std::sort(s.begin(), s.end());
-    return std::make_pair(s, e.result.h);
-  };
-  // From b, two drives take 10; whichever comes last needs 5 with the other's 5 gone: 10 of
-  // the 6 there are. The dock is a drive away: the relaxed plan goes there and charges.
-  EXPECT_EQ(starts("b", 6), std::make_pair(std::vector<std::string>{"(charge a)", "(drive b a)",
-                                                                    "(drive b c)", "(drive c d)"},
-                                           8.0));
-  // With 10 the drives need no charge.
-  EXPECT_EQ(starts("b", 10),
-            std::make_pair(std::vector<std::string>{"(drive b c)", "(drive c d)"}, 4.0));
-  // At the dock, where the charge can start at once, the shortfall is a question of when, not
-  // of whether (a plane refuels wherever it lands): it is left to the search.
-  EXPECT_EQ(
-      starts("a", 6),
-      std::make_pair(std::vector<std::string>{"(drive a b)", "(drive b c)", "(drive c d)"}, 6.0));
+  const BatteryWriting writings[] = {
+      {"(>= (battery) 5)", "(decrease (battery) 5)", "(increase (battery) 10)", false},
+      {"(<= 5 (battery))", "(decrease (battery) 5)", "(increase (battery) 10)", false},
+      {"(<= (used) 5)", "(increase (used) 5)", "(decrease (used) 10)", true},
+      {"(>= 5 (used))", "(increase (used) 5)", "(decrease (used) 10)", true}};
+  for (const auto& w : writings) {
+    SCOPED_TRACE(w.condition);
+    const auto domain = batteryDomain(w);
+    auto starts = [&](const char* at, int battery) {
+      const auto problem = batteryProblem(w, at, battery);
+      const Evaluated e(domain.c_str(), problem.c_str());
+      auto s = e.starts;
+      std::sort(s.begin(), s.end());
+      return std::make_pair(s, e.result.h);
+    };
+    // From b, two drives take 10; whichever comes last needs 5 with the other's 5 gone: 10
+    // of the 6 there are. The dock is a drive away: the relaxed plan goes there and charges.
+    EXPECT_EQ(starts("b", 6), std::make_pair(std::vector<std::string>{"(charge a)", "(drive b a)",
+                                                                      "(drive b c)", "(drive c d)"},
+                                             8.0));
+    // With 10 the drives need no charge.
+    EXPECT_EQ(starts("b", 10),
+              std::make_pair(std::vector<std::string>{"(drive b c)", "(drive c d)"}, 4.0));
+    // At the dock, where the charge can start at once, the shortfall is a question of when,
+    // not of whether (a plane refuels wherever it lands): it is left to the search.
+    EXPECT_EQ(
+        starts("a", 6),
+        std::make_pair(std::vector<std::string>{"(drive a b)", "(drive b c)", "(drive c d)"}, 6.0));
+  }
 }
 
 }  // namespace
