@@ -104,7 +104,7 @@ std::optional<TemporalRpg::Bound> TemporalRpg::boundOf(std::uint32_t c) const {
   return std::nullopt;
 }
 
-std::size_t TemporalRpg::coverConsumption(const State& state) {
+void TemporalRpg::coverConsumption(const State& state) {
   // The bounds the relaxed plan's snaps need, per action.
   struct Need {
     Bound bound;
@@ -113,8 +113,8 @@ std::size_t TemporalRpg::coverConsumption(const State& state) {
   std::vector<Need> needs;
   for (auto s : plan_)
     for (auto c : numPre(s))
-      if (auto b = boundOf(c)) needs.push_back({*b, c, s / 2});
-  if (needs.empty()) return 0;
+      if (const auto& b = bound_[c]) needs.push_back({*b, c, s / 2});
+  if (needs.empty()) return;
   std::sort(needs.begin(), needs.end(), [](const Need& x, const Need& y) {
     return std::tie(x.bound.fluent, x.bound.direction) <
            std::tie(y.bound.fluent, y.bound.direction);
@@ -165,14 +165,8 @@ std::size_t TemporalRpg::coverConsumption(const State& state) {
   // wherever it lands, whenever, and the relaxed plan, which heaps every flight on the plane
   // that arrives first, would make shortfalls of what is only a question of when; a rover
   // away from the sun must go back.
-  std::size_t counted = 0;
-  for (auto [c, missing] : shortfalls) {
-    if (canStartNow(c, state)) continue;
-    const std::size_t before = plan_.size();
-    cover(c, missing, state, false);
-    counted += plan_.size() - before;
-  }
-  return counted;
+  for (auto [c, missing] : shortfalls)
+    if (!canStartNow(c, state)) cover(c, missing, state, false);
 }
 
 bool TemporalRpg::canStartNow(std::uint32_t c, const State& state) const {

@@ -282,6 +282,7 @@ TemporalRpg::TemporalRpg(const Task& task, double separation) : task_(task), eps
     if (linear_.back())
       for (auto [f, coef] : linear_.back()->terms)
         if (f < fluentConditions_.size()) fluentConditions_[f].push_back(c);
+    bound_.push_back(boundOf(c));
   }
 }
 
@@ -691,8 +692,8 @@ RpgResult TemporalRpg::pass(const State& state, const std::vector<double>& factT
   }
   for (auto f : task_.goal.positive) needFact(f, state);
   for (auto c : task_.goal.numeric) needCondition(c, state);
+  coverConsumption(state);
   std::size_t count = plan_.size() + repeats_;
-  count += coverConsumption(state);
   for (const auto& o : state.open)
     if (!inPlan_[2 * o.action + 1]) ++count;
   r.h = static_cast<double>(count);

@@ -104,15 +104,15 @@ class TemporalRpg {
     int direction;
     double threshold;
   };
+  /// Condition c as a bound, read from linear_[c] (kept in bound_).
   std::optional<Bound> boundOf(std::uint32_t c) const;
   /// Deletes are ignored, and so are the updates that take from a fluent: a rover's moves
   /// each find the energy the first move found. Where the relaxed plan's snaps take more from
   /// a fluent than the state has for the bounds they need (whichever of them comes last, the
   /// others' takings come first), adds the updates that make up the shortfall (a recharge,
-  /// with what it needs), as for a condition that does not hold. Returns how many of the
-  /// snaps it added the heuristic counts: those of shortfalls no update can begin to make up
-  /// in the state.
-  std::size_t coverConsumption(const State& state);
+  /// with what it needs), as for a condition that does not hold; not where an update that
+  /// helps can begin in the state (canStartNow).
+  void coverConsumption(const State& state);
   /// Whether an update that helps condition c is under way or has its at-start conditions
   /// in the state.
   bool canStartNow(std::uint32_t c, const State& state) const;
@@ -145,6 +145,7 @@ class TemporalRpg {
   std::vector<std::uint32_t> unresolved_, touchedFacts_, touchedSnaps_;
   std::vector<std::vector<std::uint32_t>> fluentConditions_;
   std::vector<std::optional<Linear>> linear_;
+  std::vector<std::optional<Bound>> bound_;  // per condition: boundOf, computed once
   std::vector<double> constantMinDuration_;
   std::vector<double> envelopeDelay_, delay_;
   std::vector<std::vector<FactId>> envelopeProducts_;  // what the enclosed actions achieve
