@@ -81,6 +81,7 @@ add_executable(planner_tests
   planner/redundant_steps_test.cpp
   planner/temporal_rpg_test.cpp
   planner/event_queue_test.cpp
+  planner/hill_climbing_test.cpp
   planner/completeness_test.cpp
 )
 target_link_libraries(planner_tests PRIVATE ontoplan::planner ontoplan::pddl ontoplan::kb ontoplan::oracle

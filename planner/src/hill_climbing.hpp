@@ -26,7 +26,8 @@ class HillClimbing final : public SearchStrategy {
     bool towardGoals = false;
     /// The node to climb from (0: the root).
     std::int64_t from = 0;
-    /// > 0: a restart, whose evaluations now and then take another goal first.
+    /// > 0: a restart, whose evaluations now and then take another goal first (toward the
+    /// goals) or whose plateau searches order states of equal heuristic by it (otherwise).
     std::uint64_t restartSeed = 0;
   };
   HillClimbing(SearchSpace& space, Incumbent& incumbent, Settings settings)

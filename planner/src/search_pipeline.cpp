@@ -40,6 +40,7 @@ Outcome SearchPipeline::climbBoth(HillClimbing::PlateauOrder order) {
   goalsFoundAPlan_ = goalsFoundAPlan_ || found == Outcome::Found;
   if (found != Outcome::Exhausted || !fallBack) return found;
   found = HillClimbing(space_, incumbent_, {order, false}).step();
+  aloneFoundAPlan_ = aloneFoundAPlan_ || found == Outcome::Found;
   phase(found == Outcome::Found ? "hill-climbing found a plan" : "hill-climbing ended");
   return found;
 }
@@ -62,9 +63,9 @@ PlanResult SearchPipeline::run() {
     o = climbBoth(Order::Estimate);
     if (o == Outcome::Stopped) return stopped();
   }
-  // Then, where climbing toward the goals found a plan, rounds while time remains: restarts
-  // toward the goals, the climb on the heuristic alone, and a slice of lazy best-first search
-  // twice as long as the last (the restarts improve large problems, the systematic search
+  // Then, where a climb found a plan, rounds while time remains: restarts (toward the goals
+  // where that climb found one), the climb on the heuristic alone, and a slice of lazy best-first
+  // search twice as long as the last (the restarts improve large problems, the systematic search
   // small ones, and neither knows beforehand which this is).
   std::size_t slice = 0;
   for (;;) {
@@ -76,12 +77,16 @@ PlanResult SearchPipeline::run() {
     // it long. From the second round on they go on, past those misses, until they have
     // generated as many nodes as the last slice of best-first search did: the slices double,
     // and on large problems, where the restarts are what improves, they would otherwise take
-    // nearly all the time.
+    // nearly all the time. Where only the climb on the heuristic alone found a plan, the
+    // restarts are of that climb instead, each ordering the states of equal heuristic on its
+    // plateaus by its seed (rovers-2002 5: the climb toward the goals gives up at once, and
+    // best-first slices under the first plan's makespan found nothing shorter in 20 s).
     const std::size_t generatedBefore = space_.stats().generated;
     auto restartsGoOn = [&](std::uint64_t misses) {
       return misses < kRestartMisses || space_.stats().generated - generatedBefore < slice;
     };
-    for (std::uint64_t misses = 0; goalsFoundAPlan_ && improve && restartsGoOn(misses);
+    const bool climbFoundAPlan = goalsFoundAPlan_ || aloneFoundAPlan_;
+    for (std::uint64_t misses = 0; climbFoundAPlan && improve && restartsGoOn(misses);
          ++restartSeed_) {
       const std::uint64_t seed = restartSeed_;
       const auto depth = static_cast<std::uint32_t>(incumbent_.path().size() - 1);
@@ -90,7 +95,7 @@ PlanResult SearchPipeline::run() {
                         : static_cast<std::uint32_t>((seed * 0x9e3779b97f4a7c15ull >> 33) %
                                                      std::max<std::uint32_t>(depth, 1));
       const std::int64_t from = space_.restorePath(incumbent_.path(), keep);
-      o = HillClimbing(space_, incumbent_, {Order::Estimate, true, from, seed}).step();
+      o = HillClimbing(space_, incumbent_, {Order::Estimate, goalsFoundAPlan_, from, seed}).step();
       if (o == Outcome::Stopped) return stopped();
       misses = o == Outcome::Found ? 0 : misses + 1;
     }
@@ -104,7 +109,7 @@ PlanResult SearchPipeline::run() {
       if (o == Outcome::Stopped) return stopped();
     }
     if (incumbent_.hasPlan() && !improve) break;
-    const bool rounds = goalsFoundAPlan_ && incumbent_.hasPlan() && improve;
+    const bool rounds = climbFoundAPlan && incumbent_.hasPlan() && improve;
     if (rounds) slice = slice == 0 ? kFirstSlice : 2 * slice;
     LazyBestFirst lazy(space_, incumbent_, {improve, false, rounds ? slice : 0});
     o = lazy.step();

@@ -12,8 +12,8 @@ namespace ontoplan::planner::detail {
 /// The search the planner runs, composed of its strategies as PlannerOptions asks: by
 /// default enforced hill-climbing toward the goals for a first plan (on the heuristic alone
 /// when that gives up), climbs again under the best makespan while they improve it, then
-/// rounds while time remains of restarts toward the goals, the climb on the heuristic alone
-/// and a slice of lazy best-first search twice as long as the last; with
+/// rounds while time remains of restarts of the climb that found a plan, the climb on the
+/// heuristic alone and a slice of lazy best-first search twice as long as the last; with
 /// PlannerOptions::hillClimbing false, lazy best-first search alone. An exact search follows
 /// a search without a plan that merged states by their facts, so that "unsolvable" is a
 /// proof. One search space and one incumbent serve every phase.
@@ -45,6 +45,8 @@ class SearchPipeline {
   SearchSpace space_;
   Incumbent incumbent_;
   bool goalsFoundAPlan_ = false;  // the climb toward the goals suits this problem
+  /// The climb on the heuristic alone found a plan where the climb toward the goals found none.
+  bool aloneFoundAPlan_ = false;
   /// The number of the next restart toward the goals (it seeds which goal comes first).
   std::uint64_t restartSeed_ = 1;
   static constexpr std::uint64_t kRestartMisses = 30;

@@ -1,0 +1,67 @@
+// Enforced hill-climbing on the heuristic alone, as a restart runs it: its seed orders the
+// states of equal heuristic on a plateau, so restarts try other plans, each one reproducible.
+#include "../../planner/src/hill_climbing.hpp"
+
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <set>
+#include <string>
+
+#include "ontoplan/pddl/parser.hpp"
+#include "ontoplan/pddl/validator.hpp"
+#include "ontoplan/planner/grounder.hpp"
+
+namespace ontoplan::planner {
+namespace {
+
+struct Climb {
+  bool found = false;
+  std::string plan;
+  bool valid = false;
+};
+
+/// One climb on the heuristic alone from the initial state, with a fresh search space and no
+/// plan to beat; `seed` 0 is the plain climb.
+Climb climbAlone(const pddl::Domain& d, const pddl::Problem& p, const Task& task,
+                 std::uint64_t seed) {
+  PlannerOptions options;
+  options.stop.nodeBudget = 200000;
+  detail::SearchSpace space(task, options, std::chrono::steady_clock::now());
+  detail::Incumbent incumbent(task, d, p, options);
+  space.begin();
+  using Order = detail::HillClimbing::PlateauOrder;
+  auto o = detail::HillClimbing(space, incumbent, {Order::Estimate, false, 0, seed}).step();
+  Climb c;
+  c.found = o == detail::Outcome::Found;
+  if (c.found) {
+    c.plan = pddl::writePlan(*incumbent.plan());
+    c.valid = pddl::validate(d, p, *incumbent.plan()).valid;
+  }
+  return c;
+}
+
+// Two AUVs and twelve inspection points (tests/data/planner/auv_twelve_points.pddl): on the
+// heuristic alone the climb meets plateaus where many interleavings of both vehicles' snaps
+// tie. A seeded climb must be reproducible, and the seeds must not all give one plan (a seed
+// that changed nothing would make every restart repeat the first climb).
+TEST(HillClimbing, ASeedOrdersPlateausReproduciblyAndDifferently) {
+  const auto d =
+      pddl::parseDomainFile(std::string(ONTOPLAN_SOURCE) + "/pddl/domains/auv_inspection.pddl");
+  const auto p = pddl::parseProblemFile(
+      std::string(ONTOPLAN_TEST_DATA) + "/planner/auv_twelve_points.pddl", d);
+  const auto g = ground(d, p);
+  ASSERT_TRUE(g.unsolvableReason.empty()) << g.unsolvableReason;
+  std::set<std::string> plans;
+  for (std::uint64_t seed : {0, 1, 2, 3, 4}) {
+    const Climb a = climbAlone(d, p, g.task, seed);
+    ASSERT_TRUE(a.found) << "seed " << seed;
+    EXPECT_TRUE(a.valid) << "seed " << seed << "\n" << a.plan;
+    EXPECT_EQ(climbAlone(d, p, g.task, seed).plan, a.plan) << "seed " << seed;
+    plans.insert(a.plan);
+  }
+  EXPECT_GE(plans.size(), 2u);
+}
+
+}  // namespace
+}  // namespace ontoplan::planner
