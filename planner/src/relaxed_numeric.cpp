@@ -63,10 +63,16 @@ void TemporalRpg::needCondition(std::uint32_t c, const State& state) {
 }
 
 void TemporalRpg::cover(std::uint32_t c, double missing, const State& state, bool repeat) {
-  // Contributions in the order the graph reached them, until the deficit is covered; then
-  // the best one that can be repeated (not a one-shot action's) as often as still needed.
+  // Of the contributions the graph reached, the one reached first that covers what is still
+  // missing, or else the largest (the one reached first among equals), until the deficit is
+  // covered; then the best one that can be repeated (not a one-shot action's) as often as
+  // still needed. Each contribution is a snap the plan must make: an inspection point needing
+  // 1 is best seen from one view giving 0.714 and one giving 0.3, where the first four the
+  // graph reaches give 0.3 each, and a climb that followed relaxed plans of those four made
+  // four observations (PANDORA flex p4 pillars, 583.6 then; see the README's AUV figures).
   double best = 0;
   std::uint32_t bestSnap = 0;
+  std::vector<std::pair<double, std::uint32_t>> offers;
   for (auto [f, coef] : linear_[c]->terms)
     for (auto [snap, amount] : fluentContributors_[f]) {
       double b = benefit(c, f, amount);
@@ -75,11 +81,25 @@ void TemporalRpg::cover(std::uint32_t c, double missing, const State& state, boo
         best = b;
         bestSnap = snap;
       }
-      if (missing > tolerance::kRounding) {
-        missing -= b;
-        addToPlan(snap, state);
-      }
+      offers.emplace_back(b, snap);
     }
+  std::vector<char> taken(offers.size(), 0);
+  while (missing > tolerance::kRounding) {
+    std::size_t pick = offers.size(), largest = offers.size();
+    for (std::size_t i = 0; i < offers.size(); ++i) {
+      if (taken[i]) continue;
+      if (offers[i].first >= missing - tolerance::kRounding) {
+        pick = i;
+        break;
+      }
+      if (largest == offers.size() || offers[i].first > offers[largest].first) largest = i;
+    }
+    if (pick == offers.size()) pick = largest;
+    if (pick == offers.size()) break;
+    taken[pick] = 1;
+    missing -= offers[pick].first;
+    addToPlan(offers[pick].second, state);
+  }
   if (repeat && missing > tolerance::kRounding && best > 0) {
     addToPlan(bestSnap, state);
     repeats_ += static_cast<std::size_t>(std::ceil(missing / best - tolerance::kRounding));

@@ -95,8 +95,9 @@ class TemporalRpg {
   void addToPlan(std::uint32_t snap, const State& state);
   void needFact(FactId f, const State& state);
   void needCondition(std::uint32_t c, const State& state);
-  /// Adds to the relaxed plan the updates that give condition c `missing` more (in the order
-  /// the graph reached them; and, `repeat`, the best repeatable one as often as still needed).
+  /// Adds to the relaxed plan the updates that give condition c `missing` more (the first
+  /// reached that covers the rest, else the largest; and, `repeat`, the best repeatable one as
+  /// often as still needed).
   void cover(std::uint32_t c, double missing, const State& state, bool repeat);
   /// A condition on one fluent read as a bound: direction * fluent >= threshold.
   struct Bound {

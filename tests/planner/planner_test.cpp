@@ -351,8 +351,9 @@ TEST(Planner, HeadsForTheNearestInspectionPointInsteadOfWandering) {
 }
 
 // After the first plan, climbs toward the goals that now and then take the second or third
-// goal the relaxed graph reaches find shorter plans: 345.083 -> 293.510 within 40,000 nodes
-// (without them the anytime search found none better in that budget).
+// goal the relaxed graph reaches find shorter plans: 227.228 -> 214.153 within 40,000 nodes
+// (345.083 -> 293.510 when the relaxed plan took a point's views in the order the graph
+// reached them; without the restarts the anytime search found none better in that budget).
 TEST(Planner, RestartsTowardOtherGoalsShortenTheInspection) {
   const auto f = loadTwelvePoints();
   planner::PlannerOptions o;
@@ -362,7 +363,7 @@ TEST(Planner, RestartsTowardOtherGoalsShortenTheInspection) {
   auto r = solve(f, o);
   ASSERT_EQ(r.status, planner::PlanStatus::Solved) << r.reason;
   ASSERT_GE(seen.size(), 2u);
-  EXPECT_LT(r.makespan, 0.9 * seen.front());
+  EXPECT_LT(r.makespan, 0.95 * seen.front());
 }
 
 TEST(Planner, FirstPlansAreDeterministic) {

@@ -371,5 +371,51 @@ TEST(TemporalRpg, WhatTheRelaxedPlanTakesFromAFluentBeyondTheStateIsMadeUp) {
   }
 }
 
+// A camera on a road home - n1 - ... - n6 must see a point (views add up to 1 or more) and end
+// at n6. Each view can be looked from once; n1 to n4 give 0.3 each and are reached first, n5
+// gives 0.75 and is on the way anyway.
+constexpr const char* kViewsDomain = R"(
+(define (domain views)
+  (:requirements :typing :durative-actions :fluents)
+  (:types place)
+  (:predicates (at ?p - place) (next ?a ?b - place) (view ?p - place))
+  (:functions (seen) (gain ?p - place))
+  (:durative-action drive
+    :parameters (?a ?b - place)
+    :duration (= ?duration 4)
+    :condition (and (at start (at ?a)) (at start (next ?a ?b)))
+    :effect (and (at start (not (at ?a))) (at end (at ?b))))
+  (:durative-action look
+    :parameters (?p - place)
+    :duration (= ?duration 1)
+    :condition (and (at start (at ?p)) (at start (view ?p)))
+    :effect (and (at start (not (view ?p))) (at end (increase (seen) (gain ?p))))))
+)";
+constexpr const char* kViewsProblem = R"(
+(define (problem best-views) (:domain views)
+  (:objects home n1 n2 n3 n4 n5 n6 - place)
+  (:init (at home) (next home n1) (next n1 n2) (next n2 n3) (next n3 n4) (next n4 n5)
+         (next n5 n6)
+         (view n1) (view n2) (view n3) (view n4) (view n5) (= (seen) 0)
+         (= (gain n1) 0.3) (= (gain n2) 0.3) (= (gain n3) 0.3) (= (gain n4) 0.3)
+         (= (gain n5) 0.75))
+  (:goal (and (>= (seen) 1) (at n6))))
+)";
+
+// The updates a numeric condition needs: the first reached that covers what is missing, else
+// the largest. Taken in the order the graph reached them, the relaxed plan looked from n1 to
+// n4 (1.2, four looks, h 20), and a climb following it made four observations where two do.
+TEST(TemporalRpg, ANumericConditionTakesTheFewestUpdatesThatCoverIt) {
+  const Evaluated e(kViewsDomain, kViewsProblem);
+  std::vector<std::string> looks;
+  for (const auto& s : e.starts)
+    if (s.rfind("(look", 0) == 0) looks.push_back(s);
+  std::sort(looks.begin(), looks.end());
+  // n5's 0.75, then the first reached of those that cover the 0.25 left: n1.
+  EXPECT_EQ(looks, (std::vector<std::string>{"(look n1)", "(look n5)"}));
+  // Six drives and two looks, start and end each.
+  EXPECT_EQ(e.result.h, 16.0);
+}
+
 }  // namespace
 }  // namespace ontoplan::planner
