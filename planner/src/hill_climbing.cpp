@@ -63,13 +63,7 @@ std::int64_t HillClimbing::plateauSearch(std::int64_t current) {
   // A restart on the heuristic alone has no other goal to take first: its seed orders the
   // states of equal heuristic and estimate instead (deterministic).
   const std::uint64_t shuffle = towardGoals ? 0 : settings_.restartSeed;
-  auto tieBreak = [shuffle](std::uint64_t n) {
-    if (shuffle == 0) return n;
-    std::uint64_t x = n + shuffle * 0x9e3779b97f4a7c15ull;
-    x = (x ^ (x >> 30)) * 0xbf58476d1ce4e5b9ull;
-    x = (x ^ (x >> 27)) * 0x94d049bb133111ebull;
-    return x ^ (x >> 31);
-  };
+  auto tieBreak = [shuffle](std::uint64_t n) { return shuffle == 0 ? n : restartDraw(shuffle, n); };
   queue.emplace(nodes[current].h, 0.0, newest--, current);
   std::unordered_multimap<std::uint64_t, std::int64_t> seen;
   const double distance = space_.goalDistance(nodes[current].state);

@@ -83,11 +83,11 @@ void TemporalRpg::cover(std::uint32_t c, double missing, const State& state, boo
       }
       offers.emplace_back(b, snap);
     }
-  std::vector<char> taken(offers.size(), 0);
+  // A contribution taken is marked by a benefit of 0 (every one offered is above it).
   while (missing > tolerance::kRounding) {
     std::size_t pick = offers.size(), largest = offers.size();
     for (std::size_t i = 0; i < offers.size(); ++i) {
-      if (taken[i]) continue;
+      if (offers[i].first <= 0) continue;
       if (offers[i].first >= missing - tolerance::kRounding) {
         pick = i;
         break;
@@ -96,8 +96,8 @@ void TemporalRpg::cover(std::uint32_t c, double missing, const State& state, boo
     }
     if (pick == offers.size()) pick = largest;
     if (pick == offers.size()) break;
-    taken[pick] = 1;
     missing -= offers[pick].first;
+    offers[pick].first = 0;
     addToPlan(offers[pick].second, state);
   }
   if (repeat && missing > tolerance::kRounding && best > 0) {

@@ -154,10 +154,7 @@ void SearchSpace::evaluate(std::int64_t i) {
   // instead of the first (drawn from the restart's seed and the depth: deterministic).
   unsigned rank = 0;
   if (mode_.restartSeed > 0) {
-    std::uint64_t x = mode_.restartSeed * 0x9e3779b97f4a7c15ull + n.depth;
-    x = (x ^ (x >> 30)) * 0xbf58476d1ce4e5b9ull;
-    x = (x ^ (x >> 27)) * 0x94d049bb133111ebull;
-    x ^= x >> 31;
+    const std::uint64_t x = restartDraw(mode_.restartSeed, n.depth);
     rank = x % 6 < 4 ? 0 : static_cast<unsigned>(x % 6) - 3;
   }
   RpgResult r = rpg_.evaluate(n.state, factTimes_, openStarts, mode_.towardGoals, rank);

@@ -3,6 +3,7 @@
 // temporal relaxed planning graph, their children and schedules, and the stop conditions
 // (internal to planner/).
 #include <chrono>
+#include <cstdint>
 #include <deque>
 #include <unordered_map>
 
@@ -20,6 +21,15 @@ namespace ontoplan::planner::detail {
 inline const base::LogChannel& plannerLog() {
   static const base::LogChannel& channel = base::logChannel("planner");
   return channel;
+}
+
+/// A restart's draw: its seed and a number (a depth, an insertion count) mixed into 64 bits
+/// (splitmix64's finalizer), the same for the same pair on every run.
+inline std::uint64_t restartDraw(std::uint64_t seed, std::uint64_t n) {
+  std::uint64_t x = seed * 0x9e3779b97f4a7c15ull + n;
+  x = (x ^ (x >> 30)) * 0xbf58476d1ce4e5b9ull;
+  x = (x ^ (x >> 27)) * 0x94d049bb133111ebull;
+  return x ^ (x >> 31);
 }
 
 /// The nodes of the forward search over snap actions, stored parent-linked from the root (node
