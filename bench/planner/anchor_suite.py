@@ -49,15 +49,23 @@ class StdoutPlans:
             m = STEP.match(line)
             if m:
                 current.append(m.groups())
+                self._last_step = time.monotonic() - self._start
             elif current and (not line.lstrip().startswith(";") or PLAN_HEADER.search(line)):
                 self.plans.append((time.monotonic() - self._start, current))
                 current = []
         self.trailing = current  # a plan the end of the output cut: complete only on a clean exit
 
     def join(self, exited_by_itself):
+        """The plans; the one the output ended with counts as complete on a clean exit, and
+        otherwise (the limit stopped an anytime planner, whose best plan is the last it printed
+        and is followed by nothing) is kept apart in `cut`, for a validator to decide."""
         self._thread.join(timeout=10)
-        if exited_by_itself and getattr(self, "trailing", None):
-            self.plans.append((time.monotonic() - self._start, self.trailing))
+        self.cut = None
+        trailing = getattr(self, "trailing", None)
+        if trailing and exited_by_itself:
+            self.plans.append((time.monotonic() - self._start, trailing))
+        elif trailing:
+            self.cut = (self._last_step, trailing)
 
 
 def file_plans(prefix, start_wall):
@@ -127,13 +135,30 @@ def measure(args, item):
         wall = time.monotonic() - start
         reader.join(exited_by_itself=not killed)
         plans = file_plans(prefix, start_wall) if args.planner == "tfd" else reader.plans
+
+        def write_plan(steps):
+            with open(prefix + ".best", "w") as f:
+                for t, a, d in steps:
+                    f.write(f"{t}: {a}" + (f" [{d}]" if d else "") + "\n")
+
+        # The plan the limit may have cut off counts when a validator accepts it whole (with no
+        # validator given it cannot be told from a cut one, and is left out).
+        cut = getattr(reader, "cut", None) if args.planner != "tfd" else None
+        if cut and (args.val or args.ontoplan):
+            write_plan(cut[1])
+            if args.val:
+                whole = accepted([args.val, "-t", "0.001", domain, problem, prefix + ".best"],
+                                 lambda x: "Plan valid" in x.stdout)
+            else:
+                whole = accepted([args.ontoplan, "validate", domain, problem, prefix + ".best"],
+                                 lambda x: x.returncode == 0)
+            if whole:
+                plans = plans + [cut]
         solved = bool(plans)
         ours = theirs = ""
         if solved:
             best = min(plans, key=lambda p: makespan(p[1]))[1]
-            with open(prefix + ".best", "w") as f:
-                for t, a, d in best:
-                    f.write(f"{t}: {a}" + (f" [{d}]" if d else "") + "\n")
+            write_plan(best)
             if args.val:
                 theirs = accepted([args.val, "-t", "0.001", domain, problem, prefix + ".best"],
                                   lambda x: "Plan valid" in x.stdout)
