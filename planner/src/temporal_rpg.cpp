@@ -371,6 +371,9 @@ void TemporalRpg::fire(std::uint32_t s, double t, const std::vector<double>& val
       factTime_[f] = t + eps_;
       factAchiever_[f] = s;
       push(t + eps_, f);
+    } else if (factAchiever_[f] >= 0 && t + eps_ <= factTime_[f] + tolerance::kRounding &&
+               difficulty(s) < difficulty(static_cast<std::uint32_t>(factAchiever_[f]))) {
+      factAchiever_[f] = s;
     }
   }
   std::uint32_t a = s / 2;
@@ -420,6 +423,18 @@ void TemporalRpg::fire(std::uint32_t s, double t, const std::vector<double>& val
       push(t + eps_, F + c);
     }
   }
+}
+
+double TemporalRpg::difficulty(std::uint32_t s) const {
+  double sum = 0;
+  auto add = [&](std::uint32_t snap) {
+    for (auto f : pre(snap))
+      if (factAchiever_[f] >= 0) sum += factTime_[f];
+    for (auto c : numPre(snap)) sum += conditionTime_[c];
+  };
+  add(s);
+  if (s % 2 == 1 && !isOpen_[s / 2]) add(s - 1);
+  return sum;
 }
 
 bool TemporalRpg::reachesNothing(std::uint32_t a, double t) const {

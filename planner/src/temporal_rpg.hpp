@@ -88,6 +88,14 @@ class TemporalRpg {
   /// sooner than it is already reached, and do nothing else when it fires (no numeric
   /// effect, no watched fact): its event can be left out of the queue.
   bool reachesNothing(std::uint32_t a, double t) const;
+  /// How hard snap s was to reach, as FF measures it: the sum of the times the graph reached
+  /// its conditions, those true in the state counting 0 (an end's include its start's, unless
+  /// the action is open in the state). A fact of the state has the time it became true, which
+  /// would make a match lit a while ago harder than one not lit yet.
+  /// Of two achievers that reach a fact at the same time, the relaxed plan takes the easier:
+  /// a lift that boards a passenger keeps counting up from the count it has, rather than a
+  /// count that only a passenger's leaving can give back.
+  double difficulty(std::uint32_t s) const;
   /// Gives the ends skipped so far the time they would have fired at, those whose event
   /// would have been taken before `last` (the queue's order), as the relaxed plan's order
   /// reads it; forgets them.

@@ -417,5 +417,106 @@ TEST(TemporalRpg, ANumericConditionTakesTheFewestUpdatesThatCoverIt) {
   EXPECT_EQ(e.result.h, 16.0);
 }
 
+// A lift that counts who is aboard: boarding takes the count from n to the next, leaving
+// gives it back. p0 rides already (count n1); p1 waits on floor f1; both are for f2.
+constexpr const char* kLiftDomain = R"(
+(define (domain lift)
+  (:requirements :typing :durative-actions)
+  (:types floor count rider)
+  (:predicates (lift-at ?f - floor) (waiting ?r - rider ?f - floor) (aboard ?r - rider)
+               (count ?n - count) (next ?n ?m - count) (room ?n - count) (arrived ?r - rider ?f - floor))
+  (:durative-action go
+    :parameters (?a ?b - floor)
+    :duration (= ?duration 5)
+    :condition (at start (lift-at ?a))
+    :effect (and (at start (not (lift-at ?a))) (at end (lift-at ?b))))
+  (:durative-action board
+    :parameters (?r - rider ?f - floor ?n ?m - count)
+    :duration (= ?duration 1)
+    :condition (and (over all (lift-at ?f)) (at start (waiting ?r ?f)) (at start (count ?n))
+                    (at start (next ?n ?m)) (at start (room ?m)))
+    :effect (and (at start (not (waiting ?r ?f))) (at start (not (count ?n)))
+                 (at end (aboard ?r)) (at end (count ?m))))
+  (:durative-action leave
+    :parameters (?r - rider ?f - floor ?n ?m - count)
+    :duration (= ?duration 1)
+    :condition (and (over all (lift-at ?f)) (at start (aboard ?r)) (at start (count ?n))
+                    (at start (next ?m ?n)))
+    :effect (and (at start (not (aboard ?r))) (at start (not (count ?n)))
+                 (at end (arrived ?r ?f)) (at end (count ?m)))))
+)";
+constexpr const char* kLiftProblem = R"(
+(define (problem two) (:domain lift)
+  (:objects f0 f1 f2 - floor n0 n1 n2 - count p0 p1 - rider)
+  (:init (lift-at f0) (aboard p0) (count n1) (next n0 n1) (next n1 n2) (room n1) (room n2)
+         (waiting p1 f1))
+  (:goal (and (arrived p0 f2) (arrived p1 f2))))
+)";
+
+// Boarding p1 from count n0 or from n1 is ready at the same time (when the lift reaches f1);
+// n0 needs p0 to leave first (at f0, a second after the start), n1 holds now. The relaxed
+// plan once took the first grounded, n0, and with it a leave of p0 at f0: every boarding then
+// raised the heuristic (its start takes the count the others used), and the climbs on
+// IPC elevators wandered. Of achievers of equal time it takes the easier, as FF does.
+TEST(TemporalRpg, OfAchieversReadyAtOnceTheRelaxedPlanTakesTheOneWhoseConditionsCameFirst) {
+  const Evaluated e(kLiftDomain, kLiftProblem);
+  std::vector<std::string> starts = e.starts;
+  std::sort(starts.begin(), starts.end());
+  EXPECT_EQ(starts, (std::vector<std::string>{"(board p1 f1 n1 n2)", "(go f0 f1)", "(go f0 f2)",
+                                              "(leave p0 f2 n1 n0)", "(leave p1 f2 n1 n0)"}));
+  EXPECT_EQ(e.result.h, 10.0);
+}
+
+// Lamps burn for 6 once lit; a repair needs a free hand at its start and a lamp burning
+// throughout. Lamp l0 was lit at time 4 and still burns; l1 is not lit yet; the hand became
+// free at 5, so a repair by either lamp starts then.
+constexpr const char* kLampDomain = R"(
+(define (domain lamps)
+  (:requirements :typing :durative-actions)
+  (:types lamp job)
+  (:predicates (fresh ?l - lamp) (burning ?l - lamp) (free) (done ?j - job))
+  (:durative-action light
+    :parameters (?l - lamp)
+    :duration (= ?duration 6)
+    :condition (at start (fresh ?l))
+    :effect (and (at start (not (fresh ?l))) (at start (burning ?l)) (at end (not (burning ?l)))))
+  (:durative-action repair
+    :parameters (?j - job ?l - lamp)
+    :duration (= ?duration 2)
+    :condition (and (at start (free)) (over all (burning ?l)))
+    :effect (and (at start (not (free))) (at end (free)) (at end (done ?j)))))
+)";
+constexpr const char* kLampProblem = R"(
+(define (problem one) (:domain lamps)
+  (:objects l0 l1 - lamp j0 - job)
+  (:init (burning l0) (fresh l1) (free))
+  (:goal (done j0)))
+)";
+
+// A fact of the state counts 0 toward an achiever's difficulty: it carries the time it became
+// true (4.001 here), and the repair by l0's light would otherwise look harder than the one by
+// l1, which the graph lights at 0 (IPC match-cellar: the climbs then lit a new match after
+// each fuse, and the matches ran out).
+TEST(TemporalRpg, AnAchieverUsingWhatTheStateHoldsIsNotHarderForTheTimeItBecameTrue) {
+  const auto domain = pddl::parseDomain(kLampDomain);
+  const auto problem = pddl::parseProblem(kLampProblem, domain);
+  const auto grounded = ground(domain, problem);
+  const Task& task = grounded.task;
+  std::vector<double> factTimes(task.facts.size(), 0);
+  const auto burning = std::find(task.facts.begin(), task.facts.end(), "burning l0");
+  ASSERT_NE(burning, task.facts.end());
+  const auto free = std::find(task.facts.begin(), task.facts.end(), "free");
+  ASSERT_NE(free, task.facts.end());
+  factTimes[static_cast<std::size_t>(burning - task.facts.begin())] = 4.001;
+  factTimes[static_cast<std::size_t>(free - task.facts.begin())] = 5.001;
+  detail::TemporalRpg rpg(task, 0.001);
+  const auto r = rpg.evaluate(detail::initialState(task), factTimes, {});
+  std::vector<std::string> plan;
+  for (const auto& s : r.relaxedPlan)
+    plan.push_back((s.end ? "end " : "") + task.actions[s.action].text());
+  EXPECT_EQ(plan, (std::vector<std::string>{"(repair j0 l0)", "end (repair j0 l0)"}));
+  EXPECT_EQ(r.h, 2.0);
+}
+
 }  // namespace
 }  // namespace ontoplan::planner
