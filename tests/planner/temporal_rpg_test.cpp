@@ -150,13 +150,20 @@ TEST(TemporalRpg, TheFirstGoalPartHoldsWhatTheGoalReachedFirstNeedsAndNothingEls
 /// A domain and problem parsed and ground, and the relaxed graph evaluated in the initial
 /// state (no fact true before time 0, nothing open), with the starts of its relaxed plan.
 struct Evaluated {
-  Evaluated(const char* domainText, const char* problemText)
+  /// `becameTrue`: initial facts (ground text) and the time each became true (else 0).
+  Evaluated(const char* domainText, const char* problemText,
+            const std::vector<std::pair<std::string, double>>& becameTrue = {})
       : domain(pddl::parseDomain(domainText)),
         problem(pddl::parseProblem(problemText, domain)),
         grounded(ground(domain, problem)) {
     const Task& task = grounded.task;
     detail::TemporalRpg rpg(task, 0.001);
     std::vector<double> factTimes(task.facts.size(), 0);
+    for (const auto& [fact, time] : becameTrue) {
+      const auto f = std::find(task.facts.begin(), task.facts.end(), fact);
+      EXPECT_NE(f, task.facts.end()) << fact;
+      if (f != task.facts.end()) factTimes[static_cast<std::size_t>(f - task.facts.begin())] = time;
+    }
     result = rpg.evaluate(detail::initialState(task), factTimes, {});
     for (const auto& s : result.relaxedPlan)
       if (!s.end) starts.push_back(task.actions[s.action].text());
@@ -498,24 +505,12 @@ constexpr const char* kLampProblem = R"(
 // l1, which the graph lights at 0 (IPC match-cellar: the climbs then lit a new match after
 // each fuse, and the matches ran out).
 TEST(TemporalRpg, AnAchieverUsingWhatTheStateHoldsIsNotHarderForTheTimeItBecameTrue) {
-  const auto domain = pddl::parseDomain(kLampDomain);
-  const auto problem = pddl::parseProblem(kLampProblem, domain);
-  const auto grounded = ground(domain, problem);
-  const Task& task = grounded.task;
-  std::vector<double> factTimes(task.facts.size(), 0);
-  const auto burning = std::find(task.facts.begin(), task.facts.end(), "burning l0");
-  ASSERT_NE(burning, task.facts.end());
-  const auto free = std::find(task.facts.begin(), task.facts.end(), "free");
-  ASSERT_NE(free, task.facts.end());
-  factTimes[static_cast<std::size_t>(burning - task.facts.begin())] = 4.001;
-  factTimes[static_cast<std::size_t>(free - task.facts.begin())] = 5.001;
-  detail::TemporalRpg rpg(task, 0.001);
-  const auto r = rpg.evaluate(detail::initialState(task), factTimes, {});
+  const Evaluated e(kLampDomain, kLampProblem, {{"burning l0", 4.001}, {"free", 5.001}});
   std::vector<std::string> plan;
-  for (const auto& s : r.relaxedPlan)
-    plan.push_back((s.end ? "end " : "") + task.actions[s.action].text());
+  for (const auto& s : e.result.relaxedPlan)
+    plan.push_back((s.end ? "end " : "") + e.grounded.task.actions[s.action].text());
   EXPECT_EQ(plan, (std::vector<std::string>{"(repair j0 l0)", "end (repair j0 l0)"}));
-  EXPECT_EQ(r.h, 2.0);
+  EXPECT_EQ(e.result.h, 2.0);
 }
 
 }  // namespace
