@@ -141,30 +141,34 @@ def measure(args, item):
                 for t, a, d in steps:
                     f.write(f"{t}: {a}" + (f" [{d}]" if d else "") + "\n")
 
+        def val_accepts():  # the plan last written
+            return accepted([args.val, "-t", "0.001", domain, problem, prefix + ".best"],
+                            lambda x: "Plan valid" in x.stdout)
+
+        def ontoplan_accepts():
+            return accepted([args.ontoplan, "validate", domain, problem, prefix + ".best"],
+                            lambda x: x.returncode == 0)
+
         # The plan the limit may have cut off counts when a validator accepts it whole (with no
-        # validator given it cannot be told from a cut one, and is left out).
+        # validator given it cannot be told from a cut one, and is left out); that verdict
+        # stands for the same validator if it is the best plan.
         cut = getattr(reader, "cut", None) if args.planner != "tfd" else None
         if cut and (args.val or args.ontoplan):
             write_plan(cut[1])
-            if args.val:
-                whole = accepted([args.val, "-t", "0.001", domain, problem, prefix + ".best"],
-                                 lambda x: "Plan valid" in x.stdout)
-            else:
-                whole = accepted([args.ontoplan, "validate", domain, problem, prefix + ".best"],
-                                 lambda x: x.returncode == 0)
-            if whole:
+            if (val_accepts() if args.val else ontoplan_accepts()):
                 plans = plans + [cut]
+            else:
+                cut = None
         solved = bool(plans)
         ours = theirs = ""
         if solved:
             best = min(plans, key=lambda p: makespan(p[1]))[1]
+            best_is_cut = cut is not None and best is cut[1]
             write_plan(best)
             if args.val:
-                theirs = accepted([args.val, "-t", "0.001", domain, problem, prefix + ".best"],
-                                  lambda x: "Plan valid" in x.stdout)
+                theirs = True if best_is_cut else val_accepts()
             if args.ontoplan:
-                ours = accepted([args.ontoplan, "validate", domain, problem, prefix + ".best"],
-                                lambda x: x.returncode == 0)
+                ours = True if best_is_cut and not args.val else ontoplan_accepts()
         text = "".join(reader.text)
         code = os.waitstatus_to_exitcode(status)
         if solved:
