@@ -29,6 +29,8 @@ class HillClimbing final : public SearchStrategy {
     /// > 0: a restart, whose evaluations now and then take another goal first (toward the
     /// goals) or whose plateau searches order states of equal heuristic by it (otherwise).
     std::uint64_t restartSeed = 0;
+    /// Evaluate with each fact's cheapest achiever (SearchSpace::EvaluationMode).
+    bool cheapestAchievers = false;
   };
   HillClimbing(SearchSpace& space, Incumbent& incumbent, Settings settings)
       : space_(space), incumbent_(incumbent), settings_(settings) {}

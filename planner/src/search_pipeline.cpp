@@ -39,6 +39,18 @@ Outcome SearchPipeline::climbBoth(HillClimbing::PlateauOrder order) {
   const bool fallBack = !goalsFoundAPlan_;
   goalsFoundAPlan_ = goalsFoundAPlan_ || found == Outcome::Found;
   if (found != Outcome::Exhausted || !fallBack) return found;
+  // Before any plan, where that climb gave up: the same climb with the relaxed plan taking
+  // each fact's cheapest achiever rather than its first, which leads to fewer steps and not
+  // to the earliest end (elevators-2011: the first achievers' detours made the plateaus); the
+  // climbs after it improve the plan it finds as before.
+  if (!incumbent_.hasPlan()) {
+    space_.keepOnlyTheRoot();
+    found = HillClimbing(space_, incumbent_, {order, true, 0, 0, true}).step();
+    phase(found == Outcome::Found ? "hill-climbing by the cheapest achievers found a plan"
+                                  : "hill-climbing by the cheapest achievers ended");
+    goalsFoundAPlan_ = found == Outcome::Found;
+    if (found != Outcome::Exhausted) return found;
+  }
   found = HillClimbing(space_, incumbent_, {order, false}).step();
   aloneFoundAPlan_ = aloneFoundAPlan_ || found == Outcome::Found;
   phase(found == Outcome::Found ? "hill-climbing found a plan" : "hill-climbing ended");

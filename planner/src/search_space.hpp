@@ -59,6 +59,8 @@ class SearchSpace {
   struct EvaluationMode {
     bool keepRelaxedPlans = false, towardGoals = false;
     std::uint64_t restartSeed = 0;
+    /// The relaxed plan takes each fact's cheapest achiever, not its first (TemporalRpg).
+    bool cheapestAchievers = false;
   };
   void setEvaluationMode(const EvaluationMode& mode) { mode_ = mode; }
 

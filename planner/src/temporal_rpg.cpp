@@ -341,6 +341,7 @@ void TemporalRpg::push(double t, std::uint32_t code) {
 
 void TemporalRpg::fire(std::uint32_t s, double t, const std::vector<double>& values) {
   snapTime_[s] = t;
+  const double cost = cheapest_ ? (snapCost_[s] = snapCost(s)) : 0;
   if (s % 2 == 1 && isOpen_[s / 2]) {
     --openLeft_;
     estimate_ = std::max(estimate_, std::fmod(t, kEnvelopeDelay));
@@ -370,7 +371,13 @@ void TemporalRpg::fire(std::uint32_t s, double t, const std::vector<double>& val
     if (t + eps_ < factTime_[f]) {
       factTime_[f] = t + eps_;
       factAchiever_[f] = s;
+      if (cheapest_) factCost_[f] = cost;
       push(t + eps_, f);
+    } else if (cheapest_) {
+      if (factAchiever_[f] >= 0 && cost < factCost_[f]) {
+        factAchiever_[f] = s;
+        factCost_[f] = cost;
+      }
     } else if (factAchiever_[f] >= 0 && t + eps_ <= factTime_[f] + tolerance::kRounding &&
                difficulty(s) < difficulty(static_cast<std::uint32_t>(factAchiever_[f]))) {
       factAchiever_[f] = s;
@@ -437,11 +444,22 @@ double TemporalRpg::difficulty(std::uint32_t s) const {
   return sum;
 }
 
+double TemporalRpg::snapCost(std::uint32_t s) const {
+  double sum = 1;
+  for (auto f : pre(s)) sum += factCost_[f];
+  if (s % 2 == 1 && !isOpen_[s / 2]) sum += snapCost_[s - 1];
+  return sum;
+}
+
 bool TemporalRpg::reachesNothing(std::uint32_t a, double t) const {
   const std::uint32_t e = 2 * a + 1;
   if (!plainEnd_[a] || pending_[e] != 1) return false;
-  for (std::uint32_t i = addBegin_[e], n = addBegin_[e + 1]; i < n; ++i)
-    if (t + eps_ < factTime_[addList_[i]]) return false;
+  // Its cost is known already: its conditions are reached, and its start has fired.
+  const double cost = cheapest_ ? snapCost(e) : 0;
+  for (std::uint32_t i = addBegin_[e], n = addBegin_[e + 1]; i < n; ++i) {
+    const auto f = addList_[i];
+    if (t + eps_ < factTime_[f] || (cheapest_ && cost < factCost_[f])) return false;
+  }
   return true;
 }
 
@@ -526,8 +544,9 @@ bool TemporalRpg::waitedForAnInvariant() const {
 
 RpgResult TemporalRpg::evaluate(const State& state, const std::vector<double>& factTimes,
                                 const std::vector<double>& openStarts, bool firstGoalFirst,
-                                unsigned goalRank) {
+                                unsigned goalRank, bool cheapest) {
   refined_ = true;
+  cheapest_ = cheapest;
   RpgResult r = pass(state, factTimes, openStarts, firstGoalFirst, goalRank);
   // The enclosures refused (incompatible_) are guidance, not proof: where they leave the goals
   // unreachable, the plain relaxation decides (a dead end only if it is one there too).
@@ -567,6 +586,10 @@ RpgResult TemporalRpg::pass(const State& state, const std::vector<double>& factT
   }
   factTime_.assign(F, kInfinity);
   factAchiever_.assign(F, -1);
+  if (cheapest_) {
+    factCost_.assign(F, kInfinity);
+    snapCost_.assign(S, kInfinity);
+  }
   factDone_.assign(F, 0);
   conditionTime_.assign(C, kInfinity);
   conditionDone_.assign(C, 0);
@@ -588,6 +611,7 @@ RpgResult TemporalRpg::pass(const State& state, const std::vector<double>& factT
   pending_ = w.initialPending;
   for (FactId f = 0; f < F; ++f)
     if (state.facts.test(f)) {
+      if (cheapest_) factCost_[f] = 0;
       factTime_[f] = factTimes[f];
       push(factTimes[f], f);
     }
@@ -595,6 +619,7 @@ RpgResult TemporalRpg::pass(const State& state, const std::vector<double>& factT
   for (std::size_t i = state.timedLiteralsDone; i < task_.timedLiterals.size(); ++i) {
     const auto& tl = task_.timedLiterals[i];
     if (tl.add && tl.time < factTime_[tl.fact]) {
+      if (cheapest_) factCost_[tl.fact] = 0;
       factTime_[tl.fact] = tl.time;
       push(tl.time, tl.fact);
     }

@@ -39,9 +39,12 @@ class TemporalRpg {
   /// state.open[i]. `firstGoalFirst`: extract the goal the graph reaches first (or, with
   /// `goalRank` k, the (k+1)-th it reaches) before the others, and return its part
   /// (RpgResult::firstGoalPlan).
+  /// `cheapest`: each fact's achiever in the relaxed plan is the one of lowest cost (the
+  /// snaps it takes, counted as the additive heuristic counts them) among those that reach
+  /// it while the graph runs, rather than the first to reach it (see factCost_).
   RpgResult evaluate(const State& state, const std::vector<double>& factTimes,
                      const std::vector<double>& openStarts, bool firstGoalFirst = false,
-                     unsigned goalRank = 0);
+                     unsigned goalRank = 0, bool cheapest = false);
 
   /// The shortest duration the action may take in a state with these values.
   double minDuration(std::uint32_t action, const std::vector<double>& values) const;
@@ -85,8 +88,8 @@ class TemporalRpg {
   bool heldByIncompatible(FactId p, std::uint32_t s, const State& state) const;
   void push(double t, std::uint32_t code);
   /// Whether the end of action a, due at t and waiting for nothing else, would add no fact
-  /// sooner than it is already reached, and do nothing else when it fires (no numeric
-  /// effect, no watched fact): its event can be left out of the queue.
+  /// sooner (or, cheapest_, at a lower cost) than it is already reached, and do nothing else
+  /// when it fires (no numeric effect, no watched fact): its event can be left out of the queue.
   bool reachesNothing(std::uint32_t a, double t) const;
   /// How hard snap s was to reach, as FF measures it: the sum of the times the graph reached
   /// its conditions, those true in the state counting 0 (an end's include its start's, unless
@@ -96,6 +99,11 @@ class TemporalRpg {
   /// a lift that boards a passenger keeps counting up from the count it has, rather than a
   /// count that only a passenger's leaving can give back.
   double difficulty(std::uint32_t s) const;
+  /// The snaps that reaching snap s takes: 1 plus the costs of its conditions (an end's
+  /// include its start's, unless the action is open in the state); a fact of the state or of
+  /// a timed literal costs 0, any other fact its achiever's cost (so does a fact of the state
+  /// that a snap re-adds before the time it became true: to be mended, it should stay 0).
+  double snapCost(std::uint32_t s) const;
   /// Gives the ends skipped so far the time they would have fired at, those whose event
   /// would have been taken before `last` (the queue's order), as the relaxed plan's order
   /// reads it; forgets them.
@@ -170,6 +178,16 @@ class TemporalRpg {
   bool blocked_ = false;  // and a start waited for an achiever it could run inside
   std::vector<double> factTime_, conditionTime_, snapTime_, hi_, lo_;
   std::vector<std::int64_t> factAchiever_;
+  /// With cheapest_, a fact's achiever is replaced by any later one of lower cost. The first
+  /// to reach a fact can be a long way round: on IPC elevators-2011 5, when a lift left a
+  /// passenger's floor, the passenger's earliest way on ran through two other lifts and the
+  /// count rose from 48 to 61; the climbs were lost on plateaus of such jumps (4 of 20 solved
+  /// in 60 s). Counted so, the relaxed plan leads to the fewest steps and not to the earliest
+  /// end: searching by it alone, the best plans in 10 s on the AUV set were 16% longer
+  /// (geometric mean), so it serves to find a first plan where the climb by the earliest
+  /// achievers gives up (SearchPipeline::climbBoth).
+  bool cheapest_ = false;
+  std::vector<double> factCost_, snapCost_;
   /// Per fluent, the snaps that changed it in the relaxed graph and by how much.
   std::vector<std::vector<std::pair<std::uint32_t, double>>> fluentContributors_;
   std::vector<std::vector<std::uint32_t>> conditionAchievers_;

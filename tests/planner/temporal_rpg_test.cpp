@@ -151,8 +151,10 @@ TEST(TemporalRpg, TheFirstGoalPartHoldsWhatTheGoalReachedFirstNeedsAndNothingEls
 /// state (no fact true before time 0, nothing open), with the starts of its relaxed plan.
 struct Evaluated {
   /// `becameTrue`: initial facts (ground text) and the time each became true (else 0).
+  /// `cheapest`: the relaxed plan takes each fact's cheapest achiever, not its first.
   Evaluated(const char* domainText, const char* problemText,
-            const std::vector<std::pair<std::string, double>>& becameTrue = {})
+            const std::vector<std::pair<std::string, double>>& becameTrue = {},
+            bool cheapest = false)
       : domain(pddl::parseDomain(domainText)),
         problem(pddl::parseProblem(problemText, domain)),
         grounded(ground(domain, problem)) {
@@ -164,7 +166,7 @@ struct Evaluated {
       EXPECT_NE(f, task.facts.end()) << fact;
       if (f != task.facts.end()) factTimes[static_cast<std::size_t>(f - task.facts.begin())] = time;
     }
-    result = rpg.evaluate(detail::initialState(task), factTimes, {});
+    result = rpg.evaluate(detail::initialState(task), factTimes, {}, false, 0, cheapest);
     for (const auto& s : result.relaxedPlan)
       if (!s.end) starts.push_back(task.actions[s.action].text());
   }
@@ -499,6 +501,40 @@ constexpr const char* kLampProblem = R"(
   (:init (burning l0) (fresh l1) (free))
   (:goal (done j0)))
 )";
+
+// Goal g is reached first through a chain of three quick steps (at 3.003), then by one slow
+// action (at 10.001), while the graph still runs toward the other goal (at 20.001). By first
+// achievers the relaxed plan takes the chain; by cheapest ones the slow action, which counts
+// fewer steps (on IPC elevators-2011 the first achievers' detours through other lifts made
+// every move of a lift look like a loss). The estimate is the earliest end either way.
+constexpr const char* kChainDomain = R"(
+(define (domain chain)
+  (:requirements :durative-actions)
+  (:predicates (p1) (p2) (g) (late))
+  (:durative-action slow :parameters () :duration (= ?duration 10)
+    :condition () :effect (at end (g)))
+  (:durative-action a1 :parameters () :duration (= ?duration 1)
+    :condition () :effect (at end (p1)))
+  (:durative-action a2 :parameters () :duration (= ?duration 1)
+    :condition (at start (p1)) :effect (at end (p2)))
+  (:durative-action a3 :parameters () :duration (= ?duration 1)
+    :condition (at start (p2)) :effect (at end (g)))
+  (:durative-action wait :parameters () :duration (= ?duration 20)
+    :condition () :effect (at end (late))))
+)";
+
+TEST(TemporalRpg, ByCheapestAchieversTheRelaxedPlanTakesFewerStepsThoughTheyComeLater) {
+  constexpr const char* problem =
+      "(define (problem c) (:domain chain) (:init) (:goal (and (g) (late))))";
+  const Evaluated first(kChainDomain, problem);
+  EXPECT_EQ(first.starts, (std::vector<std::string>{"(a1)", "(wait)", "(a2)", "(a3)"}));
+  EXPECT_EQ(first.result.h, 8.0);
+  const Evaluated cheapest(kChainDomain, problem, {}, true);
+  EXPECT_EQ(cheapest.starts, (std::vector<std::string>{"(slow)", "(wait)"}));
+  EXPECT_EQ(cheapest.result.h, 4.0);
+  EXPECT_NEAR(first.result.estimate, 20, 1e-9);
+  EXPECT_NEAR(cheapest.result.estimate, 20, 1e-9);
+}
 
 // A fact of the state counts 0 toward an achiever's difficulty: it carries the time it became
 // true (4.001 here), and the repair by l0's light would otherwise look harder than the one by
