@@ -485,6 +485,26 @@ TEST(PlannerConformance, SolvesRealTemporalBenchmarks) {
   }
 }
 
+// IPC elevators-2011 1 (5,072 ground actions): the climb toward the goals by first achievers
+// gives up; the same climb by cheapest achievers finds the first plan within 8,300 generated
+// nodes. Without it the climb on the heuristic alone took 92,000 (0c3693f), past this budget.
+TEST(PlannerConformance, TheClimbByCheapestAchieversFindsTheFirstElevatorPlanSoon) {
+  namespace fs = std::filesystem;
+  fs::path root = fs::path(ONTOPLAN_SOURCE) / ".." / "shared" / "benchmarks" / "ipc" / "ipc-2011" /
+                  "elevator-temporal-satisficing";
+  if (!fs::exists(root / "domain.pddl")) GTEST_SKIP() << "no ../shared/benchmarks";
+  auto d = pddl::parseDomainFile((root / "domain.pddl").string());
+  auto p = pddl::parseProblemFile((root / "instances" / "instance-1.pddl").string(), d);
+  planner::PlannerOptions o;
+  o.firstPlanOnly = true;
+  o.stop.nodeBudget = 30000;
+  o.stop.timeLimitSeconds = 300;  // a safety net only: the budget decides
+  auto r = planner::plan(d, p, o);
+  ASSERT_EQ(r.status, planner::PlanStatus::Solved) << r.reason;
+  auto v = pddl::validate(d, p, *r.plan);
+  EXPECT_TRUE(v.valid) << v.error;
+}
+
 }  // namespace
 
 // Stop conditions compose: the first that holds ends the search, with its own status and
