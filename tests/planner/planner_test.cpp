@@ -452,12 +452,17 @@ TEST(Planner, SaysWhichActionsItLeftOutForFluentsWithNoValue) {
 
 namespace {
 
+/// The benchmarks of ../shared (absent on a user's machine).
+std::filesystem::path sharedBenchmarks() {
+  return std::filesystem::path(ONTOPLAN_SOURCE) / ".." / "shared" / "benchmarks";
+}
+
 // Conformance on real benchmarks of ../shared (skipped without it): IPC and
 // required-concurrency problems that the reference planners solve quickly, each solved with
 // a first plan that the validator accepts.
 TEST(PlannerConformance, SolvesRealTemporalBenchmarks) {
   namespace fs = std::filesystem;
-  fs::path root = fs::path(ONTOPLAN_SOURCE) / ".." / "shared" / "benchmarks";
+  const fs::path root = sharedBenchmarks();
   if (!fs::exists(root / "ipc")) GTEST_SKIP() << "no ../shared/benchmarks";
   const std::pair<const char*, const char*> cases[] = {
       {"ipc/ipc-2011/match-cellar-temporal-satisficing/domain.pddl",
@@ -489,10 +494,8 @@ TEST(PlannerConformance, SolvesRealTemporalBenchmarks) {
 // gives up; the same climb by cheapest achievers finds the first plan within 8,300 generated
 // nodes. Without it the climb on the heuristic alone took 92,000 (0c3693f), past this budget.
 TEST(PlannerConformance, TheClimbByCheapestAchieversFindsTheFirstElevatorPlanSoon) {
-  namespace fs = std::filesystem;
-  fs::path root = fs::path(ONTOPLAN_SOURCE) / ".." / "shared" / "benchmarks" / "ipc" / "ipc-2011" /
-                  "elevator-temporal-satisficing";
-  if (!fs::exists(root / "domain.pddl")) GTEST_SKIP() << "no ../shared/benchmarks";
+  const auto root = sharedBenchmarks() / "ipc" / "ipc-2011" / "elevator-temporal-satisficing";
+  if (!std::filesystem::exists(root / "domain.pddl")) GTEST_SKIP() << "no ../shared/benchmarks";
   auto d = pddl::parseDomainFile((root / "domain.pddl").string());
   auto p = pddl::parseProblemFile((root / "instances" / "instance-1.pddl").string(), d);
   planner::PlannerOptions o;
