@@ -68,14 +68,14 @@ std::int64_t HillClimbing::plateauSearch(std::int64_t current) {
   std::unordered_multimap<std::uint64_t, std::int64_t> seen;
   const double distance = space_.goalDistance(nodes[current].state);
   const std::size_t evaluatedBefore = space_.stats().evaluated;
+  const std::size_t limit = towardGoals ? kGoalPlateauLimit : settings_.plateauLimit;
   seen.emplace(nodes[current].state.hash(), current);
   while (!queue.empty()) {
     std::int64_t u = std::get<3>(queue.top());
     queue.pop();
     for (auto& kid : space_.successors(u, true)) {
       if (space_.stop()) return kStopped;
-      if (towardGoals && space_.stats().evaluated - evaluatedBefore >= kGoalPlateauLimit)
-        return kGaveUp;
+      if (limit > 0 && space_.stats().evaluated - evaluatedBefore >= limit) return kGaveUp;
       auto h = kid.state.hash();
       bool dup = false;
       for (auto [it, end] = seen.equal_range(h); it != end; ++it)
@@ -174,12 +174,12 @@ Outcome HillClimbing::step() {
       plannerLog().trace(line);
     }
     // Toward the goals, a long plateau means that the goal taken first was the wrong one:
-    // give up, for the climb on the heuristic alone.
+    // give up, for the climb on the heuristic alone (which gives up only with a plateauLimit).
     std::int64_t better = plateauSearch(current);
     if (better == kStopped) return Outcome::Stopped;
     if (better == kGaveUp) {
       if (trace)
-        plannerLog().debug(base::formatted("giving up the climb toward the goals at h %g, depth %u",
+        plannerLog().debug(base::formatted("giving up the climb at a plateau at h %g, depth %u",
                                            nodes[current].h, nodes[current].depth));
       return Outcome::Exhausted;
     }

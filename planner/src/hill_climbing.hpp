@@ -31,6 +31,9 @@ class HillClimbing final : public SearchStrategy {
     std::uint64_t restartSeed = 0;
     /// Evaluate with each fact's cheapest achiever (SearchSpace::EvaluationMode).
     bool cheapestAchievers = false;
+    /// On the heuristic alone, give up at a plateau that takes more than this many
+    /// evaluations (0: never).
+    std::size_t plateauLimit = 0;
   };
   HillClimbing(SearchSpace& space, Incumbent& incumbent, Settings settings)
       : space_(space), incumbent_(incumbent), settings_(settings) {}
@@ -44,7 +47,8 @@ class HillClimbing final : public SearchStrategy {
   /// Searches helpful snaps from node `current`, lowest heuristic first, for a state with a
   /// lower heuristic than it (or, toward the goals, as low and nearer the goals; or a goal
   /// state): that node, -1 when there is none, kStopped when a stop condition ended the
-  /// search, or (toward the goals) kGaveUp after kGoalPlateauLimit evaluations.
+  /// search, or kGaveUp after kGoalPlateauLimit evaluations toward the goals (plateauLimit
+  /// otherwise).
   std::int64_t plateauSearch(std::int64_t current);
   static constexpr std::int64_t kStopped = -2, kGaveUp = -3;
   /// Applies as much of `plan` (node i's relaxed plan, or its part that reaches the first

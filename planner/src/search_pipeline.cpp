@@ -42,13 +42,24 @@ Outcome SearchPipeline::climbBoth(HillClimbing::PlateauOrder order) {
   // Before any plan, where that climb gave up: the same climb with the relaxed plan taking
   // each fact's cheapest achiever rather than its first, which leads to fewer steps and not
   // to the earliest end (elevators-2011: the first achievers' detours made the plateaus); the
-  // climbs after it improve the plan it finds as before.
+  // climbs after it improve the plan it finds as before. Where that gives up too, the climb on
+  // the heuristic alone by the cheapest achievers (elevators-2011 5, 6 and 8: first plans at
+  // 10 to 19 s, where the climbs before it found none in 30 s), giving up at a plateau of
+  // kCheapestPlateauLimit evaluations so that the climb by the first achievers still gets
+  // its turn.
   if (!incumbent_.hasPlan()) {
     space_.keepOnlyTheRoot();
     found = HillClimbing(space_, incumbent_, {order, true, 0, 0, true}).step();
     phase(found == Outcome::Found ? "hill-climbing by the cheapest achievers found a plan"
                                   : "hill-climbing by the cheapest achievers ended");
     goalsFoundAPlan_ = found == Outcome::Found;
+    if (found != Outcome::Exhausted) return found;
+    space_.keepOnlyTheRoot();
+    found =
+        HillClimbing(space_, incumbent_, {order, false, 0, 0, true, kCheapestPlateauLimit}).step();
+    phase(found == Outcome::Found ? "hill-climbing alone by the cheapest achievers found a plan"
+                                  : "hill-climbing alone by the cheapest achievers ended");
+    aloneFoundAPlan_ = found == Outcome::Found;
     if (found != Outcome::Exhausted) return found;
   }
   found = HillClimbing(space_, incumbent_, {order, false}).step();

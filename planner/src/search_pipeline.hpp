@@ -53,6 +53,9 @@ class SearchPipeline {
   /// Nodes of the first slice of lazy best-first search between rounds of restarts (each next
   /// slice twice as many): small, since on large problems the restarts are what improves.
   static constexpr std::size_t kFirstSlice = 5000;
+  /// Evaluations at which the climb on the heuristic alone by the cheapest achievers gives up
+  /// a plateau (elevators-2011 5, 6, 8: none of theirs took 2,000).
+  static constexpr std::size_t kCheapestPlateauLimit = 4000;
 };
 
 }  // namespace ontoplan::planner::detail

@@ -22,16 +22,18 @@ struct Climb {
 };
 
 /// One climb on the heuristic alone from the initial state, with a fresh search space and no
-/// plan to beat; `seed` 0 is the plain climb.
+/// plan to beat; `seed` 0 is the plain climb; `plateauLimit` 0 never gives up a plateau.
 Climb climbAlone(const pddl::Domain& d, const pddl::Problem& p, const Task& task,
-                 std::uint64_t seed) {
+                 std::uint64_t seed, std::size_t plateauLimit = 0) {
   PlannerOptions options;
   options.stop.nodeBudget = 200000;
   detail::SearchSpace space(task, options, std::chrono::steady_clock::now());
   detail::Incumbent incumbent(task, d, p, options);
   space.begin();
   using Order = detail::HillClimbing::PlateauOrder;
-  auto o = detail::HillClimbing(space, incumbent, {Order::Estimate, false, 0, seed}).step();
+  auto o =
+      detail::HillClimbing(space, incumbent, {Order::Estimate, false, 0, seed, false, plateauLimit})
+          .step();
   Climb c;
   c.found = o == detail::Outcome::Found;
   if (c.found) {
@@ -61,6 +63,24 @@ TEST(HillClimbing, ASeedOrdersPlateausReproduciblyAndDifferently) {
     plans.insert(a.plan);
   }
   EXPECT_GE(plans.size(), 2u);
+}
+
+// The same problem: the climb's plateaus there take more than one evaluation, so with a
+// plateau limit of one it gives up (where the pipeline then hands over to the next climb);
+// a limit no plateau reaches changes nothing.
+TEST(HillClimbing, APlateauLimitGivesUpTheClimbAndALargeOneChangesNothing) {
+  const auto d =
+      pddl::parseDomainFile(std::string(ONTOPLAN_SOURCE) + "/pddl/domains/auv_inspection.pddl");
+  const auto p = pddl::parseProblemFile(
+      std::string(ONTOPLAN_TEST_DATA) + "/planner/auv_twelve_points.pddl", d);
+  const auto g = ground(d, p);
+  ASSERT_TRUE(g.unsolvableReason.empty()) << g.unsolvableReason;
+  const Climb unlimited = climbAlone(d, p, g.task, 0);
+  ASSERT_TRUE(unlimited.found);
+  EXPECT_FALSE(climbAlone(d, p, g.task, 0, 1).found);
+  const Climb large = climbAlone(d, p, g.task, 0, 1000000);
+  ASSERT_TRUE(large.found);
+  EXPECT_EQ(large.plan, unlimited.plan);
 }
 
 }  // namespace
