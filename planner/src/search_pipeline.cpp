@@ -42,25 +42,30 @@ Outcome SearchPipeline::climbBoth(HillClimbing::PlateauOrder order) {
   // Before any plan, where that climb gave up: the same climb with the relaxed plan taking
   // each fact's cheapest achiever rather than its first, which leads to fewer steps and not
   // to the earliest end (elevators-2011: the first achievers' detours made the plateaus); the
-  // climbs after it improve the plan it finds as before. Where that gives up too, the climb on
-  // the heuristic alone by the cheapest achievers (elevators-2011 5, 6 and 8: first plans at
-  // 10 to 19 s, where the climbs before it found none in 30 s), giving up at a plateau of
-  // kCheapestPlateauLimit evaluations so that the climb by the first achievers still gets
-  // its turn.
-  if (!incumbent_.hasPlan()) {
+  // climbs after it improve the plan it finds as before.
+  const bool first = !incumbent_.hasPlan();
+  if (first) {
     space_.keepOnlyTheRoot();
     found = HillClimbing(space_, incumbent_, {order, true, 0, 0, true}).step();
     phase(found == Outcome::Found ? "hill-climbing by the cheapest achievers found a plan"
                                   : "hill-climbing by the cheapest achievers ended");
     goalsFoundAPlan_ = found == Outcome::Found;
     if (found != Outcome::Exhausted) return found;
+  }
+  // Where that gives up too, the climb on the heuristic alone by the cheapest achievers
+  // (elevators-2011 5, 6 and 8: first plans at 10 to 19 s, where the climbs before it found
+  // none in 30 s), giving up at a plateau of kCheapestPlateauLimit evaluations so that the
+  // climb by the first achievers still gets its turn. Where it found the first plan, it is
+  // the climb that improves it, and its restarts too: the climb by the first achievers took
+  // the rest of the time on elevators-2011 2 (27 s, nothing shorter than the first plan).
+  if (first || cheapestFoundAPlan_) {
     space_.keepOnlyTheRoot();
     found =
         HillClimbing(space_, incumbent_, {order, false, 0, 0, true, kCheapestPlateauLimit}).step();
     phase(found == Outcome::Found ? "hill-climbing alone by the cheapest achievers found a plan"
                                   : "hill-climbing alone by the cheapest achievers ended");
-    aloneFoundAPlan_ = found == Outcome::Found;
-    if (found != Outcome::Exhausted) return found;
+    if (first) aloneFoundAPlan_ = cheapestFoundAPlan_ = found == Outcome::Found;
+    if (found != Outcome::Exhausted || !first) return found;
   }
   found = HillClimbing(space_, incumbent_, {order, false}).step();
   aloneFoundAPlan_ = aloneFoundAPlan_ || found == Outcome::Found;
@@ -103,7 +108,9 @@ PlanResult SearchPipeline::run() {
     // nearly all the time. Where only the climb on the heuristic alone found a plan, the
     // restarts are of that climb instead, each ordering the states of equal heuristic on its
     // plateaus by its seed (rovers-2002 5: the climb toward the goals gives up at once, and
-    // best-first slices under the first plan's makespan found nothing shorter in 20 s).
+    // best-first slices under the first plan's makespan found nothing shorter in 20 s); and
+    // where that climb found it by the cheapest achievers, by them too (elevators-2011 2:
+    // 706.016 -> 474.011 in 60 s, where before nothing shorter was found).
     const std::size_t generatedBefore = space_.stats().generated;
     auto restartsGoOn = [&](std::uint64_t misses) {
       return misses < kRestartMisses || space_.stats().generated - generatedBefore < slice;
@@ -118,7 +125,10 @@ PlanResult SearchPipeline::run() {
                         : static_cast<std::uint32_t>((seed * 0x9e3779b97f4a7c15ull >> 33) %
                                                      std::max<std::uint32_t>(depth, 1));
       const std::int64_t from = space_.restorePath(incumbent_.path(), keep);
-      o = HillClimbing(space_, incumbent_, {Order::Estimate, goalsFoundAPlan_, from, seed}).step();
+      o = HillClimbing(space_, incumbent_,
+                       {Order::Estimate, goalsFoundAPlan_, from, seed, cheapestFoundAPlan_,
+                        cheapestFoundAPlan_ ? kCheapestPlateauLimit : 0})
+              .step();
       if (o == Outcome::Stopped) return stopped();
       misses = o == Outcome::Found ? 0 : misses + 1;
     }

@@ -47,6 +47,8 @@ class SearchPipeline {
   bool goalsFoundAPlan_ = false;  // the climb toward the goals suits this problem
   /// The climb on the heuristic alone found a plan where the climb toward the goals found none.
   bool aloneFoundAPlan_ = false;
+  /// And it found it by the cheapest achievers: its restarts climb by them too.
+  bool cheapestFoundAPlan_ = false;
   /// The number of the next restart toward the goals (it seeds which goal comes first).
   std::uint64_t restartSeed_ = 1;
   static constexpr std::uint64_t kRestartMisses = 30;

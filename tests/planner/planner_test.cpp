@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <map>
 #include <thread>
+#include <vector>
 
 #include "ontoplan/base/diagnostic.hpp"
 #include "ontoplan/pddl/parser.hpp"
@@ -504,6 +505,28 @@ TEST(PlannerConformance, TheClimbByCheapestAchieversFindsTheFirstElevatorPlanSoo
   o.stop.timeLimitSeconds = 300;  // a safety net only: the budget decides
   auto r = planner::plan(d, p, o);
   ASSERT_EQ(r.status, planner::PlanStatus::Solved) << r.reason;
+  auto v = pddl::validate(d, p, *r.plan);
+  EXPECT_TRUE(v.valid) << v.error;
+}
+
+// IPC elevators-2011 2: both climbs toward the goals give up, and the climb on the heuristic
+// alone by cheapest achievers finds the first plan (makespan 706.016, 172 actions). Restarts
+// by the same achievers shorten it within 40,000 generated nodes (566.010); with the
+// improving climbs by the first achievers (d56d57e) it stayed 706.016 for 60 s.
+TEST(PlannerConformance, WhereTheCheapestAchieversFoundTheFirstPlanTheirRestartsShortenIt) {
+  const auto root = sharedBenchmarks() / "ipc" / "ipc-2011" / "elevator-temporal-satisficing";
+  if (!std::filesystem::exists(root / "domain.pddl")) GTEST_SKIP() << "no ../shared/benchmarks";
+  auto d = pddl::parseDomainFile((root / "domain.pddl").string());
+  auto p = pddl::parseProblemFile((root / "instances" / "instance-2.pddl").string(), d);
+  planner::PlannerOptions o;
+  o.stop.nodeBudget = 40000;
+  o.stop.timeLimitSeconds = 600;  // a safety net only: the budget decides
+  std::vector<double> makespans;
+  o.onPlan = [&](const pddl::Plan&, double makespan, double) { makespans.push_back(makespan); };
+  auto r = planner::plan(d, p, o);
+  ASSERT_EQ(r.status, planner::PlanStatus::Solved) << r.reason;
+  ASSERT_GE(makespans.size(), 2u);
+  EXPECT_LT(makespans.back(), makespans.front() - 1);
   auto v = pddl::validate(d, p, *r.plan);
   EXPECT_TRUE(v.valid) << v.error;
 }
