@@ -16,6 +16,7 @@ add_executable(kb_tests
 )
 target_link_libraries(kb_tests PRIVATE ontoplan::kb GTest::gtest_main)
 target_compile_definitions(kb_tests PRIVATE
+  ONTOPLAN_SOURCE="${ONTOPLAN_SOURCE_DIR}"
   ONTOPLAN_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
   ONTOPLAN_EXAMPLES="${ONTOPLAN_SOURCE_DIR}/data/examples"
   ONTOPLAN_CRASH_WRITER="$<TARGET_FILE:kb_crash_writer>")
@@ -170,7 +171,7 @@ endif()
 # GoogleTest and the common standard headers, parsed once per test executable.
 foreach(t kb_tests sparql_tests reasoner_tests pddl_tests planner_tests geometry_tests sim_tests knowledge_tests)
   target_precompile_headers(${t} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/test_pch.hpp)
-  target_include_directories(${t} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})  # sample_count.hpp
+  target_include_directories(${t} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})  # sample_count.hpp, shared_benchmarks.hpp
   # Under the sanitisers the test files themselves at -O0: they call into the libraries (still
   # at -O1), and a test file compiles in two thirds of the time (sim_tests' first batch 10.6 ->
   # 7.8 s). Not in the optimised build: header templates (the triple index) instantiated in the

@@ -15,6 +15,7 @@
 #include "ontoplan/base/diagnostic.hpp"
 #include "ontoplan/kb/rdf_io.hpp"
 #include "ontoplan/kb/vocabulary.hpp"
+#include "shared_benchmarks.hpp"
 
 using namespace ontoplan::kb;
 using namespace ontoplan::base;
@@ -22,8 +23,7 @@ namespace fs = std::filesystem;
 
 namespace {
 
-const fs::path kSuites =
-    fs::path(ONTOPLAN_TEST_DATA) / ".." / ".." / ".." / "shared" / "benchmarks" / "w3c-rdf";
+const fs::path kSuites = ontoplan::test_support::sharedBenchmarks() / "w3c-rdf";
 
 /// A graph as N-Triples-like text terms, blank nodes as "_:label", language tags lower-cased.
 using TextTriple = std::array<std::string, 3>;

@@ -7,6 +7,7 @@
 #include "ontoplan/pddl/parser.hpp"
 #include "ontoplan/pddl/writer.hpp"
 #include "pddl_test_data.hpp"
+#include "shared_benchmarks.hpp"
 
 using namespace ontoplan;
 using namespace ontoplan::pddl;
@@ -322,7 +323,7 @@ TEST(PddlParser, ReportsEachConflictingFluentValueInFileOrder) {
 // The real benchmark files: every IPC temporal domain and problem, and the PANDORA domains of
 // the paper's authors, parse, check, and survive a round trip. Skipped without ../shared.
 TEST(PddlConformance, IpcAndPandoraFilesLoadAndRoundTrip) {
-  fs::path root = fs::path(ONTOPLAN_SOURCE) / ".." / "shared" / "benchmarks";
+  fs::path root = test_support::sharedBenchmarks();
   if (!fs::exists(root)) GTEST_SKIP() << "no benchmarks at " << root;
   std::size_t domains = 0, problems = 0;
   auto roundTrip = [&](const Domain& d) {

@@ -12,6 +12,7 @@
 #include "ontoplan/base/diagnostic.hpp"
 #include "ontoplan/pddl/parser.hpp"
 #include "ontoplan/pddl/validator.hpp"
+#include "shared_benchmarks.hpp"
 
 using namespace ontoplan;
 using namespace ontoplan::pddl;
@@ -47,7 +48,7 @@ std::vector<Case> readCases(const fs::path& csv) {
 }  // namespace
 
 TEST(ValConformance, AgreesWithValOnTheSharedCorpus) {
-  const fs::path root = fs::path(ONTOPLAN_SOURCE) / ".." / "shared" / "benchmarks" / "val-verdicts";
+  const fs::path root = test_support::sharedBenchmarks() / "val-verdicts";
   if (!fs::exists(root / "cases.csv")) GTEST_SKIP() << "no " << root.string();
   std::map<std::string, Domain> domains;
   std::map<std::string, Problem> problems;

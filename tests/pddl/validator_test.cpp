@@ -7,6 +7,7 @@
 #include "ontoplan/pddl/plan.hpp"
 #include "ontoplan/pddl/validator.hpp"
 #include "pddl_test_data.hpp"
+#include "shared_benchmarks.hpp"
 
 using namespace ontoplan;
 using namespace ontoplan::pddl;
@@ -277,7 +278,7 @@ TEST(PlanFile, LastPlanOfAPlannerLog) {
 // to), but turn_valve assigns (valve_state ?a) from (valve_goal ?a), which Mission0 never
 // defines: reading an undefined fluent makes the plan invalid in PDDL2.1, and we say so.
 TEST(PddlConformance, PandoraMissionPlanReadsAnUndefinedFluent) {
-  std::string dir = std::string(ONTOPLAN_SOURCE) + "/../shared/benchmarks/auv-pandora/";
+  std::string dir = (test_support::sharedBenchmarks() / "auv-pandora").string() + "/";
   if (!std::filesystem::exists(dir)) GTEST_SKIP() << "no " << dir;
   Domain d = parseDomainFile(dir + "pandora_domain_persistent.pddl");
   Problem p = parseProblemFile(dir + "pandora_problem_Mission0.pddl", d);

@@ -11,6 +11,7 @@
 #include "ontoplan/pddl/validator.hpp"
 #include "ontoplan/planner/grounder.hpp"
 #include "ontoplan/planner/planner.hpp"
+#include "shared_benchmarks.hpp"
 
 using namespace ontoplan;
 
@@ -453,10 +454,7 @@ TEST(Planner, SaysWhichActionsItLeftOutForFluentsWithNoValue) {
 
 namespace {
 
-/// The benchmarks of ../shared (absent on a user's machine).
-std::filesystem::path sharedBenchmarks() {
-  return std::filesystem::path(ONTOPLAN_SOURCE) / ".." / "shared" / "benchmarks";
-}
+using test_support::sharedBenchmarks;
 
 // Conformance on real benchmarks of ../shared (skipped without it): IPC and
 // required-concurrency problems that the reference planners solve quickly, each solved with

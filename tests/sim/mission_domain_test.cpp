@@ -10,6 +10,7 @@
 
 #include "ontoplan/base/diagnostic.hpp"
 #include "ontoplan/sim/mission.hpp"
+#include "shared_benchmarks.hpp"
 #include "tiny_site.hpp"
 
 namespace ontoplan::sim {
@@ -157,8 +158,7 @@ TEST(MissionDomain, AMapWithoutRolesIsRefused) {
 // The PANDORA project's domain with a flexible light (the paper's Figure 2), unchanged, through
 // its own mapping file: the pillar is observed under the other vehicle's light.
 TEST(MissionDomain, ThePandoraDomainRunsThroughItsMapFile) {
-  const fs::path domain =
-      fs::path(kSource) / ".." / "shared" / "benchmarks" / "auv-pandora" / "domain_flex.pddl";
+  const fs::path domain = test_support::sharedBenchmarks() / "auv-pandora" / "domain_flex.pddl";
   if (!fs::exists(domain)) GTEST_SKIP() << "no " << domain.string();
   const Scenario s = loadScenario(kSource + "/sim/scenarios/pandora.toml");
   const auto r = runMission(s, options(domain.string(), kSource + "/pddl/domains/pandora.map"));

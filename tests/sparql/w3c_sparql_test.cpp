@@ -20,13 +20,14 @@
 #include "ontoplan/sparql/results.hpp"
 #include "ontoplan/sparql/update.hpp"
 #include "result_readers.hpp"
+#include "shared_benchmarks.hpp"
 
 using namespace ontoplan;
 namespace fs = std::filesystem;
 
 namespace {
 
-const fs::path kSuites = fs::path(ONTOPLAN_SOURCE) / ".." / "shared" / "benchmarks" / "w3c-sparql";
+const fs::path kSuites = test_support::sharedBenchmarks() / "w3c-sparql";
 const std::string kMf = "http://www.w3.org/2001/sw/DataAccess/tests/test-manifest#";
 const std::string kQt = "http://www.w3.org/2001/sw/DataAccess/tests/test-query#";
 const std::string kDawgt = "http://www.w3.org/2001/sw/DataAccess/tests/test-dawg#";
