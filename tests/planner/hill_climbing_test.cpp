@@ -43,17 +43,23 @@ Climb climbAlone(const pddl::Domain& d, const pddl::Problem& p, const Task& task
   return c;
 }
 
+/// Two AUVs and twelve inspection points (tests/data/planner/auv_twelve_points.pddl), ground.
+struct TwelvePoints {
+  pddl::Domain d =
+      pddl::parseDomainFile(std::string(ONTOPLAN_SOURCE) + "/pddl/domains/auv_inspection.pddl");
+  pddl::Problem p = pddl::parseProblemFile(
+      std::string(ONTOPLAN_TEST_DATA) + "/planner/auv_twelve_points.pddl", d);
+  GroundingResult g = ground(d, p);
+};
+
 // Two AUVs and twelve inspection points (tests/data/planner/auv_twelve_points.pddl): on the
 // heuristic alone the climb meets plateaus where many interleavings of both vehicles' snaps
 // tie. A seeded climb must be reproducible, and the seeds must not all give one plan (a seed
 // that changed nothing would make every restart repeat the first climb).
 TEST(HillClimbing, ASeedOrdersPlateausReproduciblyAndDifferently) {
-  const auto d =
-      pddl::parseDomainFile(std::string(ONTOPLAN_SOURCE) + "/pddl/domains/auv_inspection.pddl");
-  const auto p = pddl::parseProblemFile(
-      std::string(ONTOPLAN_TEST_DATA) + "/planner/auv_twelve_points.pddl", d);
-  const auto g = ground(d, p);
-  ASSERT_TRUE(g.unsolvableReason.empty()) << g.unsolvableReason;
+  const TwelvePoints t;
+  ASSERT_TRUE(t.g.unsolvableReason.empty()) << t.g.unsolvableReason;
+  const auto& [d, p, g] = t;
   std::set<std::string> plans;
   for (std::uint64_t seed : {0, 1, 2, 3, 4}) {
     const Climb a = climbAlone(d, p, g.task, seed);
@@ -69,12 +75,9 @@ TEST(HillClimbing, ASeedOrdersPlateausReproduciblyAndDifferently) {
 // plateau limit of one it gives up (where the pipeline then hands over to the next climb);
 // a limit no plateau reaches changes nothing.
 TEST(HillClimbing, APlateauLimitGivesUpTheClimbAndALargeOneChangesNothing) {
-  const auto d =
-      pddl::parseDomainFile(std::string(ONTOPLAN_SOURCE) + "/pddl/domains/auv_inspection.pddl");
-  const auto p = pddl::parseProblemFile(
-      std::string(ONTOPLAN_TEST_DATA) + "/planner/auv_twelve_points.pddl", d);
-  const auto g = ground(d, p);
-  ASSERT_TRUE(g.unsolvableReason.empty()) << g.unsolvableReason;
+  const TwelvePoints t;
+  ASSERT_TRUE(t.g.unsolvableReason.empty()) << t.g.unsolvableReason;
+  const auto& [d, p, g] = t;
   const Climb unlimited = climbAlone(d, p, g.task, 0);
   ASSERT_TRUE(unlimited.found);
   EXPECT_FALSE(climbAlone(d, p, g.task, 0, 1).found);
