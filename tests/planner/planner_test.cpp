@@ -3,6 +3,8 @@
 #include <atomic>
 #include <filesystem>
 #include <map>
+#include <optional>
+#include <string>
 #include <thread>
 #include <vector>
 
@@ -489,14 +491,27 @@ TEST(PlannerConformance, SolvesRealTemporalBenchmarks) {
   }
 }
 
+/// Instance n of IPC elevators-2011 in ../shared, parsed; none without ../shared.
+struct DomainAndProblem {
+  pddl::Domain domain;
+  pddl::Problem problem;
+};
+std::optional<DomainAndProblem> elevators2011(int n) {
+  const auto root = sharedBenchmarks() / "ipc" / "ipc-2011" / "elevator-temporal-satisficing";
+  if (!std::filesystem::exists(root / "domain.pddl")) return std::nullopt;
+  auto d = pddl::parseDomainFile((root / "domain.pddl").string());
+  auto p = pddl::parseProblemFile(
+      (root / "instances" / ("instance-" + std::to_string(n) + ".pddl")).string(), d);
+  return DomainAndProblem{std::move(d), std::move(p)};
+}
+
 // IPC elevators-2011 1 (5,072 ground actions): the climb toward the goals by first achievers
 // gives up; the same climb by cheapest achievers finds the first plan within 8,300 generated
 // nodes. Without it the climb on the heuristic alone took 92,000 (0c3693f), past this budget.
 TEST(PlannerConformance, TheClimbByCheapestAchieversFindsTheFirstElevatorPlanSoon) {
-  const auto root = sharedBenchmarks() / "ipc" / "ipc-2011" / "elevator-temporal-satisficing";
-  if (!std::filesystem::exists(root / "domain.pddl")) GTEST_SKIP() << "no ../shared/benchmarks";
-  auto d = pddl::parseDomainFile((root / "domain.pddl").string());
-  auto p = pddl::parseProblemFile((root / "instances" / "instance-1.pddl").string(), d);
+  const auto loaded = elevators2011(1);
+  if (!loaded) GTEST_SKIP() << "no ../shared/benchmarks";
+  const auto& [d, p] = *loaded;
   planner::PlannerOptions o;
   o.firstPlanOnly = true;
   o.stop.nodeBudget = 30000;
@@ -512,10 +527,9 @@ TEST(PlannerConformance, TheClimbByCheapestAchieversFindsTheFirstElevatorPlanSoo
 // by the same achievers shorten it within 40,000 generated nodes (566.010); with the
 // improving climbs by the first achievers (d56d57e) it stayed 706.016 for 60 s.
 TEST(PlannerConformance, WhereTheCheapestAchieversFoundTheFirstPlanTheirRestartsShortenIt) {
-  const auto root = sharedBenchmarks() / "ipc" / "ipc-2011" / "elevator-temporal-satisficing";
-  if (!std::filesystem::exists(root / "domain.pddl")) GTEST_SKIP() << "no ../shared/benchmarks";
-  auto d = pddl::parseDomainFile((root / "domain.pddl").string());
-  auto p = pddl::parseProblemFile((root / "instances" / "instance-2.pddl").string(), d);
+  const auto loaded = elevators2011(2);
+  if (!loaded) GTEST_SKIP() << "no ../shared/benchmarks";
+  const auto& [d, p] = *loaded;
   planner::PlannerOptions o;
   o.stop.nodeBudget = 40000;
   o.stop.timeLimitSeconds = 600;  // a safety net only: the budget decides
