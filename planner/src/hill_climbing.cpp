@@ -111,7 +111,7 @@ Outcome HillClimbing::step() {
   const bool towardGoals = settings_.towardGoals;
   auto& nodes = space_.nodes();
   std::int64_t current = settings_.from;
-  space_.setEvaluationMode({true, towardGoals, settings_.restartSeed, settings_.cheapestAchievers});
+  space_.setEvaluationMode({true, towardGoals, settings_.restartSeed, settings_.achievers});
   struct Reset {
     SearchSpace& space;
     ~Reset() { space.setEvaluationMode({}); }

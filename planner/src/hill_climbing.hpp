@@ -29,8 +29,8 @@ class HillClimbing final : public SearchStrategy {
     /// > 0: a restart, whose evaluations now and then take another goal first (toward the
     /// goals) or whose plateau searches order states of equal heuristic by it (otherwise).
     std::uint64_t restartSeed = 0;
-    /// Evaluate with each fact's cheapest achiever (SearchSpace::EvaluationMode).
-    bool cheapestAchievers = false;
+    /// Which achievers the evaluations take (SearchSpace::EvaluationMode).
+    AchieverChoice achievers = AchieverChoice::Earliest;
     /// On the heuristic alone, give up at a plateau that takes more than this many
     /// evaluations (0: never).
     std::size_t plateauLimit = 0;

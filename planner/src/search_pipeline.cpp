@@ -39,37 +39,53 @@ Outcome SearchPipeline::climbBoth(HillClimbing::PlateauOrder order) {
   const bool fallBack = !goalsFoundAPlan_;
   goalsFoundAPlan_ = goalsFoundAPlan_ || found == Outcome::Found;
   if (found != Outcome::Exhausted || !fallBack) return found;
+  // After the first plan, the climb on the heuristic alone that found it improves it: by the
+  // cheapest achievers, the climb by the earliest took the rest of the time on
+  // elevators-2011 2 (27 s, nothing shorter than the first plan).
+  if (incumbent_.hasPlan()) return climbAlone(order, aloneAchievers_);
   // Before any plan, where that climb gave up: the same climb with the relaxed plan taking
   // each fact's cheapest achiever rather than its first, which leads to fewer steps and not
   // to the earliest end (elevators-2011: the first achievers' detours made the plateaus); the
   // climbs after it improve the plan it finds as before.
-  const bool first = !incumbent_.hasPlan();
-  if (first) {
-    space_.keepOnlyTheRoot();
-    found = HillClimbing(space_, incumbent_, {order, true, 0, 0, true}).step();
-    phase(found == Outcome::Found ? "hill-climbing by the cheapest achievers found a plan"
-                                  : "hill-climbing by the cheapest achievers ended");
-    goalsFoundAPlan_ = found == Outcome::Found;
+  space_.keepOnlyTheRoot();
+  found = HillClimbing(space_, incumbent_, {order, true, 0, 0, AchieverChoice::Cheapest}).step();
+  phase(found == Outcome::Found ? "hill-climbing by the cheapest achievers found a plan"
+                                : "hill-climbing by the cheapest achievers ended");
+  goalsFoundAPlan_ = found == Outcome::Found;
+  if (found != Outcome::Exhausted) return found;
+  // Where that gives up too, the climbs on the heuristic alone, each until one finds a plan:
+  // by the cheapest achievers (elevators-2011 5, 6 and 8: first plans at 10 to 19 s, where the
+  // climbs before it found none in 30 s), giving up at a plateau of kCheapestPlateauLimit
+  // evaluations so that the others still get their turn; by the earliest; by the first fired
+  // (rovers-2002 20: the tie-break by difficulty, which gained elevators, left every climb
+  // before it on a plateau).
+  for (const auto achievers :
+       {AchieverChoice::Cheapest, AchieverChoice::Earliest, AchieverChoice::FirstFired}) {
+    found = climbAlone(order, achievers);
+    if (found == Outcome::Found) {
+      aloneFoundAPlan_ = true;
+      aloneAchievers_ = achievers;
+    }
     if (found != Outcome::Exhausted) return found;
   }
-  // Where that gives up too, the climb on the heuristic alone by the cheapest achievers
-  // (elevators-2011 5, 6 and 8: first plans at 10 to 19 s, where the climbs before it found
-  // none in 30 s), giving up at a plateau of kCheapestPlateauLimit evaluations so that the
-  // climb by the first achievers still gets its turn. Where it found the first plan, it is
-  // the climb that improves it, and its restarts too: the climb by the first achievers took
-  // the rest of the time on elevators-2011 2 (27 s, nothing shorter than the first plan).
-  if (first || cheapestFoundAPlan_) {
-    space_.keepOnlyTheRoot();
-    found =
-        HillClimbing(space_, incumbent_, {order, false, 0, 0, true, kCheapestPlateauLimit}).step();
-    phase(found == Outcome::Found ? "hill-climbing alone by the cheapest achievers found a plan"
-                                  : "hill-climbing alone by the cheapest achievers ended");
-    if (first) aloneFoundAPlan_ = cheapestFoundAPlan_ = found == Outcome::Found;
-    if (found != Outcome::Exhausted || !first) return found;
-  }
-  found = HillClimbing(space_, incumbent_, {order, false}).step();
-  aloneFoundAPlan_ = aloneFoundAPlan_ || found == Outcome::Found;
-  phase(found == Outcome::Found ? "hill-climbing found a plan" : "hill-climbing ended");
+  return found;
+}
+
+Outcome SearchPipeline::climbAlone(HillClimbing::PlateauOrder order, AchieverChoice achievers) {
+  // The climb by the earliest achievers goes on in the space the climbs before it left (as
+  // it always has); the others start afresh from the root.
+  if (achievers != AchieverChoice::Earliest) space_.keepOnlyTheRoot();
+  const Outcome found =
+      HillClimbing(space_, incumbent_, {order, false, 0, 0, achievers, plateauLimit(achievers)})
+          .step();
+  static constexpr const char* kFound[] = {
+      "hill-climbing found a plan", "hill-climbing alone by the first fired found a plan",
+      "hill-climbing alone by the cheapest achievers found a plan"};
+  static constexpr const char* kEnded[] = {"hill-climbing ended",
+                                           "hill-climbing alone by the first fired ended",
+                                           "hill-climbing alone by the cheapest achievers ended"};
+  const auto k = static_cast<std::size_t>(achievers);
+  phase(found == Outcome::Found ? kFound[k] : kEnded[k]);
   return found;
 }
 
@@ -108,9 +124,9 @@ PlanResult SearchPipeline::run() {
     // nearly all the time. Where only the climb on the heuristic alone found a plan, the
     // restarts are of that climb instead, each ordering the states of equal heuristic on its
     // plateaus by its seed (rovers-2002 5: the climb toward the goals gives up at once, and
-    // best-first slices under the first plan's makespan found nothing shorter in 20 s); and
-    // where that climb found it by the cheapest achievers, by them too (elevators-2011 2:
-    // 706.016 -> 474.011 in 60 s, where before nothing shorter was found).
+    // best-first slices under the first plan's makespan found nothing shorter in 20 s), by
+    // the achievers that climb took (by the cheapest, elevators-2011 2: 706.016 -> 474.011
+    // in 60 s, where before nothing shorter was found).
     const std::size_t generatedBefore = space_.stats().generated;
     auto restartsGoOn = [&](std::uint64_t misses) {
       return misses < kRestartMisses || space_.stats().generated - generatedBefore < slice;
@@ -126,8 +142,8 @@ PlanResult SearchPipeline::run() {
                                                      std::max<std::uint32_t>(depth, 1));
       const std::int64_t from = space_.restorePath(incumbent_.path(), keep);
       o = HillClimbing(space_, incumbent_,
-                       {Order::Estimate, goalsFoundAPlan_, from, seed, cheapestFoundAPlan_,
-                        cheapestFoundAPlan_ ? kCheapestPlateauLimit : 0})
+                       {Order::Estimate, goalsFoundAPlan_, from, seed, aloneAchievers_,
+                        plateauLimit(aloneAchievers_)})
               .step();
       if (o == Outcome::Stopped) return stopped();
       misses = o == Outcome::Found ? 0 : misses + 1;

@@ -32,6 +32,12 @@ class SearchPipeline {
   /// Runs hill climbing toward the goals and, when it gives up before any climb toward the
   /// goals found a plan, on the heuristic alone.
   Outcome climbBoth(HillClimbing::PlateauOrder order);
+  /// The climb on the heuristic alone by these achievers.
+  Outcome climbAlone(HillClimbing::PlateauOrder order, AchieverChoice achievers);
+  /// The plateau at which a climb on the heuristic alone by these achievers gives up.
+  static std::size_t plateauLimit(AchieverChoice achievers) {
+    return achievers == AchieverChoice::Cheapest ? kCheapestPlateauLimit : 0;
+  }
   /// The result: the incumbent's plan (status Solved; `reason`, if any, is what ended the
   /// search for a better one), or no plan with status `noPlan` and `reason`.
   PlanResult finish(PlanStatus noPlan, const std::string& reason);
@@ -47,8 +53,9 @@ class SearchPipeline {
   bool goalsFoundAPlan_ = false;  // the climb toward the goals suits this problem
   /// The climb on the heuristic alone found a plan where the climb toward the goals found none.
   bool aloneFoundAPlan_ = false;
-  /// And it found it by the cheapest achievers: its restarts climb by them too.
-  bool cheapestFoundAPlan_ = false;
+  /// The achievers of the climb on the heuristic alone that found the first plan: the climbs
+  /// that improve it and their restarts take them too.
+  AchieverChoice aloneAchievers_ = AchieverChoice::Earliest;
   /// The number of the next restart toward the goals (it seeds which goal comes first).
   std::uint64_t restartSeed_ = 1;
   static constexpr std::uint64_t kRestartMisses = 30;

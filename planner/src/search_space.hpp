@@ -59,8 +59,8 @@ class SearchSpace {
   struct EvaluationMode {
     bool keepRelaxedPlans = false, towardGoals = false;
     std::uint64_t restartSeed = 0;
-    /// The relaxed plan takes each fact's cheapest achiever, not its first (TemporalRpg).
-    bool cheapestAchievers = false;
+    /// Which snap the relaxed plan takes as each fact's achiever (TemporalRpg).
+    AchieverChoice achievers = AchieverChoice::Earliest;
   };
   void setEvaluationMode(const EvaluationMode& mode) { mode_ = mode; }
 

@@ -378,7 +378,8 @@ void TemporalRpg::fire(std::uint32_t s, double t, const std::vector<double>& val
         factAchiever_[f] = s;
         factCost_[f] = cost;
       }
-    } else if (factAchiever_[f] >= 0 && t + eps_ <= factTime_[f] + tolerance::kRounding &&
+    } else if (achieverChoice_ == AchieverChoice::Earliest && factAchiever_[f] >= 0 &&
+               t + eps_ <= factTime_[f] + tolerance::kRounding &&
                difficulty(s) < difficulty(static_cast<std::uint32_t>(factAchiever_[f]))) {
       factAchiever_[f] = s;
     }
@@ -544,9 +545,10 @@ bool TemporalRpg::waitedForAnInvariant() const {
 
 RpgResult TemporalRpg::evaluate(const State& state, const std::vector<double>& factTimes,
                                 const std::vector<double>& openStarts, bool firstGoalFirst,
-                                unsigned goalRank, bool cheapest) {
+                                unsigned goalRank, AchieverChoice achievers) {
   refined_ = true;
-  cheapest_ = cheapest;
+  achieverChoice_ = achievers;
+  cheapest_ = achievers == AchieverChoice::Cheapest;
   RpgResult r = pass(state, factTimes, openStarts, firstGoalFirst, goalRank);
   // The enclosures refused (incompatible_) are guidance, not proof: where they leave the goals
   // unreachable, the plain relaxation decides (a dead end only if it is one there too).

@@ -19,6 +19,18 @@ struct Linear {
 };
 std::optional<Linear> linearize(const NumExpr& e);
 
+/// Which snap the relaxed plan takes as a fact's achiever.
+enum class AchieverChoice : std::uint8_t {
+  /// The first to reach it; among those reaching it as early, the one whose conditions were
+  /// reached earliest in sum (difficulty).
+  Earliest,
+  /// The first to reach it, in the order the graph fires snaps (no tie-break).
+  FirstFired,
+  /// The one of lowest cost (the snaps it takes, counted as the additive heuristic counts
+  /// them) among those that reach it while the graph runs (see factCost_).
+  Cheapest,
+};
+
 struct RpgResult {
   double h = kInfinity;  // snaps in the relaxed plan (infinite: goals unreachable)
   double estimate = 0;   // earliest time the relaxed plan reaches the goals
@@ -39,12 +51,10 @@ class TemporalRpg {
   /// state.open[i]. `firstGoalFirst`: extract the goal the graph reaches first (or, with
   /// `goalRank` k, the (k+1)-th it reaches) before the others, and return its part
   /// (RpgResult::firstGoalPlan).
-  /// `cheapest`: each fact's achiever in the relaxed plan is the one of lowest cost (the
-  /// snaps it takes, counted as the additive heuristic counts them) among those that reach
-  /// it while the graph runs, rather than the first to reach it (see factCost_).
+  /// `achievers`: which snap the relaxed plan takes as each fact's achiever.
   RpgResult evaluate(const State& state, const std::vector<double>& factTimes,
                      const std::vector<double>& openStarts, bool firstGoalFirst = false,
-                     unsigned goalRank = 0, bool cheapest = false);
+                     unsigned goalRank = 0, AchieverChoice achievers = AchieverChoice::Earliest);
 
   /// The shortest duration the action may take in a state with these values.
   double minDuration(std::uint32_t action, const std::vector<double>& values) const;
@@ -187,6 +197,9 @@ class TemporalRpg {
   /// (geometric mean), so it serves to find a first plan where the climb by the earliest
   /// achievers gives up (SearchPipeline::climbBoth).
   bool cheapest_ = false;
+  /// Without it, a fact reached as early by two snaps keeps the one of lower difficulty
+  /// unless this is FirstFired.
+  AchieverChoice achieverChoice_ = AchieverChoice::Earliest;
   std::vector<double> factCost_, snapCost_;
   /// Per fluent, the snaps that changed it in the relaxed graph and by how much.
   std::vector<std::vector<std::pair<std::uint32_t, double>>> fluentContributors_;

@@ -31,9 +31,10 @@ Climb climbAlone(const pddl::Domain& d, const pddl::Problem& p, const Task& task
   detail::Incumbent incumbent(task, d, p, options);
   space.begin();
   using Order = detail::HillClimbing::PlateauOrder;
-  auto o =
-      detail::HillClimbing(space, incumbent, {Order::Estimate, false, 0, seed, false, plateauLimit})
-          .step();
+  auto o = detail::HillClimbing(
+               space, incumbent,
+               {Order::Estimate, false, 0, seed, detail::AchieverChoice::Earliest, plateauLimit})
+               .step();
   Climb c;
   c.found = o == detail::Outcome::Found;
   if (c.found) {

@@ -491,18 +491,22 @@ TEST(PlannerConformance, SolvesRealTemporalBenchmarks) {
   }
 }
 
-/// Instance n of IPC elevators-2011 in ../shared, parsed; none without ../shared.
+/// Instance n of the IPC domain in `folder` of ../shared/benchmarks/ipc, parsed; none without
+/// ../shared.
 struct DomainAndProblem {
   pddl::Domain domain;
   pddl::Problem problem;
 };
-std::optional<DomainAndProblem> elevators2011(int n) {
-  const auto root = sharedBenchmarks() / "ipc" / "ipc-2011" / "elevator-temporal-satisficing";
+std::optional<DomainAndProblem> ipcInstance(const std::string& folder, int n) {
+  const auto root = sharedBenchmarks() / "ipc" / folder;
   if (!std::filesystem::exists(root / "domain.pddl")) return std::nullopt;
   auto d = pddl::parseDomainFile((root / "domain.pddl").string());
   auto p = pddl::parseProblemFile(
       (root / "instances" / ("instance-" + std::to_string(n) + ".pddl")).string(), d);
   return DomainAndProblem{std::move(d), std::move(p)};
+}
+std::optional<DomainAndProblem> elevators2011(int n) {
+  return ipcInstance("ipc-2011/elevator-temporal-satisficing", n);
 }
 
 // IPC elevators-2011 1 (5,072 ground actions): the climb toward the goals by first achievers
@@ -539,6 +543,24 @@ TEST(PlannerConformance, WhereTheCheapestAchieversFoundTheFirstPlanTheirRestarts
   ASSERT_EQ(r.status, planner::PlanStatus::Solved) << r.reason;
   ASSERT_GE(makespans.size(), 2u);
   EXPECT_LT(makespans.back(), makespans.front() - 1);
+  auto v = pddl::validate(d, p, *r.plan);
+  EXPECT_TRUE(v.valid) << v.error;
+}
+
+// IPC rovers-2002 20 (4,040 ground actions, 8 fluents): every climb by the earliest or the
+// cheapest achievers gives up by 3 s, and best-first search found no plan in 60 s (1.18
+// million generated nodes, 5549c33). The climb on the heuristic alone by the first-fired
+// achievers, after them, finds one within 9,500.
+TEST(PlannerConformance, WhereEveryOtherClimbGivesUpTheClimbByTheFirstFiredFindsARoversPlan) {
+  const auto loaded = ipcInstance("ipc-2002/rovers-time-automatic", 20);
+  if (!loaded) GTEST_SKIP() << "no ../shared/benchmarks";
+  const auto& [d, p] = *loaded;
+  planner::PlannerOptions o;
+  o.firstPlanOnly = true;
+  o.stop.nodeBudget = 30000;
+  o.stop.timeLimitSeconds = 300;  // a safety net only: the budget decides
+  auto r = planner::plan(d, p, o);
+  ASSERT_EQ(r.status, planner::PlanStatus::Solved) << r.reason;
   auto v = pddl::validate(d, p, *r.plan);
   EXPECT_TRUE(v.valid) << v.error;
 }

@@ -151,10 +151,10 @@ TEST(TemporalRpg, TheFirstGoalPartHoldsWhatTheGoalReachedFirstNeedsAndNothingEls
 /// state (no fact true before time 0, nothing open), with the starts of its relaxed plan.
 struct Evaluated {
   /// `becameTrue`: initial facts (ground text) and the time each became true (else 0).
-  /// `cheapest`: the relaxed plan takes each fact's cheapest achiever, not its first.
+  /// `achievers`: which snap the relaxed plan takes as each fact's achiever.
   Evaluated(const char* domainText, const char* problemText,
             const std::vector<std::pair<std::string, double>>& becameTrue = {},
-            bool cheapest = false)
+            detail::AchieverChoice achievers = detail::AchieverChoice::Earliest)
       : domain(pddl::parseDomain(domainText)),
         problem(pddl::parseProblem(problemText, domain)),
         grounded(ground(domain, problem)) {
@@ -166,7 +166,7 @@ struct Evaluated {
       EXPECT_NE(f, task.facts.end()) << fact;
       if (f != task.facts.end()) factTimes[static_cast<std::size_t>(f - task.facts.begin())] = time;
     }
-    result = rpg.evaluate(detail::initialState(task), factTimes, {}, false, 0, cheapest);
+    result = rpg.evaluate(detail::initialState(task), factTimes, {}, false, 0, achievers);
     for (const auto& s : result.relaxedPlan)
       if (!s.end) starts.push_back(task.actions[s.action].text());
   }
@@ -476,6 +476,20 @@ TEST(TemporalRpg, OfAchieversReadyAtOnceTheRelaxedPlanTakesTheOneWhoseConditions
   EXPECT_EQ(e.result.h, 10.0);
 }
 
+// Without the tie-break (AchieverChoice::FirstFired) the relaxed plan takes the boarding the
+// graph fired first, from n0, and with it p0's leave at f0: one action (two snaps) more. The
+// planner climbs so where every other climb gave up (IPC rovers-2002 20: first plan at 5 s, none in
+// 60 s without it).
+TEST(TemporalRpg, WithoutTheTieBreakTheRelaxedPlanTakesTheAchieverFiredFirst) {
+  const Evaluated e(kLiftDomain, kLiftProblem, {}, detail::AchieverChoice::FirstFired);
+  std::vector<std::string> starts = e.starts;
+  std::sort(starts.begin(), starts.end());
+  EXPECT_EQ(starts, (std::vector<std::string>{"(board p1 f1 n0 n1)", "(go f0 f1)", "(go f0 f2)",
+                                              "(leave p0 f0 n1 n0)", "(leave p0 f2 n1 n0)",
+                                              "(leave p1 f2 n1 n0)"}));
+  EXPECT_EQ(e.result.h, 12.0);
+}
+
 // Lamps burn for 6 once lit; a repair needs a free hand at its start and a lamp burning
 // throughout. Lamp l0 was lit at time 4 and still burns; l1 is not lit yet; the hand became
 // free at 5, so a repair by either lamp starts then.
@@ -529,7 +543,7 @@ TEST(TemporalRpg, ByCheapestAchieversTheRelaxedPlanTakesFewerStepsThoughTheyCome
   const Evaluated first(kChainDomain, problem);
   EXPECT_EQ(first.starts, (std::vector<std::string>{"(a1)", "(wait)", "(a2)", "(a3)"}));
   EXPECT_EQ(first.result.h, 8.0);
-  const Evaluated cheapest(kChainDomain, problem, {}, true);
+  const Evaluated cheapest(kChainDomain, problem, {}, detail::AchieverChoice::Cheapest);
   EXPECT_EQ(cheapest.starts, (std::vector<std::string>{"(slow)", "(wait)"}));
   EXPECT_EQ(cheapest.result.h, 4.0);
   EXPECT_NEAR(first.result.estimate, 20, 1e-9);
