@@ -10,6 +10,7 @@ add_library(ontoplan_planner
   src/mutex_groups.cpp
   src/temporal_rpg.cpp
   src/relaxed_numeric.cpp
+  src/compression.cpp
   src/search_space.cpp
   src/incumbent.cpp
   src/redundant_steps.cpp

@@ -36,7 +36,8 @@ void addPlanCommand(CLI::App& app) {
   struct Args {
     std::string domain, problem, output;
     double timeLimit = 10;
-    bool first = false, printTask = false, allowEmptyGoal = false, noHillClimbing = false;
+    bool first = false, printTask = false, allowEmptyGoal = false, noHillClimbing = false,
+         noCompression = false;
     std::size_t nodes = 0, memory = 2048;
   };
   auto a = std::make_shared<Args>();
@@ -58,6 +59,9 @@ void addPlanCommand(CLI::App& app) {
   cmd->add_flag("--no-hill-climbing", a->noHillClimbing,
                 "search with lazy best-first search alone (systematic from the start; slower on "
                 "large problems)");
+  cmd->add_flag("--no-compression", a->noCompression,
+                "choose when every durative action ends, even where its end could come at once "
+                "after its start (compression-safe actions)");
   cmd->add_option("-o,--output", a->output,
                   "write the best plan to this file (rewritten on each "
                   "improvement)");
@@ -96,6 +100,7 @@ void addPlanCommand(CLI::App& app) {
     o.stop.memoryLimitMB = a->memory;
     o.firstPlanOnly = a->first;
     o.hillClimbing = !a->noHillClimbing;
+    o.compressSafeActions = !a->noCompression;
     o.stop.orWhen(whenInterrupted());  // Ctrl-C: the best plan so far
     o.onPlan = [&](const pddl::Plan& plan, double makespan, double metric) {
       std::cout << "; plan: makespan " << pddl::formatTime(makespan) << ", metric "

@@ -2,6 +2,7 @@
 // Search states and plan steps of the forward partial-order search (internal to planner/).
 #include <cstdint>
 #include <limits>
+#include <memory>
 #include <vector>
 
 #include "ontoplan/planner/task.hpp"
@@ -119,6 +120,9 @@ struct Node {
   std::vector<HelpfulSnap> relaxedPlan;    // kept only while hill-climbing
   std::vector<HelpfulSnap> firstGoalPlan;  // likewise: the part reaching the first goal
   bool closed = false;                     // expanded (or found a dead end)
+  /// A child not yet stored whose step ends a compression-safe action at once: the node of
+  /// its start, stored before it (SearchSpace::store).
+  std::shared_ptr<Node> via;
 };
 
 }  // namespace ontoplan::planner::detail

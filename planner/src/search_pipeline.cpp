@@ -100,6 +100,16 @@ PlanResult SearchPipeline::run() {
   const bool improve = !options_.firstPlanOnly;
   Outcome o = options_.hillClimbing ? climbBoth(Order::Newest) : Outcome::Exhausted;
   if (o == Outcome::Stopped) return stopped();
+  // Where every climb gave up with compression-safe actions ended at once, the same climbs
+  // choosing when each ends (rovers-2002 20: the climb by the first-fired achievers finds the
+  // first plan so, and none does compressed); the search goes on as the one that found it.
+  if (options_.hillClimbing && !incumbent_.hasPlan() && space_.compression()) {
+    space_.keepOnlyTheRoot();
+    space_.setCompression(false);
+    o = climbBoth(Order::Newest);
+    if (o == Outcome::Stopped) return stopped();
+    space_.setCompression(!incumbent_.hasPlan());
+  }
   // The newest-first plateau order finds plans fast, and wanders; climbing again with the
   // earliest relaxed end first, under the best makespan so far, usually finds a shorter one;
   // again while it does.

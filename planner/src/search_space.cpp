@@ -7,6 +7,7 @@
 #include <cstring>
 #include <queue>
 
+#include "compression.hpp"
 #include "tolerances.hpp"
 
 namespace ontoplan::planner::detail {
@@ -72,6 +73,16 @@ SearchSpace::SearchSpace(const Task& task, const PlannerOptions& options,
                                       [&](FactId x, FactId y) { return uses[x] < uses[y]; });
     startsByAnchor_[anchor].push_back(a);
   }
+  if (options.compressSafeActions) {
+    compressible_ = compressionSafeActions(task);
+    if (plannerLog().enabled(base::LogLevel::Debug))
+      plannerLog().debug(base::formatted(
+          "%zu of %zu ground actions compression-safe",
+          static_cast<std::size_t>(std::count(compressible_.begin(), compressible_.end(), 1)),
+          task.actions.size()));
+  }
+  compress_ = options.compressSafeActions;
+  compressible_.resize(task.actions.size(), 0);
   factTimes_.assign(task.facts.size(), 0);
   factStamp_.assign(task.facts.size(), 0);
   for (auto c : task.goal.numeric)
@@ -94,6 +105,11 @@ void SearchSpace::timesOf(std::int64_t i, std::vector<double>& out) const {
   }
   if (n.parent >= 0 && n.parent == expandedNode_) {
     out = expandedTimes_;
+  } else if (n.parent >= 0 && expandedNode_ >= 0 && nodes_[n.parent].parent == expandedNode_) {
+    // The end of a compression-safe action, its start a child of the node being expanded.
+    out = expandedTimes_;
+    out.resize(n.depth);
+    for (auto [step, t] : nodes_[n.parent].timeChanges) out[step] = t;
   } else {
     std::vector<std::int64_t> chain;
     for (std::int64_t k = n.parent; k >= 0 && nodes_[k].depth > 0; k = nodes_[k].parent)
@@ -119,10 +135,19 @@ void SearchSpace::keepOnlyTheRoot() {
 }
 
 std::int64_t SearchSpace::store(Node&& n) {
+  if (!n.via) return storeOne(std::move(n), expandedTimes_);
+  Node start = std::move(*n.via);
+  n.via.reset();
+  const std::vector<double> startTimes = start.times;
+  n.parent = storeOne(std::move(start), expandedTimes_);
+  return storeOne(std::move(n), startTimes);
+}
+
+std::int64_t SearchSpace::storeOne(Node&& n, const std::vector<double>& parentTimes) {
   if (n.depth > 0) {
     n.timeChanges.clear();
     for (std::uint32_t k = 0; k + 1 < n.depth; ++k)
-      if (n.times[k] != expandedTimes_[k]) n.timeChanges.emplace_back(k, n.times[k]);
+      if (n.times[k] != parentTimes[k]) n.timeChanges.emplace_back(k, n.times[k]);
     n.timeChanges.emplace_back(n.depth - 1, n.times.back());
     std::vector<double>().swap(n.times);
   }
@@ -174,8 +199,38 @@ bool SearchSpace::makeChild(std::int64_t parent, StepKind kind, std::uint32_t id
   const Node& p = nodes_[parent];
   child.parent = parent;
   child.depth = p.depth + 1;
+  child.via.reset();
   if (!transition_.apply(p.state, kind, id, p.depth, child.state, child.step)) return false;
-  return scheduler_.schedule(nodes_, expandedTimes_, parent, child);
+  if (!scheduler_.schedule(nodes_, expandedTimes_, parent, child)) return false;
+  if (!compress_ || kind != StepKind::Start || !compressible_[id]) return true;
+  // A start let in pending (its invariant to come from a start at the same time) cannot end
+  // yet: it stays a child of its own.
+  if (child.state.groupAnchor != kNoGroup) return true;
+  // A compression-safe action ends at once: the child is its end, made from its start
+  // (placed in the nodes for the while, as the scheduler reads the chain from there). Where
+  // the end cannot follow at once, the start stays the child.
+  std::uint32_t k = 0;
+  for (std::uint32_t i = 0; i < child.state.open.size(); ++i)
+    if (child.state.open[i].action == id) k = i;
+  nodes_.push_back(std::move(child));
+  const auto s = static_cast<std::int64_t>(nodes_.size() - 1);
+  Node end;
+  end.parent = s;
+  end.depth = nodes_[s].depth + 1;
+  const bool ok =
+      transition_.apply(nodes_[s].state, StepKind::End, k, nodes_[s].depth, end.state, end.step) &&
+      scheduler_.schedule(nodes_, nodes_[s].times, s, end);
+  if (!ok) {
+    child = std::move(nodes_.back());
+    nodes_.pop_back();
+    return true;
+  }
+  auto start = std::make_shared<Node>(std::move(nodes_.back()));
+  nodes_.pop_back();
+  child = std::move(end);
+  child.parent = parent;
+  child.via = std::move(start);
+  return true;
 }
 
 std::vector<SearchSpace::Candidate> SearchSpace::candidates(std::int64_t i,
@@ -291,7 +346,8 @@ double SearchSpace::goalDistance(const State& s) const {
 }
 
 SearchSpace::Frontier SearchSpace::frontierOf(std::int64_t parent, const Step& last,
-                                              const std::vector<double>& times) const {
+                                              const std::vector<double>& times,
+                                              const Node* via) const {
   constexpr double kNever = -kInfinity;
   Frontier f{std::vector<double>(task_.facts.size(), kNever),
              std::vector<double>(task_.facts.size(), kNever),
@@ -320,6 +376,7 @@ SearchSpace::Frontier SearchSpace::frontierOf(std::int64_t parent, const Step& l
     if (s.kind == StepKind::End) f.actionEnd[s.action] = std::max(f.actionEnd[s.action], t);
   };
   visit(last, times.back());
+  if (via) visit(via->step, times[via->depth - 1]);
   for (std::int64_t k = parent; k >= 0 && nodes_[k].depth > 0; k = nodes_[k].parent)
     visit(nodes_[k].step, times[nodes_[k].depth - 1]);
   return f;
@@ -332,7 +389,7 @@ bool SearchSpace::frontierDominates(std::int64_t a, const Node& kid) {
   std::vector<double> times;
   timesOf(a, times);
   const Frontier fa = frontierOf(n.parent, n.step, times);
-  const Frontier fk = frontierOf(kid.parent, kid.step, kid.times);
+  const Frontier fk = frontierOf(kid.parent, kid.step, kid.times, kid.via.get());
   auto noLater = [](const std::vector<double>& x, const std::vector<double>& y) {
     for (std::size_t i = 0; i < x.size(); ++i)
       if (x[i] > y[i] + tolerance::kRounding) return false;

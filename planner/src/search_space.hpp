@@ -76,6 +76,10 @@ class SearchSpace {
   /// Children of node `i`; only the helpful snaps of its relaxed plan when `helpfulOnly`.
   std::vector<Node> successors(std::int64_t i, bool helpfulOnly);
   bool makeChild(std::int64_t parent, StepKind kind, std::uint32_t id, Node& child);
+  /// Whether children end compression-safe actions at once (when the options allow it).
+  void setCompression(bool on) { compress_ = on && options_.compressSafeActions; }
+  bool compression() const { return compress_; }
+  /// Stores a child made for the node being expanded (and the start it ends, if any).
   std::int64_t store(Node&& n);
   /// Counts a child made outside successors() (a lookahead's, a lazy search's).
   void countGenerated() { ++stats_.generated; }
@@ -118,8 +122,13 @@ class SearchSpace {
   };
   /// The frontier after `last` (the step of a child being made, with the whole schedule
   /// `times`) and the steps of node `parent` and its ancestors.
-  Frontier frontierOf(std::int64_t parent, const Step& last,
-                      const std::vector<double>& times) const;
+  Frontier frontierOf(std::int64_t parent, const Step& last, const std::vector<double>& times,
+                      const Node* via = nullptr) const;
+  /// Stores n, whose parent's schedule is parentTimes.
+  std::int64_t storeOne(Node&& n, const std::vector<double>& parentTimes);
+  /// Per action: its end is applied at once after its start (compressionSafeActions).
+  std::vector<char> compressible_;
+  bool compress_ = false;
 
   const Task& task_;
   const PlannerOptions& options_;

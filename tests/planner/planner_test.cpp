@@ -73,6 +73,32 @@ TEST(Planner, AnEndThatNeedsWhatAnEnclosedActionGivesIsPlanned) {
   EXPECT_LE(a->time + *a->duration, b->time + *b->duration);
 }
 
+// Ending compression-safe actions at once loses no plan and no makespan on the small domains,
+// required concurrency (match, envelope, mutual: a start let in pending whose invariant another
+// start at the same time gives) and timed windows included: with and without it the search
+// space is exhausted at the same best makespan.
+TEST(Planner, EndingSafeActionsAtOnceFindsTheSameBestMakespan) {
+  for (const auto& [domain, problem] : std::vector<std::pair<std::string, std::string>>{
+           {"match_domain.pddl", "match_problem.pddl"},
+           {"rovers_domain.pddl", "rovers_two.pddl"},
+           {"envelope_domain.pddl", "envelope_problem.pddl"},
+           {"mutual_domain.pddl", "mutual_problem.pddl"},
+           {"kiln_domain.pddl", "kiln_two_firings.pddl"},
+           {"window_domain.pddl", "window_problem.pddl"},
+           {"rc2_domain.pddl", "rc2_problem.pddl"}}) {
+    const auto f = load(domain, problem);
+    const auto compressed = solve(f);
+    planner::PlannerOptions o;
+    o.compressSafeActions = false;
+    const auto every = solve(f, o);
+    ASSERT_EQ(compressed.status, planner::PlanStatus::Solved)
+        << problem << ": " << compressed.reason;
+    ASSERT_EQ(every.status, planner::PlanStatus::Solved) << problem << ": " << every.reason;
+    EXPECT_TRUE(compressed.exhausted && every.exhausted) << problem;
+    EXPECT_NEAR(compressed.makespan, every.makespan, 1e-9) << problem;
+  }
+}
+
 // 40 objects and one action over 6 of them: four billion bindings. Grounding once ran past
 // every limit (5.5 GB, no output); the stop conditions bound it as they bound search.
 TEST(Planner, GroundingStopsAtTheStopConditions) {
@@ -550,7 +576,8 @@ TEST(PlannerConformance, WhereTheCheapestAchieversFoundTheFirstPlanTheirRestarts
 // IPC rovers-2002 20 (4,040 ground actions, 8 fluents): every climb by the earliest or the
 // cheapest achievers gives up by 3 s, and best-first search found no plan in 60 s (1.18
 // million generated nodes, 5549c33). The climb on the heuristic alone by the first-fired
-// achievers, after them, finds one within 9,500.
+// achievers, after them, finds one: not with compression-safe actions ended at once (every
+// climb gives up so), but in the climbs that follow choosing every end, within 15,000.
 TEST(PlannerConformance, WhereEveryOtherClimbGivesUpTheClimbByTheFirstFiredFindsARoversPlan) {
   const auto loaded = ipcInstance("ipc-2002/rovers-time-automatic", 20);
   if (!loaded) GTEST_SKIP() << "no ../shared/benchmarks";

@@ -65,6 +65,11 @@ struct PlannerOptions {
   /// Begin with hill climbing (the default pipeline: climbs, restarts and slices of lazy
   /// best-first search); false: lazy best-first search alone, systematic from the start.
   bool hillClimbing = true;
+  /// Apply the end of each compression-safe action right after its start, the schedule
+  /// still placing it a duration later (planner/src/compression.hpp): no other action can
+  /// use the time between them, so the search need not choose when they end. Exhausting the
+  /// space then proves that no better plan has these ends at once.
+  bool compressSafeActions = true;
   /// Separation between dependent happenings (VAL's tolerance; POPF uses 0.001).
   double separation = 0.001;
   /// Called with each better plan as soon as it is found (validated already), its makespan

@@ -1,0 +1,55 @@
+#include "compression.hpp"
+
+#include <algorithm>
+
+namespace ontoplan::planner::detail {
+
+namespace {
+bool contains(const std::vector<FactId>& v, FactId f) {
+  return std::find(v.begin(), v.end(), f) != v.end();
+}
+}  // namespace
+
+std::vector<char> compressionSafeActions(const Task& task) {
+  const std::size_t F = task.facts.size();
+  std::vector<char> neededFalse(F, 0), neededTrue(F, 0), touchedByTimedLiteral(F, 0),
+      lockLike(F, 1);
+  for (auto f : task.goal.negative) neededFalse[f] = 1;
+  for (const auto& tl : task.timedLiterals) touchedByTimedLiteral[tl.fact] = 1;
+  for (const auto& a : task.actions) {
+    for (const auto* c : {&a.atStart, &a.overAll, &a.atEnd}) {
+      for (auto f : c->negative) neededFalse[f] = 1;
+      for (auto f : c->positive) neededTrue[f] = 1;
+    }
+    // Whoever needs f must hold it as a lock: over all and deleted at the end, or taken
+    // at the start.
+    for (auto f : a.overAll.positive)
+      if (!contains(a.endEffects.del, f)) lockLike[f] = 0;
+    for (auto f : a.atStart.positive)
+      if (!contains(a.overAll.positive, f) && !contains(a.startEffects.del, f)) lockLike[f] = 0;
+    for (auto f : a.atEnd.positive)
+      if (!contains(a.overAll.positive, f)) lockLike[f] = 0;
+    if (!a.durative) {
+      for (auto f : a.atStart.positive)
+        if (!contains(a.startEffects.del, f)) lockLike[f] = 0;
+    }
+  }
+  for (auto f : task.goal.positive) lockLike[f] = 0, neededTrue[f] = 1;
+  std::vector<char> safe(task.actions.size(), 0);
+  for (std::size_t i = 0; i < task.actions.size(); ++i) {
+    const auto& a = task.actions[i];
+    if (!a.durative || !a.atEnd.numeric.empty() || !a.endEffects.numeric.empty()) continue;
+    bool ok = true;
+    for (auto f : a.atEnd.positive) ok = ok && contains(a.overAll.positive, f);
+    for (auto f : a.atEnd.negative) ok = ok && contains(a.overAll.negative, f);
+    for (auto f : a.endEffects.add) ok = ok && !neededFalse[f] && !touchedByTimedLiteral[f];
+    for (auto f : a.endEffects.del) {
+      if (contains(a.endEffects.add, f) || (!neededTrue[f] && !touchedByTimedLiteral[f])) continue;
+      ok = ok && lockLike[f] && !touchedByTimedLiteral[f] && contains(a.overAll.positive, f);
+    }
+    safe[i] = ok ? 1 : 0;
+  }
+  return safe;
+}
+
+}  // namespace ontoplan::planner::detail

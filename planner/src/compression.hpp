@@ -1,0 +1,20 @@
+#pragma once
+// Which durative actions the search may end at once after their start (internal to
+// planner/).
+#include <vector>
+
+#include "ontoplan/planner/task.hpp"
+
+namespace ontoplan::planner::detail {
+
+/// Per action, whether it is compression-safe: applying its end right after its start (the
+/// schedule still puts the end a duration later) loses no plan, because no other action can
+/// make use of the time between them. As POPF's analysis (Coles et al.) has it, in our own
+/// terms: the end reads nothing but the action's invariants; it changes no fluent; no
+/// condition anywhere (nor a negative goal) needs a fact it adds to be false; and each fact
+/// it deletes is neither a goal nor touched by a timed literal and is held as a lock — an
+/// invariant of the action itself, and every action that needs it either holds it over all
+/// and deletes it at its end, or takes it at its start (deleting it there).
+std::vector<char> compressionSafeActions(const Task& task);
+
+}  // namespace ontoplan::planner::detail

@@ -1,0 +1,76 @@
+// Which actions the search may end at once after their start (planner/src/compression.hpp),
+// on small domains whose answer follows from the definition by hand.
+#include "../../planner/src/compression.hpp"
+
+#include <gtest/gtest.h>
+
+#include <map>
+
+#include "ontoplan/pddl/parser.hpp"
+#include "ontoplan/planner/grounder.hpp"
+
+using namespace ontoplan;
+
+namespace {
+
+/// Per ground action's text, whether it is compression-safe.
+std::map<std::string, bool> safety(const char* domain, const char* problem) {
+  auto d = pddl::parseDomain(domain);
+  auto p = pddl::parseProblem(problem, d);
+  const auto grounded = planner::ground(d, p);
+  const auto safe = planner::detail::compressionSafeActions(grounded.task);
+  std::map<std::string, bool> out;
+  for (std::size_t i = 0; i < safe.size(); ++i) out[grounded.task.actions[i].text()] = safe[i] != 0;
+  return out;
+}
+
+// A hoist takes a crate (the crate's place and the hoist's freedom taken at the start) and
+// puts it down (its hold on the crate held over all and released at the end): every use of
+// `holding` and `free` holds it as a lock, so both may end at once. A lamp lights the room
+// while a camera, which does not release the light, films: the light's end is not safe (the
+// paper's AUV, lighting a pillar while the other observes it, is this case).
+constexpr const char* kDomain = R"(
+(define (domain locks)
+  (:requirements :durative-actions :negative-preconditions)
+  (:predicates (free) (holding) (placed) (lit) (filmed) (dark-needed) (quiet) (rested))
+  (:durative-action take :parameters () :duration (= ?duration 1)
+    :condition (at start (free))
+    :effect (and (at start (not (free))) (at start (holding))))
+  (:durative-action put :parameters () :duration (= ?duration 1)
+    :condition (over all (holding))
+    :effect (and (at end (not (holding))) (at end (free)) (at end (placed))))
+  (:durative-action light :parameters () :duration (= ?duration 5)
+    :condition ()
+    :effect (and (at start (lit)) (at end (not (lit)))))
+  (:durative-action film :parameters () :duration (= ?duration 2)
+    :condition (over all (lit))
+    :effect (at end (filmed)))
+  (:durative-action wait-end :parameters () :duration (= ?duration 2)
+    :condition (at end (placed))
+    :effect (at end (rested)))
+  (:durative-action hush :parameters () :duration (= ?duration 1)
+    :condition ()
+    :effect (at end (quiet)))
+  (:durative-action noisy :parameters () :duration (= ?duration 2)
+    :condition (at start (not (quiet)))
+    :effect (at end (dark-needed))))
+)";
+constexpr const char* kProblem =
+    "(define (problem p) (:domain locks) (:init (free)) (:goal (and (filmed) (placed))))";
+
+TEST(Compression, ActionsThatReleaseOnlyLocksEndAtOnceAndAnEnvelopeDoesNot) {
+  const auto safe = safety(kDomain, kProblem);
+  EXPECT_TRUE(safe.at("(take)"));  // no end effects at all
+  EXPECT_TRUE(safe.at("(put)"));   // releases `holding`, a lock
+  EXPECT_TRUE(safe.at("(film)"));  // adds only what nobody needs false
+  // `lit` is needed over all by film, which does not release it at its end: another action
+  // can use the time between light's start and end.
+  EXPECT_FALSE(safe.at("(light)"));
+  // An end condition that is not an invariant: it may wait for what others do meanwhile.
+  EXPECT_FALSE(safe.at("(wait-end)"));
+  // Adds `quiet`, which noisy needs false at its start.
+  EXPECT_FALSE(safe.at("(hush)"));
+  EXPECT_TRUE(safe.at("(noisy)"));
+}
+
+}  // namespace
