@@ -47,8 +47,7 @@ std::int64_t HillClimbing::lookahead(std::int64_t from, const std::vector<Helpfu
   return cur == from ? -1 : cur;
 }
 
-std::int64_t HillClimbing::plateauSearch(std::int64_t current, bool helpfulOnly,
-                                         std::size_t limit) {
+std::int64_t HillClimbing::plateauSearch(std::int64_t current) {
   const PlateauOrder order = settings_.order;
   const bool towardGoals = settings_.towardGoals;
   auto& nodes = space_.nodes();
@@ -69,11 +68,12 @@ std::int64_t HillClimbing::plateauSearch(std::int64_t current, bool helpfulOnly,
   std::unordered_multimap<std::uint64_t, std::int64_t> seen;
   const double distance = space_.goalDistance(nodes[current].state);
   const std::size_t evaluatedBefore = space_.stats().evaluated;
+  const std::size_t limit = towardGoals ? kGoalPlateauLimit : settings_.plateauLimit;
   seen.emplace(nodes[current].state.hash(), current);
   while (!queue.empty()) {
     std::int64_t u = std::get<3>(queue.top());
     queue.pop();
-    for (auto& kid : space_.successors(u, helpfulOnly)) {
+    for (auto& kid : space_.successors(u, true)) {
       if (space_.stop()) return kStopped;
       if (limit > 0 && space_.stats().evaluated - evaluatedBefore >= limit) return kGaveUp;
       auto h = kid.state.hash();
@@ -144,8 +144,7 @@ Outcome HillClimbing::step() {
     // (the relaxed plan then needs the way back to what is left behind).
     const double distance = space_.goalDistance(nodes[current].state);
     const auto part = nodes[current].firstGoalPlan;
-    static const bool noLook = std::getenv("NOLOOK") != nullptr;
-    if (std::int64_t la = towardGoals && !noLook ? lookahead(current, part) : -1; la >= 0) {
+    if (std::int64_t la = towardGoals ? lookahead(current, part) : -1; la >= 0) {
       space_.evaluate(la);
       if (usable(la) &&
           (nodes[la].h < nodes[current].h || space_.transition().goalReached(nodes[la].state) ||
@@ -157,7 +156,7 @@ Outcome HillClimbing::step() {
     }
     // Then along the whole relaxed plan, when that lowers the heuristic.
     const auto whole = nodes[current].relaxedPlan;
-    if (std::int64_t la = noLook ? -1 : lookahead(current, whole); la >= 0) {
+    if (std::int64_t la = lookahead(current, whole); la >= 0) {
       space_.evaluate(la);
       if (usable(la) &&
           (nodes[la].h < nodes[current].h || space_.transition().goalReached(nodes[la].state))) {
@@ -176,15 +175,7 @@ Outcome HillClimbing::step() {
     }
     // Toward the goals, a long plateau means that the goal taken first was the wrong one:
     // give up, for the climb on the heuristic alone (which gives up only with a plateauLimit).
-    std::int64_t better =
-        plateauSearch(current, true, towardGoals ? kGoalPlateauLimit : settings_.plateauLimit);
-    if (better == -1 && std::getenv("FULLPL")) {
-      better = plateauSearch(current, false, std::strtoul(std::getenv("FULLPL"), nullptr, 10));
-      if (trace)
-        plannerLog().debug(base::formatted("all-snaps plateau search from h %g: %s",
-                                           nodes[current].h, better >= 0 ? "found" : "none"));
-      if (better == kGaveUp) better = -1;
-    }
+    std::int64_t better = plateauSearch(current);
     if (better == kStopped) return Outcome::Stopped;
     if (better == kGaveUp) {
       if (trace)

@@ -49,7 +49,7 @@ class HillClimbing final : public SearchStrategy {
   /// state): that node, -1 when there is none, kStopped when a stop condition ended the
   /// search, or kGaveUp after kGoalPlateauLimit evaluations toward the goals (plateauLimit
   /// otherwise).
-  std::int64_t plateauSearch(std::int64_t current, bool helpfulOnly, std::size_t limit);
+  std::int64_t plateauSearch(std::int64_t current);
   static constexpr std::int64_t kStopped = -2, kGaveUp = -3;
   /// Applies as much of `plan` (node i's relaxed plan, or its part that reaches the first
   /// goal) as can be applied, in its order (a lookahead as in YAHSP); the last node reached,
