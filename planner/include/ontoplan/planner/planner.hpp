@@ -100,7 +100,8 @@ struct PlanResult {
   double makespan = 0;
   double metric = 0;
   /// The search space was exhausted after the last plan: no better makespan exists (with the
-  /// planner's partial-order schedule).
+  /// planner's partial-order schedule, and with compression-safe actions ended at once where
+  /// PlannerOptions::compressSafeActions).
   bool exhausted = false;
   /// The first plan that failed validation, with why (stats.invalidPlans counts them all):
   /// a planner bug to report; empty when there was none.
