@@ -47,6 +47,21 @@ planner::PlanResult solve(const Files& f, planner::PlannerOptions o = {}) {
   return r;
 }
 
+/// Each problem is solved with the default options and with `other`, both exhaust the search
+/// space, and at the same best makespan.
+void expectTheSameBestMakespan(const std::vector<std::pair<std::string, std::string>>& problems,
+                               const planner::PlannerOptions& other) {
+  for (const auto& [domain, problem] : problems) {
+    const auto f = load(domain, problem);
+    const auto byDefault = solve(f);
+    const auto otherwise = solve(f, other);
+    ASSERT_EQ(byDefault.status, planner::PlanStatus::Solved) << problem << ": " << byDefault.reason;
+    ASSERT_EQ(otherwise.status, planner::PlanStatus::Solved) << problem << ": " << otherwise.reason;
+    EXPECT_TRUE(byDefault.exhausted && otherwise.exhausted) << problem;
+    EXPECT_NEAR(byDefault.makespan, otherwise.makespan, 1e-9) << problem;
+  }
+}
+
 const pddl::PlanStep* find(const pddl::Plan& p, const std::string& action,
                            const std::string& arg0 = "") {
   for (const auto& s : p.steps)
@@ -78,25 +93,16 @@ TEST(Planner, AnEndThatNeedsWhatAnEnclosedActionGivesIsPlanned) {
 // start at the same time gives) and timed windows included: with and without it the search
 // space is exhausted at the same best makespan.
 TEST(Planner, EndingSafeActionsAtOnceFindsTheSameBestMakespan) {
-  for (const auto& [domain, problem] : std::vector<std::pair<std::string, std::string>>{
-           {"match_domain.pddl", "match_problem.pddl"},
-           {"rovers_domain.pddl", "rovers_two.pddl"},
-           {"envelope_domain.pddl", "envelope_problem.pddl"},
-           {"mutual_domain.pddl", "mutual_problem.pddl"},
-           {"kiln_domain.pddl", "kiln_two_firings.pddl"},
-           {"window_domain.pddl", "window_problem.pddl"},
-           {"rc2_domain.pddl", "rc2_problem.pddl"}}) {
-    const auto f = load(domain, problem);
-    const auto compressed = solve(f);
-    planner::PlannerOptions o;
-    o.compressSafeActions = false;
-    const auto every = solve(f, o);
-    ASSERT_EQ(compressed.status, planner::PlanStatus::Solved)
-        << problem << ": " << compressed.reason;
-    ASSERT_EQ(every.status, planner::PlanStatus::Solved) << problem << ": " << every.reason;
-    EXPECT_TRUE(compressed.exhausted && every.exhausted) << problem;
-    EXPECT_NEAR(compressed.makespan, every.makespan, 1e-9) << problem;
-  }
+  planner::PlannerOptions every;
+  every.compressSafeActions = false;
+  expectTheSameBestMakespan({{"match_domain.pddl", "match_problem.pddl"},
+                             {"rovers_domain.pddl", "rovers_two.pddl"},
+                             {"envelope_domain.pddl", "envelope_problem.pddl"},
+                             {"mutual_domain.pddl", "mutual_problem.pddl"},
+                             {"kiln_domain.pddl", "kiln_two_firings.pddl"},
+                             {"window_domain.pddl", "window_problem.pddl"},
+                             {"rc2_domain.pddl", "rc2_problem.pddl"}},
+                            every);
 }
 
 // 40 objects and one action over 6 of them: four billion bindings. Grounding once ran past
@@ -311,19 +317,11 @@ TEST(Planner, RejectsConditionalEffectsByNameWithTheirPosition) {
 // ONTOPLAN_PLANNER_NO_EHC environment switch did): the same problems solved, and where both
 // exhaust the search space (both do on these), the same best makespan.
 TEST(Planner, LazyBestFirstAloneFindsTheSameBestMakespan) {
-  for (const auto& [domain, problem] : std::vector<std::pair<std::string, std::string>>{
-           {"match_domain.pddl", "match_problem.pddl"},
-           {"rovers_domain.pddl", "rovers_two.pddl"}}) {
-    const auto f = load(domain, problem);
-    const auto climbing = solve(f);
-    planner::PlannerOptions o;
-    o.hillClimbing = false;
-    const auto lazy = solve(f, o);
-    ASSERT_EQ(lazy.status, planner::PlanStatus::Solved) << problem << ": " << lazy.reason;
-    ASSERT_EQ(climbing.status, planner::PlanStatus::Solved) << problem;
-    EXPECT_TRUE(lazy.exhausted && climbing.exhausted) << problem;
-    EXPECT_NEAR(lazy.makespan, climbing.makespan, 1e-9) << problem;
-  }
+  planner::PlannerOptions lazy;
+  lazy.hillClimbing = false;
+  expectTheSameBestMakespan(
+      {{"match_domain.pddl", "match_problem.pddl"}, {"rovers_domain.pddl", "rovers_two.pddl"}},
+      lazy);
 }
 
 TEST(Planner, StopsAtTheNodeBudgetAndOnCancellation) {
@@ -535,6 +533,19 @@ std::optional<DomainAndProblem> elevators2011(int n) {
   return ipcInstance("ipc-2011/elevator-temporal-satisficing", n);
 }
 
+/// The first plan is found within `budget` generated nodes, and the validator accepts it.
+void expectAValidFirstPlanWithin(const pddl::Domain& d, const pddl::Problem& p,
+                                 std::size_t budget) {
+  planner::PlannerOptions o;
+  o.firstPlanOnly = true;
+  o.stop.nodeBudget = budget;
+  o.stop.timeLimitSeconds = 300;  // a safety net only: the budget decides
+  auto r = planner::plan(d, p, o);
+  ASSERT_EQ(r.status, planner::PlanStatus::Solved) << r.reason;
+  auto v = pddl::validate(d, p, *r.plan);
+  EXPECT_TRUE(v.valid) << v.error;
+}
+
 // IPC elevators-2011 1 (5,072 ground actions): the climb toward the goals by first achievers
 // gives up; the same climb by cheapest achievers finds the first plan within 8,300 generated
 // nodes. Without it the climb on the heuristic alone took 92,000 (0c3693f), past this budget.
@@ -542,14 +553,7 @@ TEST(PlannerConformance, TheClimbByCheapestAchieversFindsTheFirstElevatorPlanSoo
   const auto loaded = elevators2011(1);
   if (!loaded) GTEST_SKIP() << "no ../shared/benchmarks";
   const auto& [d, p] = *loaded;
-  planner::PlannerOptions o;
-  o.firstPlanOnly = true;
-  o.stop.nodeBudget = 30000;
-  o.stop.timeLimitSeconds = 300;  // a safety net only: the budget decides
-  auto r = planner::plan(d, p, o);
-  ASSERT_EQ(r.status, planner::PlanStatus::Solved) << r.reason;
-  auto v = pddl::validate(d, p, *r.plan);
-  EXPECT_TRUE(v.valid) << v.error;
+  expectAValidFirstPlanWithin(d, p, 30000);
 }
 
 // IPC elevators-2011 2: both climbs toward the goals give up, and the climb on the heuristic
@@ -582,14 +586,7 @@ TEST(PlannerConformance, WhereEveryOtherClimbGivesUpTheClimbByTheFirstFiredFinds
   const auto loaded = ipcInstance("ipc-2002/rovers-time-automatic", 20);
   if (!loaded) GTEST_SKIP() << "no ../shared/benchmarks";
   const auto& [d, p] = *loaded;
-  planner::PlannerOptions o;
-  o.firstPlanOnly = true;
-  o.stop.nodeBudget = 30000;
-  o.stop.timeLimitSeconds = 300;  // a safety net only: the budget decides
-  auto r = planner::plan(d, p, o);
-  ASSERT_EQ(r.status, planner::PlanStatus::Solved) << r.reason;
-  auto v = pddl::validate(d, p, *r.plan);
-  EXPECT_TRUE(v.valid) << v.error;
+  expectAValidFirstPlanWithin(d, p, 30000);
 }
 
 }  // namespace
