@@ -29,10 +29,6 @@ std::vector<char> compressionSafeActions(const Task& task) {
       if (!contains(a.overAll.positive, f) && !contains(a.startEffects.del, f)) lockLike[f] = 0;
     for (auto f : a.atEnd.positive)
       if (!contains(a.overAll.positive, f)) lockLike[f] = 0;
-    if (!a.durative) {
-      for (auto f : a.atStart.positive)
-        if (!contains(a.startEffects.del, f)) lockLike[f] = 0;
-    }
   }
   for (auto f : task.goal.positive) lockLike[f] = 0, neededTrue[f] = 1;
   std::vector<char> safe(task.actions.size(), 0);

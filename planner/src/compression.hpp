@@ -12,9 +12,10 @@ namespace ontoplan::planner::detail {
 /// make use of the time between them. As POPF's analysis (Coles et al.) has it, in our own
 /// terms: the end reads nothing but the action's invariants; it changes no fluent; no
 /// condition anywhere (nor a negative goal) needs a fact it adds to be false; and each fact
-/// it deletes is neither a goal nor touched by a timed literal and is held as a lock — an
-/// invariant of the action itself, and every action that needs it either holds it over all
-/// and deletes it at its end, or takes it at its start (deleting it there).
+/// it deletes (and does not add again) is needed by no condition or goal and touched by no
+/// timed literal, or else is neither a goal nor touched by a timed literal and is held as a
+/// lock — an invariant of the action itself, and every action that needs it either holds it
+/// over all and deletes it at its end, or takes it at its start (deleting it there).
 std::vector<char> compressionSafeActions(const Task& task);
 
 }  // namespace ontoplan::planner::detail

@@ -341,7 +341,7 @@ void TemporalRpg::push(double t, std::uint32_t code) {
 
 void TemporalRpg::fire(std::uint32_t s, double t, const std::vector<double>& values) {
   snapTime_[s] = t;
-  const double cost = cheapest_ ? (snapCost_[s] = snapCost(s)) : 0;
+  const double cost = cheapest() ? (snapCost_[s] = snapCost(s)) : 0;
   if (s % 2 == 1 && isOpen_[s / 2]) {
     --openLeft_;
     estimate_ = std::max(estimate_, std::fmod(t, kEnvelopeDelay));
@@ -371,9 +371,9 @@ void TemporalRpg::fire(std::uint32_t s, double t, const std::vector<double>& val
     if (t + eps_ < factTime_[f]) {
       factTime_[f] = t + eps_;
       factAchiever_[f] = s;
-      if (cheapest_) factCost_[f] = cost;
+      if (cheapest()) factCost_[f] = cost;
       push(t + eps_, f);
-    } else if (cheapest_) {
+    } else if (cheapest()) {
       if (factAchiever_[f] >= 0 && cost < factCost_[f]) {
         factAchiever_[f] = s;
         factCost_[f] = cost;
@@ -456,10 +456,10 @@ bool TemporalRpg::reachesNothing(std::uint32_t a, double t) const {
   const std::uint32_t e = 2 * a + 1;
   if (!plainEnd_[a] || pending_[e] != 1) return false;
   // Its cost is known already: its conditions are reached, and its start has fired.
-  const double cost = cheapest_ ? snapCost(e) : 0;
+  const double cost = cheapest() ? snapCost(e) : 0;
   for (std::uint32_t i = addBegin_[e], n = addBegin_[e + 1]; i < n; ++i) {
     const auto f = addList_[i];
-    if (t + eps_ < factTime_[f] || (cheapest_ && cost < factCost_[f])) return false;
+    if (t + eps_ < factTime_[f] || (cheapest() && cost < factCost_[f])) return false;
   }
   return true;
 }
@@ -548,7 +548,6 @@ RpgResult TemporalRpg::evaluate(const State& state, const std::vector<double>& f
                                 unsigned goalRank, AchieverChoice achievers) {
   refined_ = true;
   achieverChoice_ = achievers;
-  cheapest_ = achievers == AchieverChoice::Cheapest;
   RpgResult r = pass(state, factTimes, openStarts, firstGoalFirst, goalRank);
   // The enclosures refused (incompatible_) are guidance, not proof: where they leave the goals
   // unreachable, the plain relaxation decides (a dead end only if it is one there too).
@@ -588,7 +587,7 @@ RpgResult TemporalRpg::pass(const State& state, const std::vector<double>& factT
   }
   factTime_.assign(F, kInfinity);
   factAchiever_.assign(F, -1);
-  if (cheapest_) {
+  if (cheapest()) {
     factCost_.assign(F, kInfinity);
     snapCost_.assign(S, kInfinity);
   }
@@ -613,7 +612,7 @@ RpgResult TemporalRpg::pass(const State& state, const std::vector<double>& factT
   pending_ = w.initialPending;
   for (FactId f = 0; f < F; ++f)
     if (state.facts.test(f)) {
-      if (cheapest_) factCost_[f] = 0;
+      if (cheapest()) factCost_[f] = 0;
       factTime_[f] = factTimes[f];
       push(factTimes[f], f);
     }
@@ -621,7 +620,7 @@ RpgResult TemporalRpg::pass(const State& state, const std::vector<double>& factT
   for (std::size_t i = state.timedLiteralsDone; i < task_.timedLiterals.size(); ++i) {
     const auto& tl = task_.timedLiterals[i];
     if (tl.add && tl.time < factTime_[tl.fact]) {
-      if (cheapest_) factCost_[tl.fact] = 0;
+      if (cheapest()) factCost_[tl.fact] = 0;
       factTime_[tl.fact] = tl.time;
       push(tl.time, tl.fact);
     }

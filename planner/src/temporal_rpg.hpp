@@ -98,7 +98,7 @@ class TemporalRpg {
   bool heldByIncompatible(FactId p, std::uint32_t s, const State& state) const;
   void push(double t, std::uint32_t code);
   /// Whether the end of action a, due at t and waiting for nothing else, would add no fact
-  /// sooner (or, cheapest_, at a lower cost) than it is already reached, and do nothing else
+  /// sooner (or, cheapest(), at a lower cost) than it is already reached, and do nothing else
   /// when it fires (no numeric effect, no watched fact): its event can be left out of the queue.
   bool reachesNothing(std::uint32_t a, double t) const;
   /// How hard snap s was to reach, as FF measures it: the sum of the times the graph reached
@@ -188,18 +188,17 @@ class TemporalRpg {
   bool blocked_ = false;  // and a start waited for an achiever it could run inside
   std::vector<double> factTime_, conditionTime_, snapTime_, hi_, lo_;
   std::vector<std::int64_t> factAchiever_;
-  /// With cheapest_, a fact's achiever is replaced by any later one of lower cost. The first
-  /// to reach a fact can be a long way round: on IPC elevators-2011 5, when a lift left a
-  /// passenger's floor, the passenger's earliest way on ran through two other lifts and the
-  /// count rose from 48 to 61; the climbs were lost on plateaus of such jumps (4 of 20 solved
-  /// in 60 s). Counted so, the relaxed plan leads to the fewest steps and not to the earliest
-  /// end: searching by it alone, the best plans in 10 s on the AUV set were 16% longer
-  /// (geometric mean), so it serves to find a first plan where the climb by the earliest
-  /// achievers gives up (SearchPipeline::climbBoth).
-  bool cheapest_ = false;
-  /// Without it, a fact reached as early by two snaps keeps the one of lower difficulty
-  /// unless this is FirstFired.
+  /// This evaluation's choice. With Cheapest, a fact's achiever is replaced by any later one
+  /// of lower cost. The first to reach a fact can be a long way round: on IPC elevators-2011
+  /// 5, when a lift left a passenger's floor, the passenger's earliest way on ran through two
+  /// other lifts and the count rose from 48 to 61; the climbs were lost on plateaus of such
+  /// jumps (4 of 20 solved in 60 s). Counted so, the relaxed plan leads to the fewest steps and
+  /// not to the earliest end: searching by it alone, the best plans in 10 s on the AUV set were
+  /// 16% longer (geometric mean), so it serves to find a first plan where the climb by the
+  /// earliest achievers gives up (SearchPipeline::climbBoth). Otherwise a fact reached as
+  /// early by two snaps keeps the one of lower difficulty, unless this is FirstFired.
   AchieverChoice achieverChoice_ = AchieverChoice::Earliest;
+  bool cheapest() const { return achieverChoice_ == AchieverChoice::Cheapest; }
   std::vector<double> factCost_, snapCost_;
   /// Per fluent, the snaps that changed it in the relaxed graph and by how much.
   std::vector<std::vector<std::pair<std::uint32_t, double>>> fluentContributors_;
