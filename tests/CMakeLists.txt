@@ -85,6 +85,7 @@ add_executable(planner_tests
   planner/hill_climbing_test.cpp
   planner/completeness_test.cpp
   planner/compression_test.cpp
+  planner/snap_transition_test.cpp
 )
 target_link_libraries(planner_tests PRIVATE ontoplan::planner ontoplan::pddl ontoplan::kb ontoplan::oracle
   GTest::gtest_main)

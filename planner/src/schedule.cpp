@@ -49,18 +49,18 @@ bool Scheduler::precedesEndOf(const Step& s, std::uint32_t action) const {
   auto in = [](const std::vector<std::uint32_t>& sorted, std::uint32_t x) {
     return std::binary_search(sorted.begin(), sorted.end(), x);
   };
-  for (auto f : s.changes)
+  for (auto f : s.changes())
     if (in(e.reads, f) || in(e.effects, f)) return true;
-  for (auto f : s.reads)
+  for (auto f : s.reads())
     if (in(e.effects, f)) return true;
-  for (auto f : s.touches)
+  for (auto f : s.touches())
     if (in(e.reads, f)) return true;
   // Increases and decreases commute with each other; anything else on a fluent does not.
-  for (auto f : s.additiveWrites)
+  for (auto f : s.additiveWrites())
     if (in(e.fluentReads, f) || in(e.fluentWrites, f)) return true;
-  for (auto f : s.otherWrites)
+  for (auto f : s.otherWrites())
     if (in(e.fluentReads, f) || in(e.fluentWrites, f) || in(e.additiveWrites, f)) return true;
-  for (auto f : s.fluentReads)
+  for (auto f : s.fluentReads())
     if (in(e.fluentWrites, f) || in(e.additiveWrites, f)) return true;
   return false;
 }
@@ -83,11 +83,11 @@ bool Scheduler::mustEndBefore(std::uint32_t a, std::uint32_t o) const {
 void Scheduler::orderAfterDependencies(const std::deque<Node>& nodes, std::int64_t parent,
                                        Step& s) const {
   // Facts whose last change s must follow; changes of s must also follow the reads since.
-  std::vector<FactId> facts = s.reads;
-  facts.insert(facts.end(), s.changes.begin(), s.changes.end());
+  std::vector<FactId> facts = s.reads();
+  facts.insert(facts.end(), s.changes().begin(), s.changes().end());
   std::vector<char> factDone(facts.size(), 0);
-  std::vector<FluentId> fluents = s.fluentReads;
-  for (auto* w : {&s.additiveWrites, &s.otherWrites})
+  std::vector<FluentId> fluents = s.fluentReads();
+  for (auto* w : {&s.additiveWrites(), &s.otherWrites()})
     for (auto f : *w)
       if (!contains(fluents, f)) fluents.push_back(f);
   std::vector<char> fluentDone(fluents.size(), 0);
@@ -104,7 +104,7 @@ void Scheduler::orderAfterDependencies(const std::deque<Node>& nodes, std::int64
     s.after.emplace_back(depth, gap);
   };
   auto plainRead = [](const Step& x, FactId f) {
-    return contains(x.reads, f) && !contains(x.invariantReads, f);
+    return contains(x.reads(), f) && !contains(x.invariantReads(), f);
   };
   // Whether f is a condition of the snap x (its own or its action's invariant), not only the
   // fact an effect of it leaves as it was.
@@ -130,27 +130,27 @@ void Scheduler::orderAfterDependencies(const std::deque<Node>& nodes, std::int64
       selfOrdered = true;
       --open;
     }
-    for (auto f : j.changes)
+    for (auto f : j.changes())
       for (std::size_t i = 0; i < facts.size(); ++i)
         if (!factDone[i] && facts[i] == f) {
           // An effect of s that changes nothing after j's change of f is j's effect again
           // (both add f, or both delete it): PDDL2.1 lets the two happen together, unless one
           // of them also has f as a condition (j's reads no longer list what j changed).
           const bool sameEffect =
-              contains(s.touches, f) && !isCondition(s, f) && !isCondition(j, f);
-          edge(depth, contains(s.invariantReads, f) || sameEffect ? 0.0 : eps_);
+              contains(s.touches(), f) && !isCondition(s, f) && !isCondition(j, f);
+          edge(depth, contains(s.invariantReads(), f) || sameEffect ? 0.0 : eps_);
           factDone[i] = 1;
           --open;
         }
     // Since the last change of f: a change of f follows every read of it (at once where the
     // read was an invariant's), and an effect on f that changes nothing (a touch) is kept
     // apart from every other condition or touch on f, either way.
-    for (auto f : j.reads) {
+    for (auto f : j.reads()) {
       double gap = -1;
-      if (contains(s.changes, f))
-        gap = contains(j.invariantReads, f) ? 0.0 : eps_;
-      else if ((contains(s.touches, f) && plainRead(j, f)) ||
-               (contains(j.touches, f) && plainRead(s, f)))
+      if (contains(s.changes(), f))
+        gap = contains(j.invariantReads(), f) ? 0.0 : eps_;
+      else if ((contains(s.touches(), f) && plainRead(j, f)) ||
+               (contains(j.touches(), f) && plainRead(s, f)))
         gap = eps_;
       if (gap < 0) continue;  // reads alone, or a touch beside an invariant: no interference
       for (std::size_t i = 0; i < facts.size(); ++i)
@@ -159,17 +159,17 @@ void Scheduler::orderAfterDependencies(const std::deque<Node>& nodes, std::int64
     for (std::size_t i = 0; i < fluents.size(); ++i) {
       if (fluentDone[i]) continue;
       FluentId f = fluents[i];
-      bool sReads = contains(s.fluentReads, f);
-      bool sAdds = contains(s.additiveWrites, f);
-      bool sSets = contains(s.otherWrites, f);
-      if (contains(j.otherWrites, f)) {
+      bool sReads = contains(s.fluentReads(), f);
+      bool sAdds = contains(s.additiveWrites(), f);
+      bool sSets = contains(s.otherWrites(), f);
+      if (contains(j.otherWrites(), f)) {
         edge(depth, eps_);
         fluentDone[i] = 1;
         --open;
         continue;
       }
-      if (contains(j.additiveWrites, f) && (sReads || sSets)) edge(depth, eps_);
-      if (contains(j.fluentReads, f) && (sAdds || sSets)) edge(depth, eps_);
+      if (contains(j.additiveWrites(), f) && (sReads || sSets)) edge(depth, eps_);
+      if (contains(j.fluentReads(), f) && (sAdds || sSets)) edge(depth, eps_);
     }
   }
 }

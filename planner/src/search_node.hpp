@@ -70,13 +70,11 @@ inline State initialState(const Task& task) {
 /// timed initial literal.
 enum class StepKind : std::uint8_t { Start, End, Instant, TimedLiteral };
 
-/// One step of a plan, with what later steps must be ordered after.
-struct Step {
-  StepKind kind = StepKind::Instant;
-  std::uint32_t action = 0;                         // or the timed literal's index
-  std::uint32_t startStep = 0;                      // End: the depth of its start
-  double minDuration = 0, maxDuration = kInfinity;  // End
-  /// Facts whose value this step reads (conditions, invariants, effects that change nothing)
+/// What a step reads and changes, which orders it against other steps. It depends only on
+/// the snap and on which of its effects change the state, so the steps of one snap share a
+/// few footprints (interned by SnapTransition) instead of each node holding its own lists.
+struct Footprint {
+  /// Facts whose value the step reads (conditions, invariants, effects that change nothing)
   /// and facts whose value it changes.
   std::vector<FactId> reads, changes;
   /// Of `reads`, the facts of effects that change nothing (an add of a true fact): they need
@@ -90,11 +88,34 @@ struct Step {
   std::vector<FactId> invariantReads;
   /// Fluents it reads; fluents it updates, additively (increase/decrease) or not.
   std::vector<FluentId> fluentReads, additiveWrites, otherWrites;
+  bool operator==(const Footprint&) const = default;
+  std::uint64_t hash() const;
+};
+
+/// One step of a plan, with what later steps must be ordered after.
+struct Step {
+  StepKind kind = StepKind::Instant;
+  std::uint32_t action = 0;                         // or the timed literal's index
+  std::uint32_t startStep = 0;                      // End: the depth of its start
+  double minDuration = 0, maxDuration = kInfinity;  // End
+  /// Shared with the other steps of the same footprint; none (empty) at the root.
+  std::shared_ptr<const Footprint> footprint;
+  const Footprint& uses() const { return footprint ? *footprint : kNoFootprint; }
+  const std::vector<FactId>& reads() const { return uses().reads; }
+  const std::vector<FactId>& changes() const { return uses().changes; }
+  const std::vector<FactId>& touches() const { return uses().touches; }
+  const std::vector<FactId>& invariantReads() const { return uses().invariantReads; }
+  const std::vector<FluentId>& fluentReads() const { return uses().fluentReads; }
+  const std::vector<FluentId>& additiveWrites() const { return uses().additiveWrites; }
+  const std::vector<FluentId>& otherWrites() const { return uses().otherWrites; }
   /// Ordering: this step at least `gap` after step `from` (depth).
   std::vector<std::pair<std::uint32_t, double>> after;
   /// This step must precede the (future) end of an action open when it happened, so that
   /// action's start is at least `weight` after it: (start depth, separation - max duration).
   std::vector<std::pair<std::uint32_t, double>> beforeEndOf;
+
+ private:
+  static const Footprint kNoFootprint;
 };
 
 /// A snap the relaxed plan starts from a state: worth trying first.

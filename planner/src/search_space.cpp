@@ -125,7 +125,7 @@ void SearchSpace::timesOf(std::int64_t i, std::vector<double>& out) const {
 std::size_t SearchSpace::nodeBytes(const Node& n) {
   return sizeof(Node) + n.state.facts.words.size() * 8 + n.state.values.size() * 8 +
          n.state.open.size() * sizeof(OpenAction) + n.timeChanges.size() * 16 +
-         (n.step.reads.size() + n.step.changes.size() + n.step.after.size() * 2) * 4 + 64;
+         (n.step.after.size() + n.step.beforeEndOf.size()) * 16 + 64;
 }
 
 void SearchSpace::keepOnlyTheRoot() {
@@ -165,7 +165,7 @@ void SearchSpace::evaluate(std::int64_t i) {
   ++stamp_;
   for (std::int64_t k = i; k >= 0 && nodes_[k].depth > 0; k = nodes_[k].parent) {
     const Node& a = nodes_[k];
-    for (auto f : a.step.changes) {
+    for (auto f : a.step.changes()) {
       if (factStamp_[f] == stamp_) continue;
       factStamp_[f] = stamp_;
       factTimes_[f] = times[a.depth - 1] + options_.separation;
@@ -357,21 +357,21 @@ SearchSpace::Frontier SearchSpace::frontierOf(std::int64_t parent, const Step& l
   // Newest first: the first change met is the last one; reads count until it.
   std::vector<char> changed(task_.facts.size(), 0), written(task_.fluents.size(), 0);
   auto visit = [&](const Step& s, double t) {
-    for (auto x : s.changes)
+    for (auto x : s.changes())
       if (!changed[x]) {
         changed[x] = 1;
         f.factChange[x] = t;
       }
-    for (auto x : s.reads)
+    for (auto x : s.reads())
       if (!changed[x]) f.factRead[x] = std::max(f.factRead[x], t);
-    for (auto x : s.otherWrites)
+    for (auto x : s.otherWrites())
       if (!written[x]) {
         written[x] = 1;
         f.fluentWrite[x] = t;
       }
-    for (auto x : s.additiveWrites)
+    for (auto x : s.additiveWrites())
       if (!written[x]) f.fluentWrite[x] = std::max(f.fluentWrite[x], t);
-    for (auto x : s.fluentReads)
+    for (auto x : s.fluentReads())
       if (!written[x]) f.fluentRead[x] = std::max(f.fluentRead[x], t);
     if (s.kind == StepKind::End) f.actionEnd[s.action] = std::max(f.actionEnd[s.action], t);
   };

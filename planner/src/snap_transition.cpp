@@ -15,6 +15,19 @@ void addUnique(std::vector<T>& v, T x) {
 
 }  // namespace
 
+const Footprint Step::kNoFootprint{};
+
+std::uint64_t Footprint::hash() const {
+  std::uint64_t h = 1469598103934665603ull;
+  auto mix = [&](std::uint64_t x) { h ^= x + 0x9e3779b97f4a7c15ull + (h << 6) + (h >> 2); };
+  for (const auto* v :
+       {&reads, &changes, &touches, &invariantReads, &fluentReads, &additiveWrites, &otherWrites}) {
+    mix(v->size());
+    for (auto x : *v) mix(x);
+  }
+  return h;
+}
+
 SnapTransition::SnapTransition(const Task& task) : task_(task) {
   startAdders_.resize(task.facts.size());
   startDeleters_.resize(task.facts.size());
@@ -135,38 +148,38 @@ bool SnapTransition::goalReached(const State& s) const {
          holds(task_.goal, s);
 }
 
-void SnapTransition::noteReads(const ConditionSet& c, Step& step) const {
-  for (auto f : c.positive) addUnique(step.reads, f);
-  for (auto f : c.negative) addUnique(step.reads, f);
+void SnapTransition::noteReads(const ConditionSet& c, Footprint& fp) const {
+  for (auto f : c.positive) addUnique(fp.reads, f);
+  for (auto f : c.negative) addUnique(fp.reads, f);
   for (auto i : c.numeric) {
-    for (auto f : task_.numConditions[i].lhs.fluents()) addUnique(step.fluentReads, f);
-    for (auto f : task_.numConditions[i].rhs.fluents()) addUnique(step.fluentReads, f);
+    for (auto f : task_.numConditions[i].lhs.fluents()) addUnique(fp.fluentReads, f);
+    for (auto f : task_.numConditions[i].rhs.fluents()) addUnique(fp.fluentReads, f);
   }
 }
 
-void SnapTransition::applyEffects(const EffectSet& e, const State& before, State& after, Step& step,
-                                  double duration) const {
+void SnapTransition::applyEffects(const EffectSet& e, const State& before, State& after,
+                                  Footprint& fp, double duration) const {
   for (auto f : e.del) {
     if (after.facts.test(f)) {
       after.facts.reset(f);
-      addUnique(step.changes, f);
+      addUnique(fp.changes, f);
     } else {
-      addUnique(step.reads, f);
-      addUnique(step.touches, f);
+      addUnique(fp.reads, f);
+      addUnique(fp.touches, f);
     }
   }
   for (auto f : e.add) {
     if (!after.facts.test(f)) {
       after.facts.set(f);
-      addUnique(step.changes, f);
+      addUnique(fp.changes, f);
     } else {
-      addUnique(step.reads, f);
-      addUnique(step.touches, f);
+      addUnique(fp.reads, f);
+      addUnique(fp.touches, f);
     }
   }
   for (const auto& n : e.numeric) {
     double v = evaluate(n.value, before.values, duration);
-    for (auto f : n.value.fluents()) addUnique(step.fluentReads, f);
+    for (auto f : n.value.fluents()) addUnique(fp.fluentReads, f);
     double& x = after.values[n.fluent];
     switch (n.kind) {
       case pddl::Effect::Kind::Assign:
@@ -187,26 +200,26 @@ void SnapTransition::applyEffects(const EffectSet& e, const State& before, State
       default:
         break;
     }
-    addUnique(n.isAdditive() ? step.additiveWrites : step.otherWrites, n.fluent);
+    addUnique(n.isAdditive() ? fp.additiveWrites : fp.otherWrites, n.fluent);
   }
   // A fact both read and changed is changed.
   auto changed = [&](FactId f) {
-    return std::find(step.changes.begin(), step.changes.end(), f) != step.changes.end();
+    return std::find(fp.changes.begin(), fp.changes.end(), f) != fp.changes.end();
   };
-  std::erase_if(step.reads, changed);
-  std::erase_if(step.touches, changed);
+  std::erase_if(fp.reads, changed);
+  std::erase_if(fp.touches, changed);
 }
 
 void SnapTransition::noteInvariantReads(const ConditionSet& snapConditions,
-                                        const ConditionSet& overAll, Step& step) const {
+                                        const ConditionSet& overAll, Footprint& fp) const {
   auto in = [](const std::vector<FactId>& v, FactId f) {
     return std::find(v.begin(), v.end(), f) != v.end();
   };
   for (const auto* list : {&overAll.positive, &overAll.negative})
     for (auto f : *list)
-      if (in(step.reads, f) && !in(step.touches, f) && !in(snapConditions.positive, f) &&
+      if (in(fp.reads, f) && !in(fp.touches, f) && !in(snapConditions.positive, f) &&
           !in(snapConditions.negative, f))
-        addUnique(step.invariantReads, f);
+        addUnique(fp.invariantReads, f);
 }
 
 bool SnapTransition::apply(const State& state, StepKind kind, std::uint32_t id, std::uint32_t depth,
@@ -214,6 +227,10 @@ bool SnapTransition::apply(const State& state, StepKind kind, std::uint32_t id, 
   step = Step{};
   step.kind = kind;
   out = state;
+  Footprint& fp = scratch_;
+  for (auto* v : {&fp.reads, &fp.changes, &fp.touches, &fp.invariantReads, &fp.fluentReads,
+                  &fp.additiveWrites, &fp.otherWrites})
+    v->clear();
   switch (kind) {
     case StepKind::Start: {
       const auto& a = task_.actions[id];
@@ -224,7 +241,7 @@ bool SnapTransition::apply(const State& state, StepKind kind, std::uint32_t id, 
       for (const auto& [op, bound] : a.duration) {
         double v = evaluate(bound, state.values);
         if (std::isnan(v)) return false;
-        for (auto f : bound.fluents()) addUnique(step.fluentReads, f);
+        for (auto f : bound.fluents()) addUnique(fp.fluentReads, f);
         if (op == pddl::Comparison::Equal || op == pddl::Comparison::GreaterEqual ||
             op == pddl::Comparison::Greater)
           lb = std::max(lb, v);
@@ -235,10 +252,10 @@ bool SnapTransition::apply(const State& state, StepKind kind, std::uint32_t id, 
       if (lb > ub + tolerance::kRounding || ub <= 0)
         return false;  // a durative action lasts a positive time
       step.action = id;
-      noteReads(a.atStart, step);
-      noteReads(a.overAll, step);
-      applyEffects(a.startEffects, state, out, step, lb);
-      noteInvariantReads(a.atStart, a.overAll, step);
+      noteReads(a.atStart, fp);
+      noteReads(a.overAll, fp);
+      applyEffects(a.startEffects, state, out, fp, lb);
+      noteInvariantReads(a.atStart, a.overAll, fp);
       const bool pending = !holds(a.overAll, out);
       if (pending && !givenAtOnce(id, state, out)) return false;
       out.open.push_back({id, depth, lb, ub, pending});
@@ -253,11 +270,11 @@ bool SnapTransition::apply(const State& state, StepKind kind, std::uint32_t id, 
       step.startStep = o.startStep;
       step.minDuration = o.minDuration;
       step.maxDuration = o.maxDuration;
-      noteReads(a.atEnd, step);
-      noteReads(a.overAll, step);
+      noteReads(a.atEnd, fp);
+      noteReads(a.overAll, fp);
       out.open.erase(out.open.begin() + id);
-      applyEffects(a.endEffects, state, out, step, o.minDuration);
-      noteInvariantReads(a.atEnd, a.overAll, step);
+      applyEffects(a.endEffects, state, out, fp, o.minDuration);
+      noteInvariantReads(a.atEnd, a.overAll, fp);
       break;
     }
     case StepKind::Instant: {
@@ -265,8 +282,8 @@ bool SnapTransition::apply(const State& state, StepKind kind, std::uint32_t id, 
       const auto& a = task_.actions[id];
       if (!holds(a.atStart, state)) return false;
       step.action = id;
-      noteReads(a.atStart, step);
-      applyEffects(a.startEffects, state, out, step, 0);
+      noteReads(a.atStart, fp);
+      applyEffects(a.startEffects, state, out, fp, 0);
       break;
     }
     case StepKind::TimedLiteral: {
@@ -275,7 +292,7 @@ bool SnapTransition::apply(const State& state, StepKind kind, std::uint32_t id, 
       step.action = id;
       EffectSet e;
       (tl.add ? e.add : e.del).push_back(tl.fact);
-      applyEffects(e, state, out, step, 0);
+      applyEffects(e, state, out, fp, 0);
       out.timedLiteralsDone = id + 1;
       break;
     }
@@ -293,7 +310,15 @@ bool SnapTransition::apply(const State& state, StepKind kind, std::uint32_t id, 
   out.groupAnchor = !anyPending                     ? kNoGroup
                     : state.groupAnchor != kNoGroup ? state.groupAnchor
                                                     : depth;
+  step.footprint = intern(fp);
   return true;
+}
+
+std::shared_ptr<const Footprint> SnapTransition::intern(const Footprint& f) const {
+  auto& same = footprints_[f.hash()];
+  for (const auto& known : same)
+    if (*known == f) return known;
+  return same.emplace_back(std::make_shared<const Footprint>(f));
 }
 
 }  // namespace ontoplan::planner::detail

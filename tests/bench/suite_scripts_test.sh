@@ -93,7 +93,9 @@ python3 "$bench/same_search.py" --base "$ontoplan" --new "$ontoplan" --selection
 check "same_search: a binary against itself, exit 0" 0 "$?"
 check "same_search: a binary against itself, every output identical" \
   "total: 2 of 2 outputs identical" \
-  "$(sed -n 's/^total: base [0-9.]* s, new [0-9.]* s ([0-9.]*x); /total: /p' same.log)"
+  "$(sed -n 's/^total: base [0-9.]* s, new [0-9.]* s ([0-9.]*x); peak memory summed base [0-9]* MB, new [0-9]* MB ([0-9.]*x); /total: /p' same.log)"
+check "same_search: each run's peak memory, in MB, on every problem line" 2 \
+  "$(grep -cE ' [0-9]+ +[1-9][0-9]*  yes$' same.log)"
 cat > changed <<CHANGED
 #!/usr/bin/env bash
 "$ontoplan" "\$@" | sed 's/^\([0-9.]*: (\)/\1x/'
