@@ -11,6 +11,12 @@ namespace ontoplan::planner::detail {
 
 constexpr double kInfinity = std::numeric_limits<double>::infinity();
 
+/// A 64-bit hash built up from words, as State::hash and Footprint::hash build theirs.
+struct HashMix {
+  std::uint64_t h = 1469598103934665603ull;
+  void add(std::uint64_t x) { h ^= x + 0x9e3779b97f4a7c15ull + (h << 6) + (h >> 2); }
+};
+
 /// A set of facts as bits.
 struct FactSet {
   std::vector<std::uint64_t> words;

@@ -13,20 +13,19 @@
 namespace ontoplan::planner::detail {
 
 std::uint64_t State::hash() const {
-  std::uint64_t h = 1469598103934665603ull;
-  auto mix = [&](std::uint64_t x) { h ^= x + 0x9e3779b97f4a7c15ull + (h << 6) + (h >> 2); };
-  for (auto w : facts.words) mix(w);
+  HashMix h;
+  for (auto w : facts.words) h.add(w);
   for (double v : values) {
     std::uint64_t bits;
     std::memcpy(&bits, &v, sizeof bits);
-    mix(bits);
+    h.add(bits);
   }
   std::vector<std::uint32_t> ids;
   for (const auto& o : open) ids.push_back(o.action);
   std::sort(ids.begin(), ids.end());
-  for (auto a : ids) mix(a + 1);
-  mix(timedLiteralsDone);
-  return h;
+  for (auto a : ids) h.add(a + 1);
+  h.add(timedLiteralsDone);
+  return h.h;
 }
 
 bool State::timeIndependent(std::size_t timedLiterals) const {

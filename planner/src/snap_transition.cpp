@@ -18,14 +18,13 @@ void addUnique(std::vector<T>& v, T x) {
 const Footprint Step::kNoFootprint{};
 
 std::uint64_t Footprint::hash() const {
-  std::uint64_t h = 1469598103934665603ull;
-  auto mix = [&](std::uint64_t x) { h ^= x + 0x9e3779b97f4a7c15ull + (h << 6) + (h >> 2); };
+  HashMix h;
   for (const auto* v :
        {&reads, &changes, &touches, &invariantReads, &fluentReads, &additiveWrites, &otherWrites}) {
-    mix(v->size());
-    for (auto x : *v) mix(x);
+    h.add(v->size());
+    for (auto x : *v) h.add(x);
   }
-  return h;
+  return h.h;
 }
 
 SnapTransition::SnapTransition(const Task& task) : task_(task) {

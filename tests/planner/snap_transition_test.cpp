@@ -104,7 +104,7 @@ TEST_F(SnapTransitionTest, StepsOfOneSnapThatChangeTheSameFactsShareOneFootprint
   const detail::State init = detail::initialState(task());
   const auto press = action("(press a)");
   detail::State s1, s2, s3;
-  detail::Step first, again, lamp;
+  detail::Step first, again, touching;
   ASSERT_TRUE(transition.apply(init, detail::StepKind::Start, press, 0, s1, first));
   // The same snap in the same kind of state (a not pressed; here after b's unpress).
   detail::State unpressed;
@@ -117,9 +117,9 @@ TEST_F(SnapTransitionTest, StepsOfOneSnapThatChangeTheSameFactsShareOneFootprint
   // one is left as it was.
   detail::State pressed = init;
   pressed.facts.set(fact("pressed a"));
-  ASSERT_TRUE(transition.apply(pressed, detail::StepKind::Start, press, 0, s3, lamp));
-  EXPECT_NE(first.footprint.get(), lamp.footprint.get());
-  EXPECT_TRUE(has(lamp.touches(), fact("pressed a")));
+  ASSERT_TRUE(transition.apply(pressed, detail::StepKind::Start, press, 0, s3, touching));
+  EXPECT_NE(first.footprint.get(), touching.footprint.get());
+  EXPECT_TRUE(has(touching.touches(), fact("pressed a")));
   EXPECT_TRUE(has(first.changes(), fact("pressed a")));
   EXPECT_TRUE(first.touches().empty());
   // A step never made (the root's) reads and changes nothing.
