@@ -8,6 +8,8 @@ add_library(ontoplan_planner
   src/snap_transition.cpp
   src/schedule.cpp
   src/mutex_groups.cpp
+  src/fact_mutexes.cpp
+  src/goal_order.cpp
   src/temporal_rpg.cpp
   src/relaxed_numeric.cpp
   src/compression.cpp

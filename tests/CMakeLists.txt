@@ -86,6 +86,7 @@ add_executable(planner_tests
   planner/completeness_test.cpp
   planner/compression_test.cpp
   planner/snap_transition_test.cpp
+  planner/goal_order_test.cpp
 )
 target_link_libraries(planner_tests PRIVATE ontoplan::planner ontoplan::pddl ontoplan::kb ontoplan::oracle
   GTest::gtest_main)

@@ -120,6 +120,8 @@ void addPlanCommand(CLI::App& app) {
     if (s.firstPlanSeconds >= 0)
       std::cerr << ", first plan at " << pddl::formatNumber(s.firstPlanSeconds) << " s";
     if (s.redundantSteps > 0) std::cerr << ", " << s.redundantSteps << " redundant steps removed";
+    if (s.goalOrderDeadEnds > 0)
+      std::cerr << ", " << s.goalOrderDeadEnds << " dead ends by goal order";
     std::cerr << '\n';
     if (s.invalidPlans > 0)
       std::cerr << "ontoplan: PLANNER BUG: " << s.invalidPlans

@@ -92,11 +92,17 @@ Outcome SearchPipeline::climbAlone(HillClimbing::PlateauOrder order, AchieverCho
 PlanResult SearchPipeline::run() {
   using Order = HillClimbing::PlateauOrder;
   space_.begin();
-  if (std::isinf(space_.nodes()[0].h))
+  if (std::isinf(space_.nodes()[0].h)) {
+    if (space_.goalOrderRulesOut(0))
+      return finish(PlanStatus::Unsolvable,
+                    "the goals that no action deletes cannot all be reached: in whichever "
+                    "order they become true, one of them needs a condition that a goal "
+                    "reached before it rules out for ever");
     return finish(PlanStatus::Unsolvable,
                   "the goals cannot be reached even in the relaxed planning graph (deletes "
                   "ignored, except that an action whose start consumes a condition nothing "
                   "restores runs once)");
+  }
   const bool improve = !options_.firstPlanOnly;
   Outcome o = options_.hillClimbing ? climbBoth(Order::Newest) : Outcome::Exhausted;
   if (o == Outcome::Stopped) return stopped();

@@ -82,6 +82,11 @@ SearchSpace::SearchSpace(const Task& task, const PlannerOptions& options,
   }
   compress_ = options.compressSafeActions;
   compressible_.resize(task.actions.size(), 0);
+  goalOrder_ = GoalOrderDeadEnds(task, compressible_);
+  if (plannerLog().enabled(base::LogLevel::Debug))
+    plannerLog().debug(base::formatted("goal order: %zu goals nothing deletes, %s",
+                                       goalOrder_.goals().size(),
+                                       goalOrder_.active() ? "checked" : "nothing to check"));
   factTimes_.assign(task.facts.size(), 0);
   factStamp_.assign(task.facts.size(), 0);
   for (auto c : task.goal.numeric)
@@ -159,6 +164,15 @@ std::int64_t SearchSpace::storeOne(Node&& n, const std::vector<double>& parentTi
 void SearchSpace::evaluate(std::int64_t i) {
   Node& n = nodes_[i];
   ++stats_.evaluated;
+  if (goalOrder_.active() && goalOrder_.provesDeadEnd(n.state, compress_)) {
+    ++stats_.goalOrderDeadEnds;
+    n.h = kInfinity;
+    n.estimate = kInfinity;
+    n.helpful.clear();
+    n.relaxedPlan.clear();
+    n.firstGoalPlan.clear();
+    return;
+  }
   timesOf(i, evalTimes_);
   const auto& times = evalTimes_;
   ++stamp_;

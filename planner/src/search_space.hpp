@@ -7,6 +7,7 @@
 #include <deque>
 #include <unordered_map>
 
+#include "goal_order.hpp"
 #include "ontoplan/base/log.hpp"
 #include "ontoplan/planner/planner.hpp"
 #include "schedule.hpp"
@@ -79,6 +80,11 @@ class SearchSpace {
   /// Whether children end compression-safe actions at once (when the options allow it).
   void setCompression(bool on) { compress_ = on && options_.compressSafeActions; }
   bool compression() const { return compress_; }
+  /// Whether the order in which goals nothing deletes can be reached rules out every plan
+  /// from node i (GoalOrderDeadEnds), in the search's present compression.
+  bool goalOrderRulesOut(std::int64_t i) const {
+    return goalOrder_.provesDeadEnd(nodes_[i].state, compress_);
+  }
   /// Stores a child made for the node being expanded (and the start it ends, if any).
   std::int64_t store(Node&& n);
   /// Counts a child made outside successors() (a lookahead's, a lazy search's).
@@ -129,6 +135,7 @@ class SearchSpace {
   /// Per action: its end is applied at once after its start (compressionSafeActions).
   std::vector<char> compressible_;
   bool compress_ = false;
+  GoalOrderDeadEnds goalOrder_;
 
   const Task& task_;
   const PlannerOptions& options_;

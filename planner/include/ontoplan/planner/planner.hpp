@@ -80,6 +80,9 @@ struct PlannerOptions {
 struct PlannerStats {
   std::size_t facts = 0, fluents = 0, groundActions = 0;
   std::size_t expanded = 0, generated = 0, evaluated = 0, plansFound = 0;
+  /// States found dead ends by the order in which goals nothing deletes must be reached,
+  /// before the relaxed planning graph was built for them.
+  std::size_t goalOrderDeadEnds = 0;
   /// Plans the search produced that failed validation (a planner bug when not zero).
   std::size_t invalidPlans = 0;
   /// Steps removed from the plans found because the plans were valid, and no worse, without.
