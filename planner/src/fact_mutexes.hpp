@@ -26,8 +26,6 @@ class FactMutexes {
   bool mutex(FactId a, FactId b) const;
   /// Every fact never true together with f.
   std::vector<FactId> mutexWith(FactId f) const;
-  /// How many invariants (owner by owner) were kept.
-  std::size_t instances() const { return members_.size(); }
 
  private:
   std::vector<std::vector<std::uint32_t>> instancesOf_;  // per fact, sorted

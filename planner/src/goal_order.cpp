@@ -10,16 +10,8 @@ bool has(const std::vector<FactId>& v, FactId f) {
   return std::find(v.begin(), v.end(), f) != v.end();
 }
 
-bool test(const std::vector<std::uint64_t>& bits, std::size_t i) {
-  return (bits[i >> 6] >> (i & 63)) & 1u;
-}
-
-void set(std::vector<std::uint64_t>& bits, std::size_t i) {
-  bits[i >> 6] |= std::uint64_t{1} << (i & 63);
-}
-
-bool any(const std::vector<std::uint64_t>& bits) {
-  return std::any_of(bits.begin(), bits.end(), [](auto w) { return w != 0; });
+bool any(const FactSet& bits) {
+  return std::any_of(bits.words.begin(), bits.words.end(), [](auto w) { return w != 0; });
 }
 
 }  // namespace
@@ -44,17 +36,16 @@ GoalOrderDeadEnds::GoalOrderDeadEnds(const Task& task, const std::vector<char>& 
       goals_.push_back(g);
     }
   if (goals_.empty()) return;
-  words_ = (goals_.size() + 63) / 64;
   FactMutexes mutexes(task);
   auto wayOf = [&](const GroundAction& a, FactId goal, std::vector<FactId> conditions) {
     Way w;
-    w.before.assign(words_, 0);
+    w.before = FactSet(goals_.size());
     for (auto p : conditions)
       for (auto f : mutexes.mutexWith(p)) {
         if (!permanent[f] || f == goal) continue;
         w.blockers.push_back(f);
         if (goalIndex[f] >= 0 && !has(a.startEffects.add, f) && !has(a.endEffects.add, f))
-          set(w.before, static_cast<std::size_t>(goalIndex[f]));
+          w.before.set(static_cast<FactId>(goalIndex[f]));
       }
     std::sort(w.blockers.begin(), w.blockers.end());
     w.blockers.erase(std::unique(w.blockers.begin(), w.blockers.end()), w.blockers.end());
@@ -92,12 +83,12 @@ GoalOrderDeadEnds::GoalOrderDeadEnds(const Task& task, const std::vector<char>& 
 bool GoalOrderDeadEnds::provesDeadEnd(const State& s, bool compressed) const {
   if (!active_) return false;
   const std::size_t G = goals_.size();
-  std::vector<std::size_t> open;  // goals not yet true
-  for (std::size_t k = 0; k < G; ++k)
+  std::vector<FactId> open;  // goals not yet true (indices into goals_)
+  for (FactId k = 0; k < G; ++k)
     if (!s.facts.test(goals_[k])) open.push_back(k);
   if (open.empty()) return false;
-  std::vector<std::uint64_t> unreached(words_, 0);
-  for (auto k : open) set(unreached, k);
+  FactSet unreached(G);
+  for (auto k : open) unreached.set(k);
   // Each open goal's ways that no true fact rules out.
   std::vector<std::vector<const Way*>> ways(G);
   auto usable = [&](const Way& w) {
@@ -109,10 +100,11 @@ bool GoalOrderDeadEnds::provesDeadEnd(const State& s, bool compressed) const {
       if (usable(w)) ways[k].push_back(&w);
   for (const auto& o : s.open)
     for (const auto& [k, w] : ending_[o.action])
-      if (test(unreached, k) && usable(w)) ways[k].push_back(&w);
+      if (unreached.test(k) && usable(w)) ways[k].push_back(&w);
   for (auto k : open)
     if (ways[k].empty()) return true;
-  std::vector<std::vector<std::uint64_t>> after(G, std::vector<std::uint64_t>(words_, 0));
+  const std::size_t words = unreached.words.size();
+  std::vector<FactSet> after(G, FactSet(G));
   for (;;) {
     // after[k]: the open goals that must become true after goal k (every way of k needs them
     // false), then closed transitively.
@@ -121,23 +113,23 @@ bool GoalOrderDeadEnds::provesDeadEnd(const State& s, bool compressed) const {
       auto& bits = after[k];
       bits = unreached;
       for (const Way* w : ways[k])
-        for (std::size_t x = 0; x < words_; ++x) bits[x] &= w->before[x];
+        for (std::size_t x = 0; x < words; ++x) bits.words[x] &= w->before.words[x];
       someOrder = someOrder || any(bits);
     }
     if (!someOrder) return false;
     for (auto m : open)
       for (auto k : open)
-        if (test(after[k], m))
-          for (std::size_t x = 0; x < words_; ++x) after[k][x] |= after[m][x];
+        if (after[k].test(m))
+          for (std::size_t x = 0; x < words; ++x) after[k].words[x] |= after[m].words[x];
     for (auto k : open)
-      if (test(after[k], k)) return true;
+      if (after[k].test(k)) return true;
     // A way of k that needs false a goal that must come before k is no way.
     bool removed = false;
     for (auto k : open) {
       auto& list = ways[k];
       const auto kept = std::remove_if(list.begin(), list.end(), [&](const Way* w) {
         for (auto m : open)
-          if (test(w->before, m) && test(after[m], k)) return true;
+          if (w->before.test(m) && after[m].test(k)) return true;
         return false;
       });
       if (kept == list.end()) continue;

@@ -37,13 +37,12 @@ class GoalOrderDeadEnds {
  private:
   /// A way for a goal to become true first: one snap of one action, with the true facts that
   /// rule it out (facts nothing deletes, never true together with one of its conditions) and
-  /// the goals that must still be false when it happens (bits over goals_).
+  /// the goals that must still be false when it happens (bits over indices into goals_).
   struct Way {
     std::vector<FactId> blockers;
-    std::vector<std::uint64_t> before;
+    FactSet before;
   };
   std::vector<FactId> goals_;
-  std::size_t words_ = 0;
   /// Per goal, its ways by starting an action: [0] when each snap is its own step, [1] when
   /// compression-safe actions end at once.
   std::vector<std::vector<Way>> ways_[2];

@@ -93,7 +93,8 @@ PlanResult SearchPipeline::run() {
   using Order = HillClimbing::PlateauOrder;
   space_.begin();
   if (std::isinf(space_.nodes()[0].h)) {
-    if (space_.goalOrderRulesOut(0))
+    // Only the root has been evaluated: a dead end by goal order is the root's.
+    if (space_.stats().goalOrderDeadEnds > 0)
       return finish(PlanStatus::Unsolvable,
                     "the goals that no action deletes cannot all be reached: in whichever "
                     "order they become true, one of them needs a condition that a goal "

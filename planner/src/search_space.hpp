@@ -80,11 +80,6 @@ class SearchSpace {
   /// Whether children end compression-safe actions at once (when the options allow it).
   void setCompression(bool on) { compress_ = on && options_.compressSafeActions; }
   bool compression() const { return compress_; }
-  /// Whether the order in which goals nothing deletes can be reached rules out every plan
-  /// from node i (GoalOrderDeadEnds), in the search's present compression.
-  bool goalOrderRulesOut(std::int64_t i) const {
-    return goalOrder_.provesDeadEnd(nodes_[i].state, compress_);
-  }
   /// Stores a child made for the node being expanded (and the start it ends, if any).
   std::int64_t store(Node&& n);
   /// Counts a child made outside successors() (a lookahead's, a lazy search's).
