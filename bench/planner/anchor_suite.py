@@ -3,7 +3,9 @@
 as ipc_suite.py, writing rows of the same columns, so that `ipc_suite.py --anchors NAME=CSV` and
 compare_suites.py can put them beside ontoplan's. The binary comes from --bin or from the
 environment: $POPF2 (popf3-clp, run as `popf3-clp -n`), $OPTIC (optic-clp, anytime) or $TFD
-(the `tfd` script of Temporal Fast Downward, which writes PLAN.1, PLAN.2, ...). Each run gets
+(Temporal Fast Downward's `downward` folder, whose translate, preprocess and search stages are then
+run in each run's own temporary folder, or a script taking DOMAIN PROBLEM PLAN that does so;
+either writes PLAN.1, PLAN.2, ...). Each run gets
 --limit seconds of wall time and --memory-mb of address space; the best plan it printed by then
 is checked by VAL (--val or $VAL, tolerance 0.001) and, with --ontoplan, by `ontoplan validate`.
 """
@@ -80,12 +82,27 @@ def file_plans(prefix, start_wall):
     return out
 
 
+# TFD's three stages in the current folder, with the search configuration of its own `tfd`
+# script; `exec` leaves the search as the process the limit stops.
+TFD_STAGES = ('python3 "$0/translate/translate.py" "$1" "$2" && "$0/preprocess/preprocess" < output.sas'
+              ' && exec "$0/search/search" y Y a e r O 1 C 1 b p "$3" < output')
+
+
 def command(planner, binary, domain, problem, plan_prefix):
     if planner == "popf2":
         return [binary, "-n", domain, problem]
     if planner == "optic":
         return [binary, domain, problem]
+    if os.path.isdir(binary):
+        return ["sh", "-c", TFD_STAGES, binary, domain, problem, plan_prefix]
     return [binary, domain, problem, plan_prefix]
+
+
+def runnable(planner, binary):
+    if planner == "tfd" and os.path.isdir(binary):
+        return all(os.path.exists(os.path.join(binary, stage)) for stage in
+                   ("translate/translate.py", "preprocess/preprocess", "search/search"))
+    return os.access(binary, os.X_OK)
 
 
 def kill(group, sig):
@@ -196,13 +213,13 @@ def measure(args, item):
 def main():
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     ap.add_argument("--planner", required=True, choices=sorted(ENV))
-    ap.add_argument("--bin", help="the planner's binary (default: $POPF2, $OPTIC or $TFD)")
+    ap.add_argument("--bin", help="the planner's binary, or TFD's downward folder (default: $POPF2, $OPTIC or $TFD)")
     suite_arguments(ap)
     ap.add_argument("--memory-mb", type=int, default=8192, help="address space per run (0: no bound)")
     ap.add_argument("--ontoplan", default="", help="also check each plan with ontoplan validate")
     args = ap.parse_args()
     args.bin = os.path.abspath(args.bin or os.environ.get(ENV[args.planner], "") or "/nonexistent")
-    if not args.bin or not os.access(args.bin, os.X_OK):
+    if not runnable(args.planner, args.bin):
         print(f"no {args.planner} binary: give --bin or set ${ENV[args.planner]}", file=sys.stderr)
         return 2
     items = selected(args.suite, args.domains, args.per_domain)

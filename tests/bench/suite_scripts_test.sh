@@ -65,6 +65,71 @@ p01.pddl 1 solved True True True 1
 p02.pddl 0 error 1
 p03.pddl 0 error 1" "$rows"
 
+# all_planners.sh: one task per planner and domain, each domain's CSV checked with ontoplan
+# validate, the table of the domains both finished; a second run skips what is done, and while
+# OUT/PAUSE exists nothing starts.
+mkdir -p paused && touch paused/PAUSE
+ONTOPLAN="$ontoplan" POPF2=./fake_popf SUITE=suite PLANNERS="ontoplan popf2" LIMIT=5 \
+  setsid bash "$bench/all_planners.sh" paused match > paused.log 2>&1 &
+sleep 3
+kill -- -$! 2>/dev/null
+check "all_planners: nothing runs while PAUSE exists" "PAUSE ontoplan" "$(ls paused | xargs)"
+ONTOPLAN="$ontoplan" POPF2=./fake_popf SUITE=suite PLANNERS="ontoplan popf2" LIMIT=5 \
+  bash "$bench/all_planners.sh" all match rovers > all.log 2>&1
+check "all_planners: exit 0" 0 "$?"
+check "all_planners: one CSV per planner and domain, the rows of ipc_suite and anchor_suite" \
+  "$(cut -d, -f1-4,8 ours.csv) $(cut -d, -f1-4,8 fake.csv)" \
+  "$(cut -d, -f1-4,8 all/all_ontoplan.csv) $(cut -d, -f1-4,8 all/all_popf2.csv)"
+check "all_planners: the side-by-side table of both domains" \
+  "| total | 4 | 2 / 2.00 | 2 / 2.00 |" "$(grep '^| total' all.log)"
+echo 'match,instance-1.pddl,0,kept,,,,,,,,,' >> all/match_popf2.csv
+ONTOPLAN="$ontoplan" POPF2=./missing SUITE=suite PLANNERS="ontoplan popf2" \
+  bash "$bench/all_planners.sh" all match > again.log 2>&1
+check "all_planners: a finished task is not run again" "kept" \
+  "$(tail -1 all/match_popf2.csv | cut -d, -f4)"
+
+# TFD given as its downward folder: the three stages run in the run's own folder, each reading
+# what the one before wrote there; the search writes PLAN.1 (shifted 1 s later) and PLAN.2.
+mkdir -p downward/translate downward/preprocess downward/search
+cat > downward/translate/translate.py <<'FAKE'
+import sys
+open("output.sas", "w").write(sys.argv[1] + "\n" + sys.argv[2] + "\n")
+FAKE
+printf '#!/bin/sh\ncat > output\n' > downward/preprocess/preprocess
+cat > downward/search/search <<FAKE
+#!/usr/bin/env bash
+{ read -r domain; read -r problem; } || exit 1
+prefix="\${@: -1}"
+plan=\$("$ontoplan" plan "\$domain" "\$problem" --time-limit 5 2>/dev/null | grep -v '^;') || exit 1
+printf '%s\n' "\$plan" | awk -F': ' '{ printf "%.3f: %s\n", \$1 + 1, \$2 }' > "\$prefix.1"
+printf '%s\n' "\$plan" > "\$prefix.2"
+FAKE
+chmod +x downward/preprocess/preprocess downward/search/search
+python3 "$bench/anchor_suite.py" --planner tfd --bin downward --suite suite --limit 20 \
+  --memory-mb 0 --ontoplan "$ontoplan" --csv tfd.csv > tfd.log 2>&1
+check "anchor_suite: TFD's folder, exit 0" 0 "$?"
+rows=$(python3 -c "
+import csv
+ours = {r['problem']: r for r in csv.DictReader(open('ours.csv'))}
+for r in csv.DictReader(open('tfd.csv')):
+    if r['solved'] != '1':
+        print(r['problem'], r['solved'], r['status'])
+        continue
+    m = float(ours[r['problem']]['best_makespan'])
+    print(r['problem'], r['solved'], float(r['first_makespan']) == round(m + 1, 3),
+          float(r['best_makespan']) == m, r['ontoplan_valid'])")
+check "anchor_suite: TFD's folder, its stages in the run's folder, both plan files read" \
+  "instance-1.pddl 1 True True 1
+p01.pddl 1 True True 1
+p02.pddl 0 error 1
+p03.pddl 0 error 1" "$rows"
+check "anchor_suite: the stages leave nothing in the caller's folder" "" \
+  "$(ls output.sas output 2>/dev/null)"
+rm downward/search/search
+python3 "$bench/anchor_suite.py" --planner tfd --bin downward --suite suite > tfd_missing.log 2>&1
+check "anchor_suite: a TFD folder without its search, exit 2 and said" \
+  "2 no tfd binary: give --bin or set \$TFD" "$? $(cat tfd_missing.log)"
+
 # Side by side: equal best makespans give each planner quality 1 per solved problem; a
 # planner whose row says its plan was refused gets no credit for it.
 python3 -c "
