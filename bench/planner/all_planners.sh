@@ -10,7 +10,8 @@
 #
 # Environment: ONTOPLAN (default build/default/cli/ontoplan, copied into OUT once, so that a
 # rebuild does not change the planner measured), POPF2, OPTIC, TFD, VAL (see anchor_suite.py),
-# SUITE (default ../shared/benchmarks/ipc), LIMIT (60), PLANNERS ("ontoplan tfd popf2 optic").
+# SUITE (default ../shared/benchmarks/ipc), LIMIT (60), PLANNERS ("ontoplan tfd popf2 optic"),
+# MEMORY_MB (an anchor's address space, 8192; 0: no bound).
 # At the end, the side-by-side table (compare_suites.py) of every domain all planners finished.
 set -uo pipefail
 [ $# -ge 2 ] || { echo "usage: all_planners.sh OUT DOMAIN..." >&2; exit 2; }
@@ -34,7 +35,7 @@ one_task() {  # PLANNER DOMAIN
   if [ "$planner" = ontoplan ]; then
     python3 "$HERE/ipc_suite.py" --ontoplan "$OUT/ontoplan" "${common[@]}" > "$csv.log" 2>&1
   else
-    python3 "$HERE/anchor_suite.py" --planner "$planner" "${common[@]}" \
+    python3 "$HERE/anchor_suite.py" --planner "$planner" "${common[@]}" --memory-mb "${MEMORY_MB:-8192}" \
       ${ONTOPLAN_CHECK:+--ontoplan "$OUT/ontoplan"} > "$csv.log" 2>&1
   fi
   # ipc_suite exits 1 when a plan is refused: the rows are kept all the same (they say which).

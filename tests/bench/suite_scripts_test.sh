@@ -69,12 +69,12 @@ p03.pddl 0 error 1" "$rows"
 # validate, the table of the domains both finished; a second run skips what is done, and while
 # OUT/PAUSE exists nothing starts.
 mkdir -p paused && touch paused/PAUSE
-ONTOPLAN="$ontoplan" POPF2=./fake_popf SUITE=suite PLANNERS="ontoplan popf2" LIMIT=5 \
+ONTOPLAN="$ontoplan" POPF2=./fake_popf SUITE=suite PLANNERS="ontoplan popf2" LIMIT=20 MEMORY_MB=0 \
   setsid bash "$bench/all_planners.sh" paused match > paused.log 2>&1 &
 sleep 3
 kill -- -$! 2>/dev/null
 check "all_planners: nothing runs while PAUSE exists" "PAUSE ontoplan" "$(ls paused | xargs)"
-ONTOPLAN="$ontoplan" POPF2=./fake_popf SUITE=suite PLANNERS="ontoplan popf2" LIMIT=5 \
+ONTOPLAN="$ontoplan" POPF2=./fake_popf SUITE=suite PLANNERS="ontoplan popf2" LIMIT=20 MEMORY_MB=0 \
   bash "$bench/all_planners.sh" all match rovers > all.log 2>&1
 check "all_planners: exit 0" 0 "$?"
 check "all_planners: one CSV per planner and domain, the rows of ipc_suite and anchor_suite" \
