@@ -32,6 +32,22 @@ rovers p01.pddl 1 solved 1
 rovers p02.pddl 0 unsolvable 
 rovers p03.pddl 0 unsolvable " "$rows"
 
+# An anchor's rows against ours: problem, solved, status, then for a solved one whether its
+# first makespan is ours + 1, its best ours, its actions ours, and ontoplan validate's verdict.
+anchor_rows() {
+  python3 -c "
+import csv
+ours = {r['problem']: r for r in csv.DictReader(open('ours.csv'))}
+for r in csv.DictReader(open('$1')):
+    if r['solved'] != '1':
+        print(r['problem'], r['solved'], r['status'])
+        continue
+    m = float(ours[r['problem']]['best_makespan'])
+    print(r['problem'], r['solved'], r['status'], float(r['first_makespan']) == round(m + 1, 3),
+          float(r['best_makespan']) == m, r['actions'] == ours[r['problem']]['actions'],
+          r['ontoplan_valid'])"
+}
+
 # The stand-in prints ontoplan's plan twice on stdout: first shifted 1 s later (makespan + 1),
 # then as it is, each followed by a comment line as POPF2 prints them.
 cat > fake_popf <<FAKE
@@ -48,17 +64,7 @@ chmod +x fake_popf
 python3 "$bench/anchor_suite.py" --planner popf2 --bin ./fake_popf --suite suite --limit 20 \
   --memory-mb 0 --ontoplan "$ontoplan" --csv fake.csv > fake.log 2>&1
 check "anchor_suite: exit 0" 0 "$?"
-rows=$(python3 -c "
-import csv
-ours = {r['problem']: r for r in csv.DictReader(open('ours.csv'))}
-for r in csv.DictReader(open('fake.csv')):
-    if r['solved'] != '1':
-        print(r['problem'], r['solved'], r['status'])
-        continue
-    m = float(ours[r['problem']]['best_makespan'])
-    print(r['problem'], r['solved'], r['status'], float(r['first_makespan']) == round(m + 1, 3),
-          float(r['best_makespan']) == m, r['actions'] == ours[r['problem']]['actions'],
-          r['ontoplan_valid'])")
+rows=$(anchor_rows fake.csv)
 check "anchor_suite: the first and the best of the printed plans, both checked" \
   "instance-1.pddl 1 solved True True True 1
 p01.pddl 1 solved True True True 1
@@ -108,19 +114,10 @@ chmod +x downward/preprocess/preprocess downward/search/search
 python3 "$bench/anchor_suite.py" --planner tfd --bin downward --suite suite --limit 20 \
   --memory-mb 0 --ontoplan "$ontoplan" --csv tfd.csv > tfd.log 2>&1
 check "anchor_suite: TFD's folder, exit 0" 0 "$?"
-rows=$(python3 -c "
-import csv
-ours = {r['problem']: r for r in csv.DictReader(open('ours.csv'))}
-for r in csv.DictReader(open('tfd.csv')):
-    if r['solved'] != '1':
-        print(r['problem'], r['solved'], r['status'])
-        continue
-    m = float(ours[r['problem']]['best_makespan'])
-    print(r['problem'], r['solved'], float(r['first_makespan']) == round(m + 1, 3),
-          float(r['best_makespan']) == m, r['ontoplan_valid'])")
+rows=$(anchor_rows tfd.csv)
 check "anchor_suite: TFD's folder, its stages in the run's folder, both plan files read" \
-  "instance-1.pddl 1 True True 1
-p01.pddl 1 True True 1
+  "instance-1.pddl 1 solved True True True 1
+p01.pddl 1 solved True True True 1
 p02.pddl 0 error 1
 p03.pddl 0 error 1" "$rows"
 check "anchor_suite: the stages leave nothing in the caller's folder" "" \
