@@ -10,10 +10,6 @@ bool has(const std::vector<FactId>& v, FactId f) {
   return std::find(v.begin(), v.end(), f) != v.end();
 }
 
-bool any(const FactSet& bits) {
-  return std::any_of(bits.words.begin(), bits.words.end(), [](auto w) { return w != 0; });
-}
-
 }  // namespace
 
 GoalOrderDeadEnds::GoalOrderDeadEnds(const Task& task, const std::vector<char>& compressible) {
@@ -103,7 +99,6 @@ bool GoalOrderDeadEnds::provesDeadEnd(const State& s, bool compressed) const {
       if (unreached.test(k) && usable(w)) ways[k].push_back(&w);
   for (auto k : open)
     if (ways[k].empty()) return true;
-  const std::size_t words = unreached.words.size();
   std::vector<FactSet> after(G, FactSet(G));
   for (;;) {
     // after[k]: the open goals that must become true after goal k (every way of k needs them
@@ -112,15 +107,13 @@ bool GoalOrderDeadEnds::provesDeadEnd(const State& s, bool compressed) const {
     for (auto k : open) {
       auto& bits = after[k];
       bits = unreached;
-      for (const Way* w : ways[k])
-        for (std::size_t x = 0; x < words; ++x) bits.words[x] &= w->before.words[x];
-      someOrder = someOrder || any(bits);
+      for (const Way* w : ways[k]) bits.intersectWith(w->before);
+      someOrder = someOrder || bits.any();
     }
     if (!someOrder) return false;
     for (auto m : open)
       for (auto k : open)
-        if (after[k].test(m))
-          for (std::size_t x = 0; x < words; ++x) after[k].words[x] |= after[m].words[x];
+        if (after[k].test(m)) after[k].uniteWith(after[m]);
     for (auto k : open)
       if (after[k].test(k)) return true;
     // A way of k that needs false a goal that must come before k is no way.

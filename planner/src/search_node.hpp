@@ -1,5 +1,6 @@
 #pragma once
 // Search states and plan steps of the forward partial-order search (internal to planner/).
+#include <algorithm>
 #include <cstdint>
 #include <limits>
 #include <memory>
@@ -24,6 +25,17 @@ struct FactSet {
   bool test(FactId f) const { return (words[f >> 6] >> (f & 63)) & 1u; }
   void set(FactId f) { words[f >> 6] |= std::uint64_t{1} << (f & 63); }
   void reset(FactId f) { words[f >> 6] &= ~(std::uint64_t{1} << (f & 63)); }
+  /// Keeps only the facts that are in `o` too (a set over the same facts).
+  void intersectWith(const FactSet& o) {
+    for (std::size_t x = 0; x < words.size(); ++x) words[x] &= o.words[x];
+  }
+  /// Adds the facts of `o` (a set over the same facts).
+  void uniteWith(const FactSet& o) {
+    for (std::size_t x = 0; x < words.size(); ++x) words[x] |= o.words[x];
+  }
+  bool any() const {
+    return std::any_of(words.begin(), words.end(), [](auto w) { return w != 0; });
+  }
   bool operator==(const FactSet&) const = default;
 };
 
