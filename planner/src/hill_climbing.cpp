@@ -18,15 +18,28 @@ std::int64_t HillClimbing::lookahead(std::int64_t from, const std::vector<Helpfu
   auto& nodes = space_.nodes();
   std::vector<char> used(plan.size(), 0);
   std::int64_t cur = from;
-  for (bool progress = true; progress;) {
+  // The relaxed plan's order ignores deletes: a snap that would add a goal which the end of
+  // another open action then deletes waits, while anything else applies, until that end has
+  // come (Cushing: target2 given at 4.001 and taken at 5 by the end of the action that
+  // enabled it, where giving it after that end is the shortest plan); where nothing else
+  // applies, it goes as the plan has it.
+  auto undoesAGoal = [&](const HelpfulSnap& s, std::size_t self) {
+    const auto& a = space_.task().actions[s.action];
+    for (auto f : (s.end ? a.endEffects : a.startEffects).add)
+      if (space_.goalUndoneByAnotherEnd(nodes[cur].state, f, self)) return true;
+    return false;
+  };
+  bool wait = true;
+  for (bool progress = true; progress || wait;) {
+    if (!progress) wait = false;  // nothing applied but the waiting snaps: apply them
     progress = false;
     for (std::size_t i = 0; i < plan.size(); ++i) {
       if (used[i]) continue;
       const auto& s = plan[i];
       StepKind kind;
       std::uint32_t id = s.action;
+      const auto& open = nodes[cur].state.open;
       if (s.end) {
-        const auto& open = nodes[cur].state.open;
         auto it = std::find_if(open.begin(), open.end(),
                                [&](const OpenAction& o) { return o.action == s.action; });
         if (it == open.end()) continue;
@@ -35,6 +48,7 @@ std::int64_t HillClimbing::lookahead(std::int64_t from, const std::vector<Helpfu
       } else {
         kind = space_.task().actions[s.action].durative ? StepKind::Start : StepKind::Instant;
       }
+      if (wait && undoesAGoal(s, s.end ? id : open.size())) continue;
       space_.prepareExpansion(cur);
       Node child;
       if (!space_.makeChild(cur, kind, id, child)) continue;

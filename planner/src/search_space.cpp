@@ -91,6 +91,9 @@ SearchSpace::SearchSpace(const Task& task, const PlannerOptions& options,
   factStamp_.assign(task.facts.size(), 0);
   for (auto c : task.goal.numeric)
     initialGoalGaps_.push_back(goalGap(task.numConditions[c], task.initialValues));
+  isGoal_.assign(task.facts.size(), 0);
+  for (auto f : task.goal.positive) isGoal_[f] = 1;
+  undoneMark_.assign(task.facts.size(), 0);
 }
 
 bool SearchSpace::stop() {
@@ -348,6 +351,12 @@ double SearchSpace::goalDistance(const State& s) const {
   double d = 0;
   for (auto f : task_.goal.positive)
     if (!s.facts.test(f)) d += 1;
+  // A goal that an open end will undo is not reached yet (Cushing: ending the action that
+  // gives target2 before the one that deletes it at its end is no progress).
+  goalsUndoneByOpenEnds(task_, s, isGoal_, undoneMark_, undone_);
+  d += static_cast<double>(undone_.size());
+  for (auto f : undone_) undoneMark_[f] = 0;
+  undone_.clear();
   for (std::size_t k = 0; k < task_.goal.numeric.size(); ++k) {
     const auto& nc = task_.numConditions[task_.goal.numeric[k]];
     if (holds(nc, s.values)) continue;
@@ -356,6 +365,18 @@ double SearchSpace::goalDistance(const State& s) const {
                                                                  : 1.0;
   }
   return d;
+}
+
+bool SearchSpace::goalUndoneByAnotherEnd(const State& s, FactId f, std::size_t self) const {
+  if (!isGoal_[f]) return false;
+  for (std::size_t i = 0; i < s.open.size(); ++i) {
+    if (i == self) continue;
+    const auto& end = task_.actions[s.open[i].action].endEffects;
+    if (std::find(end.del.begin(), end.del.end(), f) != end.del.end() &&
+        std::find(end.add.begin(), end.add.end(), f) == end.add.end())
+      return true;
+  }
+  return false;
 }
 
 SearchSpace::Frontier SearchSpace::frontierOf(std::int64_t parent, const Step& last,

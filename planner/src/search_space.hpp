@@ -101,9 +101,14 @@ class SearchSpace {
   const std::string& stopReason() const { return stopReason_; }
   std::optional<PlanStatus> stoppedBy() const { return stoppedBy_; }
 
-  /// How far state s is from the goals: the goal facts it lacks, and for each numeric goal
-  /// that does not hold the part of its gap in the initial state still open (at most 1).
+  /// How far state s is from the goals: the goal facts it lacks or that an open end will
+  /// undo (goalsUndoneByOpenEnds), and for each numeric goal that does not hold the part of
+  /// its gap in the initial state still open (at most 1).
   double goalDistance(const State& s) const;
+  /// Whether a snap of the action open at index `self` of s (or of none: s.open.size())
+  /// that adds goal fact f now would see it undone: another action open in s deletes f at
+  /// its end and does not add it again.
+  bool goalUndoneByAnotherEnd(const State& s, FactId f, std::size_t self) const;
   /// Whether stored node `a` (no action open) reaches every plan that `kid` (same facts, no
   /// action open) reaches: no step of a's frontier is later than kid's. With nothing open,
   /// the past bounds later steps only from below, so a's earlier frontier allows every
@@ -140,6 +145,10 @@ class SearchSpace {
   std::deque<Node> nodes_;
   EvaluationMode mode_;
   std::vector<double> initialGoalGaps_;  // goalGap of each numeric goal in the initial state
+  std::vector<char> isGoal_;             // per fact: a positive goal
+  // Scratch of goalDistance: the goals an open end undoes (goalsUndoneByOpenEnds).
+  mutable std::vector<char> undoneMark_;
+  mutable std::vector<FactId> undone_;
   std::vector<std::vector<std::uint32_t>> startsByAnchor_;
   std::vector<std::uint32_t> unanchored_;
   std::vector<double> factTimes_;

@@ -147,6 +147,10 @@ TemporalRpg::TemporalRpg(const Task& task, double separation) : task_(task), eps
   // so that the relaxed plan prefers other objects where they exist.
   isGoal_.assign(task.facts.size(), 0);
   for (auto f : task.goal.positive) isGoal_[f] = 1;
+  threat_.assign(task.facts.size(), 0);
+  againAchiever_.assign(task.facts.size(), -1);
+  againTime_.assign(task.facts.size(), kInfinity);
+  againCost_.assign(task.facts.size(), kInfinity);
   envelopeDelay_.assign(nActions, 0);
   envelopeProducts_.resize(nActions);
   {
@@ -350,6 +354,7 @@ void TemporalRpg::fire(std::uint32_t s, double t, const std::vector<double>& val
   const auto C = static_cast<std::uint32_t>(task_.numConditions.size());
   for (std::uint32_t i = addBegin_[s], e = addBegin_[s + 1]; i < e; ++i) {
     const auto f = addList_[i];
+    if (threat_[f] != 0) reachAgain(f, s, t + eps_, cost);
     if (watched_[f]) {
       auto& list = achievers_[f];
       if (list.empty()) touchedFacts_.push_back(f);
@@ -459,6 +464,7 @@ bool TemporalRpg::reachesNothing(std::uint32_t a, double t) const {
   const double cost = cheapest() ? snapCost(e) : 0;
   for (std::uint32_t i = addBegin_[e], n = addBegin_[e + 1]; i < n; ++i) {
     const auto f = addList_[i];
+    if (threat_[f] != 0 && againAchiever_[f] == -1) return false;
     if (t + eps_ < factTime_[f] || (cheapest() && cost < factCost_[f])) return false;
   }
   return true;
@@ -475,6 +481,48 @@ void TemporalRpg::settleSkipped(std::pair<double, std::uint32_t> last) {
 void TemporalRpg::needFact(FactId f, const State& state) {
   if (state.facts.test(f) || factAchiever_[f] < 0) return;
   addToPlan(static_cast<std::uint32_t>(factAchiever_[f]), state);
+}
+
+void TemporalRpg::needGoal(FactId f, const State& state) {
+  if (threat_[f] == 0) return needFact(f, state);
+  if (againAchiever_[f] >= 0) addToPlan(static_cast<std::uint32_t>(againAchiever_[f]), state);
+}
+
+void goalsUndoneByOpenEnds(const Task& task, const State& state, const std::vector<char>& isGoal,
+                           std::vector<char>& mark, std::vector<FactId>& out) {
+  for (const auto& o : state.open) {
+    const auto& end = task.actions[o.action].endEffects;
+    for (auto f : end.del)
+      if (isGoal[f] && mark[f] == 0 && state.facts.test(f) &&
+          std::find(end.add.begin(), end.add.end(), f) == end.add.end()) {
+        mark[f] = 1;
+        out.push_back(f);
+      }
+  }
+}
+
+void TemporalRpg::markThreatenedGoals(const State& state) {
+  for (auto f : threatened_) threat_[f] = 0;
+  threatened_.clear();
+  goalsUndoneByOpenEnds(task_, state, isGoal_, threat_, threatened_);
+  for (auto f : threatened_) {
+    againAchiever_[f] = -1;
+    againTime_[f] = kInfinity;
+    againCost_[f] = kInfinity;
+  }
+}
+
+void TemporalRpg::reachAgain(FactId f, std::int64_t s, double t, double cost) {
+  if (againAchiever_[f] == -1) {
+    againAchiever_[f] = s;
+    againTime_[f] = t;
+    againCost_[f] = cost;
+    push(t, static_cast<std::uint32_t>(task_.facts.size() + task_.numConditions.size() +
+                                       task_.actions.size() + f));
+  } else if (cheapest() && s >= 0 && againAchiever_[f] >= 0 && cost < againCost_[f]) {
+    againAchiever_[f] = s;
+    againCost_[f] = cost;
+  }
 }
 
 void TemporalRpg::ready(std::uint32_t s, double t, const State& state) {
@@ -565,6 +613,7 @@ RpgResult TemporalRpg::pass(const State& state, const std::vector<double>& factT
   const auto F = static_cast<std::uint32_t>(task_.facts.size());
   const auto C = static_cast<std::uint32_t>(task_.numConditions.size());
   const auto S = static_cast<std::uint32_t>(snaps_.size());
+  const auto A = static_cast<std::uint32_t>(task_.actions.size());
   for (auto f : touchedFacts_) {
     achievers_[f].clear();
     waiting_[f].clear();
@@ -575,12 +624,13 @@ RpgResult TemporalRpg::pass(const State& state, const std::vector<double>& factT
   }
   touchedFacts_.clear();
   touchedSnaps_.clear();
+  markThreatenedGoals(state);
   // An envelope's end is delayed only while what it encloses still has goals to serve.
   delay_.assign(task_.actions.size(), 0);
   for (std::uint32_t a = 0; a < task_.actions.size(); ++a) {
     if (envelopeDelay_[a] == 0) continue;
     for (auto f : envelopeProducts_[a])
-      if (isGoal_[f] && !state.facts.test(f)) {
+      if (isGoal_[f] && (!state.facts.test(f) || threat_[f] != 0)) {
         delay_[a] = envelopeDelay_[a];
         break;
       }
@@ -619,6 +669,10 @@ RpgResult TemporalRpg::pass(const State& state, const std::vector<double>& factT
   // Timed literals still to come add their facts at their times.
   for (std::size_t i = state.timedLiteralsDone; i < task_.timedLiterals.size(); ++i) {
     const auto& tl = task_.timedLiterals[i];
+    if (tl.add && threat_[tl.fact] != 0 && tl.time < againTime_[tl.fact]) {
+      againAchiever_[tl.fact] = -1;  // the earliest literal that adds it again
+      reachAgain(tl.fact, -2, tl.time, 0);
+    }
     if (tl.add && tl.time < factTime_[tl.fact]) {
       if (cheapest()) factCost_[tl.fact] = 0;
       factTime_[tl.fact] = tl.time;
@@ -678,7 +732,7 @@ RpgResult TemporalRpg::pass(const State& state, const std::vector<double>& factT
     if (code < F) {
       if (factDone_[code] || t > factTime_[code]) continue;
       factDone_[code] = 1;
-      if (isGoalFact[code]) {
+      if (isGoalFact[code] && threat_[code] == 0) {
         --goalsLeft;
         estimate_ = std::max(estimate_, std::fmod(t, kEnvelopeDelay) - eps_);
       }
@@ -693,10 +747,16 @@ RpgResult TemporalRpg::pass(const State& state, const std::vector<double>& factT
         estimate_ = std::max(estimate_, std::fmod(t, kEnvelopeDelay) - eps_);
       }
       for (auto s : w.conditionUsers[c]) release(s, t);
-    } else {
+    } else if (code < F + C + A) {
       std::uint32_t a = code - F - C;
       std::uint32_t end = 2 * a + 1;
       release(end, t);
+    } else {
+      const FactId f = code - F - C - A;  // a threatened goal, added again
+      if (threat_[f] != 1 || t > againTime_[f]) continue;
+      threat_[f] = 2;
+      --goalsLeft;
+      estimate_ = std::max(estimate_, std::fmod(t, kEnvelopeDelay) - eps_);
     }
   }
   settleSkipped(last);
@@ -711,8 +771,8 @@ RpgResult TemporalRpg::pass(const State& state, const std::vector<double>& factT
     std::vector<std::pair<double, std::size_t>> reached;
     std::vector<std::int64_t> code;
     for (auto f : task_.goal.positive)
-      if (!state.facts.test(f)) {
-        reached.emplace_back(factTime_[f], code.size());
+      if (!state.facts.test(f) || threat_[f] != 0) {
+        reached.emplace_back(threat_[f] != 0 ? againTime_[f] : factTime_[f], code.size());
         code.push_back(f);
       }
     for (auto c : task_.goal.numeric)
@@ -727,11 +787,11 @@ RpgResult TemporalRpg::pass(const State& state, const std::vector<double>& factT
                        reached.end());
       firstGoal = code[reached[k].second];
     }
-    if (firstGoal >= 0 && firstGoal < F) needFact(static_cast<FactId>(firstGoal), state);
+    if (firstGoal >= 0 && firstGoal < F) needGoal(static_cast<FactId>(firstGoal), state);
     if (firstGoal >= F) needCondition(static_cast<std::uint32_t>(firstGoal - F), state);
     firstPart = plan_.size();
   }
-  for (auto f : task_.goal.positive) needFact(f, state);
+  for (auto f : task_.goal.positive) needGoal(f, state);
   for (auto c : task_.goal.numeric) needCondition(c, state);
   coverConsumption(state);
   std::size_t count = plan_.size() + repeats_;

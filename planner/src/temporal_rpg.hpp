@@ -19,6 +19,13 @@ struct Linear {
 };
 std::optional<Linear> linearize(const NumExpr& e);
 
+/// Appends to `out` the goal facts (isGoal[f]) true in the state that the end of an action
+/// open in it deletes and does not add again, each once (`mark`, all 0 on entry, is set for
+/// each and left so). That end must come before the plan ends, so such a goal is not reached
+/// yet: it holds at the end only if a snap adds it again.
+void goalsUndoneByOpenEnds(const Task& task, const State& state, const std::vector<char>& isGoal,
+                           std::vector<char>& mark, std::vector<FactId>& out);
+
 /// Which snap the relaxed plan takes as a fact's achiever.
 enum class AchieverChoice : std::uint8_t {
   /// The first to reach it; among those reaching it as early, the one whose conditions were
@@ -120,6 +127,19 @@ class TemporalRpg {
   void settleSkipped(std::pair<double, std::uint32_t> last);
   void addToPlan(std::uint32_t snap, const State& state);
   void needFact(FactId f, const State& state);
+  /// Goal fact f for the relaxed plan: its achiever, or, where the state's truth of it does
+  /// not last (threatened_), the snap that gives it again.
+  void needGoal(FactId f, const State& state);
+  /// Marks the goals true in the state that the end of an action open in it deletes (and does
+  /// not add again): that end must come before the plan ends, so they hold at the end only if
+  /// a snap adds them again. The state's truth serves the conditions that need them, not the
+  /// goal: a goal reached by ending an action before the one that undoes it ends (Cushing:
+  /// target2 reached at 4.001, deleted at 5 by the end of the action it needed) would
+  /// otherwise count as done, and the climbs took such states and repaired them later (8.002
+  /// where 5.002 is the shortest).
+  void markThreatenedGoals(const State& state);
+  /// Snap s (or, s = -2, a timed literal) at time t adds threatened goal f.
+  void reachAgain(FactId f, std::int64_t s, double t, double cost);
   void needCondition(std::uint32_t c, const State& state);
   /// Adds to the relaxed plan the updates that give condition c `missing` more (the first
   /// reached that covers the rest, else the largest; and, `repeat`, the best repeatable one as
@@ -205,6 +225,13 @@ class TemporalRpg {
   std::vector<std::vector<std::uint32_t>> conditionAchievers_;
   std::size_t repeats_ = 0;  // extra applications numeric conditions need
   std::vector<std::uint32_t> pending_;
+  /// Per fact: 1 a goal of the state that an open end deletes, not yet added again in this
+  /// pass; 2 added again (at againTime_, by againAchiever_: a snap, -2 a timed literal, -1
+  /// none yet); 0 otherwise. threatened_ lists the facts marked.
+  std::vector<char> threat_;
+  std::vector<FactId> threatened_;
+  std::vector<std::int64_t> againAchiever_;
+  std::vector<double> againTime_, againCost_;
   std::vector<char> factDone_, conditionDone_, inPlan_, isOpen_;
   EventQueue events_;
   /// Ends left out of the queue because firing them would change nothing but their own
