@@ -109,6 +109,15 @@ struct Relay {
   std::uint32_t depth = 0;
 };
 
+/// Arms x, follows it by `follow`, and checks it while it is tracked (the check ends, the
+/// arming and the follow stay open).
+void armFollowAndCheck(Relay& r, const std::string& follow) {
+  r.start("(arm x)");
+  r.start(follow);
+  r.start("(check x)");
+  r.end("(check x)");
+}
+
 constexpr const char* kOneItem = R"(
 (define (problem one) (:domain relay)
   (:objects x - item)
@@ -118,10 +127,7 @@ constexpr const char* kOneItem = R"(
 
 TEST(UndoneGoals, AGoalThatAnOpenEndWillDeleteMustBeGivenAgainInTheRelaxedPlan) {
   Relay early(kOneItem);
-  early.start("(arm x)");
-  early.start("(follow x)");
-  early.start("(check x)");
-  early.end("(check x)");
+  armFollowAndCheck(early, "(follow x)");
   early.end("(follow x)");  // second holds now; the arming's end will take it away
   const auto r = early.evaluate();
   ASSERT_FALSE(std::isinf(r.h));
@@ -132,41 +138,29 @@ TEST(UndoneGoals, AGoalThatAnOpenEndWillDeleteMustBeGivenAgainInTheRelaxedPlan) 
   EXPECT_EQ(early.relaxedStarts(r), (std::vector<std::string>{"(follow x)"}));
 
   Relay late(kOneItem);
-  late.start("(arm x)");
-  late.start("(follow x)");
-  late.start("(check x)");
-  late.end("(check x)");
+  armFollowAndCheck(late, "(follow x)");
   late.end("(arm x)");  // first holds, nothing open undoes it; second comes at the follow's end
   const auto l = late.evaluate();
   EXPECT_EQ(l.h, 1);
   EXPECT_TRUE(late.relaxedStarts(l).empty());
 }
 
-TEST(UndoneGoals, WhereNothingCanGiveItAgainTheStateIsADeadEnd) {
-  Relay r(R"(
+constexpr const char* kOnceItem = R"(
 (define (problem once) (:domain relay)
   (:objects x - item)
   (:init (fresh x) (once x))
   (:goal (and (first x) (second x) (third x))))
-)");
-  r.start("(arm x)");
-  r.start("(follow-once x)");
-  r.start("(check x)");
-  r.end("(check x)");
+)";
+
+TEST(UndoneGoals, WhereNothingCanGiveItAgainTheStateIsADeadEnd) {
+  Relay r(kOnceItem);
+  armFollowAndCheck(r, "(follow-once x)");
   r.end("(follow-once x)");
   // The arming must end before the plan does, and then `second` is gone for good.
   EXPECT_TRUE(std::isinf(r.evaluate().h));
   // The same steps with the arming ended first: nothing is lost.
-  Relay ok(R"(
-(define (problem once) (:domain relay)
-  (:objects x - item)
-  (:init (fresh x) (once x))
-  (:goal (and (first x) (second x) (third x))))
-)");
-  ok.start("(arm x)");
-  ok.start("(follow-once x)");
-  ok.start("(check x)");
-  ok.end("(check x)");
+  Relay ok(kOnceItem);
+  armFollowAndCheck(ok, "(follow-once x)");
   ok.end("(arm x)");
   EXPECT_EQ(ok.evaluate().h, 1);
 }
