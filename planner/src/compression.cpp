@@ -1,14 +1,9 @@
 #include "compression.hpp"
+#include "contains.hpp"
 
 #include <algorithm>
 
 namespace ontoplan::planner::detail {
-
-namespace {
-bool contains(const std::vector<FactId>& v, FactId f) {
-  return std::find(v.begin(), v.end(), f) != v.end();
-}
-}  // namespace
 
 std::vector<char> compressionSafeActions(const Task& task) {
   const std::size_t F = task.facts.size();
@@ -24,9 +19,9 @@ std::vector<char> compressionSafeActions(const Task& task) {
     // Whoever needs f must hold it as a lock: over all and deleted at the end, or taken
     // at the start.
     for (auto f : a.overAll.positive)
-      if (!contains(a.endEffects.del, f)) lockLike[f] = 0;
+      if (!a.endEffects.deletes(f)) lockLike[f] = 0;
     for (auto f : a.atStart.positive)
-      if (!contains(a.overAll.positive, f) && !contains(a.startEffects.del, f)) lockLike[f] = 0;
+      if (!contains(a.overAll.positive, f) && !a.startEffects.deletes(f)) lockLike[f] = 0;
     for (auto f : a.atEnd.positive)
       if (!contains(a.overAll.positive, f)) lockLike[f] = 0;
   }
@@ -40,7 +35,7 @@ std::vector<char> compressionSafeActions(const Task& task) {
     for (auto f : a.atEnd.negative) ok = ok && contains(a.overAll.negative, f);
     for (auto f : a.endEffects.add) ok = ok && !neededFalse[f] && !touchedByTimedLiteral[f];
     for (auto f : a.endEffects.del) {
-      if (contains(a.endEffects.add, f) || (!neededTrue[f] && !touchedByTimedLiteral[f])) continue;
+      if (a.endEffects.adds(f) || (!neededTrue[f] && !touchedByTimedLiteral[f])) continue;
       ok = ok && lockLike[f] && !touchedByTimedLiteral[f] && contains(a.overAll.positive, f);
     }
     safe[i] = ok ? 1 : 0;

@@ -4,14 +4,6 @@
 
 namespace ontoplan::planner::detail {
 
-namespace {
-
-bool has(const std::vector<FactId>& v, FactId f) {
-  return std::find(v.begin(), v.end(), f) != v.end();
-}
-
-}  // namespace
-
 GoalOrderDeadEnds::GoalOrderDeadEnds(const Task& task, const std::vector<char>& compressible) {
   const std::size_t F = task.facts.size();
   // Facts that stay true once true: no snap deletes them without adding them again, nor does
@@ -20,7 +12,7 @@ GoalOrderDeadEnds::GoalOrderDeadEnds(const Task& task, const std::vector<char>& 
   for (const auto& a : task.actions)
     for (const auto* e : {&a.startEffects, &a.endEffects})
       for (auto f : e->del)
-        if (!has(e->add, f)) permanent[f] = 0;
+        if (!e->adds(f)) permanent[f] = 0;
   for (const auto& tl : task.timedLiterals) {
     timed[tl.fact] = 1;
     if (!tl.add) permanent[tl.fact] = 0;
@@ -40,7 +32,7 @@ GoalOrderDeadEnds::GoalOrderDeadEnds(const Task& task, const std::vector<char>& 
       for (auto f : mutexes.mutexWith(p)) {
         if (!permanent[f] || f == goal) continue;
         w.blockers.push_back(f);
-        if (goalIndex[f] >= 0 && !has(a.startEffects.add, f) && !has(a.endEffects.add, f))
+        if (goalIndex[f] >= 0 && !a.startEffects.adds(f) && !a.endEffects.adds(f))
           w.before.set(static_cast<FactId>(goalIndex[f]));
       }
     std::sort(w.blockers.begin(), w.blockers.end());
@@ -67,7 +59,7 @@ GoalOrderDeadEnds::GoalOrderDeadEnds(const Task& task, const std::vector<char>& 
       }
     if (!a.durative) continue;
     for (auto g : a.endEffects.add)
-      if (goalIndex[g] >= 0 && !has(a.startEffects.add, g)) {
+      if (goalIndex[g] >= 0 && !a.startEffects.adds(g)) {
         const auto k = static_cast<std::size_t>(goalIndex[g]);
         ways_[0][k].push_back(wayOf(a, g, a.atEnd.positive));
         ways_[1][k].push_back(wayOf(a, g, compressible[i] ? all : a.atEnd.positive));

@@ -1,18 +1,10 @@
 #include "schedule.hpp"
+#include "contains.hpp"
 #include "tolerances.hpp"
 
 #include <algorithm>
 
 namespace ontoplan::planner::detail {
-
-namespace {
-
-template <typename T>
-bool contains(const std::vector<T>& v, T x) {
-  return std::find(v.begin(), v.end(), x) != v.end();
-}
-
-}  // namespace
 
 Scheduler::Scheduler(const Task& task, double separation) : task_(task), eps_(separation) {
   ends_.resize(task.actions.size());
@@ -88,8 +80,7 @@ void Scheduler::orderAfterDependencies(const std::deque<Node>& nodes, std::int64
   std::vector<char> factDone(facts.size(), 0);
   std::vector<FluentId> fluents = s.fluentReads();
   for (auto* w : {&s.additiveWrites(), &s.otherWrites()})
-    for (auto f : *w)
-      if (!contains(fluents, f)) fluents.push_back(f);
+    for (auto f : *w) addUnique(fluents, f);
   std::vector<char> fluentDone(fluents.size(), 0);
   std::size_t open = facts.size() + fluents.size() + (s.kind == StepKind::Start ? 1 : 0);
   bool selfOrdered = false;
@@ -111,9 +102,7 @@ void Scheduler::orderAfterDependencies(const std::deque<Node>& nodes, std::int64
   auto isCondition = [&](const Step& x, FactId f) {
     if (x.kind == StepKind::TimedLiteral) return false;
     const auto& a = task_.actions[x.action];
-    const auto in = [f](const std::vector<FactId>& v) {
-      return std::find(v.begin(), v.end(), f) != v.end();
-    };
+    const auto in = [f](const std::vector<FactId>& v) { return contains(v, f); };
     const auto& own = x.kind == StepKind::End ? a.atEnd : a.atStart;
     if (in(own.positive) || in(own.negative)) return true;
     return x.kind != StepKind::Instant && (in(a.overAll.positive) || in(a.overAll.negative));

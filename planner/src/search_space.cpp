@@ -371,10 +371,7 @@ bool SearchSpace::goalUndoneByAnotherEnd(const State& s, FactId f, std::size_t s
   if (!isGoal_[f]) return false;
   for (std::size_t i = 0; i < s.open.size(); ++i) {
     if (i == self) continue;
-    const auto& end = task_.actions[s.open[i].action].endEffects;
-    if (std::find(end.del.begin(), end.del.end(), f) != end.del.end() &&
-        std::find(end.add.begin(), end.add.end(), f) == end.add.end())
-      return true;
+    if (task_.actions[s.open[i].action].endEffects.undoes(f)) return true;
   }
   return false;
 }

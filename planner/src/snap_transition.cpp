@@ -1,19 +1,11 @@
 #include "snap_transition.hpp"
+#include "contains.hpp"
 #include "tolerances.hpp"
 
 #include <algorithm>
 #include <cmath>
 
 namespace ontoplan::planner::detail {
-
-namespace {
-
-template <typename T>
-void addUnique(std::vector<T>& v, T x) {
-  if (std::find(v.begin(), v.end(), x) == v.end()) v.push_back(x);
-}
-
-}  // namespace
 
 const Footprint Step::kNoFootprint{};
 
@@ -100,13 +92,10 @@ SnapTransition::SnapTransition(const Task& task) : task_(task) {
 }
 
 bool SnapTransition::standsAlone(const GroundAction& c, const State& s) const {
-  auto in = [](const std::vector<FactId>& v, FactId f) {
-    return std::find(v.begin(), v.end(), f) != v.end();
-  };
   for (auto f : c.overAll.positive)
-    if (!in(c.startEffects.add, f) && (!s.facts.test(f) || in(c.startEffects.del, f))) return false;
+    if (!c.startEffects.adds(f) && (!s.facts.test(f) || c.startEffects.deletes(f))) return false;
   for (auto f : c.overAll.negative)
-    if (!in(c.startEffects.del, f) && (s.facts.test(f) || in(c.startEffects.add, f))) return false;
+    if (!c.startEffects.deletes(f) && (s.facts.test(f) || c.startEffects.adds(f))) return false;
   return true;
 }
 
@@ -202,22 +191,17 @@ void SnapTransition::applyEffects(const EffectSet& e, const State& before, State
     addUnique(n.isAdditive() ? fp.additiveWrites : fp.otherWrites, n.fluent);
   }
   // A fact both read and changed is changed.
-  auto changed = [&](FactId f) {
-    return std::find(fp.changes.begin(), fp.changes.end(), f) != fp.changes.end();
-  };
+  auto changed = [&](FactId f) { return contains(fp.changes, f); };
   std::erase_if(fp.reads, changed);
   std::erase_if(fp.touches, changed);
 }
 
 void SnapTransition::noteInvariantReads(const ConditionSet& snapConditions,
                                         const ConditionSet& overAll, Footprint& fp) const {
-  auto in = [](const std::vector<FactId>& v, FactId f) {
-    return std::find(v.begin(), v.end(), f) != v.end();
-  };
   for (const auto* list : {&overAll.positive, &overAll.negative})
     for (auto f : *list)
-      if (in(fp.reads, f) && !in(fp.touches, f) && !in(snapConditions.positive, f) &&
-          !in(snapConditions.negative, f))
+      if (contains(fp.reads, f) && !contains(fp.touches, f) &&
+          !contains(snapConditions.positive, f) && !contains(snapConditions.negative, f))
         addUnique(fp.invariantReads, f);
 }
 

@@ -136,9 +136,7 @@ TemporalRpg::TemporalRpg(const Task& task, double separation) : task_(task), eps
   for (std::uint32_t a = 0; a < nActions; ++a) {
     const auto& g = task.actions[a];
     for (auto f : g.atStart.positive)
-      if (!added[f] && std::find(g.startEffects.del.begin(), g.startEffects.del.end(), f) !=
-                           g.startEffects.del.end())
-        oneShot_[a] = 1;
+      if (!added[f] && g.startEffects.deletes(f)) oneShot_[a] = 1;
   }
   // Envelopes: actions whose start adds a fact that another action needs over all and whose
   // own end deletes it (a light kept on while something is observed). In the relaxation the
@@ -168,8 +166,7 @@ TemporalRpg::TemporalRpg(const Task& task, double separation) : task_(task), eps
         if (op != pddl::Comparison::Equal) flexible = true;
       if (!g.durative || !flexible) continue;
       for (auto f : g.startEffects.add)
-        if (invariant[f] && std::find(g.endEffects.del.begin(), g.endEffects.del.end(), f) !=
-                                g.endEffects.del.end()) {
+        if (invariant[f] && g.endEffects.deletes(f)) {
           envelopeDelay_[a] = kEnvelopeDelay;
           for (auto b : enclosedBy[f])
             for (auto x : task.actions[b].endEffects.add) envelopeProducts_[a].push_back(x);
@@ -214,14 +211,10 @@ TemporalRpg::TemporalRpg(const Task& task, double separation) : task_(task), eps
           // back, and B needs it to start or throughout (a vehicle that is lighting is not
           // free to observe).
           for (auto q : A.startEffects.del)
-            if (std::find(A.endEffects.add.begin(), A.endEffects.add.end(), q) !=
-                    A.endEffects.add.end() &&
-                std::find(needs.begin(), needs.end(), q) != needs.end())
+            if (A.endEffects.adds(q) && std::find(needs.begin(), needs.end(), q) != needs.end())
               clash = true;
           // Nor when A's end takes p away and A cannot last as long as B must.
-          if (std::find(A.endEffects.del.begin(), A.endEffects.del.end(), p) !=
-                  A.endEffects.del.end() &&
-              maxDuration(A) < constantMinDuration_[b] + 2 * eps_)
+          if (A.endEffects.deletes(p) && maxDuration(A) < constantMinDuration_[b] + 2 * eps_)
             clash = true;
           if (!clash || a == b) continue;
           incompatible_[2 * b].push_back(a);
@@ -493,8 +486,7 @@ void goalsUndoneByOpenEnds(const Task& task, const State& state, const std::vect
   for (const auto& o : state.open) {
     const auto& end = task.actions[o.action].endEffects;
     for (auto f : end.del)
-      if (isGoal[f] && mark[f] == 0 && state.facts.test(f) &&
-          std::find(end.add.begin(), end.add.end(), f) == end.add.end()) {
+      if (isGoal[f] && mark[f] == 0 && state.facts.test(f) && !end.adds(f)) {
         mark[f] = 1;
         out.push_back(f);
       }
@@ -551,8 +543,7 @@ void TemporalRpg::ready(std::uint32_t s, double t, const State& state) {
 
 bool TemporalRpg::heldByIncompatible(FactId p, std::uint32_t s, const State& state) const {
   for (const auto& o : state.open) {
-    const auto& del = task_.actions[o.action].endEffects.del;
-    if (std::find(del.begin(), del.end(), p) != del.end() &&
+    if (task_.actions[o.action].endEffects.deletes(p) &&
         std::binary_search(incompatible_[s].begin(), incompatible_[s].end(), o.action))
       return true;
   }

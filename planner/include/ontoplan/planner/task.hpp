@@ -1,6 +1,7 @@
 #pragma once
 // The ground planning task: what the grounder makes of a PDDL domain and problem, and what
 // search and heuristic work on. Facts and fluents are numbered; static ones are folded away.
+#include <algorithm>
 #include <cstdint>
 #include <limits>
 #include <optional>
@@ -71,6 +72,10 @@ struct NumEffect {
 struct EffectSet {
   std::vector<FactId> add, del;
   std::vector<NumEffect> numeric;
+  bool adds(FactId f) const { return std::find(add.begin(), add.end(), f) != add.end(); }
+  bool deletes(FactId f) const { return std::find(del.begin(), del.end(), f) != del.end(); }
+  /// Whether f is false after this snap whatever held before: deleted and not added again.
+  bool undoes(FactId f) const { return deletes(f) && !adds(f); }
 };
 
 /// One ground action: an instantaneous one uses `atStart` and `startEffects` only.
