@@ -26,6 +26,21 @@ std::vector<char> compressionSafeActions(const Task& task) {
       if (!contains(a.overAll.positive, f)) lockLike[f] = 0;
   }
   for (auto f : task.goal.positive) lockLike[f] = 0, neededTrue[f] = 1;
+  // The snaps that delete f without needing it (a start: not a condition at start or over
+  // all; an end: not at end or over all), counted per fact; each action's own start stands
+  // apart, for its end re-adding what its start took is no loss.
+  std::vector<std::uint32_t> blindDeleters(F, 0);
+  auto startDeletesBlindly = [](const GroundAction& a, FactId f) {
+    return !contains(a.atStart.positive, f) && !contains(a.overAll.positive, f);
+  };
+  for (const auto& a : task.actions) {
+    for (auto f : a.startEffects.del)
+      if (!a.startEffects.adds(f) && startDeletesBlindly(a, f)) ++blindDeleters[f];
+    for (auto f : a.endEffects.del)
+      if (!a.endEffects.adds(f) && !contains(a.atEnd.positive, f) &&
+          !contains(a.overAll.positive, f))
+        ++blindDeleters[f];
+  }
   std::vector<char> safe(task.actions.size(), 0);
   for (std::size_t i = 0; i < task.actions.size(); ++i) {
     const auto& a = task.actions[i];
@@ -33,7 +48,13 @@ std::vector<char> compressionSafeActions(const Task& task) {
     bool ok = true;
     for (auto f : a.atEnd.positive) ok = ok && contains(a.overAll.positive, f);
     for (auto f : a.atEnd.negative) ok = ok && contains(a.overAll.negative, f);
-    for (auto f : a.endEffects.add) ok = ok && !neededFalse[f] && !touchedByTimedLiteral[f];
+    for (auto f : a.endEffects.add) {
+      ok = ok && !neededFalse[f] && !touchedByTimedLiteral[f];
+      // Where another snap deletes f blindly, the end giving f comes after it in a plan that
+      // needs f afterwards: ended at once, it would come first and lose that plan.
+      const std::uint32_t own = a.startEffects.deletes(f) && startDeletesBlindly(a, f) ? 1 : 0;
+      ok = ok && !(neededTrue[f] && blindDeleters[f] > own);
+    }
     for (auto f : a.endEffects.del) {
       if (a.endEffects.adds(f) || (!neededTrue[f] && !touchedByTimedLiteral[f])) continue;
       ok = ok && lockLike[f] && !touchedByTimedLiteral[f] && contains(a.overAll.positive, f);

@@ -11,7 +11,9 @@ namespace ontoplan::planner::detail {
 /// schedule still puts the end a duration later) loses no plan, because no other action can
 /// make use of the time between them. As POPF's analysis (Coles et al.) has it, in our own
 /// terms: the end reads nothing but the action's invariants; it changes no fluent; no
-/// condition anywhere (nor a negative goal) needs a fact it adds to be false; and each fact
+/// condition anywhere (nor a negative goal) needs a fact it adds to be false, nor does a
+/// snap other than its own start delete, without needing it, a fact it adds that a
+/// condition or goal needs true (the end would come first, the delete after); and each fact
 /// it deletes (and does not add again) is needed by no condition or goal and touched by no
 /// timed literal, or else is neither a goal nor touched by a timed literal and is held as a
 /// lock — an invariant of the action itself, and every action that needs it either holds it

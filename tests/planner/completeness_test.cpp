@@ -4,6 +4,8 @@
 // bench/planner/oracle_bench runs the same comparison on tens of thousands of tasks.
 #include <gtest/gtest.h>
 
+#include <cstdio>
+
 #include "brute_force.hpp"
 #include "ontoplan/pddl/parser.hpp"
 #include "ontoplan/pddl/validator.hpp"
@@ -113,4 +115,35 @@ TEST(BruteForceOracle, FindsRequiredConcurrencyAndCoincidence) {
   std::string why;
   EXPECT_FALSE(oracle::oracleAccepts(light, {{0, 0, 10}, {1, 0.001, 10}}, 0.001, &why));
   EXPECT_EQ(why, "a1: invariant broken");
+}
+
+TEST(PlannerCompleteness, EndingCompressionSafeActionsAtOnceLosesNoShorterPlan) {
+  // Where the search exhausts its space both with compression-safe actions ended at once and
+  // without, the best makespans must agree: compression is meant to lose no plan
+  // (planner/src/compression.hpp), so a longer best with it is a plan it lost.
+  constexpr std::uint64_t kTasks = test_support::sampleCount(200, 60);
+  std::size_t compared = 0;
+  std::vector<std::string> failures;
+  for (std::uint64_t seed = 1; seed <= kTasks; ++seed) {
+    const auto task = oracle::randomTinyTask(seed);
+    auto d = pddl::parseDomain(oracle::domainText(task), "tiny.pddl");
+    auto p = pddl::parseProblem(oracle::problemText(task), d, "tiny-p.pddl");
+    auto best = [&](bool compress) {
+      planner::PlannerOptions o;
+      o.compressSafeActions = compress;
+      o.stop.nodeBudget = 20000;
+      o.stop.timeLimitSeconds = 20;
+      return planner::plan(d, p, o);
+    };
+    const auto on = best(true), off = best(false);
+    if (!on.exhausted || !off.exhausted || !on.plan || !off.plan) continue;
+    ++compared;
+    if (on.makespan > off.makespan + 1e-6)
+      failures.push_back("seed " + std::to_string(seed) + ": " + std::to_string(on.makespan) +
+                         " with compression, " + std::to_string(off.makespan) + " without");
+  }
+  EXPECT_TRUE(failures.empty()) << ::testing::PrintToString(failures);
+  // Most tiny tasks are solved and small enough to exhaust (the comparison is not empty).
+  EXPECT_GT(compared, kTasks / 4);
+  std::printf("compared %zu of %llu tasks\n", compared, static_cast<unsigned long long>(kTasks));
 }

@@ -7,7 +7,9 @@
 #include <map>
 
 #include "ontoplan/pddl/parser.hpp"
+#include "ontoplan/pddl/validator.hpp"
 #include "ontoplan/planner/grounder.hpp"
+#include "ontoplan/planner/planner.hpp"
 
 using namespace ontoplan;
 
@@ -74,3 +76,62 @@ TEST(Compression, ActionsThatReleaseOnlyLocksEndAtOnceAndAnEnvelopeDoesNot) {
 }
 
 }  // namespace
+
+// Arming an item takes 5 and gives `first` at its end, where it also takes `second` away
+// without needing it; following the armed item takes 4 and gives `second` at its end. The
+// follow must end after the arming does (start it at 1.001, both done at 5.001): ended at
+// once after its start, its `second` would come before the arming's delete.
+constexpr const char* kRelayDomain = R"(
+(define (domain relay)
+  (:requirements :typing :durative-actions)
+  (:types item)
+  (:predicates (fresh ?i - item) (armed ?i - item) (first ?i - item) (second ?i - item)
+               (token ?i - item) (spent ?i - item))
+  (:durative-action arm :parameters (?i - item) :duration (= ?duration 5)
+    :condition (at start (fresh ?i))
+    :effect (and (at start (armed ?i)) (at start (not (fresh ?i)))
+                 (at end (not (armed ?i))) (at end (first ?i)) (at end (not (second ?i)))))
+  (:durative-action follow :parameters (?i - item) :duration (= ?duration 4)
+    :condition (at start (armed ?i))
+    :effect (at end (second ?i)))
+  (:durative-action mint :parameters (?i - item) :duration (= ?duration 1)
+    :condition ()
+    :effect (and (at start (not (token ?i))) (at end (token ?i))))
+  (:durative-action spend :parameters (?i - item) :duration (= ?duration 1)
+    :condition (at start (token ?i))
+    :effect (and (at start (not (token ?i))) (at end (spent ?i)))))
+)";
+constexpr const char* kRelayProblem = R"(
+(define (problem three) (:domain relay)
+  (:objects a b c - item)
+  (:init (fresh a) (fresh b) (fresh c))
+  (:goal (and (first a) (second a) (first b) (second b) (first c) (second c)
+              (spent a))))
+)";
+
+TEST(Compression, AnEndGivingWhatAnotherSnapTakesBlindlyIsNotSafe) {
+  const auto safe = safety(kRelayDomain, kRelayProblem);
+  // arm's end deletes `second`, which it does not need: follow's end must be free to come
+  // after it.
+  EXPECT_FALSE(safe.at("(follow a)"));
+  // `token` is deleted only by mint's own start and by spend, which needs it: mint's end
+  // giving it at once loses nothing.
+  EXPECT_TRUE(safe.at("(mint a)"));
+  EXPECT_TRUE(safe.at("(spend a)"));
+}
+
+TEST(Compression, TheRelayKeepsItsShortestPlanWithCompressionOn) {
+  auto d = pddl::parseDomain(kRelayDomain, "relay.pddl");
+  auto p = pddl::parseProblem(kRelayProblem, d, "three.pddl");
+  planner::PlannerOptions o;
+  o.stop.nodeBudget = 100000;
+  o.stop.timeLimitSeconds = 30;
+  const auto r = planner::plan(d, p, o);
+  ASSERT_TRUE(r.plan) << r.reason;
+  EXPECT_TRUE(pddl::validate(d, p, *r.plan).valid);
+  // Every arming at 0, every follow from 1.001 to 5.001, after its arming's end. With follow
+  // ended at once, its `second` came before the arming took it away, and the best plan was
+  // 8.002 (a second follow, started before the end of another arming), the space reported
+  // exhausted.
+  EXPECT_NEAR(r.makespan, 5.001, 1e-6);
+}
