@@ -5,7 +5,7 @@
 
 namespace ontoplan::planner::detail {
 
-std::vector<char> compressionSafeActions(const Task& task) {
+std::vector<char> compressionSafeActions(const Task& task, CompressionRule rule) {
   const std::size_t F = task.facts.size();
   std::vector<char> neededFalse(F, 0), neededTrue(F, 0), touchedByTimedLiteral(F, 0),
       lockLike(F, 1);
@@ -53,7 +53,8 @@ std::vector<char> compressionSafeActions(const Task& task) {
       // Where another snap deletes f blindly, the end giving f comes after it in a plan that
       // needs f afterwards: ended at once, it would come first and lose that plan.
       const std::uint32_t own = a.startEffects.deletes(f) && startDeletesBlindly(a, f) ? 1 : 0;
-      ok = ok && !(neededTrue[f] && blindDeleters[f] > own);
+      if (rule == CompressionRule::LosesNoPlan)
+        ok = ok && !(neededTrue[f] && blindDeleters[f] > own);
     }
     for (auto f : a.endEffects.del) {
       if (a.endEffects.adds(f) || (!neededTrue[f] && !touchedByTimedLiteral[f])) continue;

@@ -1,6 +1,7 @@
 #pragma once
 // Which durative actions the search may end at once after their start (internal to
 // planner/).
+#include <cstdint>
 #include <vector>
 
 #include "ontoplan/planner/task.hpp"
@@ -18,6 +19,13 @@ namespace ontoplan::planner::detail {
 /// timed literal, or else is neither a goal nor touched by a timed literal and is held as a
 /// lock — an invariant of the action itself, and every action that needs it either holds it
 /// over all and deletes it at its end, or takes it at its start (deleting it there).
-std::vector<char> compressionSafeActions(const Task& task);
+///
+/// POPF's own analysis leaves out the test of another snap deleting what the end adds;
+/// CompressionRule::AsPopf does so too. It loses plans (the end comes before the delete
+/// where the plan needs it after), but ends more actions at once, which makes the climbs
+/// faster: the search climbs so and proves with the full rule (search_pipeline.cpp).
+enum class CompressionRule : std::uint8_t { LosesNoPlan, AsPopf };
+std::vector<char> compressionSafeActions(const Task& task,
+                                         CompressionRule rule = CompressionRule::LosesNoPlan);
 
 }  // namespace ontoplan::planner::detail

@@ -92,6 +92,11 @@ Outcome SearchPipeline::climbAlone(HillClimbing::PlateauOrder order, AchieverCho
 PlanResult SearchPipeline::run() {
   using Order = HillClimbing::PlateauOrder;
   space_.begin();
+  // A dead end by goal order with ends at once as POPF's analysis has it may be none with
+  // the actions ended so that loses no plan: those decide before the root is called one.
+  if (std::isinf(space_.nodes()[0].h) && space_.stats().goalOrderDeadEnds > 0 &&
+      space_.compression())
+    space_.tightenCompression();
   if (std::isinf(space_.nodes()[0].h)) {
     // Only the root has been evaluated: a dead end by goal order is the root's.
     if (space_.stats().goalOrderDeadEnds > 0)
@@ -182,7 +187,19 @@ PlanResult SearchPipeline::run() {
     phase(o == Outcome::Paused ? "greedy best-first paused" : "greedy best-first ended");
     if (o == Outcome::Paused) continue;
     if (o == Outcome::Stopped) return stopped();
-    if (!incumbent_.hasPlan() && lazy.mergedTimedStates()) {
+    // Exhausted with the ends at once that POPF's analysis allows, which can lose plans (an
+    // end giving what another snap deletes without needing it, ended before that delete):
+    // the same search again from the root, ending at once only what loses no plan, under the
+    // best plan so far. Its exhaustion is what the result claims.
+    bool merged = lazy.mergedTimedStates();
+    if (o == Outcome::Exhausted && space_.compression() && space_.tightenCompression()) {
+      LazyBestFirst again(space_, incumbent_, {improve, false, 0});
+      o = again.step();
+      phase("greedy best-first, ending at once only what loses no plan, ended");
+      if (o == Outcome::Stopped) return stopped();
+      merged = again.mergedTimedStates();
+    }
+    if (!incumbent_.hasPlan() && merged) {
       // No plan, but states with actions in progress were merged by their facts alone: only
       // an exact search, which keeps them apart, can prove that none exists.
       o = LazyBestFirst(space_, incumbent_, {false, true}).step();

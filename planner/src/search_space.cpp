@@ -73,15 +73,18 @@ SearchSpace::SearchSpace(const Task& task, const PlannerOptions& options,
     startsByAnchor_[anchor].push_back(a);
   }
   if (options.compressSafeActions) {
-    compressible_ = compressionSafeActions(task);
+    compressible_ = compressionSafeActions(task, CompressionRule::AsPopf);
+    losesNoPlan_ = compressionSafeActions(task, CompressionRule::LosesNoPlan);
     if (plannerLog().enabled(base::LogLevel::Debug))
       plannerLog().debug(base::formatted(
-          "%zu of %zu ground actions compression-safe",
-          static_cast<std::size_t>(std::count(compressible_.begin(), compressible_.end(), 1)),
-          task.actions.size()));
+          "%zu of %zu ground actions compression-safe (%zu as POPF's analysis has it)",
+          static_cast<std::size_t>(std::count(losesNoPlan_.begin(), losesNoPlan_.end(), 1)),
+          task.actions.size(),
+          static_cast<std::size_t>(std::count(compressible_.begin(), compressible_.end(), 1))));
   }
   compress_ = options.compressSafeActions;
   compressible_.resize(task.actions.size(), 0);
+  losesNoPlan_.resize(task.actions.size(), 0);
   goalOrder_ = GoalOrderDeadEnds(task, compressible_);
   if (plannerLog().enabled(base::LogLevel::Debug))
     plannerLog().debug(base::formatted("goal order: %zu goals nothing deletes, %s",
@@ -133,6 +136,15 @@ std::size_t SearchSpace::nodeBytes(const Node& n) {
   return sizeof(Node) + n.state.facts.words.size() * 8 + n.state.values.size() * 8 +
          n.state.open.size() * sizeof(OpenAction) + n.timeChanges.size() * 16 +
          (n.step.after.size() + n.step.beforeEndOf.size()) * 16 + 64;
+}
+
+bool SearchSpace::tightenCompression() {
+  if (compressible_ == losesNoPlan_) return false;
+  compressible_ = losesNoPlan_;
+  goalOrder_ = GoalOrderDeadEnds(task_, compressible_);
+  keepOnlyTheRoot();
+  evaluate(0);
+  return true;
 }
 
 void SearchSpace::keepOnlyTheRoot() {

@@ -80,6 +80,10 @@ class SearchSpace {
   /// Whether children end compression-safe actions at once (when the options allow it).
   void setCompression(bool on) { compress_ = on && options_.compressSafeActions; }
   bool compression() const { return compress_; }
+  /// From now on, end at once only the actions whose ending so loses no plan, instead of
+  /// those POPF's analysis allows (compression.hpp); the search starts again from the root,
+  /// evaluated again. False, changing nothing, where the two sets are the same.
+  bool tightenCompression();
   /// Stores a child made for the node being expanded (and the start it ends, if any).
   std::int64_t store(Node&& n);
   /// Counts a child made outside successors() (a lookahead's, a lazy search's).
@@ -132,8 +136,9 @@ class SearchSpace {
                       const Node* via = nullptr) const;
   /// Stores n, whose parent's schedule is parentTimes.
   std::int64_t storeOne(Node&& n, const std::vector<double>& parentTimes);
-  /// Per action: its end is applied at once after its start (compressionSafeActions).
-  std::vector<char> compressible_;
+  /// Per action: its end is applied at once after its start (compressionSafeActions: as
+  /// POPF's analysis has it, until tightenCompression; then losesNoPlan_).
+  std::vector<char> compressible_, losesNoPlan_;
   bool compress_ = false;
   GoalOrderDeadEnds goalOrder_;
 

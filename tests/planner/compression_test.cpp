@@ -16,11 +16,13 @@ using namespace ontoplan;
 namespace {
 
 /// Per ground action's text, whether it is compression-safe.
-std::map<std::string, bool> safety(const char* domain, const char* problem) {
+std::map<std::string, bool> safety(
+    const char* domain, const char* problem,
+    planner::detail::CompressionRule rule = planner::detail::CompressionRule::LosesNoPlan) {
   auto d = pddl::parseDomain(domain);
   auto p = pddl::parseProblem(problem, d);
   const auto grounded = planner::ground(d, p);
-  const auto safe = planner::detail::compressionSafeActions(grounded.task);
+  const auto safe = planner::detail::compressionSafeActions(grounded.task, rule);
   std::map<std::string, bool> out;
   for (std::size_t i = 0; i < safe.size(); ++i) out[grounded.task.actions[i].text()] = safe[i] != 0;
   return out;
@@ -118,6 +120,11 @@ TEST(Compression, AnEndGivingWhatAnotherSnapTakesBlindlyIsNotSafe) {
   // giving it at once loses nothing.
   EXPECT_TRUE(safe.at("(mint a)"));
   EXPECT_TRUE(safe.at("(spend a)"));
+  // POPF's analysis has no such test: the climbs end follow at once, the proof does not.
+  const auto asPopf = safety(kRelayDomain, kRelayProblem, planner::detail::CompressionRule::AsPopf);
+  EXPECT_TRUE(asPopf.at("(follow a)"));
+  EXPECT_TRUE(asPopf.at("(mint a)"));
+  EXPECT_FALSE(asPopf.at("(arm a)"));  // its end deletes `armed`, which follow needs
 }
 
 TEST(Compression, TheRelayKeepsItsShortestPlanWithCompressionOn) {
@@ -132,6 +139,7 @@ TEST(Compression, TheRelayKeepsItsShortestPlanWithCompressionOn) {
   // Every arming at 0, every follow from 1.001 to 5.001, after its arming's end. With follow
   // ended at once, its `second` came before the arming took it away, and the best plan was
   // 8.002 (a second follow, started before the end of another arming), the space reported
-  // exhausted.
+  // exhausted; the climbs still find 8.002 so, the search that proves finds 5.001.
   EXPECT_NEAR(r.makespan, 5.001, 1e-6);
+  EXPECT_TRUE(r.exhausted);
 }
