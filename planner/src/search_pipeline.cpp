@@ -94,12 +94,14 @@ PlanResult SearchPipeline::run() {
   space_.begin();
   // A dead end by goal order with ends at once as POPF's analysis has it may be none with
   // the actions ended so that loses no plan: those decide before the root is called one.
-  if (std::isinf(space_.nodes()[0].h) && space_.stats().goalOrderDeadEnds > 0 &&
-      space_.compression())
-    space_.tightenCompression();
+  std::size_t rootByGoalOrder = space_.stats().goalOrderDeadEnds;
+  if (std::isinf(space_.nodes()[0].h) && rootByGoalOrder > 0 && space_.compression() &&
+      space_.tightenCompression())
+    rootByGoalOrder = space_.stats().goalOrderDeadEnds - rootByGoalOrder;
   if (std::isinf(space_.nodes()[0].h)) {
-    // Only the root has been evaluated: a dead end by goal order is the root's.
-    if (space_.stats().goalOrderDeadEnds > 0)
+    // Only the root has been evaluated (again, where the compression was tightened): a
+    // dead end by goal order is the root's.
+    if (rootByGoalOrder > 0)
       return finish(PlanStatus::Unsolvable,
                     "the goals that no action deletes cannot all be reached: in whichever "
                     "order they become true, one of them needs a condition that a goal "
