@@ -10,11 +10,12 @@ namespace ontoplan::planner::detail {
 
 /// Per action, whether it is compression-safe: applying its end right after its start (the
 /// schedule still puts the end a duration later) loses no plan, because no other action can
-/// make use of the time between them. As POPF's analysis (Coles et al.) has it, in our own
-/// terms: the end reads nothing but the action's invariants; it changes no fluent; no
-/// condition anywhere (nor a negative goal) needs a fact it adds to be false, nor does a
-/// snap other than its own start delete, without needing it, a fact it adds that a
-/// condition or goal needs true (the end would come first, the delete after); and each fact
+/// make use of the time between them. POPF's analysis (Coles et al.) in our own terms, and
+/// one test more: the end reads nothing but the action's invariants; it changes no fluent;
+/// no condition anywhere (nor a negative goal) needs a fact it adds to be false, nor (the
+/// test POPF lacks) does a snap other than its own start delete, without needing it, a fact
+/// it adds that a condition or goal needs true (the end would come first, the delete
+/// after); and each fact
 /// it deletes (and does not add again) is needed by no condition or goal and touched by no
 /// timed literal, or else is neither a goal nor touched by a timed literal and is held as a
 /// lock — an invariant of the action itself, and every action that needs it either holds it
