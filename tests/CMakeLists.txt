@@ -89,6 +89,7 @@ add_executable(planner_tests
   planner/goal_order_test.cpp
   planner/fact_set_test.cpp
   planner/undone_goals_test.cpp
+  planner/deleted_goals_test.cpp
 )
 target_link_libraries(planner_tests PRIVATE ontoplan::planner ontoplan::pddl ontoplan::kb ontoplan::oracle
   GTest::gtest_main)

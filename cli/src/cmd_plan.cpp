@@ -37,7 +37,7 @@ void addPlanCommand(CLI::App& app) {
     std::string domain, problem, output;
     double timeLimit = 10;
     bool first = false, printTask = false, allowEmptyGoal = false, noHillClimbing = false,
-         noCompression = false;
+         noCompression = false, repairDeletedGoals = false;
     std::size_t nodes = 0, memory = 2048;
   };
   auto a = std::make_shared<Args>();
@@ -62,6 +62,9 @@ void addPlanCommand(CLI::App& app) {
   cmd->add_flag("--no-compression", a->noCompression,
                 "choose when every durative action ends, even where its end could come at once "
                 "after its start (compression-safe actions)");
+  cmd->add_flag("--repair-deleted-goals", a->repairDeletedGoals,
+                "count in the heuristic the goals that hold but that its relaxed plan takes "
+                "away (under evaluation; off by default)");
   cmd->add_option("-o,--output", a->output,
                   "write the best plan to this file (rewritten on each "
                   "improvement)");
@@ -101,6 +104,7 @@ void addPlanCommand(CLI::App& app) {
     o.firstPlanOnly = a->first;
     o.hillClimbing = !a->noHillClimbing;
     o.compressSafeActions = !a->noCompression;
+    o.repairDeletedGoals = a->repairDeletedGoals;
     o.stop.orWhen(whenInterrupted());  // Ctrl-C: the best plan so far
     o.onPlan = [&](const pddl::Plan& plan, double makespan, double metric) {
       std::cout << "; plan: makespan " << pddl::formatTime(makespan) << ", metric "

@@ -210,8 +210,8 @@ void SearchSpace::evaluate(std::int64_t i) {
     const std::uint64_t x = restartDraw(mode_.restartSeed, n.depth);
     rank = x % 6 < 4 ? 0 : static_cast<unsigned>(x % 6) - 3;
   }
-  RpgResult r =
-      rpg_.evaluate(n.state, factTimes_, openStarts, mode_.towardGoals, rank, mode_.achievers);
+  RpgResult r = rpg_.evaluate(n.state, factTimes_, openStarts, mode_.towardGoals, rank,
+                              mode_.achievers, options_.repairDeletedGoals);
   std::size_t tilsLeft = task_.timedLiterals.size() - n.state.timedLiteralsDone;
   n.h = r.h + static_cast<double>(tilsLeft);
   n.estimate = std::max(n.makespan, r.estimate);

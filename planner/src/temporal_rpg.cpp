@@ -149,6 +149,8 @@ TemporalRpg::TemporalRpg(const Task& task, double separation) : task_(task), eps
   againAchiever_.assign(task.facts.size(), -1);
   againTime_.assign(task.facts.size(), kInfinity);
   againCost_.assign(task.facts.size(), kInfinity);
+  heldGoal_.assign(task.facts.size(), 0);
+  reAdder_.assign(task.facts.size(), -1);
   envelopeDelay_.assign(nActions, 0);
   envelopeProducts_.resize(nActions);
   {
@@ -348,6 +350,7 @@ void TemporalRpg::fire(std::uint32_t s, double t, const std::vector<double>& val
   for (std::uint32_t i = addBegin_[s], e = addBegin_[s + 1]; i < e; ++i) {
     const auto f = addList_[i];
     if (threat_[f] != 0) reachAgain(f, s, t + eps_, cost);
+    if (heldGoal_[f] != 0 && reAdder_[f] == -1) reAdder_[f] = s;
     if (watched_[f]) {
       auto& list = achievers_[f];
       if (list.empty()) touchedFacts_.push_back(f);
@@ -458,6 +461,7 @@ bool TemporalRpg::reachesNothing(std::uint32_t a, double t) const {
   for (std::uint32_t i = addBegin_[e], n = addBegin_[e + 1]; i < n; ++i) {
     const auto f = addList_[i];
     if (threat_[f] != 0 && againAchiever_[f] == -1) return false;
+    if (heldGoal_[f] != 0 && reAdder_[f] == -1) return false;
     if (t + eps_ < factTime_[f] || (cheapest() && cost < factCost_[f])) return false;
   }
   return true;
@@ -584,9 +588,11 @@ bool TemporalRpg::waitedForAnInvariant() const {
 
 RpgResult TemporalRpg::evaluate(const State& state, const std::vector<double>& factTimes,
                                 const std::vector<double>& openStarts, bool firstGoalFirst,
-                                unsigned goalRank, AchieverChoice achievers) {
+                                unsigned goalRank, AchieverChoice achievers,
+                                bool repairDeletedGoals) {
   refined_ = true;
   achieverChoice_ = achievers;
+  repairGoals_ = repairDeletedGoals;
   RpgResult r = pass(state, factTimes, openStarts, firstGoalFirst, goalRank);
   // The enclosures refused (incompatible_) are guidance, not proof: where they leave the goals
   // unreachable, the plain relaxation decides (a dead end only if it is one there too).
@@ -616,6 +622,14 @@ RpgResult TemporalRpg::pass(const State& state, const std::vector<double>& factT
   touchedFacts_.clear();
   touchedSnaps_.clear();
   markThreatenedGoals(state);
+  for (auto f : heldGoals_) heldGoal_[f] = 0, reAdder_[f] = -1;
+  heldGoals_.clear();
+  if (repairGoals_)
+    for (auto f : task_.goal.positive)
+      if (state.facts.test(f) && threat_[f] == 0 && heldGoal_[f] == 0) {
+        heldGoal_[f] = 1;
+        heldGoals_.push_back(f);
+      }
   // An envelope's end is delayed only while what it encloses still has goals to serve.
   delay_.assign(task_.actions.size(), 0);
   for (std::uint32_t a = 0; a < task_.actions.size(); ++a) {
@@ -697,60 +711,64 @@ RpgResult TemporalRpg::pass(const State& state, const std::vector<double>& factT
   };
   // The last event taken, for the ends skipped (see skipped_).
   std::pair<double, std::uint32_t> last{-kInfinity, 0};
-  while (goalsLeft > 0 || openLeft_ > 0) {
-    if (events_.empty()) {
-      settleSkipped({kInfinity, 0});
-      // Updates may be applied again and again: conditions they could meet that way hold
-      // once the last of their contributors has happened.
-      for (std::uint32_t c = 0; c < C; ++c) {
-        if (conditionDone_[c] || conditionTime_[c] < kInfinity || !satisfiableByRepeating(c))
-          continue;
-        double t = 0;
-        auto& who = conditionAchievers_[c];
-        who.clear();
-        for (auto [f, coef] : linear_[c]->terms)
-          for (auto [snap, amount] : fluentContributors_[f]) {
-            t = std::max(t, snapTime_[snap] + eps_);
-            who.push_back(snap);
-          }
-        conditionTime_[c] = t;
-        push(t, F + c);
+  // Runs the graph on while `more()` holds (and events are left).
+  auto run = [&](auto&& more) {
+    while (more()) {
+      if (events_.empty()) {
+        settleSkipped({kInfinity, 0});
+        // Updates may be applied again and again: conditions they could meet that way hold
+        // once the last of their contributors has happened.
+        for (std::uint32_t c = 0; c < C; ++c) {
+          if (conditionDone_[c] || conditionTime_[c] < kInfinity || !satisfiableByRepeating(c))
+            continue;
+          double t = 0;
+          auto& who = conditionAchievers_[c];
+          who.clear();
+          for (auto [f, coef] : linear_[c]->terms)
+            for (auto [snap, amount] : fluentContributors_[f]) {
+              t = std::max(t, snapTime_[snap] + eps_);
+              who.push_back(snap);
+            }
+          conditionTime_[c] = t;
+          push(t, F + c);
+        }
+        if (events_.empty()) break;
       }
-      if (events_.empty()) break;
-    }
-    last = events_.pop();
-    auto [t, code] = last;
-    if (code < F) {
-      if (factDone_[code] || t > factTime_[code]) continue;
-      factDone_[code] = 1;
-      if (isGoalFact[code] && threat_[code] == 0) {
+      last = events_.pop();
+      auto [t, code] = last;
+      if (code < F) {
+        if (factDone_[code] || t > factTime_[code]) continue;
+        factDone_[code] = 1;
+        if (isGoalFact[code] && threat_[code] == 0) {
+          --goalsLeft;
+          estimate_ = std::max(estimate_, std::fmod(t, kEnvelopeDelay) - eps_);
+        }
+        for (std::uint32_t i = w.factUserBegin[code], e = w.factUserBegin[code + 1]; i < e; ++i)
+          release(w.factUserList[i], t);
+      } else if (code < F + C) {
+        std::uint32_t c = code - F;
+        if (conditionDone_[c] || t > conditionTime_[c]) continue;
+        conditionDone_[c] = 1;
+        if (isGoalCondition[c]) {
+          --goalsLeft;
+          estimate_ = std::max(estimate_, std::fmod(t, kEnvelopeDelay) - eps_);
+        }
+        for (auto s : w.conditionUsers[c]) release(s, t);
+      } else if (code < F + C + A) {
+        std::uint32_t a = code - F - C;
+        std::uint32_t end = 2 * a + 1;
+        release(end, t);
+      } else {
+        const FactId f = code - F - C - A;  // a threatened goal, added again
+        if (threat_[f] != 1 || t > againTime_[f]) continue;
+        threat_[f] = 2;
         --goalsLeft;
         estimate_ = std::max(estimate_, std::fmod(t, kEnvelopeDelay) - eps_);
       }
-      for (std::uint32_t i = w.factUserBegin[code], e = w.factUserBegin[code + 1]; i < e; ++i)
-        release(w.factUserList[i], t);
-    } else if (code < F + C) {
-      std::uint32_t c = code - F;
-      if (conditionDone_[c] || t > conditionTime_[c]) continue;
-      conditionDone_[c] = 1;
-      if (isGoalCondition[c]) {
-        --goalsLeft;
-        estimate_ = std::max(estimate_, std::fmod(t, kEnvelopeDelay) - eps_);
-      }
-      for (auto s : w.conditionUsers[c]) release(s, t);
-    } else if (code < F + C + A) {
-      std::uint32_t a = code - F - C;
-      std::uint32_t end = 2 * a + 1;
-      release(end, t);
-    } else {
-      const FactId f = code - F - C - A;  // a threatened goal, added again
-      if (threat_[f] != 1 || t > againTime_[f]) continue;
-      threat_[f] = 2;
-      --goalsLeft;
-      estimate_ = std::max(estimate_, std::fmod(t, kEnvelopeDelay) - eps_);
     }
-  }
-  settleSkipped(last);
+    settleSkipped(last);
+  };
+  run([&] { return goalsLeft > 0 || openLeft_ > 0; });
   RpgResult r;
   if (goalsLeft > 0 || openLeft_ > 0) return r;
   // The goal the graph reaches first, extracted first when asked, so that its part of the
@@ -784,6 +802,7 @@ RpgResult TemporalRpg::pass(const State& state, const std::vector<double>& factT
   }
   for (auto f : task_.goal.positive) needGoal(f, state);
   for (auto c : task_.goal.numeric) needCondition(c, state);
+  if (repairGoals_) repairDeletedGoals(state, run);
   coverConsumption(state);
   std::size_t count = plan_.size() + repeats_;
   for (const auto& o : state.open)

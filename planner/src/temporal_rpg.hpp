@@ -59,9 +59,13 @@ class TemporalRpg {
   /// `goalRank` k, the (k+1)-th it reaches) before the others, and return its part
   /// (RpgResult::firstGoalPlan).
   /// `achievers`: which snap the relaxed plan takes as each fact's achiever.
+  /// `repairDeletedGoals`: a goal true in the state that a snap of the relaxed plan deletes
+  /// (and does not add again) is given again by the first snap the graph saw re-adding it,
+  /// with what that snap needs (repairDeletedGoals()).
   RpgResult evaluate(const State& state, const std::vector<double>& factTimes,
                      const std::vector<double>& openStarts, bool firstGoalFirst = false,
-                     unsigned goalRank = 0, AchieverChoice achievers = AchieverChoice::Earliest);
+                     unsigned goalRank = 0, AchieverChoice achievers = AchieverChoice::Earliest,
+                     bool repairDeletedGoals = false);
 
   /// The shortest duration the action may take in a state with these values.
   double minDuration(std::uint32_t action, const std::vector<double>& values) const;
@@ -138,6 +142,37 @@ class TemporalRpg {
   /// otherwise count as done, and the climbs took such states and repaired them later (8.002
   /// where 5.002 is the shortest).
   void markThreatenedGoals(const State& state);
+  /// Where the relaxed plan deletes a goal that holds in the state (a driver at his goal
+  /// boards the truck the plan drives away), the plan as extracted counts that goal as done,
+  /// and every state on the way to undoing and redoing it looks no better than the one before:
+  /// a plateau as long as the detour (IPC driver-log-2014 3: the climbs gave up at h 10).
+  /// Adds, for each such goal, the first snap the graph saw adding it again (reAdder_) and
+  /// what that snap needs, running the graph on (`run`, given a condition to go on while)
+  /// until each has one or nothing is left to fire; a goal with none is left as it was.
+  template <typename Run>
+  void repairDeletedGoals(const State& state, Run& run) {
+    std::vector<FactId> deleted;
+    for (std::size_t k = 0; k < plan_.size();) {
+      deleted.clear();
+      for (; k < plan_.size(); ++k) {  // the snaps added so far, a repair's among them
+        const std::uint32_t s = plan_[k];
+        const auto& action = task_.actions[s / 2];
+        const EffectSet& effects = s % 2 == 0 ? action.startEffects : action.endEffects;
+        for (auto f : effects.del)
+          if (heldGoal_[f] == 1 && !effects.adds(f)) {
+            heldGoal_[f] = 2;  // once per goal
+            deleted.push_back(f);
+          }
+      }
+      run([&] {
+        for (auto f : deleted)
+          if (reAdder_[f] < 0) return true;
+        return false;
+      });
+      for (auto f : deleted)
+        if (reAdder_[f] >= 0) addToPlan(static_cast<std::uint32_t>(reAdder_[f]), state);
+    }
+  }
   /// Snap s (or, s = -2, a timed literal) at time t adds threatened goal f.
   void reachAgain(FactId f, std::int64_t s, double t, double cost);
   void needCondition(std::uint32_t c, const State& state);
@@ -232,6 +267,12 @@ class TemporalRpg {
   std::vector<FactId> threatened_;
   std::vector<std::int64_t> againAchiever_;
   std::vector<double> againTime_, againCost_;
+  /// With repairDeletedGoals: per fact, 1 a goal true in the state and not threatened
+  /// (heldGoals_ lists them); reAdder_ the first snap of this pass that adds it again (-1).
+  bool repairGoals_ = false;
+  std::vector<char> heldGoal_;
+  std::vector<FactId> heldGoals_;
+  std::vector<std::int64_t> reAdder_;
   std::vector<char> factDone_, conditionDone_, inPlan_, isOpen_;
   EventQueue events_;
   /// Ends left out of the queue because firing them would change nothing but their own

@@ -36,46 +36,52 @@ TEST(PlannerCompleteness, FindsAPlanWheneverTheBruteForceOracleDoes) {
     const auto oracleResult = oracle::bruteForce(task);
     auto d = pddl::parseDomain(oracle::domainText(task), "tiny.pddl");
     auto p = pddl::parseProblem(oracle::problemText(task), d, "tiny-p.pddl");
-    planner::PlannerOptions o;
-    o.firstPlanOnly = true;
-    o.stop.nodeBudget = 4000;  // every task the oracle solves takes far fewer
-    o.stop.timeLimitSeconds = 20;
-    auto r = planner::plan(d, p, o);
-    const std::string label = "seed " + std::to_string(seed) + ": ";
-    if (r.plan) {
-      auto v = pddl::validate(d, p, *r.plan);
-      std::string why;
-      if (!v.valid) failures.push_back(label + "the validator refuses the plan: " + v.error);
-      if (!oracle::oracleAccepts(task, toOracle(*r.plan), 0.001, &why))
-        failures.push_back(label + "the oracle refuses the plan: " + why);
+    // Each task twice, the second time with the heuristic repairing the goals its relaxed
+    // plan deletes (PlannerOptions::repairDeletedGoals): guidance, which must lose no plan.
+    for (const bool repair : {false, true}) {
+      planner::PlannerOptions o;
+      o.firstPlanOnly = true;
+      o.repairDeletedGoals = repair;
+      o.stop.nodeBudget = 4000;  // every task the oracle solves takes far fewer
+      o.stop.timeLimitSeconds = 20;
+      auto r = planner::plan(d, p, o);
+      const std::string label =
+          "seed " + std::to_string(seed) + (repair ? " (repairing deleted goals)" : "") + ": ";
+      if (r.plan) {
+        auto v = pddl::validate(d, p, *r.plan);
+        std::string why;
+        if (!v.valid) failures.push_back(label + "the validator refuses the plan: " + v.error);
+        if (!oracle::oracleAccepts(task, toOracle(*r.plan), 0.001, &why))
+          failures.push_back(label + "the oracle refuses the plan: " + why);
+      }
+      if (r.stats.invalidPlans > 0)
+        failures.push_back(label + "the planner made an invalid plan: " + r.invalidPlan);
+      if (oracleResult.plan) {
+        if (r.plan)
+          ++bothSolve;
+        else
+          failures.push_back(label + "the oracle finds a plan, the planner says " +
+                             planner::toString(r.status) + ": " + r.reason);
+      } else if (r.plan) {
+        ++onlyPlanner;
+      } else {
+        ++neitherSolves;
+      }
+      if (r.status == planner::PlanStatus::Unsolvable) ++provedUnsolvable;
+      if (!failures.empty() && failures.back().starts_with(label))
+        failures.back() += "\n" + oracle::domainText(task) + oracle::problemText(task);
     }
-    if (r.stats.invalidPlans > 0)
-      failures.push_back(label + "the planner made an invalid plan: " + r.invalidPlan);
-    if (oracleResult.plan) {
-      if (r.plan)
-        ++bothSolve;
-      else
-        failures.push_back(label + "the oracle finds a plan, the planner says " +
-                           planner::toString(r.status) + ": " + r.reason);
-    } else if (r.plan) {
-      ++onlyPlanner;
-    } else {
-      ++neitherSolves;
-    }
-    if (r.status == planner::PlanStatus::Unsolvable) ++provedUnsolvable;
-    if (!failures.empty() && failures.back().starts_with(label))
-      failures.back() += "\n" + oracle::domainText(task) + oracle::problemText(task);
   }
   std::printf(
-      "%llu tasks: both solve %zu, neither %zu (planner proves %zu unsolvable), only the "
-      "planner %zu, failures %zu\n",
+      "%llu tasks, each twice: both solve %zu, neither %zu (planner proves %zu unsolvable), "
+      "only the planner %zu, failures %zu\n",
       static_cast<unsigned long long>(kTasks), bothSolve, neitherSolves, provedUnsolvable,
       onlyPlanner, failures.size());
   for (const auto& f : failures) std::printf("%s\n", f.c_str());
   EXPECT_TRUE(failures.empty());
   // The oracle's bound is 8 happenings: some tasks it cannot decide, most it does.
-  EXPECT_GT(bothSolve, kTasks / 5);
-  EXPECT_GT(neitherSolves, kTasks / 10);
+  EXPECT_GT(bothSolve, 2 * kTasks / 5);
+  EXPECT_GT(neitherSolves, 2 * kTasks / 10);
 }
 
 TEST(BruteForceOracle, FindsRequiredConcurrencyAndCoincidence) {

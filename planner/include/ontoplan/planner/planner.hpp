@@ -70,6 +70,11 @@ struct PlannerOptions {
   /// use the time between them, so the search need not choose when they end. Exhausting the
   /// space then proves that no better plan has these ends at once.
   bool compressSafeActions = true;
+  /// Count in the heuristic the goals that hold but that its relaxed plan takes away (a
+  /// driver at his goal boards the truck it drives off): each is given again by the first
+  /// snap the relaxed graph saw adding it anew, with what that snap needs. Off by default
+  /// until it is measured on the whole IPC suites (README, the planner's heuristic).
+  bool repairDeletedGoals = false;
   /// Separation between dependent happenings (VAL's tolerance; POPF uses 0.001).
   double separation = 0.001;
   /// Called with each better plan as soon as it is found (validated already), its makespan
