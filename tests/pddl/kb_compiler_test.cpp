@@ -142,8 +142,11 @@ TEST(KbCompiler, ActionRolesNameTheParametersByPosition) {
     ASSERT_NE(action, d.actions.end()) << role.action;
     const auto type = [&](std::size_t i) { return action->parameters.at(i).types.at(0); };
     EXPECT_EQ(type(role.vehicle), "vehicle") << role.action;
-    for (const auto& part : {role.from, role.to, role.at})
-      if (part) EXPECT_EQ(type(*part), "waypoint") << role.action;
+    for (const auto& part : {role.from, role.to, role.at}) {
+      if (part) {
+        EXPECT_EQ(type(*part), "waypoint") << role.action;
+      }
+    }
   }
   const auto& observe = m.actions.back();
   EXPECT_EQ(observe.action, "observe_pillar");
