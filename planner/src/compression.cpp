@@ -6,6 +6,11 @@
 namespace ontoplan::planner::detail {
 
 std::vector<char> compressionSafeActions(const Task& task, CompressionRule rule) {
+  auto sets = compressionSafeSets(task);
+  return rule == CompressionRule::AsPopf ? std::move(sets.asPopf) : std::move(sets.losesNoPlan);
+}
+
+CompressionSafeSets compressionSafeSets(const Task& task) {
   const std::size_t F = task.facts.size();
   std::vector<char> neededFalse(F, 0), neededTrue(F, 0), touchedByTimedLiteral(F, 0),
       lockLike(F, 1);
@@ -41,11 +46,12 @@ std::vector<char> compressionSafeActions(const Task& task, CompressionRule rule)
           !contains(a.overAll.positive, f))
         ++blindDeleters[f];
   }
-  std::vector<char> safe(task.actions.size(), 0);
+  CompressionSafeSets sets{std::vector<char>(task.actions.size(), 0),
+                           std::vector<char>(task.actions.size(), 0)};
   for (std::size_t i = 0; i < task.actions.size(); ++i) {
     const auto& a = task.actions[i];
     if (!a.durative || !a.atEnd.numeric.empty() || !a.endEffects.numeric.empty()) continue;
-    bool ok = true;
+    bool ok = true, noBlindDeleter = true;
     for (auto f : a.atEnd.positive) ok = ok && contains(a.overAll.positive, f);
     for (auto f : a.atEnd.negative) ok = ok && contains(a.overAll.negative, f);
     for (auto f : a.endEffects.add) {
@@ -53,16 +59,16 @@ std::vector<char> compressionSafeActions(const Task& task, CompressionRule rule)
       // Where another snap deletes f blindly, the end giving f comes after it in a plan that
       // needs f afterwards: ended at once, it would come first and lose that plan.
       const std::uint32_t own = a.startEffects.deletes(f) && startDeletesBlindly(a, f) ? 1 : 0;
-      if (rule == CompressionRule::LosesNoPlan)
-        ok = ok && !(neededTrue[f] && blindDeleters[f] > own);
+      noBlindDeleter = noBlindDeleter && !(neededTrue[f] && blindDeleters[f] > own);
     }
     for (auto f : a.endEffects.del) {
       if (a.endEffects.adds(f) || (!neededTrue[f] && !touchedByTimedLiteral[f])) continue;
       ok = ok && lockLike[f] && !touchedByTimedLiteral[f] && contains(a.overAll.positive, f);
     }
-    safe[i] = ok ? 1 : 0;
+    sets.asPopf[i] = ok ? 1 : 0;
+    sets.losesNoPlan[i] = ok && noBlindDeleter ? 1 : 0;
   }
-  return safe;
+  return sets;
 }
 
 }  // namespace ontoplan::planner::detail

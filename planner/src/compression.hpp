@@ -26,6 +26,13 @@ namespace ontoplan::planner::detail {
 /// where the plan needs it after), but ends more actions at once, which makes the climbs
 /// faster: the search climbs so and proves with the full rule (search_pipeline.cpp).
 enum class CompressionRule : std::uint8_t { LosesNoPlan, AsPopf };
+/// Both sets, from one pass over the ground actions (asPopf holds every action of
+/// losesNoPlan, and those only the blind-deleter test refuses).
+struct CompressionSafeSets {
+  std::vector<char> losesNoPlan, asPopf;
+};
+CompressionSafeSets compressionSafeSets(const Task& task);
+/// The set of one rule.
 std::vector<char> compressionSafeActions(const Task& task,
                                          CompressionRule rule = CompressionRule::LosesNoPlan);
 

@@ -73,8 +73,9 @@ SearchSpace::SearchSpace(const Task& task, const PlannerOptions& options,
     startsByAnchor_[anchor].push_back(a);
   }
   if (options.compressSafeActions) {
-    compressible_ = compressionSafeActions(task, CompressionRule::AsPopf);
-    losesNoPlan_ = compressionSafeActions(task, CompressionRule::LosesNoPlan);
+    auto sets = compressionSafeSets(task);
+    compressible_ = std::move(sets.asPopf);
+    losesNoPlan_ = std::move(sets.losesNoPlan);
     if (plannerLog().enabled(base::LogLevel::Debug))
       plannerLog().debug(base::formatted(
           "%zu of %zu ground actions compression-safe (%zu as POPF's analysis has it)",
