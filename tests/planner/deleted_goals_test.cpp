@@ -7,12 +7,11 @@
 #include <string>
 #include <vector>
 
-#include "../../planner/src/snap_transition.hpp"
-#include "../../planner/src/temporal_rpg.hpp"
 #include "ontoplan/pddl/parser.hpp"
 #include "ontoplan/pddl/validator.hpp"
 #include "ontoplan/planner/grounder.hpp"
 #include "ontoplan/planner/planner.hpp"
+#include "rpg_scene.hpp"
 
 namespace ontoplan::planner {
 namespace {
@@ -36,50 +35,21 @@ constexpr const char* kWalkerDomain = R"(
     :effect (at end (done ?p))))
 )";
 
-struct Walker {
+/// The walker at home, with this goal.
+struct Walker : test::RpgScene {
   explicit Walker(const std::string& goal)
-      : domain(pddl::parseDomain(kWalkerDomain)),
-        parsed(pddl::parseProblem(
-            "(define (problem p) (:domain walker) (:objects home field far - place)"
-            " (:init (at home) (site field) (road home field) (road field home)"
-            " (road field far) (road far home))"
-            " (:goal (and " +
-                goal + ")))",
-            domain)),
-        grounded(ground(domain, parsed)),
-        state(detail::initialState(grounded.task)) {}
-  detail::RpgResult evaluate(bool repair) const {
-    detail::TemporalRpg rpg(grounded.task, 0.001);
-    return rpg.evaluate(state, std::vector<double>(grounded.task.facts.size(), 0), {}, false, 0,
-                        detail::AchieverChoice::Earliest, repair);
-  }
-  std::vector<std::string> relaxedStarts(const detail::RpgResult& r) const {
-    std::vector<std::string> out;
-    for (const auto& s : r.relaxedPlan)
-      if (!s.end) out.push_back(grounded.task.actions[s.action].text());
-    return out;
-  }
+      : RpgScene(kWalkerDomain,
+                 "(define (problem p) (:domain walker) (:objects home field far - place)"
+                 " (:init (at home) (site field) (road home field) (road field home)"
+                 " (road field far) (road far home))"
+                 " (:goal (and " +
+                     goal + ")))") {}
   /// Walks from a to b, start and end.
   void walk(const std::string& a, const std::string& b) {
-    detail::SnapTransition transition(grounded.task);
     const std::string text = "(walk " + a + " " + b + ")";
-    std::uint32_t id = 0;
-    while (id < grounded.task.actions.size() && grounded.task.actions[id].text() != text) ++id;
-    ASSERT_LT(id, grounded.task.actions.size()) << text;
-    for (auto kind : {detail::StepKind::Start, detail::StepKind::End}) {
-      detail::State next;
-      detail::Step step;
-      ASSERT_TRUE(transition.apply(state, kind, kind == detail::StepKind::End ? 0 : id, ++depth,
-                                   next, step));
-      state = std::move(next);
-    }
+    start(text);
+    end(text);
   }
-
-  pddl::Domain domain;
-  pddl::Problem parsed;
-  GroundingResult grounded;
-  detail::State state;
-  std::uint32_t depth = 0;
 };
 
 TEST(DeletedGoals, AGoalTheRelaxedPlanTakesAwayIsGivenAgain) {

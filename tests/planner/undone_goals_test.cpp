@@ -6,12 +6,11 @@
 #include <cmath>
 #include <string>
 
-#include "../../planner/src/snap_transition.hpp"
-#include "../../planner/src/temporal_rpg.hpp"
 #include "ontoplan/pddl/parser.hpp"
 #include "ontoplan/pddl/validator.hpp"
 #include "ontoplan/planner/grounder.hpp"
 #include "ontoplan/planner/planner.hpp"
+#include "rpg_scene.hpp"
 
 namespace ontoplan::planner {
 namespace {
@@ -52,61 +51,9 @@ constexpr const char* kRelayDomain = R"(
     :effect (and (at end (not (first ?i))) (at end (third ?i)))))
 )";
 
-/// The task of `problem` and the states a script of snaps leads to from its initial state.
-struct Relay {
-  explicit Relay(const std::string& problem)
-      : domain(pddl::parseDomain(kRelayDomain)),
-        parsed(pddl::parseProblem(problem, domain)),
-        grounded(ground(domain, parsed)),
-        transition(grounded.task),
-        state(detail::initialState(grounded.task)) {}
-  std::uint32_t action(const std::string& text) const {
-    const auto& actions = grounded.task.actions;
-    for (std::uint32_t a = 0; a < actions.size(); ++a)
-      if (actions[a].text() == text) return a;
-    ADD_FAILURE() << "no ground action " << text;
-    return 0;
-  }
-  void start(const std::string& text) {
-    apply(detail::StepKind::Start, action(text));
-    starts.push_back(time);
-    time += 0.001;
-  }
-  void end(const std::string& text) {
-    const auto a = action(text);
-    const auto it = std::find_if(state.open.begin(), state.open.end(),
-                                 [&](const detail::OpenAction& o) { return o.action == a; });
-    ASSERT_NE(it, state.open.end()) << text;
-    starts.erase(starts.begin() + (it - state.open.begin()));
-    apply(detail::StepKind::End, static_cast<std::uint32_t>(it - state.open.begin()));
-  }
-  detail::RpgResult evaluate() const {
-    detail::TemporalRpg rpg(grounded.task, 0.001);
-    return rpg.evaluate(state, std::vector<double>(grounded.task.facts.size(), 0), starts);
-  }
-  std::vector<std::string> relaxedStarts(const detail::RpgResult& r) const {
-    std::vector<std::string> out;
-    for (const auto& s : r.relaxedPlan)
-      if (!s.end) out.push_back(grounded.task.actions[s.action].text());
-    return out;
-  }
-
-  pddl::Domain domain;
-  pddl::Problem parsed;
-  GroundingResult grounded;
-  detail::SnapTransition transition;
-  detail::State state;
-  std::vector<double> starts;  // of the open actions, in state.open's order
-  double time = 0;
-
- private:
-  void apply(detail::StepKind kind, std::uint32_t id) {
-    detail::State next;
-    detail::Step step;
-    ASSERT_TRUE(transition.apply(state, kind, id, ++depth, next, step));
-    state = std::move(next);
-  }
-  std::uint32_t depth = 0;
+/// The relay domain with `problem`.
+struct Relay : test::RpgScene {
+  explicit Relay(const std::string& problem) : RpgScene(kRelayDomain, problem) {}
 };
 
 /// Arms x, follows it by `follow`, and checks it while it is tracked (the check ends, the
